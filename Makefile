@@ -1,0 +1,37 @@
+# Thin wrapper over CMake. `make test` and `make reproduce` do all set-up on a fresh
+# Debian 12 machine: install the Debian packages (only those missing), configure, build.
+BUILD    ?= build
+JOBS     ?= $(shell nproc)
+CTEST_ARGS ?=
+
+.PHONY: all deps configure build test test-all reproduce bench clean
+
+all: build
+
+deps:
+	@./scripts/install-deps.sh
+
+$(BUILD)/build.ninja: CMakeLists.txt | deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+configure: deps $(BUILD)/build.ninja
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+# Default test set: everything except the `slow` label.
+test: build
+	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure -LE slow $(CTEST_ARGS)
+
+# Including the long physics runs.
+test-all: build
+	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure $(CTEST_ARGS)
+
+reproduce: build
+	./reproduce/run.sh $(BUILD)
+
+bench: build
+	./bench/run.sh $(BUILD)
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,10 @@
+# Google Benchmark executables. `make bench` runs them all via bench/run.sh.
+function(cgcm_add_benchmark name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
+  cgcm_warnings(${name})
+  set_property(GLOBAL APPEND PROPERTY CGCM_BENCHMARKS ${name})
+endfunction()
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/benchmarks.cmake)

@@ -1,0 +1,1 @@
+# One line per benchmark executable (kept separate so areas can add theirs).

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages cgcm builds and tests with. Idempotent: it asks dpkg
+# which packages are missing and installs only those (a second run costs ~1 s).
+# Root runs apt directly; anyone else goes through sudo.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config   # toolchain
+  libeigen3-dev            # small tensors, sparse linear algebra
+  libvtk9-dev              # VTK XML writers for ParaView (.vtp/.vti); also python3-vtk9 for readback tests
+  libhdf5-dev              # snapshots, checkpoints
+  libsundials-dev          # CVODE / KINSOL / ARKODE for the PTE and two-fluid ODE checks
+  libopenmpi-dev openmpi-bin  # domain decomposition (mpi-labelled tests)
+  libgtest-dev libgmock-dev   # unit and physics tests
+  libbenchmark-dev         # bench/
+  libtoml11-dev            # scene files
+  libcli11-dev             # the cgcm command line
+  libfmt-dev               # formatting and log lines
+  nlohmann-json3-dev       # JSON output of `cgcm info --json`, `cgcm closures`, run summaries
+  gnuplot-nox              # PNG plots written by `make reproduce`
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then SUDO=(); else SUDO=(sudo); fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${SUDO[@]}" apt-get update -qq
+"${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done"

@@ -1,0 +1,3 @@
+add_subdirectory(physics)
+add_subdirectory(dem)
+add_subdirectory(app)

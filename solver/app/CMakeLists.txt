@@ -1,0 +1,1 @@
+# cgcm command line

@@ -1,0 +1,3 @@
+add_subdirectory(closures)
+add_subdirectory(physics)
+add_subdirectory(dem)
