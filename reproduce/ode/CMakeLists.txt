@@ -1,0 +1,1 @@
+# SUNDIALS ODE checks (issue 7)
