@@ -1,1 +1,11 @@
-# cgcm command line
+# The `cgcm` command line: one file per subcommand, a library so tests can call them.
+add_library(cgcm_app STATIC closures_command.cpp info_command.cpp)
+target_link_libraries(cgcm_app PUBLIC cgcm_closures cgcm_physics CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_include_directories(cgcm_app PUBLIC ${PROJECT_SOURCE_DIR})
+cgcm_warnings(cgcm_app)
+
+add_executable(cgcm main.cpp)
+target_link_libraries(cgcm PRIVATE cgcm_app)
+cgcm_warnings(cgcm)
+# The executable sits at the top of the build tree: build/cgcm
+set_target_properties(cgcm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,23 @@
+// cgcm: the command line of the cgcm research artifact.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "solver/app/closures_command.hpp"
+#include "solver/app/info_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"cgcm: computationally generated constitutive models (Gu et al., J. Fluid Mech. 2019)"};
+  app.require_subcommand(1);
+  cgcm::app::register_closures_command(app);
+  cgcm::app::register_info_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "cgcm: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,13 @@
+cgcm_add_gtest(test_app LABELS unit SOURCES test_closures_command.cpp test_info_command.cpp LIBS cgcm_app)
+
+# The installed command itself: exit status and output of a user's first calls.
+add_test(NAME cli.closures_prints_json
+         COMMAND $<TARGET_FILE:cgcm> closures phi=0.3 T=1e-3 divu=0 gammadot=10 A=1e-18)
+set_tests_properties(cli.closures_prints_json PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "\"tau_y\": [0-9.e+-]+")
+add_test(NAME cli.closures_unknown_key_fails COMMAND $<TARGET_FILE:cgcm> closures phy=0.3)
+set_tests_properties(cli.closures_unknown_key_fails PROPERTIES LABELS unit WILL_FAIL TRUE)
+add_test(NAME cli.info_lists_table1 COMMAND $<TARGET_FILE:cgcm> info)
+set_tests_properties(cli.info_lists_table1 PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "d300_g9.81")
+add_test(NAME cli.info_json COMMAND $<TARGET_FILE:cgcm> info --json)
+set_tests_properties(cli.info_json PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "\"modified_cohesion\"")
