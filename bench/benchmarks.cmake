@@ -1,1 +1,2 @@
 # One line per benchmark executable (kept separate so areas can add theirs).
+cgcm_add_benchmark(bench_closures SOURCES closures_bench.cpp LIBS cgcm_closures)

@@ -86,12 +86,15 @@ namespace cgcm::closures {
 // by p.cohesive_pte_form (errata #5):
 //   table2: D = min(J_g, J_c)(e_coh) + alpha_coh3 tau_y W(x)/x sqrt(T)/d
 //   eq334 : D = min(J_g, J_c)(e_coh) + gammadot tau_y W(x)/x   (3.34 with the yield work moved right)
+[[nodiscard]] inline double cohesive_dissipation_given_excess(double phi, double T, double div_us, double gamma_dot,
+                                                              double excess_shear_stress, const Parameters& p) noexcept {
+  const double collisions = dissipation(phi, T, div_us, cohesive_restitution(T, p), p);
+  if (p.cohesive_pte_form == CohesivePteForm::eq334) return collisions + std::abs(gamma_dot) * excess_shear_stress;
+  return collisions + p.alpha_coh3 * excess_shear_stress * std::sqrt(regularised_T(T)) / p.d;
+}
 [[nodiscard]] inline double cohesive_dissipation(double phi, double T, double div_us, double gamma_dot,
                                                  const Parameters& p) {
-  const double collisions = dissipation(phi, T, div_us, cohesive_restitution(T, p), p);
-  const double excess = cohesive_excess_shear_stress(phi, T, p);
-  if (p.cohesive_pte_form == CohesivePteForm::eq334) return collisions + std::abs(gamma_dot) * excess;
-  return collisions + p.alpha_coh3 * excess * std::sqrt(regularised_T(T)) / p.d;
+  return cohesive_dissipation_given_excess(phi, T, div_us, gamma_dot, cohesive_excess_shear_stress(phi, T, p), p);
 }
 
 // -sigma:grad u_s of the cohesive closure stress in a homogeneous state:

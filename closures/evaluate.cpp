@@ -1,6 +1,7 @@
 #include "closures/evaluate.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -28,14 +29,16 @@ NonCohesiveClosures evaluate_non_cohesive(const State& s, const Parameters& p) n
 }
 
 CohesiveClosures evaluate_cohesive(const State& s, const Parameters& p) {
+  // Each ingredient once: tau_y, then one Lambert W for the fluidity factor W(x)/x.
   CohesiveClosures c{};
   c.p = cohesive_pressure(s.phi, s.T, p);
   c.tau_y = yield_stress(s.phi, p);
-  c.x = fluidity_argument(s.phi, s.T, p);
+  c.x = c.tau_y > 0.0 ? p.alpha_w * p.rho_s * regularised_T(s.T) / c.tau_y : std::numeric_limits<double>::infinity();
   c.W_over_x = std::isinf(c.x) ? 0.0 : lambert_w0_over_x(c.x);
-  c.shear_stress = cohesive_shear_stress(s.phi, s.T, s.gamma_dot, p);
+  const double excess = c.tau_y * c.W_over_x;  // = cohesive_excess_shear_stress
+  c.shear_stress = shear_viscosity(s.phi, s.T, p) * std::abs(s.gamma_dot) + excess;
   c.e_coh = cohesive_restitution(s.T, p);
-  c.dissipation = cohesive_dissipation(s.phi, s.T, s.div_us, s.gamma_dot, p);
+  c.dissipation = cohesive_dissipation_given_excess(s.phi, s.T, s.div_us, s.gamma_dot, excess, p);
   return c;
 }
 
