@@ -1,1 +1,4 @@
-# tests of the SUNDIALS ODE checks
+# tests of the SUNDIALS ODE checks (issue 7)
+cgcm_add_gtest(test_ode LABELS physics TIMEOUT 120
+  SOURCES test_cooling.cpp
+  LIBS cgcm_ode)

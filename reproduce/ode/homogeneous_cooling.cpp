@@ -1,0 +1,66 @@
+#include "reproduce/ode/homogeneous_cooling.hpp"
+
+#include <cmath>
+
+#include "closures/cohesive.hpp"
+
+namespace cgcm::ode {
+
+using closures::Parameters;
+
+namespace {
+double restitution(const Parameters& p, double T, bool cohesive) {
+  return cohesive ? closures::cohesive_restitution(T, p) : closures::effective_restitution(p);
+}
+}  // namespace
+
+double cooling_dTdt(const Parameters& p, double phi, double T, bool cohesive) {
+  const double D = cohesive ? closures::cohesive_dissipation(phi, T, 0.0, 0.0, p) : closures::dissipation(phi, T, 0.0, p);
+  return -D / (1.5 * p.rho_s * phi);
+}
+
+double coh_clamp_temperature(const Parameters& p) {
+  const double F = closures::cohesive_force_max(p);
+  if (F <= 0.0) return 0.0;
+  const double e = closures::effective_restitution(p);
+  return p.alpha_e * F * p.d / (closures::particle_mass(p) * e * e);
+}
+
+CoolingResult integrate_cooling(const Parameters& p, double phi, double T0, const std::vector<double>& t_out,
+                                const CoolingOptions& opts) {
+  const bool logT = opts.form == TForm::log_T;
+  const bool coh = opts.cohesive && closures::cohesive_force_max(p) > 0.0;
+  auto temperature = [logT](double y) { return logT ? std::exp(y) : y; };
+  Rhs rhs = [&, logT, coh](double, const double* y, double* ydot) {
+    const double T = temperature(y[0]);
+    const double dT = cooling_dTdt(p, phi, T, coh);
+    ydot[0] = logT ? dT / T : dT;
+  };
+  CvodeOptions co;
+  co.rtol = opts.rtol;
+  co.atol = {opts.atol};
+  if (!logT) co.constraints = {2.0};
+  Context ctx;
+  Cvode cv(ctx, rhs, 0.0, {logT ? std::log(T0) : T0}, co);
+  const double T_clamp = coh_clamp_temperature(p);
+  if (opts.locate_kinks) {
+    cv.set_roots(coh ? 2 : 1, [&, coh, T_clamp](double, const double* y, double* g) {
+      const double T = temperature(y[0]);
+      const double e = restitution(p, T, coh);
+      const double Jg = closures::dissipation_gravitational(phi, T, e, p);
+      const double Jc = closures::dissipation_collisional(phi, T, 0.0, e, p);
+      g[0] = Jg + Jc > 0.0 ? (Jg - Jc) / (Jg + Jc) : 1.0;
+      if (coh) g[1] = T / T_clamp - 1.0;
+    });
+  }
+  CoolingResult res;
+  const RunResult run = run_with_events(cv, t_out, [&](double t, const std::vector<double>& y) {
+    res.samples.push_back({t, temperature(y[0])});
+  });
+  res.flag = run.flag;
+  res.events = run.events;
+  res.stats = run.stats;
+  return res;
+}
+
+}  // namespace cgcm::ode
