@@ -1,1 +1,4 @@
-# tests for dem
+# DEM engine tests (issue 3). Default set: label physics (< ~1 min CPU in all);
+# the larger validation runs carry the label slow.
+cgcm_add_gtest(dem_binary_collision_test LABELS physics SOURCES binary_collision_test.cpp LIBS cgcm_dem)
+cgcm_add_gtest(dem_oblique_collision_test LABELS physics SOURCES oblique_collision_test.cpp LIBS cgcm_dem)

@@ -1,0 +1,71 @@
+#pragma once
+// Tangential history keyed by particle ids: the pair key is (min id, max id) and the
+// stored displacement is oriented from the smaller to the larger id, so it survives
+// neighbour-list rebuilds, re-ordering and periodic wraps (ghosts carry their owner's id).
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "solver/dem/neighbour_list.hpp"
+
+namespace cgcm::dem {
+
+[[nodiscard]] constexpr std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) noexcept {
+  return a < b ? (std::uint64_t{a} << 32) | b : (std::uint64_t{b} << 32) | a;
+}
+
+class ContactHistory {
+ public:
+  // One displacement per neighbour-list entry (zero = no contact).
+  std::vector<Vec3> values;
+
+  // Before a rebuild: move every non-zero entry into the id-keyed store.
+  void stash(const Particles& p, const NeighbourList& nl) {
+    store_.clear();
+    const auto& first = nl.first();
+    const auto& partner = nl.partner();
+    for (std::size_t i = 0; i + 1 < first.size(); ++i)
+      for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+        const Vec3& h = values[k];
+        if (h.x == 0.0 && h.y == 0.0 && h.z == 0.0) continue;
+        const std::uint32_t a = p.id[i], b = p.id[partner[k]];
+        store_.emplace(pair_key(a, b), a < b ? h : -h);
+      }
+  }
+  // After a rebuild: one entry per new list entry, taken from the store where present.
+  void restore(const Particles& p, const NeighbourList& nl) {
+    const auto& first = nl.first();
+    const auto& partner = nl.partner();
+    values.assign(nl.n_pairs(), Vec3{});
+    if (store_.empty()) return;
+    for (std::size_t i = 0; i + 1 < first.size(); ++i)
+      for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+        const std::uint32_t a = p.id[i], b = p.id[partner[k]];
+        const auto it = store_.find(pair_key(a, b));
+        if (it != store_.end()) values[k] = a < b ? it->second : -it->second;
+      }
+  }
+  // Contacts with a non-zero history (for diagnostics and tests).
+  [[nodiscard]] std::size_t n_active() const noexcept {
+    std::size_t n = 0;
+    for (const Vec3& h : values) n += (h.x != 0.0 || h.y != 0.0 || h.z != 0.0) ? 1u : 0u;
+    return n;
+  }
+  // History of the pair (id_a, id_b) oriented from a to b, looked up in the current list.
+  [[nodiscard]] Vec3 find(const Particles& p, const NeighbourList& nl, std::uint32_t id_a, std::uint32_t id_b) const {
+    const auto& first = nl.first();
+    const auto& partner = nl.partner();
+    for (std::size_t i = 0; i + 1 < first.size(); ++i)
+      for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+        const std::uint32_t a = p.id[i], b = p.id[partner[k]];
+        if (a == id_a && b == id_b) return values[k];
+        if (a == id_b && b == id_a) return -values[k];
+      }
+    return {};
+  }
+
+ private:
+  std::unordered_map<std::uint64_t, Vec3> store_;
+};
+
+}  // namespace cgcm::dem

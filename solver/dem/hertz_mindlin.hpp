@@ -1,0 +1,84 @@
+#pragma once
+// Normal and tangential parts of the contact law, eqs. (2.3)-(2.7), with the readings of
+// errata #10-#12: n points from j to i, v_ij = v_i - v_j, t_ij = int v_ij^t dt, and every
+// damping term opposes the relative motion (beta <= 0). Forces are those on particle i.
+#include <cmath>
+
+#include "solver/dem/material.hpp"
+#include "solver/dem/vec3.hpp"
+
+namespace cgcm::dem {
+
+inline constexpr double two_sqrt_five_sixths = 1.8257418583505538;  // 2 sqrt(5/6)
+
+// Hertz spring with viscoelastic damping, eq. (2.3) with S_n of eq. (2.6b).
+struct HertzNormal {
+  struct Params {};  // everything comes from the materials
+  Params params{};
+
+  struct Result {
+    double elastic;       // (4/3) Y* sqrt(r*) delta^{3/2}  (> 0, repulsive)
+    double total;         // elastic + damping, along n
+    double sqrt_r_delta;  // sqrt(r* delta), reused by the tangential part
+  };
+  // vn = (v_i - v_j) . n  (< 0 while approaching)
+  [[nodiscard]] static Result force(const PairConstants& c, double delta, double r_eff, double m_eff,
+                                    double vn) noexcept {
+    const double srd = std::sqrt(r_eff * delta);
+    const double elastic = 4.0 / 3.0 * c.y_eff * srd * delta;
+    const double s_n = 2.0 * c.y_eff * srd;                                    // eq. (2.6b)
+    const double damping = two_sqrt_five_sixths * c.beta * std::sqrt(s_n * m_eff) * vn;  // eq. (2.3)
+    return {elastic, elastic + damping, srd};
+  }
+};
+
+// Which normal force the Coulomb cap of eq. (2.4) uses.
+enum class CoulombCap {
+  total_normal,   // mu_p |f_n| with f_n the full eq. (2.3) (elastic + damping): the paper's reading, default
+  elastic_normal  // mu_p times the elastic Hertz part only
+};
+
+// Frictionless contacts: no tangential force, no history storage.
+struct NoTangential {
+  static constexpr bool has_history = false;
+  struct Params {};
+  Params params{};
+};
+
+// Mindlin spring with history and Coulomb cap, eqs. (2.4), (2.7). The stored displacement
+// t_ij is first rotated into the current tangent plane keeping its length (LIGGGHTS
+// `tangential history`), then incremented by v_t dt. When the trial force exceeds the cap
+// the force is scaled onto the cap and t_ij is reset to the displacement that gives it
+// (spring + damping = capped force), so |f_t| <= mu_p |f_n| holds at every step.
+struct MindlinTangential {
+  static constexpr bool has_history = true;
+  struct Params {
+    CoulombCap cap = CoulombCap::total_normal;
+  };
+  Params params{};
+
+  [[nodiscard]] Vec3 force(const PairConstants& c, const Vec3& n, const Vec3& vt, double sqrt_r_delta,
+                           double m_eff, double fn_elastic, double fn_total, double dt,
+                           Vec3& history) const noexcept {
+    const double h2 = norm2(history);
+    if (h2 > 0.0) {
+      history -= dot(history, n) * n;
+      const double h2_new = norm2(history);
+      if (h2_new > 0.0) history *= std::sqrt(h2 / h2_new);
+    }
+    history += dt * vt;
+    const double s_t = 8.0 * c.g_eff * sqrt_r_delta;                          // eq. (2.7b), errata #10
+    const double c_t = two_sqrt_five_sixths * c.beta * std::sqrt(s_t * m_eff);  // <= 0
+    Vec3 ft = -s_t * history + c_t * vt;
+    const double fn = params.cap == CoulombCap::total_normal ? fn_total : fn_elastic;
+    const double cap = c.friction * std::fabs(fn);
+    const double ft2 = norm2(ft);
+    if (ft2 > cap * cap) {  // sliding, eq. (2.4) second line
+      ft *= cap / std::sqrt(ft2);
+      history = (-1.0 / s_t) * (ft - c_t * vt);
+    }
+    return ft;
+  }
+};
+
+}  // namespace cgcm::dem

@@ -1,0 +1,130 @@
+#pragma once
+// Structure-of-arrays particle storage. Entries [0, n_owned) are the particles this
+// process owns; entries [n_owned, size()) are ghost images (periodic images now, MPI
+// halo copies later), refreshed from their owners every step. A ghost carries its
+// owner's id, radius, mass and material; ghost_owner[g - n_owned] is the owner's index
+// and ghost_shift[g - n_owned] the image offset (x_ghost = x_owner + shift).
+#include <cstdint>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "solver/dem/vec3.hpp"
+
+namespace cgcm::dem {
+
+struct Particles {
+  // per entry (owned and ghost)
+  std::vector<Vec3> x;            // position [m]
+  std::vector<Vec3> v;            // velocity [m/s]
+  std::vector<Vec3> omega;        // angular velocity [1/s]
+  std::vector<Vec3> force;        // total force of the current step [N]
+  std::vector<Vec3> torque;       // total torque [N m]
+  std::vector<double> radius;     // [m]
+  std::vector<double> mass;       // [kg]
+  std::vector<double> inv_mass;   // 1/m
+  std::vector<double> inv_inertia;  // 1/I, I = 2/5 m r^2 (solid sphere)
+  std::vector<std::uint32_t> id;        // global id, unique among owned particles
+  std::vector<std::uint32_t> material;  // index into the MaterialTable
+  // per owned particle: external force added every step (the gas-coupling hook). Kept in
+  // the same order as the owned entries (the order changes at neighbour-list rebuilds:
+  // look particles up by `id` or by position, never by a cached index).
+  std::vector<Vec3> external_force;
+  // per ghost
+  std::vector<std::uint32_t> ghost_owner;
+  std::vector<Vec3> ghost_shift;
+
+  std::size_t n_owned = 0;
+
+  [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
+  [[nodiscard]] std::size_t n_ghost() const noexcept { return x.size() - n_owned; }
+
+  // Append an owned particle (only valid while there are no ghosts). Returns its index.
+  std::size_t add(const Vec3& pos, const Vec3& vel, double r, double density, std::uint32_t mat,
+                  std::uint32_t global_id, const Vec3& ang_vel = {}) {
+    if (n_ghost() != 0) throw std::logic_error("Particles::add: remove ghosts first");
+    if (!(r > 0.0) || !(density > 0.0)) throw std::invalid_argument("Particles::add: radius and density must be > 0");
+    const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    x.push_back(pos);
+    v.push_back(vel);
+    omega.push_back(ang_vel);
+    force.push_back({});
+    torque.push_back({});
+    radius.push_back(r);
+    mass.push_back(m);
+    inv_mass.push_back(1.0 / m);
+    inv_inertia.push_back(1.0 / (0.4 * m * r * r));
+    id.push_back(global_id);
+    material.push_back(mat);
+    external_force.push_back({});
+    ++n_owned;
+    return n_owned - 1;
+  }
+
+  // Drop all ghosts (back to the owned entries only).
+  void clear_ghosts() { resize_entries(n_owned); ghost_owner.clear(); ghost_shift.clear(); }
+
+  // Append a ghost image of entry `src` (owned or ghost) shifted by `shift`.
+  void add_ghost(std::size_t src, const Vec3& shift) {
+    const std::uint32_t owner = src < n_owned ? static_cast<std::uint32_t>(src) : ghost_owner[src - n_owned];
+    const Vec3 total = src < n_owned ? shift : ghost_shift[src - n_owned] + shift;
+    x.push_back(x[owner] + total);
+    v.push_back(v[owner]);
+    omega.push_back(omega[owner]);
+    force.push_back({});
+    torque.push_back({});
+    radius.push_back(radius[owner]);
+    mass.push_back(mass[owner]);
+    inv_mass.push_back(inv_mass[owner]);
+    inv_inertia.push_back(inv_inertia[owner]);
+    id.push_back(id[owner]);
+    material.push_back(material[owner]);
+    ghost_owner.push_back(owner);
+    ghost_shift.push_back(total);
+  }
+
+  // Copy owner state into the ghosts (forward communication).
+  void refresh_ghosts() noexcept {
+    const std::size_t ng = n_ghost();
+    for (std::size_t g = 0; g < ng; ++g) {
+      const std::uint32_t o = ghost_owner[g];
+      x[n_owned + g] = x[o] + ghost_shift[g];
+      v[n_owned + g] = v[o];
+      omega[n_owned + g] = omega[o];
+    }
+  }
+
+  // Add ghost forces and torques onto their owners and clear them (reverse communication).
+  void fold_ghost_forces() noexcept {
+    const std::size_t ng = n_ghost();
+    for (std::size_t g = 0; g < ng; ++g) {
+      const std::uint32_t o = ghost_owner[g];
+      force[o] += force[n_owned + g];
+      torque[o] += torque[n_owned + g];
+      force[n_owned + g] = {};
+      torque[n_owned + g] = {};
+    }
+  }
+
+  // Reorder the owned particles: new entry k is old entry order[k]. No ghosts allowed.
+  void permute_owned(const std::vector<std::uint32_t>& order) {
+    if (n_ghost() != 0) throw std::logic_error("Particles::permute_owned: remove ghosts first");
+    permute(x, order); permute(v, order); permute(omega, order); permute(force, order);
+    permute(torque, order); permute(radius, order); permute(mass, order); permute(inv_mass, order);
+    permute(inv_inertia, order); permute(id, order); permute(material, order); permute(external_force, order);
+  }
+
+ private:
+  template <class T>
+  static void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
+    std::vector<T> b(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
+    a.swap(b);
+  }
+  void resize_entries(std::size_t n) {
+    x.resize(n); v.resize(n); omega.resize(n); force.resize(n); torque.resize(n); radius.resize(n);
+    mass.resize(n); inv_mass.resize(n); inv_inertia.resize(n); id.resize(n); material.resize(n);
+  }
+};
+
+}  // namespace cgcm::dem

@@ -1,0 +1,216 @@
+#include "solver/dem/system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "solver/dem/force_kernel.hpp"
+#include "solver/dem/pair_law.hpp"
+
+namespace cgcm::dem {
+
+namespace {
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+template <class Law, bool Rotation, bool Record>
+void System::kernel(System& s, std::vector<PairForce>* rec) {
+  Law law;
+  if constexpr (Law::has_history) law.tangential.params = s.config_.tangential;
+  if constexpr (std::is_same_v<typename Law::Cohesion, PlainVdw>) law.cohesion.params = s.config_.plain_vdw;
+  if constexpr (std::is_same_v<typename Law::Cohesion, ModifiedVdw>) law.cohesion.params = s.config_.modified_vdw;
+  accumulate_pair_forces<Law, Rotation, Record>(s.p_, s.nl_, s.history_.values, s.materials_, law, s.dt_, rec);
+}
+
+template <bool Record>
+System::Kernel System::select_kernel(const Effects& e) {
+  const auto with_cohesion = [&]<class T>() -> Kernel {
+    const auto with_rotation = [&]<class Law>() -> Kernel {
+      return e.rotation ? &System::kernel<Law, true, Record> : &System::kernel<Law, false, Record>;
+    };
+    switch (e.cohesion) {
+      case CohesionModel::none: return with_rotation.template operator()<PairLaw<HertzNormal, T, NoCohesion>>();
+      case CohesionModel::plain: return with_rotation.template operator()<PairLaw<HertzNormal, T, PlainVdw>>();
+      case CohesionModel::modified: return with_rotation.template operator()<PairLaw<HertzNormal, T, ModifiedVdw>>();
+    }
+    throw std::invalid_argument("unknown cohesion model");
+  };
+  return e.friction ? with_cohesion.template operator()<MindlinTangential>()
+                    : with_cohesion.template operator()<NoTangential>();
+}
+
+System::System(SystemConfig config, Particles particles)
+    : config_(std::move(config)), p_(std::move(particles)), materials_(config_.materials) {
+  if (p_.n_owned == 0) throw std::invalid_argument("System: no particles");
+  if (materials_.size() == 0) throw std::invalid_argument("System: no materials");
+  p_.clear_ghosts();
+  double r_min = p_.radius[0], r_max = p_.radius[0];
+  for (std::size_t i = 0; i < p_.n_owned; ++i) {
+    if (p_.material[i] >= materials_.size())
+      throw std::invalid_argument("System: particle id " + std::to_string(p_.id[i]) + " has material index " +
+                                  std::to_string(p_.material[i]) + " but only " +
+                                  std::to_string(materials_.size()) + " materials are defined");
+    r_min = std::min(r_min, p_.radius[i]);
+    r_max = std::max(r_max, p_.radius[i]);
+  }
+  {  // ids must be unique: the contact history is keyed by them
+    std::vector<std::uint32_t> ids(p_.id.begin(), p_.id.begin() + static_cast<std::ptrdiff_t>(p_.n_owned));
+    std::sort(ids.begin(), ids.end());
+    if (std::adjacent_find(ids.begin(), ids.end()) != ids.end())
+      throw std::invalid_argument("System: particle ids are not unique");
+  }
+  if (config_.effects.cohesion == CohesionModel::plain) PlainVdw::validate(config_.plain_vdw);
+  if (config_.effects.cohesion == CohesionModel::modified) ModifiedVdw::validate(config_.modified_vdw);
+
+  limits_ = time_step_limit(materials_, r_min, config_.max_impact_speed, config_.safety);
+  if (config_.dt > 0.0) {
+    if (config_.dt > limits_.limit && !config_.i_know)
+      throw std::invalid_argument("System: dt = " + num(config_.dt) + " s exceeds the stability limit " +
+                                  num(limits_.limit) + " s (min of t_c/10 = " + num(limits_.hertz_time / 10) +
+                                  " s at " + num(config_.max_impact_speed) + " m/s and 0.2 t_R = " +
+                                  num(0.2 * limits_.rayleigh_time) + " s); set i_know to force it");
+    dt_ = config_.dt;
+  } else if (config_.dt == 0.0) {
+    dt_ = limits_.recommended;
+  } else {
+    throw std::invalid_argument("System: dt = " + num(config_.dt) + " s is negative");
+  }
+
+  range_factor_ = config_.effects.cohesion == CohesionModel::none ? NoCohesion::range_factor : PlainVdw::range_factor;
+  skin_ = config_.skin_fraction * 2.0 * r_max;
+  ghost_cut_ = range_factor_ * 2.0 * r_max + skin_;
+  cell_ = ghost_cut_;
+  kernel_ = select_kernel<false>(config_.effects);
+  record_kernel_ = select_kernel<true>(config_.effects);
+  if (!config_.effects.rotation)
+    for (std::size_t i = 0; i < p_.n_owned; ++i) p_.omega[i] = {};
+  rebuild();
+  compute_forces(nullptr);
+  check_finite();
+}
+
+void System::rebuild() {
+  if (config_.effects.friction && rebuilds_ > 0) history_.stash(p_, nl_);
+  p_.clear_ghosts();
+  for (std::size_t i = 0; i < p_.n_owned; ++i) p_.x[i] = config_.box.wrap(p_.x[i]);
+  p_.permute_owned(cell_sort_order(p_, config_.box, cell_));
+  config_.box.make_ghosts(p_, ghost_cut_);
+  nl_.build(p_, range_factor_, skin_);
+  if (config_.effects.friction) history_.restore(p_, nl_);
+  x_at_build_.assign(p_.x.begin(), p_.x.begin() + static_cast<std::ptrdiff_t>(p_.n_owned));
+  ++rebuilds_;
+}
+
+void System::compute_forces(std::vector<PairForce>* rec) {
+  const std::size_t n = p_.n_owned;
+  const Vec3 g = config_.gravity;
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.force[i] = p_.external_force[i] + p_.mass[i] * g;
+    p_.torque[i] = {};
+  }
+  if (rec) {
+    rec->clear();
+    record_kernel_(*this, rec);
+  } else {
+    kernel_(*this, nullptr);
+  }
+  p_.fold_ghost_forces();
+}
+
+void System::kick(double half_dt) {
+  const std::size_t n = p_.n_owned;
+  for (std::size_t i = 0; i < n; ++i) p_.v[i] += (half_dt * p_.inv_mass[i]) * p_.force[i];
+  if (config_.effects.rotation)
+    for (std::size_t i = 0; i < n; ++i) p_.omega[i] += (half_dt * p_.inv_inertia[i]) * p_.torque[i];
+}
+
+void System::refresh_forces() {
+  p_.refresh_ghosts();
+  compute_forces(nullptr);
+}
+
+void System::step_and_record(std::vector<PairForce>& pairs) {
+  kick(0.5 * dt_);
+  const std::size_t n = p_.n_owned;
+  double max_d2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.x[i] += dt_ * p_.v[i];
+    max_d2 = std::max(max_d2, norm2(p_.x[i] - x_at_build_[i]));
+  }
+  if (max_d2 > 0.25 * skin_ * skin_) rebuild();  // displacement > skin/2
+  else p_.refresh_ghosts();
+  compute_forces(&pairs);
+  kick(0.5 * dt_);
+  time_ += dt_;
+  ++steps_;
+  if (config_.check_finite) check_finite();
+}
+
+void System::step() {
+  kick(0.5 * dt_);
+  const std::size_t n = p_.n_owned;
+  double max_d2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.x[i] += dt_ * p_.v[i];
+    max_d2 = std::max(max_d2, norm2(p_.x[i] - x_at_build_[i]));
+  }
+  if (max_d2 > 0.25 * skin_ * skin_) rebuild();
+  else p_.refresh_ghosts();
+  compute_forces(nullptr);
+  kick(0.5 * dt_);
+  time_ += dt_;
+  ++steps_;
+  if (config_.check_finite) check_finite();
+}
+
+void System::check_finite() const {
+  for (std::size_t i = 0; i < p_.n_owned; ++i)
+    if (!is_finite(p_.x[i]) || !is_finite(p_.v[i]) || !is_finite(p_.omega[i]) || !is_finite(p_.force[i]))
+      throw std::runtime_error("DEM: particle id " + std::to_string(p_.id[i]) + " (entry " + std::to_string(i) +
+                               ") has a non-finite position, velocity, angular velocity or force at t = " +
+                               num(time_) + " s (step " + std::to_string(steps_) + ")");
+}
+
+double System::max_overlap_fraction() const {
+  double worst = 0.0;
+  const auto& first = nl_.first();
+  const auto& partner = nl_.partner();
+  for (std::size_t i = 0; i < p_.n_owned; ++i)
+    for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const double sum = p_.radius[i] + p_.radius[j];
+      worst = std::max(worst, (sum - norm(p_.x[i] - p_.x[j])) / sum);
+    }
+  return worst;
+}
+
+std::size_t System::relax_overlaps(double v_cap, std::size_t max_steps, double overlap_tolerance) {
+  if (!(v_cap > 0.0)) throw std::invalid_argument("relax_overlaps: v_cap must be > 0");
+  std::size_t s = 0;
+  const auto clip = [&] {
+    for (std::size_t i = 0; i < p_.n_owned; ++i) {
+      const double sp = norm(p_.v[i]);
+      if (sp > v_cap) p_.v[i] *= v_cap / sp;
+      const double spin = norm(p_.omega[i]) * p_.radius[i];
+      if (spin > v_cap) p_.omega[i] *= v_cap / spin;
+    }
+  };
+  clip();
+  while (s < max_steps && max_overlap_fraction() > overlap_tolerance) {
+    step();
+    clip();
+    ++s;
+  }
+  for (std::size_t i = 0; i < p_.n_owned; ++i) p_.v[i] = p_.omega[i] = {};
+  refresh_forces();
+  return s;
+}
+
+}  // namespace cgcm::dem

@@ -1,0 +1,112 @@
+#pragma once
+// A DEM system: particles in a periodic box, the contact law chosen by `Effects`, and a
+// velocity-Verlet integrator. The effect set is dispatched once, at construction, to a
+// force kernel instantiated for exactly that set.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "solver/dem/cohesion.hpp"
+#include "solver/dem/contact_history.hpp"
+#include "solver/dem/hertz_mindlin.hpp"
+#include "solver/dem/material.hpp"
+#include "solver/dem/neighbour_list.hpp"
+#include "solver/dem/pair_force.hpp"
+#include "solver/dem/particles.hpp"
+#include "solver/dem/periodic_box.hpp"
+#include "solver/dem/time_step.hpp"
+
+namespace cgcm::dem {
+
+enum class CohesionModel { none, plain, modified };
+
+struct Effects {
+  bool friction = true;   // Mindlin tangential with history (false: frictionless, no history)
+  bool rotation = true;   // integrate omega and apply R x f_t torques
+  CohesionModel cohesion = CohesionModel::none;
+};
+
+struct SystemConfig {
+  PeriodicBox box;
+  std::vector<Material> materials{Material{}};
+  Effects effects;
+  MindlinTangential::Params tangential;
+  PlainVdw::Params plain_vdw;
+  ModifiedVdw::Params modified_vdw;
+  Vec3 gravity{};
+  // Time step: dt > 0 sets it explicitly, dt = 0 takes time_step_limit(...).recommended.
+  double dt = 0.0;
+  double max_impact_speed = 1.0;  // [m/s] for the Hertz contact time
+  double safety = 0.5;            // recommended dt = safety * limit
+  bool i_know = false;            // allow an explicit dt above the stability limit
+  double skin_fraction = 0.1;     // Verlet skin = skin_fraction * largest diameter
+  bool check_finite = true;       // throw on a non-finite position or velocity
+};
+
+class System {
+ public:
+  System(SystemConfig config, Particles particles);
+
+  // One velocity-Verlet step.
+  void step();
+  void run(std::size_t n_steps) { for (std::size_t s = 0; s < n_steps; ++s) step(); }
+  // One step that also records every interacting pair (force at the end of the step).
+  void step_and_record(std::vector<PairForce>& pairs);
+
+  // Relaxation phase for a start with heavy overlaps: steps with every particle speed
+  // (and r |omega|) clipped to v_cap until the largest overlap is below
+  // overlap_tolerance * (r_i + r_j) or max_steps is reached; velocities are zeroed at the
+  // end. Returns the number of steps taken.
+  std::size_t relax_overlaps(double v_cap, std::size_t max_steps, double overlap_tolerance = 0.01);
+
+  [[nodiscard]] Particles& particles() noexcept { return p_; }
+  [[nodiscard]] const Particles& particles() const noexcept { return p_; }
+  [[nodiscard]] const PeriodicBox& box() const noexcept { return config_.box; }
+  [[nodiscard]] const SystemConfig& config() const noexcept { return config_; }
+  [[nodiscard]] const MaterialTable& materials() const noexcept { return materials_; }
+  [[nodiscard]] const NeighbourList& neighbours() const noexcept { return nl_; }
+  [[nodiscard]] const ContactHistory& history() const noexcept { return history_; }
+  [[nodiscard]] const TimeStepLimit& time_step_limits() const noexcept { return limits_; }
+  [[nodiscard]] double dt() const noexcept { return dt_; }
+  [[nodiscard]] double time() const noexcept { return time_; }
+  [[nodiscard]] std::uint64_t steps() const noexcept { return steps_; }
+  [[nodiscard]] std::uint64_t rebuilds() const noexcept { return rebuilds_; }
+  [[nodiscard]] double skin() const noexcept { return skin_; }
+  // Largest overlap / (r_i + r_j) over the listed pairs.
+  [[nodiscard]] double max_overlap_fraction() const;
+
+  // Recompute forces at the current state (e.g. after editing velocities or
+  // external_force outside step()); step() keeps them up to date otherwise.
+  void refresh_forces();
+
+ private:
+  using Kernel = void (*)(System&, std::vector<PairForce>*);
+  template <class Law, bool Rotation, bool Record>
+  static void kernel(System& s, std::vector<PairForce>* rec);
+  template <bool Record>
+  static Kernel select_kernel(const Effects& e);
+
+  void rebuild();
+  void compute_forces(std::vector<PairForce>* rec);
+  void kick(double half_dt);
+  void check_finite() const;
+
+  SystemConfig config_;
+  Particles p_;
+  MaterialTable materials_;
+  NeighbourList nl_;
+  ContactHistory history_;
+  TimeStepLimit limits_;
+  Kernel kernel_ = nullptr;
+  Kernel record_kernel_ = nullptr;
+  double range_factor_ = 1.0;
+  double skin_ = 0.0;
+  double ghost_cut_ = 0.0;
+  double cell_ = 0.0;
+  double dt_ = 0.0;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0, rebuilds_ = 0;
+  std::vector<Vec3> x_at_build_;
+};
+
+}  // namespace cgcm::dem
