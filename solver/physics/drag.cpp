@@ -63,6 +63,7 @@ double beetstra_normalized_drag(double phi, double re, const BeetstraParams& p) 
 double beetstra_coefficient(const DragState& s, const BeetstraParams& p) noexcept {
   const double eps = clamp_void_fraction(s.eps, p.eps_floor);
   const double re = eps * s.rho_g * s.slip * s.d / s.mu_g;
+  // f_d = 3 pi mu d (eps |w|) F: Stokes drag on the superficial slip times F; excludes -V_p grad p.
   return 3.0 * kPi * s.mu_g * s.d * eps * beetstra_normalized_drag(1.0 - eps, re, p);
 }
 
