@@ -1,5 +1,6 @@
 #include "reproduce/ode/homogeneous_shear.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -9,11 +10,18 @@ namespace cgcm::ode {
 
 using closures::Parameters;
 
+namespace {
+bool eq334(const Parameters& p, ShearModel m) {
+  return m == ShearModel::cohesive && p.cohesive_pte_form == closures::CohesivePteForm::eq334;
+}
+}  // namespace
+
 double shear_production(const Parameters& p, double phi, double T, double gd, ShearModel m) {
-  return m == ShearModel::cohesive ? closures::cohesive_production(phi, T, 0.0, gd, p)
-                                   : closures::production(phi, T, 0.0, gd, p);
+  if (m == ShearModel::cohesive && !eq334(p, m)) return closures::cohesive_production(phi, T, 0.0, gd, p);
+  return closures::production(phi, T, 0.0, gd, p);
 }
 double shear_dissipation(const Parameters& p, double phi, double T, double gd, ShearModel m) {
+  if (eq334(p, m)) return closures::dissipation(phi, T, 0.0, closures::cohesive_restitution(T, p), p);
   return m == ShearModel::cohesive ? closures::cohesive_dissipation(phi, T, 0.0, gd, p)
                                    : closures::dissipation(phi, T, 0.0, p);
 }
@@ -27,7 +35,7 @@ double shear_stress(const Parameters& p, double phi, double T, double gd, ShearM
 double particle_pressure(const Parameters& p, double phi, double T, ShearModel m) {
   return m == ShearModel::cohesive ? closures::cohesive_pressure(phi, T, p) : closures::pressure(phi, T, p);
 }
-double balance_log_ratio(const Parameters& p, double phi, double T, double gd, ShearModel m) {
+double balance_residual(const Parameters& p, double phi, double T, double gd, ShearModel m) {
   const double P = shear_production(p, phi, T, gd, m);
   const double D = shear_dissipation(p, phi, T, gd, m);
   constexpr double tiny = std::numeric_limits<double>::min();
@@ -103,7 +111,7 @@ SteadyState steady_by_cvode(const Parameters& p, double phi, double gd, ShearMod
 
 BalanceRoot steady_by_kinsol(const Parameters& p, double phi, double gd, ShearModel m, double T_guess) {
   Context ctx;
-  Residual F = [&](const double* u, double* out) { out[0] = balance_log_ratio(p, phi, std::exp(u[0]), gd, m); };
+  Residual F = [&](const double* u, double* out) { out[0] = balance_residual(p, phi, std::exp(u[0]), gd, m); };
   KinsolOptions ko;
   const KinsolResult kr = kinsol_solve(ctx, F, {std::log(T_guess)}, ko);
   BalanceRoot r;
@@ -113,7 +121,7 @@ BalanceRoot steady_by_kinsol(const Parameters& p, double phi, double gd, ShearMo
   r.T = std::exp(kr.u.empty() ? std::log(T_guess) : kr.u[0]);
   const double h = 1e-6;
   const double lnT = std::log(r.T);
-  r.stable = balance_log_ratio(p, phi, std::exp(lnT + h), gd, m) < balance_log_ratio(p, phi, std::exp(lnT - h), gd, m);
+  r.stable = balance_residual(p, phi, std::exp(lnT + h), gd, m) < balance_residual(p, phi, std::exp(lnT - h), gd, m);
   return r;
 }
 
@@ -122,12 +130,12 @@ std::vector<BalanceRoot> balance_roots(const Parameters& p, double phi, double g
   std::vector<BalanceRoot> roots;
   const double a = std::log(T_lo), b = std::log(T_hi);
   const int n = std::max(2, static_cast<int>(std::ceil((b - a) / std::log(10.0) * n_per_decade)));
-  auto F = [&](double lnT) { return balance_log_ratio(p, phi, std::exp(lnT), gd, m); };
+  auto F = [&](double lnT) { return balance_residual(p, phi, std::exp(lnT), gd, m); };
   double x0 = a, f0 = F(a);
   for (int i = 1; i <= n; ++i) {
     const double x1 = a + (b - a) * i / n;
     const double f1 = F(x1);
-    if ((f0 < 0.0) != (f1 < 0.0) || f1 == 0.0) {
+    if ((f0 < 0.0) != (f1 < 0.0)) {
       BalanceRoot r = steady_by_kinsol(p, phi, gd, m, std::exp(0.5 * (x0 + x1)));
       const double lr = std::log(r.T);
       if (!(r.kinsol_flag >= 0 && lr >= x0 - 1e-12 && lr <= x1 + 1e-12)) {

@@ -6,8 +6,16 @@
 //               D = cohesive_dissipation in the CohesivePteForm of the Parameters
 //               (table2: J_coll(e_coh) + alpha_coh3 tau_y W(x)/x sqrt(T)/d; eq334: J_coll(e_coh)
 //                + gammadot tau_y W(x)/x, i.e. eq. 3.34).
+// eq334 cancellation: cohesive_production contains +gammadot tau_y W(x)/x and the eq334
+// cohesive_dissipation adds the same term back, so P - D formed from those two functions loses
+// all digits at low T, where tau_y W/x gammadot >> mu_s gammadot^2 ~ J (the relative rounding
+// is eps tau_y / (mu_s gammadot)). Here P and D are therefore the non-cancelling parts:
+//   eq334: P = production(phi, T, 0, gammadot) = mu_s* gammadot^2 (eq. 3.34's PTE source),
+//          D = dissipation(phi, T, 0, e_coh(T)),
+// algebraically identical to cohesive_production - cohesive_dissipation.
 // The steady states are the roots of the algebraic balance P = D, solved by KINSOL as
-// F(u) = ln(P/D) = 0 in u = ln T (both P and D are > 0 for T > 0, gammadot > 0).
+// F(u) = ln(P/D) = 0 in u = ln T (P, D > 0 for T > 0, gammadot > 0; on a power-law branch
+// F is linear in u, so Newton converges in one step there).
 
 #include <vector>
 
@@ -25,14 +33,14 @@ enum class ShearModel { non_cohesive, cohesive };
 [[nodiscard]] double shear_stress(const closures::Parameters& p, double phi, double T, double gd, ShearModel m);
 [[nodiscard]] double particle_pressure(const closures::Parameters& p, double phi, double T, ShearModel m);
 // ln(P/D): the KINSOL residual, as a function of T.
-[[nodiscard]] double balance_log_ratio(const closures::Parameters& p, double phi, double T, double gd, ShearModel m);
+[[nodiscard]] double balance_residual(const closures::Parameters& p, double phi, double T, double gd, ShearModel m);
 
 struct SteadyOptions {
   TForm form = TForm::log_T;
   double rtol = 1e-10;
   double atol = 1e-14;
   double newton_distance_tol = 1e-11;  // stop when |f/f'| in ln T is below this
-  double t_max = 1e6;                  // [s]
+  double t_max = 1e15;                 // [s] (relaxation ~ 1/gammadot^2 as gammadot -> 0)
   bool locate_kinks = true;            // root-find the min() switches of mu_s and J_coll
 };
 
