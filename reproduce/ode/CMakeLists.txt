@@ -1,6 +1,6 @@
 # SUNDIALS ODE checks (issue 7): library cgcm_ode and the executable cgcm-ode-checks.
 add_library(cgcm_ode STATIC
-  sundials.cpp integrate.cpp homogeneous_cooling.cpp homogeneous_shear.cpp compaction_dilation.cpp)
+  sundials.cpp integrate.cpp homogeneous_cooling.cpp homogeneous_shear.cpp compaction_dilation.cpp two_fluid_0d.cpp)
 target_include_directories(cgcm_ode PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cgcm_ode PUBLIC cgcm_closures SUNDIALS::cvode SUNDIALS::kinsol SUNDIALS::arkode)
+target_link_libraries(cgcm_ode PUBLIC cgcm_closures cgcm_physics SUNDIALS::cvode SUNDIALS::kinsol SUNDIALS::arkode)
 cgcm_warnings(cgcm_ode)
