@@ -28,7 +28,7 @@ struct Effects {
 
 struct SystemConfig {
   PeriodicBox box;
-  std::vector<Material> materials{Material{}};
+  std::vector<Material> materials = std::vector<Material>(1);  // one default Material
   Effects effects;
   MindlinTangential::Params tangential;
   PlainVdw::Params plain_vdw;

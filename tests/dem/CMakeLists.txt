@@ -2,3 +2,5 @@
 # the larger validation runs carry the label slow.
 cgcm_add_gtest(dem_binary_collision_test LABELS physics SOURCES binary_collision_test.cpp LIBS cgcm_dem)
 cgcm_add_gtest(dem_oblique_collision_test LABELS physics SOURCES oblique_collision_test.cpp LIBS cgcm_dem)
+cgcm_add_gtest(dem_cohesive_collision_test LABELS physics SOURCES cohesive_collision_test.cpp LIBS cgcm_dem)
+cgcm_add_gtest(dem_periodic_test LABELS physics SOURCES periodic_test.cpp LIBS cgcm_dem)
