@@ -4,3 +4,7 @@ add_library(cgcm_ode STATIC
 target_include_directories(cgcm_ode PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cgcm_ode PUBLIC cgcm_closures cgcm_physics SUNDIALS::cvode SUNDIALS::kinsol SUNDIALS::arkode)
 cgcm_warnings(cgcm_ode)
+
+add_executable(cgcm-ode-checks main.cpp)
+target_link_libraries(cgcm-ode-checks PRIVATE cgcm_ode CLI11::CLI11 fmt::fmt)
+cgcm_warnings(cgcm-ode-checks)
