@@ -4,3 +4,5 @@ cgcm_add_gtest(dem_binary_collision_test LABELS physics SOURCES binary_collision
 cgcm_add_gtest(dem_oblique_collision_test LABELS physics SOURCES oblique_collision_test.cpp LIBS cgcm_dem)
 cgcm_add_gtest(dem_cohesive_collision_test LABELS physics SOURCES cohesive_collision_test.cpp LIBS cgcm_dem)
 cgcm_add_gtest(dem_periodic_test LABELS physics SOURCES periodic_test.cpp LIBS cgcm_dem)
+cgcm_add_gtest(dem_haff_test LABELS physics SOURCES haff_test.cpp LIBS cgcm_dem)
+cgcm_add_gtest(dem_haff_slow_test LABELS slow SOURCES haff_slow_test.cpp LIBS cgcm_dem TIMEOUT 1200)
