@@ -1,0 +1,79 @@
+#include "solver/gas/dem_coupling.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace cgcm::gas {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+}  // namespace
+
+DemGasCoupling::DemGasCoupling(dem::System& dem, GasSolver& gas, TwoWayCoupling& coupling, int dem_steps_per_gas_step)
+    : dem_(&dem), gas_(&gas), coupling_(&coupling), n_sub_(dem_steps_per_gas_step) {
+  if (n_sub_ < 1) throw std::invalid_argument("DemGasCoupling: dem_steps_per_gas_step must be >= 1");
+  const Grid& g = gas.grid();
+  for (int d = 0; d < 3; ++d) {
+    const double lg = g.length(d), ld = dem.box().length[d];
+    if (std::abs(lg - ld) > 1e-12 * ld) throw std::invalid_argument("DemGasCoupling: gas grid and DEM box lengths differ");
+    if (gas.params().gravity[static_cast<std::size_t>(d)] != dem.config().gravity[d])
+      throw std::invalid_argument("DemGasCoupling: gas and DEM gravity differ");
+  }
+  if (coupling.grid().dims() != g.dims() || coupling.grid().h() != g.h())
+    throw std::invalid_argument("DemGasCoupling: coupling and gas grids differ");
+  coupling_->initialize(view(), *gas_);
+}
+
+ParticleView DemGasCoupling::view() {
+  const dem::Particles& p = dem_->particles();
+  const std::size_t n = p.n_owned;
+  x_.resize(n);
+  v_.resize(n);
+  r_.resize(n);
+  m_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x_[i] = {p.x[i].x, p.x[i].y, p.x[i].z};
+    v_[i] = {p.v[i].x, p.v[i].y, p.v[i].z};
+    r_[i] = p.radius[i];
+    m_[i] = p.mass[i];
+  }
+  return ParticleView{x_, v_, r_, m_};
+}
+
+GasStepStats DemGasCoupling::step() {
+  const auto t0 = Clock::now();
+  const ParticleView pv = view();
+  coupling_->map(pv, *gas_);
+  const auto t1 = Clock::now();
+  const GasStepStats st = gas_->step(gas_dt(), &coupling_->fields());
+  const auto t2 = Clock::now();
+  f_.resize(pv.size());
+  coupling_->particle_forces(*gas_, f_);
+  dem::Particles& p = dem_->particles();
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const dem::Vec3 fn{f_[i][0], f_[i][1], f_[i][2]};
+    p.force[i] += fn - p.external_force[i];  // force = external + m g + contacts (System::compute_forces)
+    p.external_force[i] = fn;
+  }
+  const auto t3 = Clock::now();
+  dem_->run(static_cast<std::size_t>(n_sub_));
+  const auto t4 = Clock::now();
+  cost_.mapping += seconds(t0, t1);
+  cost_.gas += seconds(t1, t2);
+  cost_.interpolation += seconds(t2, t3);
+  cost_.dem += seconds(t3, t4);
+  cost_.pressure_iterations += static_cast<std::size_t>(st.pressure.iterations);
+  ++cost_.gas_steps;
+  return st;
+}
+
+Vec3d DemGasCoupling::total_momentum() const {
+  Vec3d m = gas_->momentum();
+  const dem::Particles& p = dem_->particles();
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    for (int d = 0; d < 3; ++d) m[static_cast<std::size_t>(d)] += p.mass[i] * p.v[i][d];
+  return m;
+}
+
+}  // namespace cgcm::gas

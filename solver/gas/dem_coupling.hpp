@@ -1,0 +1,64 @@
+#pragma once
+// The ONE place the gas side depends on the DEM (cgcm::dem): a coupled CFD-DEM loop.
+//
+// One coupling interval (= one gas step, dt_gas = n_sub * dt_dem):
+//   1. copy the owned particles (x, v, r, m) into the gas's ParticleView layout;
+//   2. TwoWayCoupling::step: map phi and the drag, advance the gas by dt_gas, and
+//      interpolate f_{g->p,i} = -V_p grad p_g + f_d,i (coupling.hpp);
+//   3. write f_{g->p,i} into Particles::external_force (and into the DEM's current force,
+//      so the first velocity-Verlet half-kick already uses it: equivalent to
+//      System::refresh_forces without recomputing the contacts);
+//   4. run n_sub DEM steps with that force held constant.
+// The DEM applies m g itself (SystemConfig::gravity); it must equal GasParams::gravity.
+// Total momentum (gas + particles) is conserved to round-off across intervals: the
+// impulse f dt_gas the particles receive in 4 is the one the gas gave up in 2.
+#include <chrono>
+#include <cstddef>
+#include <vector>
+
+#include "solver/dem/system.hpp"
+#include "solver/gas/coupling.hpp"
+#include "solver/gas/gas_solver.hpp"
+
+namespace cgcm::gas {
+
+// Wall seconds spent in each part of the coupled step, accumulated.
+struct CouplingCost {
+  double dem = 0.0;          // n_sub DEM steps
+  double mapping = 0.0;      // particle -> grid (phi, K, S)
+  double gas = 0.0;          // gas step incl. pressure solve
+  double interpolation = 0.0;  // grid -> particle forces
+  std::size_t pressure_iterations = 0;
+  std::size_t gas_steps = 0;
+};
+
+class DemGasCoupling {
+ public:
+  // dem_steps_per_gas_step >= 1 (the coupling interval). Maps the initial particle state
+  // into the gas (eps without a continuity source). Throws std::invalid_argument when the
+  // box, grid or gravity of the two sides disagree.
+  DemGasCoupling(dem::System& dem, GasSolver& gas, TwoWayCoupling& coupling, int dem_steps_per_gas_step);
+
+  // One coupling interval (steps 1-4 above).
+  GasStepStats step();
+  void run(std::size_t n_intervals) { for (std::size_t s = 0; s < n_intervals; ++s) step(); }
+
+  [[nodiscard]] double gas_dt() const noexcept { return dem_->dt() * n_sub_; }
+  [[nodiscard]] int dem_steps_per_gas_step() const noexcept { return n_sub_; }
+  [[nodiscard]] const CouplingCost& cost() const noexcept { return cost_; }
+  // Total momentum of the gas and the owned particles [kg m/s].
+  [[nodiscard]] Vec3d total_momentum() const;
+
+ private:
+  ParticleView view();
+
+  dem::System* dem_;
+  GasSolver* gas_;
+  TwoWayCoupling* coupling_;
+  int n_sub_;
+  std::vector<Vec3d> x_, v_, f_;
+  std::vector<double> r_, m_;
+  CouplingCost cost_;
+};
+
+}  // namespace cgcm::gas

@@ -1,0 +1,226 @@
+#include "solver/gas/gas_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace cgcm::gas {
+
+namespace {
+constexpr std::size_t u(int d) { return static_cast<std::size_t>(d); }
+}  // namespace
+
+GasSolver::GasSolver(const Grid& grid, GasParams params)
+    : grid_(grid),
+      params_(params),
+      solver_(grid_, params.pressure),
+      u_(make_face_field(grid_)),
+      eps_f_(make_face_field(grid_, 1.0)),
+      h_prev_(make_face_field(grid_)),
+      coeff_(make_face_field(grid_)),
+      uhat_(make_face_field(grid_)),
+      a_(make_face_field(grid_)),
+      p_(grid_.cells(), 0.0),
+      eps_c_(grid_.cells(), 1.0),
+      rhs_(grid_.cells(), 0.0),
+      deps_dt_(grid_.cells(), 0.0),
+      rho_bar_(params.gas.rho) {
+  if (!(params_.gas.rho > 0.0) || !(params_.gas.mu >= 0.0)) throw std::invalid_argument("GasSolver: need rho_g > 0, mu_g >= 0");
+  if (!(params_.eps_floor > 0.0 && params_.eps_floor <= 1.0)) throw std::invalid_argument("GasSolver: eps_floor must be in (0, 1]");
+}
+
+void GasSolver::set_void_fraction(const ScalarField& eps_cell, const FaceField& eps_face) {
+  const std::size_t n = grid_.cells();
+  if (eps_cell.size() != n) throw std::invalid_argument("GasSolver::set_void_fraction: size mismatch");
+  const double fl = params_.eps_floor;
+  for (std::size_t c = 0; c < n; ++c) eps_c_[c] = std::clamp(eps_cell[c], fl, 1.0);
+  for (int d = 0; d < 3; ++d) {
+    if (eps_face[u(d)].size() != n) throw std::invalid_argument("GasSolver::set_void_fraction: size mismatch");
+    for (std::size_t c = 0; c < n; ++c) eps_f_[u(d)][c] = std::clamp(eps_face[u(d)][c], fl, 1.0);
+  }
+}
+
+// H = -div(rho eps u u) + div(tau_g), tau_g = eps mu (grad u + grad u^T - 2/3 div u I), eq. (2.14),
+// on the faces, in flux form (each flux is added to one face and subtracted from its
+// neighbour, so sum_faces H = 0 exactly: these terms move gas momentum, never create it).
+void GasSolver::explicit_terms(FaceField& h) const {
+  const Grid& g = grid_;
+  const std::size_t n = g.cells();
+  const double ih = 1.0 / g.h();
+  const double rho = params_.gas.rho, mu = params_.gas.mu;
+  for (auto& hd : h) std::fill(hd.begin(), hd.end(), 0.0);
+
+  // mass flux per unit rho on the faces, m_d = eps_d u_d
+  FaceField m = make_face_field(g);
+  for (int d = 0; d < 3; ++d)
+    for (std::size_t c = 0; c < n; ++c) m[u(d)][c] = eps_f_[u(d)][c] * u_[u(d)][c];
+
+  std::vector<double> div;
+  if (params_.viscous) {
+    div.assign(n, 0.0);
+    for (std::size_t c = 0; c < n; ++c)
+      for (int d = 0; d < 3; ++d) div[c] += (u_[u(d)][g.upper(c, d)] - u_[u(d)][c]) * ih;
+  }
+
+  for (int d = 0; d < 3; ++d) {
+    const auto& ud = u_[u(d)];
+    const auto& md = m[u(d)];
+    auto& hd = h[u(d)];
+    // normal fluxes at the cell centres
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::size_t up = g.upper(c, d);
+      double f = 0.0;
+      if (params_.convection) f -= rho * 0.25 * (md[c] + md[up]) * (ud[c] + ud[up]);
+      if (params_.viscous) f += eps_c_[c] * mu * (2.0 * (ud[up] - ud[c]) * ih - (2.0 / 3.0) * div[c]);
+      // f is the (momentum flux into +d) with sign folded: H_face = (F(c) - F(lower)) / h
+      hd[up] -= f * ih;
+      hd[c] += f * ih;
+    }
+    // tangential fluxes on the (d, e) edges at the lower d-e corner of each cell
+    for (int e = 0; e < 3; ++e) {
+      if (e == d) continue;
+      const auto& me = m[u(e)];
+      const auto& ue = u_[u(e)];
+      for (std::size_t c = 0; c < n; ++c) {
+        const std::size_t lo_d = g.lower(c, d), lo_e = g.lower(c, e);
+        double f = 0.0;
+        if (params_.convection) f -= rho * 0.25 * (me[c] + me[lo_d]) * (ud[c] + ud[lo_e]);
+        if (params_.viscous && e > d) {
+          // symmetric stress tau_de on the edge; added to both momentum components below
+          const double eps_edge = 0.25 * (eps_c_[c] + eps_c_[lo_d] + eps_c_[lo_e] + eps_c_[g.lower(lo_d, e)]);
+          const double tau = eps_edge * mu * ((ud[c] - ud[lo_e]) * ih + (ue[c] - ue[lo_d]) * ih);
+          h[u(e)][c] -= tau * ih;
+          h[u(e)][lo_d] += tau * ih;
+          f += tau;
+        }  // (tau_de for e < d was added to both components when the loop had (e, d))
+        // d-momentum flux in the e direction on this edge: d-face c is above it in e.
+        hd[c] -= f * ih;
+        hd[lo_e] += f * ih;
+      }
+    }
+  }
+}
+
+GasStepStats GasSolver::step(double dt, const PhaseCoupling* cpl) {
+  if (!(dt > 0.0)) throw std::invalid_argument("GasSolver::step: dt must be > 0");
+  const Grid& g = grid_;
+  const std::size_t n = g.cells();
+  const double rho = params_.gas.rho;
+  const double fl = params_.eps_floor;
+  const double ih = 1.0 / g.h();
+
+  // explicit terms at time n (old eps, old u)
+  FaceField h = make_face_field(g);
+  explicit_terms(h);
+  const bool ab2 = dt_prev_ > 0.0;
+  const double w = ab2 ? dt / dt_prev_ : 0.0;
+  const double c1 = ab2 ? 1.0 + 0.5 * w : 1.0, c0 = ab2 ? -0.5 * w : 0.0;
+
+  const double rho_bar = cpl ? cpl->mixture_density : rho;
+  if (cpl) {
+    if (cpl->eps_cell.size() != n) throw std::invalid_argument("GasSolver::step: coupling field size mismatch");
+    for (int d = 0; d < 3; ++d)
+      if (cpl->eps_face[u(d)].size() != n || cpl->drag_coefficient[u(d)].size() != n || cpl->drag_source[u(d)].size() != n)
+        throw std::invalid_argument("GasSolver::step: coupling field size mismatch");
+  }
+
+  // momentum predictor with implicit drag: (rho eps'/dt + K) u' = rho eps u/dt + H + eps'(rho - rho_bar) g + S - eps' grad p''
+  for (int d = 0; d < 3; ++d) {
+    const double gd = params_.gravity[u(d)];
+    for (std::size_t c = 0; c < n; ++c) {
+      const double eps_old = eps_f_[u(d)][c];
+      const double eps_new = cpl ? std::clamp(cpl->eps_face[u(d)][c], fl, 1.0) : eps_old;
+      const double k = cpl ? cpl->drag_coefficient[u(d)][c] : 0.0;
+      const double s = cpl ? cpl->drag_source[u(d)][c] : 0.0;
+      const double hab = c1 * h[u(d)][c] + c0 * h_prev_[u(d)][c];
+      const double denom = rho * eps_new / dt + k;
+      // body force: gas weight rho eps g and the mean drive -eps rho_bar g (§2.2)
+      uhat_[u(d)][c] = (rho * eps_old * u_[u(d)][c] / dt + hab + eps_new * (rho - rho_bar) * gd + s) / denom;
+      a_[u(d)][c] = eps_new / denom;
+      coeff_[u(d)][c] = eps_new * a_[u(d)][c];
+      eps_f_[u(d)][c] = eps_new;
+    }
+  }
+  // continuity source and divergence of the predicted mass flux, eq. (2.13)
+  for (std::size_t c = 0; c < n; ++c) {
+    const double eps_new = cpl ? std::clamp(cpl->eps_cell[c], fl, 1.0) : eps_c_[c];
+    double div = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const std::size_t up = g.upper(c, d);
+      div += (eps_f_[u(d)][up] * uhat_[u(d)][up] - eps_f_[u(d)][c] * uhat_[u(d)][c]) * ih;
+    }
+    deps_dt_[c] = (eps_new - eps_c_[c]) / dt;
+    rhs_[c] = -deps_dt_[c] - div;
+    eps_c_[c] = eps_new;
+  }
+  GasStepStats st;
+  st.pressure = solver_.solve(coeff_, rhs_, p_);
+
+  // correction
+  for (int d = 0; d < 3; ++d)
+    for (std::size_t c = 0; c < n; ++c)
+      u_[u(d)][c] = uhat_[u(d)][c] - a_[u(d)][c] * (p_[c] - p_[g.lower(c, d)]) * ih;
+
+  h_prev_ = std::move(h);
+  dt_prev_ = dt;
+  rho_bar_ = rho_bar;
+  time_ += dt;
+  ++steps_;
+
+  // achieved discrete continuity, eq. (2.13): max_c |div(eps u^{n+1}) + (eps^{n+1} - eps^n)/dt| dt
+  double res = 0.0;
+  for (std::size_t c = 0; c < n; ++c) {
+    double div = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const std::size_t up = g.upper(c, d);
+      div += (eps_f_[u(d)][up] * u_[u(d)][up] - eps_f_[u(d)][c] * u_[u(d)][c]) * ih;
+    }
+    res = std::max(res, std::abs(div + deps_dt_[c]));
+  }
+  st.continuity_residual = res * dt;
+  return st;
+}
+
+Vec3d GasSolver::momentum() const noexcept {
+  Vec3d p{};
+  const double f = params_.gas.rho * grid_.cell_volume();
+  for (int d = 0; d < 3; ++d) {
+    double s = 0.0;
+    for (std::size_t c = 0; c < grid_.cells(); ++c) s += eps_f_[u(d)][c] * u_[u(d)][c];
+    p[u(d)] = f * s;
+  }
+  return p;
+}
+
+double GasSolver::kinetic_energy() const noexcept {
+  double s = 0.0;
+  for (int d = 0; d < 3; ++d)
+    for (std::size_t c = 0; c < grid_.cells(); ++c) s += eps_f_[u(d)][c] * u_[u(d)][c] * u_[u(d)][c];
+  return 0.5 * params_.gas.rho * grid_.cell_volume() * s;
+}
+
+double GasSolver::max_divergence() const noexcept {
+  double m = 0.0;
+  const double ih = 1.0 / grid_.h();
+  for (std::size_t c = 0; c < grid_.cells(); ++c) {
+    double div = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const std::size_t up = grid_.upper(c, d);
+      div += (eps_f_[u(d)][up] * u_[u(d)][up] - eps_f_[u(d)][c] * u_[u(d)][c]) * ih;
+    }
+    m = std::max(m, std::abs(div));
+  }
+  return m;
+}
+
+CflNumbers GasSolver::cfl(double dt) const noexcept {
+  CflNumbers r;
+  double umax = 0.0;
+  for (const auto& ud : u_)
+    for (double v : ud) umax = std::max(umax, std::abs(v));
+  r.convective = umax * dt / grid_.h();
+  r.viscous = 6.0 * params_.gas.mu / params_.gas.rho * dt / (grid_.h() * grid_.h());
+  return r;
+}
+
+}  // namespace cgcm::gas

@@ -1,0 +1,4 @@
+# Gas phase and two-way coupling tests (issue 4). Default set: label physics.
+cgcm_add_gtest(gas_mapping_test LABELS physics SOURCES test_mapping.cpp LIBS cgcm_gas)
+cgcm_add_gtest(gas_pressure_solver_test LABELS physics SOURCES test_pressure_solver.cpp LIBS cgcm_gas)
+cgcm_add_gtest(gas_taylor_green_test LABELS physics SOURCES test_taylor_green.cpp LIBS cgcm_gas)
