@@ -13,7 +13,7 @@ struct NoCohesion {
   static constexpr bool active = false;
   static constexpr double range_factor = 1.0;  // neighbour range / (r_i + r_k)
   struct Params {};
-  Params params{};
+  [[no_unique_address]] Params params{};
 };
 
 // eq. (2.8): F_vdw(A, s) for s_min < s < s_max, saturated at F_vdw(A, s_min) below
@@ -25,7 +25,7 @@ struct PlainVdw {
     double hamaker = 1e-19;  // A [J]
     double s_min = 1e-9;     // [m]
   };
-  Params params{};
+  [[no_unique_address]] Params params{};
 
   static void validate(const Params& p) {
     if (!(p.hamaker >= 0.0) || !(p.s_min > 0.0))
@@ -49,7 +49,7 @@ struct ModifiedVdw {
     double s_min_soft = 1.641e-7;  // s_min^S [m]
     double s_o = 1.548e-7;         // [m]
   };
-  Params params{};
+  [[no_unique_address]] Params params{};
 
   static void validate(const Params& p) {
     if (!(p.hamaker_real >= 0.0) || !(p.theta > 0.0) || !(p.s_min_real > 0.0) || !(p.s_o >= 0.0) ||

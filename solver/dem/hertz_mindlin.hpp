@@ -14,7 +14,7 @@ inline constexpr double two_sqrt_five_sixths = 1.8257418583505538;  // 2 sqrt(5/
 // Hertz spring with viscoelastic damping, eq. (2.3) with S_n of eq. (2.6b).
 struct HertzNormal {
   struct Params {};  // everything comes from the materials
-  Params params{};
+  [[no_unique_address]] Params params{};
 
   struct Result {
     double elastic;       // (4/3) Y* sqrt(r*) delta^{3/2}  (> 0, repulsive)
@@ -42,7 +42,7 @@ enum class CoulombCap {
 struct NoTangential {
   static constexpr bool has_history = false;
   struct Params {};
-  Params params{};
+  [[no_unique_address]] Params params{};
 };
 
 // Mindlin spring with history and Coulomb cap, eqs. (2.4), (2.7). The stored displacement
@@ -55,7 +55,7 @@ struct MindlinTangential {
   struct Params {
     CoulombCap cap = CoulombCap::total_normal;
   };
-  Params params{};
+  [[no_unique_address]] Params params{};
 
   [[nodiscard]] Vec3 force(const PairConstants& c, const Vec3& n, const Vec3& vt, double sqrt_r_delta,
                            double m_eff, double fn_elastic, double fn_total, double dt,

@@ -6,3 +6,5 @@ cgcm_add_gtest(dem_cohesive_collision_test LABELS physics SOURCES cohesive_colli
 cgcm_add_gtest(dem_periodic_test LABELS physics SOURCES periodic_test.cpp LIBS cgcm_dem)
 cgcm_add_gtest(dem_haff_test LABELS physics SOURCES haff_test.cpp LIBS cgcm_dem)
 cgcm_add_gtest(dem_haff_slow_test LABELS slow SOURCES haff_slow_test.cpp LIBS cgcm_dem TIMEOUT 1200)
+cgcm_add_gtest(dem_hard_cases_test LABELS physics SOURCES hard_cases_test.cpp LIBS cgcm_dem)
+cgcm_add_gtest(dem_contact_law_test LABELS unit SOURCES contact_law_test.cpp LIBS cgcm_dem)
