@@ -43,20 +43,22 @@ CoolingResult integrate_cooling(const Parameters& p, double phi, double T0, cons
   Context ctx;
   Cvode cv(ctx, rhs, 0.0, {logT ? std::log(T0) : T0}, co);
   const double T_clamp = coh_clamp_temperature(p);
-  if (opts.locate_kinks) {
-    cv.set_roots(coh ? 2 : 1, [&, coh, T_clamp](double, const double* y, double* g) {
+  if (opts.locate_kinks || opts.T_stop > 0.0) {
+    cv.set_roots(3, [&, coh, T_clamp](double, const double* y, double* g) {
       const double T = temperature(y[0]);
       const double e = restitution(p, T, coh);
       const double Jg = closures::dissipation_gravitational(phi, T, e, p);
       const double Jc = closures::dissipation_collisional(phi, T, 0.0, e, p);
-      g[0] = Jg + Jc > 0.0 ? (Jg - Jc) / (Jg + Jc) : 1.0;
-      if (coh) g[1] = T / T_clamp - 1.0;
+      g[0] = opts.locate_kinks && Jg + Jc > 0.0 ? (Jg - Jc) / (Jg + Jc) : 1.0;
+      g[1] = opts.locate_kinks && coh ? T / T_clamp - 1.0 : 1.0;
+      g[2] = opts.T_stop > 0.0 ? std::log(T / opts.T_stop) : 1.0;
     });
   }
   CoolingResult res;
   const RunResult run = run_with_events(cv, t_out, [&](double t, const std::vector<double>& y) {
     res.samples.push_back({t, temperature(y[0])});
-  });
+  }, {false, false, true});
+  res.stopped = run.stopped;
   res.flag = run.flag;
   res.events = run.events;
   res.stats = run.stats;

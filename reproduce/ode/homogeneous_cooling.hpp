@@ -7,7 +7,10 @@
 // alpha_coh3 tau_y W(x)/x sqrt(T)/d term).
 // Roots located by CVODE (and restarted across):
 //   0: the min() switch, (J_g - J_c)/(J_g + J_c) = 0 (collisional -> gravitational branch);
-//   1: the e_coh clamp, T = alpha_e F_coh^max d / (m_p e_eff^2) (cohesive only).
+//   1: the e_coh clamp, T = alpha_e F_coh^max d / (m_p e_eff^2) (cohesive only);
+//   2: T = T_stop (ends the run; for the table2 cohesive form at gammadot = 0 the yield
+//      dissipation alpha_coh3 tau_y sqrt(T)/d makes dT/dt ~ -sqrt(T): T reaches 0 in FINITE
+//      time, ln T -> -inf, so an integration in ln T must stop at a floor).
 
 #include <vector>
 
@@ -22,6 +25,7 @@ struct CoolingOptions {
   double atol = 1e-14;  // on ln T (log_T) or on T [m^2/s^2] (constrained)
   bool locate_kinks = true;
   bool cohesive = false;  // use the cohesive dissipation (needs p.hamaker > 0 to differ)
+  double T_stop = 0.0;    // stop when T falls to this [m^2/s^2] (0: never)
 };
 
 struct CoolingSample {
@@ -30,6 +34,7 @@ struct CoolingSample {
 
 struct CoolingResult {
   int flag = 0;
+  bool stopped = false;  // T reached T_stop (last event)
   std::vector<CoolingSample> samples;
   std::vector<Event> events;  // with info[0] = min switch, info[1] = e_coh clamp
   SolverStats stats;

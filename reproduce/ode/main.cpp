@@ -290,43 +290,49 @@ unset multiplot)",
 // ------------------------------------------------------------------ 3. compaction / dilation
 void compaction(const fs::path& dir, bool plots) {
   fmt::print("== 3. compaction / dilation\n");
-  const double phi0 = 0.3, T0 = 1e-3, rate = 20.0;
-  const auto t_out = ode::geometric_times(1e-5, 0.02, 120);
+  // |D| d / sqrt(T0) = 0.47: the bulk-viscous heating mu_b D^2 is comparable with the pressure
+  // work, so the choice alpha_mub,com = 1.5 vs alpha_mub,dil = 1.0 shows in T(t).
+  const double phi0 = 0.3, T0 = 1e-3, rate = 200.0;
+  const auto t_out = ode::geometric_times(1e-6, 3e-3, 120);  // compaction: phi 0.3 -> 0.547
   struct Run {
     const char* name;
     double D;
-    double alpha_com;
+    double alpha_com, alpha_dil;
   };
-  const Run runs[] = {{"compaction_alpha_com_1.5", -rate, 1.5}, {"compaction_alpha_com_1.0", -rate, 1.0},
-                      {"dilation_alpha_dil_1.0", rate, 1.5}};
+  const Run runs[] = {{"compaction, alpha_com = 1.5 (Table 2)", -rate, 1.5, 1.0},
+                      {"compaction, alpha_com = 1.0 (symmetric)", -rate, 1.0, 1.0},
+                      {"dilation, alpha_dil = 1.0 (Table 2)", rate, 1.5, 1.0},
+                      {"dilation, alpha_dil = 1.5 (symmetric)", rate, 1.5, 1.5}};
   std::vector<ode::CompactionResult> res;
   for (const auto& r : runs) {
     Parameters p;
     p.alpha_mub_com = r.alpha_com;
+    p.alpha_mub_dil = r.alpha_dil;
     res.push_back(ode::integrate_compaction(p, phi0, T0, r.D, t_out));
-    fmt::print("  {}: {} events, {}\n", r.name, res.back().events.size(), res.back().stats.summary());
+    fmt::print("  {}: flag {}, {} events, T_end = {:.6e}; {}\n", r.name, res.back().flag, res.back().events.size(),
+               res.back().samples.back().T, res.back().stats.summary());
   }
   Csv csv(dir / "compaction_dilation.csv",
           fmt::format("Uniform compaction/dilation at |div u_s| = {} 1/s from phi={}, T={} m^2/s^2: (3/2) rho_s phi "
-                      "dT/dt = -p D + mu_b D^2 - J_coll; alpha_mub_com = 1.5 (Table 2) vs 1.0 (symmetric), "
-                      "alpha_mub_dil = 1.0",
+                      "dT/dt = -p D + mu_b D^2 - J_coll(D); Table 2 alpha_mub_com = 1.5, alpha_mub_dil = 1.0 vs "
+                      "symmetric choices",
                       rate, phi0, T0),
-          "t_s,phi_com,T_com_m2_s2,T_com_sym_m2_s2,phi_dil,T_dil_m2_s2");
+          "t_s,phi_com,T_com_m2_s2,T_com_alpha1.0_m2_s2,phi_dil,T_dil_m2_s2,T_dil_alpha1.5_m2_s2");
   for (std::size_t i = 0; i < t_out.size(); ++i)
-    csv.row("{:.6e},{:.8f},{:.8e},{:.8e},{:.8f},{:.8e}", res[0].samples[i].t, res[0].samples[i].phi, res[0].samples[i].T,
-            res[1].samples[i].T, res[2].samples[i].phi, res[2].samples[i].T);
+    csv.row("{:.6e},{:.8f},{:.8e},{:.8e},{:.8f},{:.8e},{:.8e}", res[0].samples[i].t, res[0].samples[i].phi,
+            res[0].samples[i].T, res[1].samples[i].T, res[2].samples[i].phi, res[2].samples[i].T, res[3].samples[i].T);
   csv.close();
   if (plots)
     gnuplot(dir, "compaction_dilation", fmt::format(R"(set logscale xy
 set format y '%.0e'
 set format x '1e%L'
 set grid
-set key top left
+set key bottom left
 set xlabel 't [s]'
 set ylabel 'T [m^2/s^2]'
-set title 'Compaction (div u < 0) vs dilation (div u > 0): alpha_mub,com = 1.5 vs 1.0'
-plot '{0}' u 1:3 w l lw 3 t 'compaction, alpha_com = 1.5 (Table 2)', '' u 1:4 w l lw 2 dt 2 t 'compaction, alpha_com = 1.0 (symmetric)', \
-     '' u 1:6 w l lw 3 t 'dilation, alpha_dil = 1.0')",
+set title 'Uniform compaction (div u = -200/s) and dilation (+200/s), phi0 = 0.3: alpha_mub,com != alpha_mub,dil'
+plot '{0}' u 1:3 w l lw 3 t 'compaction, alpha_com = 1.5 (Table 2)', '' u 1:4 w l lw 2 dt 2 t 'compaction, alpha_com = 1.0', \
+     '' u 1:6 w l lw 3 t 'dilation, alpha_dil = 1.0 (Table 2)', '' u 1:7 w l lw 2 dt 2 t 'dilation, alpha_dil = 1.5')",
                                                     (dir / "compaction_dilation.csv").string()));
 }
 
