@@ -9,7 +9,7 @@
 #include <string>
 
 #include "closures/evaluate.hpp"
-#include "solver/app/did_you_mean.hpp"
+#include "solver/scene/did_you_mean.hpp"
 
 namespace cgcm::app {
 
@@ -112,7 +112,7 @@ nlohmann::json closures_json(const std::vector<std::string>& assignments) {
       if (key == k.key) found = &k;
     }
     if (found == nullptr) {
-      const std::string near = closest_match(key, all_key_names());
+      const std::string near = scene::closest_match(key, all_key_names());
       throw std::invalid_argument("cgcm closures: unknown key '" + key + "'" +
                                   (near.empty() ? std::string() : " (did you mean '" + near + "'?)") +
                                   "; `cgcm closures --help` lists the keys");

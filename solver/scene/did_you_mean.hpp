@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-namespace cgcm::app {
+namespace cgcm::scene {
 
 // Levenshtein distance (insert, delete, substitute), case-sensitive.
 [[nodiscard]] inline std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -38,4 +38,4 @@ namespace cgcm::app {
   return best;
 }
 
-}  // namespace cgcm::app
+}  // namespace cgcm::scene

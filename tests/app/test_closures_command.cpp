@@ -6,7 +6,7 @@
 
 #include "closures/evaluate.hpp"
 #include "solver/app/closures_command.hpp"
-#include "solver/app/did_you_mean.hpp"
+#include "solver/scene/did_you_mean.hpp"
 
 namespace {
 
@@ -59,10 +59,10 @@ TEST(ClosuresCommand, BadValuesNameTheKey) {
 }
 
 TEST(DidYouMean, EditDistance) {
-  EXPECT_EQ(cgcm::app::edit_distance("kitten", "sitting"), 3u);
-  EXPECT_EQ(cgcm::app::edit_distance("", "abc"), 3u);
-  EXPECT_EQ(cgcm::app::closest_match("rho_z", {"phi", "rho_s"}), "rho_s");
-  EXPECT_EQ(cgcm::app::closest_match("zzzzzzzz", {"phi", "T"}), "");
+  EXPECT_EQ(cgcm::scene::edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(cgcm::scene::edit_distance("", "abc"), 3u);
+  EXPECT_EQ(cgcm::scene::closest_match("rho_z", {"phi", "rho_s"}), "rho_s");
+  EXPECT_EQ(cgcm::scene::closest_match("zzzzzzzz", {"phi", "T"}), "");
 }
 
 }  // namespace

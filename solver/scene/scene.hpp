@@ -1,0 +1,99 @@
+#pragma once
+// A scene: everything one run needs, in SI units, after parsing and validation
+// (scene_reader.hpp). The TOML format is documented in reproduce/scenes/README.md.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace cgcm::scene {
+
+enum class Cohesion { off, plain, modified };
+enum class DragLawName { wen_yu, beetstra };
+enum class InitialKind {
+  random,        // random sequential addition, non-overlapping (phi up to ~0.35)
+  random_dense,  // random with overlaps, relaxed by the DEM's overlap relaxation (phi up to 0.62)
+  lattice,       // simple cubic lattice with a small random jitter (phi up to pi/6)
+  file,          // explicit list: CSV x,y,z,r[,vx,vy,vz] in metres, m/s
+};
+enum class TimeStepRule { automatic, explicit_dt };
+
+struct Domain {
+  std::array<double, 3> size{};  // box lengths [m]
+  std::array<bool, 3> periodic{true, true, true};
+};
+
+struct MaterialSpec {
+  double d = 75e-6;    // mean diameter [m]
+  double d_min = 0.0;  // polydisperse: diameters uniform in [d_min, d_max]; 0 = monodisperse
+  double d_max = 0.0;
+  double rho_p = 1500.0;  // [kg/m^3]
+  double Y_real = 7e10;   // Y^R [Pa]
+  double Y_soft = 1e6;    // Y^S [Pa]: the modulus the simulation uses
+  double nu = 0.42;
+  double e_p = 0.9;
+  double mu_p = 0.5;
+  double A_real = 0.0;       // A^R [J]
+  double s_min_real = 1e-9;  // s_min^R [m]
+};
+
+struct GasSpec {
+  double rho_g = 1.3;      // [kg/m^3]
+  double mu_g = 1.8e-5;    // [Pa s]
+  double cell_size = 0.0;  // [m] (paper: 3 d)
+  DragLawName drag = DragLawName::wen_yu;
+  int coupling_interval = 1;  // DEM steps per gas step
+};
+
+struct Effects {
+  bool gravity = false;
+  bool friction = true;
+  bool rotation = true;
+  Cohesion cohesion = Cohesion::off;
+  bool gas = false;                     // two-way gas coupling (needs [gas])
+  bool pressure_gradient_force = true;  // -V_p grad p_g on the particles (with gas)
+};
+
+struct InitialSpec {
+  InitialKind kind = InitialKind::random;
+  double phi = 0.1;            // target solid fraction
+  double speed_rms = 0.0;      // random initial velocities, rms per particle [m/s]
+  std::filesystem::path file;  // for InitialKind::file (relative to the scene file)
+};
+
+struct TimeStepSpec {
+  TimeStepRule rule = TimeStepRule::automatic;
+  double dt = 0.0;                // [s] for explicit_dt
+  double safety = 0.5;            // automatic: dt = safety * stability limit
+  double max_impact_speed = 1.0;  // [m/s] for the Hertz contact time
+  bool i_know = false;            // accept an explicit dt above the stability limit
+};
+
+struct RunSpec {
+  double duration = 0.0;           // [s]
+  double snapshot_interval = 0.0;  // [s]; 0 = only the final state
+  bool vtk = true;
+  bool hdf5 = true;
+};
+
+struct Scene {
+  std::string name;
+  std::filesystem::path file;  // where it was read from
+  std::string text;            // the scene text after --set overrides (stored in outputs)
+  std::uint64_t hash = 0;      // FNV-1a of `text`
+  std::uint64_t seed = 1;
+  Domain domain;
+  MaterialSpec material;
+  GasSpec gas;
+  std::array<double, 3> gravity{0.0, 0.0, -9.81};  // [m/s^2], used when effects.gravity
+  Effects effects;
+  InitialSpec initial;
+  TimeStepSpec time_step;
+  RunSpec run;
+};
+
+// Random close packing: the largest target phi a scene may ask for.
+inline constexpr double random_close_packing = 0.64;
+
+}  // namespace cgcm::scene

@@ -1,0 +1,182 @@
+#include "solver/scene/table_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/scene/did_you_mean.hpp"
+#include "solver/scene/scene_error.hpp"
+
+namespace cgcm::scene {
+
+namespace {
+
+std::string location_of(const toml::value& v) {
+  const auto loc = v.location();
+  return fmt::format("{}:{}", loc.file_name(), loc.line());
+}
+
+std::string type_name(const toml::value& v) {
+  switch (v.type()) {
+    case toml::value_t::boolean:
+      return "a boolean";
+    case toml::value_t::integer:
+      return "an integer";
+    case toml::value_t::floating:
+      return "a number";
+    case toml::value_t::string:
+      return "a string";
+    case toml::value_t::array:
+      return "an array";
+    case toml::value_t::table:
+      return "a table";
+    default:
+      return "a date/time";
+  }
+}
+
+}  // namespace
+
+std::string Range::describe() const {
+  auto num = [](double x) {
+    return std::abs(x) >= 1e300 ? std::string(x < 0 ? "-inf" : "inf") : fmt::format("{:g}", x);
+  };
+  return fmt::format("{}{}, {}{}", lo_open ? "(" : "[", num(lo), num(hi), hi_open ? ")" : "]");
+}
+
+TableReader::TableReader(const toml::value& value, std::string path) : value_(&value), path_(std::move(path)) {
+  if (!value.is_table()) throw SceneError(location_of(value) + ": [" + path_ + "] must be a table");
+}
+
+bool TableReader::has(std::string_view key) const { return value_->as_table().count(std::string(key)) != 0; }
+
+const toml::value& TableReader::get(std::string_view key) const {
+  read_.emplace_back(key);
+  return value_->as_table().at(std::string(key));
+}
+
+void TableReader::fail(std::string_view key, const std::string& message) const {
+  const std::string at = has(key) ? location_of(value_->as_table().at(std::string(key))) : location_of(*value_);
+  throw SceneError(fmt::format("{}: [{}] {} {}", at, path_.empty() ? "top level" : path_, key, message));
+}
+
+std::string TableReader::where(std::string_view key) const {
+  const std::string at = has(key) ? location_of(value_->as_table().at(std::string(key))) : location_of(*value_);
+  return fmt::format("{}: [{}] {}", at, path_.empty() ? "top level" : path_, key);
+}
+
+double TableReader::number(std::string_view key, double fallback, Range range) {
+  known_.emplace_back(key);
+  if (!has(key)) return fallback;
+  const toml::value& v = get(key);
+  double x = 0.0;
+  if (v.is_floating())
+    x = v.as_floating();
+  else if (v.is_integer())
+    x = static_cast<double>(v.as_integer());
+  else
+    fail(key, "must be a number, not " + type_name(v));
+  if (!std::isfinite(x)) fail(key, "must be finite");
+  if (!range.contains(x)) fail(key, fmt::format("= {:g} is outside the allowed range {}", x, range.describe()));
+  return x;
+}
+
+double TableReader::required_number(std::string_view key, Range range) {
+  if (!has(key)) fail(key, fmt::format("is required (a number in {})", range.describe()));
+  return number(key, 0.0, range);
+}
+
+long long TableReader::integer(std::string_view key, long long fallback, long long lo, long long hi) {
+  known_.emplace_back(key);
+  if (!has(key)) return fallback;
+  const toml::value& v = get(key);
+  if (!v.is_integer()) fail(key, "must be an integer, not " + type_name(v));
+  const long long x = v.as_integer();
+  if (x < lo || x > hi) fail(key, fmt::format("= {} is outside the allowed range [{}, {}]", x, lo, hi));
+  return x;
+}
+
+bool TableReader::boolean(std::string_view key, bool fallback) {
+  known_.emplace_back(key);
+  if (!has(key)) return fallback;
+  const toml::value& v = get(key);
+  if (!v.is_boolean()) fail(key, "must be true or false, not " + type_name(v));
+  return v.as_boolean();
+}
+
+std::string TableReader::string(std::string_view key, std::string fallback) {
+  known_.emplace_back(key);
+  if (!has(key)) return fallback;
+  const toml::value& v = get(key);
+  if (!v.is_string()) fail(key, "must be a string, not " + type_name(v));
+  return v.as_string().str;
+}
+
+std::size_t TableReader::choice(std::string_view key, std::size_t fallback,
+                                std::initializer_list<std::string_view> allowed) {
+  known_.emplace_back(key);
+  if (!has(key)) return fallback;
+  const std::string s = string(key, "");
+  std::size_t i = 0;
+  for (auto a : allowed) {
+    if (s == a) return i;
+    ++i;
+  }
+  std::string list;
+  for (auto a : allowed) list += (list.empty() ? "\"" : ", \"") + std::string(a) + "\"";
+  fail(key, fmt::format("= \"{}\" is not one of the allowed values {}", s, list));
+}
+
+std::array<double, 3> TableReader::triple(std::string_view key, std::array<double, 3> fallback, Range range) {
+  known_.emplace_back(key);
+  if (!has(key)) return fallback;
+  const toml::value& v = get(key);
+  if (!v.is_array() || v.as_array().size() != 3) fail(key, "must be an array of 3 numbers, e.g. [40, 40, 160]");
+  std::array<double, 3> out{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const toml::value& e = v.as_array()[i];
+    if (e.is_floating())
+      out[i] = e.as_floating();
+    else if (e.is_integer())
+      out[i] = static_cast<double>(e.as_integer());
+    else
+      fail(key, "must be an array of 3 numbers");
+    if (!std::isfinite(out[i]) || !range.contains(out[i]))
+      fail(key, fmt::format("component {} = {:g} is outside the allowed range {}", i, out[i], range.describe()));
+  }
+  return out;
+}
+
+std::array<bool, 3> TableReader::bool_triple(std::string_view key, std::array<bool, 3> fallback) {
+  known_.emplace_back(key);
+  if (!has(key)) return fallback;
+  const toml::value& v = get(key);
+  if (!v.is_array() || v.as_array().size() != 3) fail(key, "must be an array of 3 booleans");
+  std::array<bool, 3> out{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!v.as_array()[i].is_boolean()) fail(key, "must be an array of 3 booleans");
+    out[i] = v.as_array()[i].as_boolean();
+  }
+  return out;
+}
+
+std::optional<TableReader> TableReader::table(std::string_view key) {
+  known_.emplace_back(key);
+  if (!has(key)) return std::nullopt;
+  const toml::value& v = get(key);
+  if (!v.is_table()) fail(key, "must be a table ([" + std::string(key) + "]), not " + type_name(v));
+  return TableReader(v, path_.empty() ? std::string(key) : path_ + "." + std::string(key));
+}
+
+void TableReader::finish() const {
+  for (const auto& [k, v] : value_->as_table()) {
+    if (std::find(read_.begin(), read_.end(), k) != read_.end()) continue;
+    (void)v;
+    // Suggest among the keys this table understands (those it tried to read).
+    const std::string near = closest_match(k, known_);
+    fail(k, "is not a known key" + (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
+  }
+}
+
+}  // namespace cgcm::scene

@@ -1,0 +1,148 @@
+// Scene files: values arrive in SI, and every kind of bad input is one clear error that
+// names the file, line, key and allowed values.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "solver/scene/scene_error.hpp"
+#include "solver/scene/scene_reader.hpp"
+
+namespace cs = cgcm::scene;
+
+namespace {
+
+const std::string kMinimal = R"(name = "t"
+[domain]
+size = [10, 12, 14]
+unit = "d"
+
+[material]
+d = 1e-4
+Y_soft = 1e6
+
+[initial]
+kind = "random"
+phi = 0.2
+
+[run]
+duration = 2
+unit = "tau_st"
+)";
+
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    (void)cs::parse_scene(text, "scene.toml", overrides);
+  } catch (const cs::SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string with(const std::string& text, const std::string& after, const std::string& insert) {
+  std::string s = text;
+  const auto pos = s.find(after);
+  EXPECT_NE(pos, std::string::npos) << after;
+  s.insert(pos + after.size(), insert);
+  return s;
+}
+
+TEST(SceneReader, MinimalSceneInSI) {
+  const auto s = cs::parse_scene(kMinimal, "scene.toml");
+  EXPECT_EQ(s.name, "t");
+  EXPECT_DOUBLE_EQ(s.domain.size[0], 10 * 1e-4);
+  EXPECT_DOUBLE_EQ(s.domain.size[2], 14 * 1e-4);
+  const double tau = 1500.0 * 1e-8 / (18.0 * 1.8e-5);  // rho_p d^2 / (18 mu_g), defaults
+  EXPECT_NEAR(s.run.duration, 2.0 * tau, 1e-15);
+  EXPECT_EQ(s.effects.cohesion, cs::Cohesion::off);
+  EXPECT_FALSE(s.effects.gravity);
+  EXPECT_NEAR(s.gas.cell_size, 3e-4, 1e-18);
+}
+
+TEST(SceneReader, UnknownKeyNamesLineAndSuggests) {
+  const std::string e = error_of(with(kMinimal, "Y_soft = 1e6\n", "restitution = 0.9\n"));
+  EXPECT_NE(e.find("scene.toml:9"), std::string::npos) << e;
+  EXPECT_NE(e.find("[material] restitution is not a known key"), std::string::npos) << e;
+  const std::string e2 = error_of(with(kMinimal, "Y_soft = 1e6\n", "e_pp = 0.8\n"));
+  EXPECT_NE(e2.find("did you mean 'e_p'"), std::string::npos) << e2;
+  const std::string e3 = error_of(with(kMinimal, "name = \"t\"\n", "[effect]\nfriction = false\n"));
+  EXPECT_NE(e3.find("did you mean 'effects'"), std::string::npos) << e3;
+}
+
+TEST(SceneReader, WrongTypeAndRange) {
+  EXPECT_NE(error_of(with(kMinimal, "Y_soft = 1e6\n", "e_p = \"high\"\n")).find("e_p must be a number, not a string"),
+            std::string::npos);
+  const std::string e = error_of(with(kMinimal, "Y_soft = 1e6\n", "e_p = 1.5\n"));
+  EXPECT_NE(e.find("scene.toml:9: [material] e_p = 1.5 is outside the allowed range (0, 1]"), std::string::npos) << e;
+  EXPECT_NE(error_of(with(kMinimal, "Y_soft = 1e6\n", "rho_p = -3\n")).find("rho_p = -3"), std::string::npos);
+  EXPECT_NE(error_of(with(kMinimal, "unit = \"d\"\n", "periodic = [true, false, true]\n")).find("triply periodic"),
+            std::string::npos);
+}
+
+TEST(SceneReader, SoftModulusAboveRealIsAnError) {
+  const std::string e = error_of(with(kMinimal, "Y_soft = 1e6\n", "Y_real = 1e5\n"));
+  EXPECT_NE(e.find("Y_soft = 1e+06 Pa exceeds Y_real = 100000 Pa"), std::string::npos) << e;
+}
+
+TEST(SceneReader, PhiAboveRandomClosePackingAndImpossibleInsertion) {
+  std::string s = kMinimal;
+  s.replace(s.find("phi = 0.2"), 9, "phi = 0.7");
+  EXPECT_NE(error_of(s).find("phi = 0.7 is outside the allowed range (0, 0.64)"), std::string::npos) << error_of(s);
+  s = kMinimal;
+  s.replace(s.find("phi = 0.2"), 9, "phi = 0.45");
+  const std::string e = error_of(s);
+  EXPECT_NE(e.find("impossible insertion"), std::string::npos) << e;
+  EXPECT_NE(e.find("random_dense"), std::string::npos) << e;
+}
+
+TEST(SceneReader, TimeStepAboveStabilityLimit) {
+  const std::string ts = "\n[time_step]\nrule = \"explicit\"\ndt = 1e-3\n";
+  const std::string e = error_of(kMinimal + ts);
+  EXPECT_NE(e.find("[time_step] dt = 0.001 s is above the stability limit"), std::string::npos) << e;
+  EXPECT_NE(e.find("i_know"), std::string::npos) << e;
+  EXPECT_EQ(error_of(kMinimal + ts + "i_know = true\n"), "");
+  EXPECT_EQ(error_of(kMinimal + "\n[time_step]\nrule = \"explicit\"\ndt = 1e-8\n"), "");
+}
+
+TEST(SceneReader, CohesionNeedsAHamakerConstant) {
+  const std::string e = error_of(kMinimal + "\n[effects]\ncohesion = \"plain\"\n");
+  EXPECT_NE(e.find("A_real is 0"), std::string::npos) << e;
+  EXPECT_NE(error_of(kMinimal + "\n[effects]\ncohesion = \"sticky\"\n").find("\"off\", \"plain\", \"modified\""),
+            std::string::npos);
+}
+
+TEST(SceneReader, OverridesApplyAndAreRecorded) {
+  const auto base = cs::parse_scene(kMinimal, "scene.toml");
+  const auto s = cs::parse_scene(kMinimal, "scene.toml", {"material.e_p=0.7", "effects.friction=false"});
+  EXPECT_DOUBLE_EQ(s.material.e_p, 0.7);
+  EXPECT_FALSE(s.effects.friction);
+  EXPECT_NE(s.hash, base.hash);
+  EXPECT_NE(s.text.find("# --set material.e_p=0.7"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"material.e_pp=0.7"}).find("did you mean 'e_p'"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"material.e_p=0.7.1"}).find("not valid TOML"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"noequals"}).find("table.key=value"), std::string::npos);
+}
+
+TEST(SceneReader, SyntaxErrorIsReported) { EXPECT_NE(error_of("name = \n").find("not valid TOML"), std::string::npos); }
+
+TEST(SceneReader, MissingFileIsAClearError) {
+  try {
+    (void)cs::read_scene("/nonexistent/scene.toml");
+    FAIL();
+  } catch (const cs::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.toml: cannot open"), std::string::npos);
+  }
+}
+
+// Every scene shipped in reproduce/scenes parses and validates.
+TEST(SceneReader, ShippedScenesAreValid) {
+  std::size_t n = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(CGCM_SOURCE_DIR "/reproduce/scenes")) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW((void)cs::read_scene(entry.path())) << entry.path();
+    ++n;
+  }
+  EXPECT_GE(n, 20u);
+}
+
+}  // namespace
