@@ -4,6 +4,8 @@ function(cgcm_add_benchmark name)
   add_executable(${name} ${B_SOURCES})
   target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
   cgcm_warnings(${name})
+  # every benchmark lands in build/bench/bin, which bench/run.sh runs
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench/bin)
   set_property(GLOBAL APPEND PROPERTY CGCM_BENCHMARKS ${name})
 endfunction()
 

@@ -5,7 +5,7 @@ set -euo pipefail
 build=${1:-build}
 out="$build/bench-results"
 mkdir -p "$out"
-for exe in "$build"/bench/bench_*; do
+for exe in "$build"/bench/bin/*; do
   [ -x "$exe" ] || continue
   name=$(basename "$exe")
   echo "== $name"
