@@ -58,13 +58,14 @@ TEST(HomogeneousShear, NonCohesiveSteadyStateMatchesHandBranchesOverSixDecades) 
     ASSERT_EQ(roots.size(), 1u);
     EXPECT_NEAR(roots[0].T / T_hand, 1.0, 1e-12);
     const double s = std::sqrt(T_hand);
-    ++branches_seen[(h.cmu(phi) * T_hand <= h.Kmu(phi) * s ? 0 : 1) + (h.cJ(phi) * T_hand <= h.KJ(phi) ? 0 : 2)];
+    ++branches_seen[(h.cmu(phi) * T_hand <= h.Kmu(phi) * s ? 0 : 1) + (h.cJ(phi) * s <= h.KJ(phi) ? 0 : 2)];
     std::printf("  gd=%9.3e T=%.6e  CVODE: t=%.2e kinks=%ld %s | KINSOL iters=%ld\n", gd, cv.T, cv.t, cv.n_kinks,
                 cv.stats.summary().c_str(), kr.stats.newton_iters);
   }
   // The sweep crosses the gravitational (g,g), the mixed and the collisional (c,c) branches.
-  EXPECT_GT(branches_seen[0], 0);
-  EXPECT_GT(branches_seen[3], 0);
+  EXPECT_GT(branches_seen[0], 0);  // (mu_g, J_g)
+  EXPECT_GT(branches_seen[2], 0);  // (mu_g, J_c): T_mu > T_J at phi = 0.3 (errata #24)
+  EXPECT_GT(branches_seen[3], 0);  // (mu_c, J_c)
 }
 
 TEST(HomogeneousShear, ConstrainedTFormGivesTheSameSteadyState) {
