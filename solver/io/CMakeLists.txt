@@ -1,0 +1,26 @@
+# Output and input (issue 5, Output): VTK XML files for ParaView (.vtp particles, .vti
+# cell fields, .pvd indices), HDF5 snapshots and checkpoints (serial HDF5 C API).
+add_library(cgcm_io STATIC
+  atomic_file.cpp
+  cell_fields.cpp
+  checkpoint.cpp
+  coordination.cpp
+  hdf5_handles.cpp
+  hdf5_identity.cpp
+  pvd_index.cpp
+  run_info.cpp
+  snapshot.cpp
+  vtk_series.cpp
+  vtk_writers.cpp)
+target_include_directories(cgcm_io PUBLIC ${PROJECT_SOURCE_DIR})
+# hdf5::hdf5 (CMake >= 3.19 FindHDF5) is the serial flavour picked by the top-level
+# find_package(HDF5 COMPONENTS C); VTK's own HDF modules are not linked.
+target_link_libraries(cgcm_io
+  PUBLIC cgcm_dem hdf5::hdf5
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_compile_definitions(cgcm_io PRIVATE CGCM_VERSION="${PROJECT_VERSION}")
+target_compile_features(cgcm_io PUBLIC cxx_std_20)
+cgcm_warnings(cgcm_io)
+# VTK object-factory registration happens in the translation units that use VTK (here),
+# so programs linking cgcm_io need no vtk_module_autoinit of their own for these modules.
+vtk_module_autoinit(TARGETS cgcm_io MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

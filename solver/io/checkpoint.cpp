@@ -1,0 +1,197 @@
+#include "solver/io/checkpoint.hpp"
+
+#include "solver/io/atomic_file.hpp"
+#include "solver/io/error.hpp"
+#include "solver/io/hdf5_handles.hpp"
+#include "solver/io/hdf5_identity.hpp"
+
+namespace cgcm::io {
+
+namespace fs = std::filesystem;
+using dem::Vec3;
+
+namespace {
+template <class T>
+std::vector<T> head(const std::vector<T>& a, std::size_t n) {
+  return std::vector<T>(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(n));
+}
+bool is_zero(const Vec3& h) { return h.x == 0.0 && h.y == 0.0 && h.z == 0.0; }
+}  // namespace
+
+Checkpoint make_checkpoint(const dem::System& system, RunInfo run) {
+  const dem::Particles& p = system.particles();
+  const std::size_t n = p.n_owned;
+  Checkpoint c;
+  c.run = std::move(run);
+  c.cgcm_version = cgcm_version();
+  c.time = system.time();
+  c.dt = system.dt();
+  c.skin = system.skin();
+  c.step = system.steps();
+  c.rebuilds = system.rebuilds();
+  c.box_length = system.box().length;
+  dem::Particles& q = c.particles;
+  q.x = head(p.x, n); q.v = head(p.v, n); q.omega = head(p.omega, n); q.force = head(p.force, n);
+  q.torque = head(p.torque, n); q.radius = head(p.radius, n); q.mass = head(p.mass, n);
+  q.inv_mass = head(p.inv_mass, n); q.inv_inertia = head(p.inv_inertia, n); q.id = head(p.id, n);
+  q.material = head(p.material, n); q.external_force = head(p.external_force, n);
+  q.n_owned = n;
+  c.ghost_owner = p.ghost_owner;
+  c.ghost_shift = p.ghost_shift;
+  c.nl_first = system.neighbours().first();
+  c.nl_partner = system.neighbours().partner();
+  c.history_values = system.history().values;
+  if (c.history_values.size() == c.nl_partner.size())  // empty when friction is off
+    for (std::size_t i = 0; i + 1 < c.nl_first.size(); ++i)
+      for (std::uint32_t k = c.nl_first[i]; k < c.nl_first[i + 1]; ++k) {
+        const Vec3& h = c.history_values[k];
+        if (is_zero(h)) continue;
+        const std::uint32_t a = p.id[i], b = p.id[c.nl_partner[k]];
+        c.history_id_a.push_back(a < b ? a : b);
+        c.history_id_b.push_back(a < b ? b : a);
+        c.history_displacement.push_back(a < b ? h : -h);
+      }
+  return c;
+}
+
+fs::path checkpoint_path(const fs::path& dir) { return dir / "checkpoint.h5"; }
+
+void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOptions& options) {
+  const dem::Particles& p = c.particles;
+  const std::size_t n = p.n_owned;
+  for (const std::size_t k : {p.x.size(), p.v.size(), p.omega.size(), p.force.size(), p.torque.size(), p.radius.size(),
+                              p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(), p.id.size(), p.material.size(),
+                              p.external_force.size()})
+    if (k != n) throw std::invalid_argument("write_checkpoint: particle arrays must hold exactly n_owned entries");
+  if (c.ghost_owner.size() != c.ghost_shift.size()) throw std::invalid_argument("write_checkpoint: ghost arrays differ");
+  if (c.history_id_a.size() != c.history_id_b.size() || c.history_id_a.size() != c.history_displacement.size())
+    throw std::invalid_argument("write_checkpoint: keyed history arrays differ in length");
+  h5::QuietErrors quiet;
+  check_may_overwrite(file, c.run.run_id, options.overwrite_foreign);
+  write_atomically(file, [&](const fs::path& tmp) {
+    h5::Node root = h5::create_file(tmp);
+    root.file = file;
+    write_identity(root, checkpoint_format, checkpoint_format_version, c.run);
+    h5::write_attr(root, "time", c.time);
+    h5::write_attr(root, "dt", c.dt);
+    h5::write_attr(root, "skin", c.skin);
+    h5::write_attr(root, "step", c.step);
+    h5::write_attr(root, "rebuilds", c.rebuilds);
+    const double box[3] = {c.box_length.x, c.box_length.y, c.box_length.z};
+    h5::write_attr(root, "box_length", std::span<const double>(box));
+    {
+      h5::Node g = h5::create_group(root, "particles");
+      h5::write_attr(g, "count", std::uint64_t{n});
+      h5::write_vec3(g, "x", p.x, "m");
+      h5::write_vec3(g, "v", p.v, "m/s");
+      h5::write_vec3(g, "omega", p.omega, "1/s");
+      h5::write_vec3(g, "force", p.force, "N");
+      h5::write_vec3(g, "torque", p.torque, "N m");
+      h5::write_vec3(g, "external_force", p.external_force, "N");
+      h5::write_dataset<double>(g, "radius", p.radius, {n}, "m");
+      h5::write_dataset<double>(g, "mass", p.mass, {n}, "kg");
+      h5::write_dataset<double>(g, "inv_mass", p.inv_mass, {n}, "1/kg");
+      h5::write_dataset<double>(g, "inv_inertia", p.inv_inertia, {n}, "1/(kg m^2)");
+      h5::write_dataset<std::uint32_t>(g, "id", p.id, {n});
+      h5::write_dataset<std::uint32_t>(g, "material", p.material, {n});
+    }
+    {
+      h5::Node g = h5::create_group(root, "ghosts");
+      h5::write_dataset<std::uint32_t>(g, "owner", c.ghost_owner, {c.ghost_owner.size()});
+      h5::write_vec3(g, "shift", c.ghost_shift, "m");
+    }
+    {
+      h5::Node g = h5::create_group(root, "neighbour_list");
+      h5::write_dataset<std::uint32_t>(g, "first", c.nl_first, {c.nl_first.size()});
+      h5::write_dataset<std::uint32_t>(g, "partner", c.nl_partner, {c.nl_partner.size()});
+      if (!c.x_at_build.empty()) h5::write_vec3(g, "x_at_build", c.x_at_build, "m");
+    }
+    {
+      h5::Node g = h5::create_group(root, "contact_history");
+      h5::write_vec3(g, "values", c.history_values, "m");
+      h5::write_dataset<std::uint32_t>(g, "id_a", c.history_id_a, {c.history_id_a.size()});
+      h5::write_dataset<std::uint32_t>(g, "id_b", c.history_id_b, {c.history_id_b.size()});
+      h5::write_vec3(g, "displacement", c.history_displacement, "m");
+    }
+    h5::close_file(root);
+  }, options.durable);
+}
+
+Checkpoint read_checkpoint(const fs::path& file) {
+  h5::QuietErrors quiet;
+  h5::Node root = h5::open_file(file);
+  Checkpoint c;
+  const FileIdentity id = read_identity(root, checkpoint_format, checkpoint_format_version);
+  c.run = id.run;
+  c.cgcm_version = id.cgcm_version;
+  c.time = h5::read_attr_double(root, "time");
+  c.dt = h5::read_attr_double(root, "dt");
+  c.skin = h5::read_attr_double(root, "skin");
+  c.step = h5::read_attr_u64(root, "step");
+  c.rebuilds = h5::read_attr_u64(root, "rebuilds");
+  const auto box = h5::read_attr_doubles(root, "box_length", 3);
+  c.box_length = {box[0], box[1], box[2]};
+  long long n = 0;
+  {
+    h5::Node g = h5::open_group(root, "particles");
+    dem::Particles& p = c.particles;
+    std::vector<hsize_t> dims;
+    p.id = h5::read_dataset<std::uint32_t>(g, "id", {-1}, &dims);
+    n = static_cast<long long>(dims[0]);
+    p.material = h5::read_dataset<std::uint32_t>(g, "material", {n});
+    p.radius = h5::read_dataset<double>(g, "radius", {n});
+    p.mass = h5::read_dataset<double>(g, "mass", {n});
+    p.inv_mass = h5::read_dataset<double>(g, "inv_mass", {n});
+    p.inv_inertia = h5::read_dataset<double>(g, "inv_inertia", {n});
+    p.x = h5::read_vec3(g, "x", n);
+    p.v = h5::read_vec3(g, "v", n);
+    p.omega = h5::read_vec3(g, "omega", n);
+    p.force = h5::read_vec3(g, "force", n);
+    p.torque = h5::read_vec3(g, "torque", n);
+    p.external_force = h5::read_vec3(g, "external_force", n);
+    p.n_owned = static_cast<std::size_t>(n);
+  }
+  long long ng = 0;
+  {
+    h5::Node g = h5::open_group(root, "ghosts");
+    std::vector<hsize_t> dims;
+    c.ghost_owner = h5::read_dataset<std::uint32_t>(g, "owner", {-1}, &dims);
+    ng = static_cast<long long>(dims[0]);
+    c.ghost_shift = h5::read_vec3(g, "shift", ng);
+    for (const std::uint32_t o : c.ghost_owner)
+      if (o >= static_cast<std::uint64_t>(n))
+        throw IoError(file, "/ghosts/owner", "owner index " + std::to_string(o) + " past the " + std::to_string(n) + " particles");
+  }
+  long long np = 0;
+  {
+    h5::Node g = h5::open_group(root, "neighbour_list");
+    std::vector<hsize_t> dims;
+    c.nl_first = h5::read_dataset<std::uint32_t>(g, "first", {n + 1});
+    c.nl_partner = h5::read_dataset<std::uint32_t>(g, "partner", {-1}, &dims);
+    np = static_cast<long long>(dims[0]);
+    if (c.nl_first.front() != 0 || c.nl_first.back() != static_cast<std::uint64_t>(np))
+      throw IoError(file, "/neighbour_list/first", "does not span the " + std::to_string(np) + " partners");
+    for (std::size_t i = 0; i + 1 < c.nl_first.size(); ++i)
+      if (c.nl_first[i] > c.nl_first[i + 1]) throw IoError(file, "/neighbour_list/first", "is not non-decreasing");
+    for (const std::uint32_t j : c.nl_partner)
+      if (j >= static_cast<std::uint64_t>(n + ng))
+        throw IoError(file, "/neighbour_list/partner", "entry " + std::to_string(j) + " past the " +
+                                                           std::to_string(n + ng) + " owned + ghost entries");
+    if (h5::has_link(g, "x_at_build")) c.x_at_build = h5::read_vec3(g, "x_at_build", n);
+  }
+  {
+    h5::Node g = h5::open_group(root, "contact_history");
+    std::vector<hsize_t> dims;
+    c.history_values = h5::read_vec3(g, "values", -1);
+    if (!c.history_values.empty() && static_cast<long long>(c.history_values.size()) != np)
+      throw IoError(file, "/contact_history/values", std::to_string(c.history_values.size()) +
+                                                         " entries for " + std::to_string(np) + " neighbour-list pairs");
+    c.history_id_a = h5::read_dataset<std::uint32_t>(g, "id_a", {-1}, &dims);
+    const auto k = static_cast<long long>(dims[0]);
+    c.history_id_b = h5::read_dataset<std::uint32_t>(g, "id_b", {k});
+    c.history_displacement = h5::read_vec3(g, "displacement", k);
+  }
+  return c;
+}
+
+}  // namespace cgcm::io

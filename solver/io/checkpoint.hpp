@@ -1,0 +1,57 @@
+#pragma once
+// Checkpoints for restart: the complete DEM state reachable through System's public API,
+// in storage order and bit for bit (layout in solver/io/README.md). What a bit-exact
+// restart still needs from the DEM (and the hook to load this back into a System) is
+// listed in the README, section "Bit-exact restart".
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "solver/dem/system.hpp"
+#include "solver/io/run_info.hpp"
+#include "solver/io/snapshot.hpp"  // WriteOptions
+
+namespace cgcm::io {
+
+inline constexpr const char* checkpoint_format = "cgcm-checkpoint";
+inline constexpr std::uint64_t checkpoint_format_version = 1;
+
+struct Checkpoint {
+  RunInfo run;
+  std::string cgcm_version;  // filled by read_checkpoint
+  double time = 0.0, dt = 0.0, skin = 0.0;
+  std::uint64_t step = 0, rebuilds = 0;
+  dem::Vec3 box_length{};
+  // owned entries [0, n_owned) in storage order with every per-entry array (x, v, omega,
+  // force, torque, radius, mass, inv_mass, inv_inertia, id, material, external_force);
+  // positions as stored (not re-wrapped). No ghost entries.
+  dem::Particles particles;
+  // ghost images made at the last neighbour-list rebuild (entry n_owned + g)
+  std::vector<std::uint32_t> ghost_owner;
+  std::vector<dem::Vec3> ghost_shift;
+  // neighbour list (CSR over owned entries; partners index owned + ghost entries)
+  std::vector<std::uint32_t> nl_first, nl_partner;
+  // tangential history, one value per list entry (list order) ...
+  std::vector<dem::Vec3> history_values;
+  // ... and the same non-zero entries keyed by ids (id_a < id_b, displacement oriented from
+  // a to b, as ContactHistory's store): enough to restore it after any rebuild.
+  std::vector<std::uint32_t> history_id_a, history_id_b;
+  std::vector<dem::Vec3> history_displacement;
+  // neighbour-list reference positions (x at the last rebuild): private in System, so
+  // empty until the DEM exposes them; written and read when present.
+  std::vector<dem::Vec3> x_at_build;
+};
+
+[[nodiscard]] Checkpoint make_checkpoint(const dem::System& system, RunInfo run);
+
+// DIR/checkpoint.h5 (one per run, replaced atomically: the previous one stays valid
+// until the new one is complete).
+[[nodiscard]] std::filesystem::path checkpoint_path(const std::filesystem::path& dir);
+
+void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint, const WriteOptions& options = {});
+// Throws IoError (file + dataset) for missing/foreign/truncated files, wrong shapes or an
+// inconsistent neighbour list or history.
+[[nodiscard]] Checkpoint read_checkpoint(const std::filesystem::path& file);
+
+}  // namespace cgcm::io

@@ -1,0 +1,370 @@
+#include "solver/io/hdf5_handles.hpp"
+
+#include <cstring>
+#include <system_error>
+
+#include "solver/io/error.hpp"
+
+namespace cgcm::io::h5 {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+template <class T>
+struct Traits;
+template <>
+struct Traits<double> {
+  static hid_t file() { return H5T_IEEE_F64LE; }
+  static hid_t mem() { return H5T_NATIVE_DOUBLE; }
+  static constexpr H5T_class_t cls = H5T_FLOAT;
+  static constexpr bool is_signed = true;
+  static constexpr const char* name = "float64";
+};
+template <>
+struct Traits<std::uint32_t> {
+  static hid_t file() { return H5T_STD_U32LE; }
+  static hid_t mem() { return H5T_NATIVE_UINT32; }
+  static constexpr H5T_class_t cls = H5T_INTEGER;
+  static constexpr bool is_signed = false;
+  static constexpr const char* name = "uint32";
+};
+template <>
+struct Traits<std::uint64_t> {
+  static hid_t file() { return H5T_STD_U64LE; }
+  static hid_t mem() { return H5T_NATIVE_UINT64; }
+  static constexpr H5T_class_t cls = H5T_INTEGER;
+  static constexpr bool is_signed = false;
+  static constexpr const char* name = "uint64";
+};
+template <>
+struct Traits<std::uint8_t> {
+  static hid_t file() { return H5T_STD_U8LE; }
+  static hid_t mem() { return H5T_NATIVE_UINT8; }
+  static constexpr H5T_class_t cls = H5T_INTEGER;
+  static constexpr bool is_signed = false;
+  static constexpr const char* name = "uint8";
+};
+
+[[noreturn]] void fail(const fs::path& file, const std::string& object, const std::string& what) {
+  const std::string h5 = last_error();
+  throw IoError(file, object, h5.empty() ? what : what + " (HDF5: " + h5 + ")");
+}
+
+std::string describe_type(hid_t t) {
+  const H5T_class_t c = H5Tget_class(t);
+  const std::size_t bits = 8 * H5Tget_size(t);
+  switch (c) {
+    case H5T_INTEGER:
+      return (H5Tget_sign(t) == H5T_SGN_NONE ? "uint" : "int") + std::to_string(bits);
+    case H5T_FLOAT: return "float" + std::to_string(bits);
+    case H5T_STRING: return "string";
+    case H5T_COMPOUND: return "compound";
+    default: return "type class " + std::to_string(static_cast<int>(c));
+  }
+}
+
+std::string shape_text(const std::vector<hsize_t>& d) {
+  std::string s = "(";
+  for (std::size_t k = 0; k < d.size(); ++k) s += (k ? ", " : "") + std::to_string(d[k]);
+  return s + (d.size() == 1 ? ",)" : ")");
+}
+std::string shape_text(const std::vector<long long>& d) {
+  std::string s = "(";
+  for (std::size_t k = 0; k < d.size(); ++k) s += (k ? ", " : "") + (d[k] < 0 ? std::string("any") : std::to_string(d[k]));
+  return s + (d.size() == 1 ? ",)" : ")");
+}
+
+Handle open_attr(const Node& node, std::string_view name) {
+  const std::string n(name);
+  if (H5Aexists(node.id(), n.c_str()) <= 0)
+    throw IoError(node.file, node.path + " attribute '" + n + "'", "missing attribute");
+  Handle a(H5Aopen(node.id(), n.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!a.valid()) fail(node.file, node.path + " attribute '" + n + "'", "cannot open attribute");
+  return a;
+}
+
+template <class T>
+T read_scalar_attr(const Node& node, std::string_view name) {
+  const std::string obj = node.path + " attribute '" + std::string(name) + "'";
+  Handle a = open_attr(node, name);
+  Handle t(H5Aget_type(a.get()), H5Tclose);
+  Handle s(H5Aget_space(a.get()), H5Sclose);
+  if (!t.valid() || !s.valid()) fail(node.file, obj, "cannot inspect attribute");
+  if (H5Tget_class(t.get()) != Traits<T>::cls || H5Tget_size(t.get()) != sizeof(T))
+    throw IoError(node.file, obj, "dtype " + describe_type(t.get()) + ", expected " + Traits<T>::name);
+  if (H5Sget_simple_extent_npoints(s.get()) != 1) throw IoError(node.file, obj, "expected a single value");
+  T v{};
+  if (H5Aread(a.get(), Traits<T>::mem(), &v) < 0) fail(node.file, obj, "cannot read attribute");
+  return v;
+}
+
+Node make_node(hid_t id, herr_t (*close)(hid_t), const fs::path& file, std::string path) {
+  return Node{Handle(id, close), file, std::move(path)};
+}
+
+struct WalkState {
+  std::string innermost;
+};
+herr_t walk_cb(unsigned n, const H5E_error2_t* err, void* data) {
+  auto* st = static_cast<WalkState*>(data);
+  if (n == 0 && err != nullptr && err->desc != nullptr) st->innermost = err->desc;
+  return 0;
+}
+
+}  // namespace
+
+QuietErrors::QuietErrors() noexcept {
+  H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+QuietErrors::~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+
+std::string last_error() {
+  WalkState st;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, walk_cb, &st);
+  return st.innermost;
+}
+
+Node create_file(const fs::path& file) {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  // strong close: closing the file closes every object still open in it
+  if (!fapl.valid() || H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0) fail(file, "", "cannot set up file access");
+  const hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
+  if (f < 0) fail(file, "", "cannot create HDF5 file");
+  return make_node(f, H5Fclose, file, "/");
+}
+
+Node open_file(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw IoError(file, "", "no such file");
+  if (!fs::is_regular_file(file, ec)) throw IoError(file, "", "not a regular file");
+  const htri_t is = H5Fis_hdf5(file.c_str());
+  if (is == 0) throw IoError(file, "", "not an HDF5 file (no HDF5 signature)");
+  if (is < 0) fail(file, "", "cannot be read as HDF5 (truncated or corrupt?)");
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) fail(file, "", "cannot open HDF5 file: truncated or corrupt");
+  return make_node(f, H5Fclose, file, "/");
+}
+
+void close_file(Node& file) {
+  if (!file.handle.valid()) return;
+  if (H5Fflush(file.id(), H5F_SCOPE_LOCAL) < 0) fail(file.file, "", "cannot flush HDF5 file");
+  if (H5Fclose(file.handle.release()) < 0) fail(file.file, "", "cannot close HDF5 file");
+}
+
+Node create_group(const Node& parent, std::string_view name) {
+  const std::string n(name);
+  const hid_t g = H5Gcreate2(parent.id(), n.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) fail(parent.file, parent.child(name), "cannot create group");
+  return make_node(g, H5Gclose, parent.file, parent.child(name));
+}
+
+bool has_link(const Node& parent, std::string_view name) {
+  const std::string n(name);
+  return H5Lexists(parent.id(), n.c_str(), H5P_DEFAULT) > 0;
+}
+
+Node open_group(const Node& parent, std::string_view name) {
+  const std::string n(name);
+  if (!has_link(parent, name)) throw IoError(parent.file, parent.child(name), "missing group");
+  const hid_t g = H5Gopen2(parent.id(), n.c_str(), H5P_DEFAULT);
+  if (g < 0) fail(parent.file, parent.child(name), "cannot open group (corrupt file?)");
+  return make_node(g, H5Gclose, parent.file, parent.child(name));
+}
+
+template <class T>
+void write_dataset(const Node& parent, std::string_view name, std::span<const T> data, const std::vector<hsize_t>& dims,
+                   std::string_view units) {
+  const std::string obj = parent.child(name);
+  hsize_t count = 1;
+  for (const hsize_t d : dims) count *= d;
+  if (count != data.size())
+    throw IoError(parent.file, obj, std::to_string(data.size()) + " values do not fill shape " + shape_text(dims));
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  if (!space.valid()) fail(parent.file, obj, "cannot create dataspace");
+  const std::string n(name);
+  Handle ds(H5Dcreate2(parent.id(), n.c_str(), Traits<T>::file(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+            H5Dclose);
+  if (!ds.valid()) fail(parent.file, obj, "cannot create dataset");
+  if (count > 0 && H5Dwrite(ds.get(), Traits<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    fail(parent.file, obj, "cannot write dataset");
+  if (!units.empty()) {
+    Node dn{std::move(ds), parent.file, obj};
+    write_attr(dn, "units", units);
+  }
+}
+
+template <class T>
+std::vector<T> read_dataset(const Node& parent, std::string_view name, const std::vector<long long>& expected_dims,
+                            std::vector<hsize_t>* dims_out) {
+  const std::string obj = parent.child(name);
+  const std::string n(name);
+  if (!has_link(parent, name)) throw IoError(parent.file, obj, "missing dataset");
+  Handle ds(H5Dopen2(parent.id(), n.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!ds.valid()) fail(parent.file, obj, "cannot open dataset (corrupt file?)");
+  Handle type(H5Dget_type(ds.get()), H5Tclose);
+  Handle space(H5Dget_space(ds.get()), H5Sclose);
+  if (!type.valid() || !space.valid()) fail(parent.file, obj, "cannot inspect dataset");
+  const bool sign_ok = Traits<T>::cls != H5T_INTEGER ||
+                       (H5Tget_sign(type.get()) == H5T_SGN_NONE) == !Traits<T>::is_signed;
+  if (H5Tget_class(type.get()) != Traits<T>::cls || H5Tget_size(type.get()) != sizeof(T) || !sign_ok)
+    throw IoError(parent.file, obj, "dtype " + describe_type(type.get()) + ", expected " + Traits<T>::name);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) fail(parent.file, obj, "cannot read dataspace");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  if (rank > 0 && H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0)
+    fail(parent.file, obj, "cannot read dataspace");
+  bool ok = dims.size() == expected_dims.size();
+  for (std::size_t k = 0; ok && k < dims.size(); ++k)
+    ok = expected_dims[k] < 0 || dims[k] == static_cast<hsize_t>(expected_dims[k]);
+  if (!ok) throw IoError(parent.file, obj, "shape " + shape_text(dims) + ", expected " + shape_text(expected_dims));
+  hsize_t count = 1;
+  for (const hsize_t d : dims) count *= d;
+  std::vector<T> out(count);
+  if (count > 0 && H5Dread(ds.get(), Traits<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    fail(parent.file, obj, "cannot read dataset data (truncated or corrupt file?)");
+  if (dims_out) *dims_out = dims;
+  return out;
+}
+
+template void write_dataset<double>(const Node&, std::string_view, std::span<const double>, const std::vector<hsize_t>&, std::string_view);
+template void write_dataset<std::uint32_t>(const Node&, std::string_view, std::span<const std::uint32_t>, const std::vector<hsize_t>&, std::string_view);
+template void write_dataset<std::uint64_t>(const Node&, std::string_view, std::span<const std::uint64_t>, const std::vector<hsize_t>&, std::string_view);
+template void write_dataset<std::uint8_t>(const Node&, std::string_view, std::span<const std::uint8_t>, const std::vector<hsize_t>&, std::string_view);
+template std::vector<double> read_dataset<double>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*);
+template std::vector<std::uint32_t> read_dataset<std::uint32_t>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*);
+template std::vector<std::uint64_t> read_dataset<std::uint64_t>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*);
+template std::vector<std::uint8_t> read_dataset<std::uint8_t>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*);
+
+std::vector<hsize_t> dataset_shape(const Node& parent, std::string_view name) {
+  const std::string obj = parent.child(name);
+  const std::string n(name);
+  if (!has_link(parent, name)) throw IoError(parent.file, obj, "missing dataset");
+  Handle ds(H5Dopen2(parent.id(), n.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!ds.valid()) fail(parent.file, obj, "cannot open dataset (corrupt file?)");
+  Handle space(H5Dget_space(ds.get()), H5Sclose);
+  const int rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
+  if (rank < 0) fail(parent.file, obj, "cannot read dataspace");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  if (rank > 0 && H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0)
+    fail(parent.file, obj, "cannot read dataspace");
+  return dims;
+}
+
+void write_vec3(const Node& parent, std::string_view name, std::span<const dem::Vec3> data, std::string_view units) {
+  std::vector<double> flat(3 * data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    flat[3 * i] = data[i].x;
+    flat[3 * i + 1] = data[i].y;
+    flat[3 * i + 2] = data[i].z;
+  }
+  write_dataset<double>(parent, name, flat, {data.size(), 3}, units);
+}
+
+std::vector<dem::Vec3> read_vec3(const Node& parent, std::string_view name, long long n) {
+  const std::vector<double> flat = read_dataset<double>(parent, name, {n, 3});
+  std::vector<dem::Vec3> out(flat.size() / 3);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
+  return out;
+}
+
+namespace {
+template <class T>
+void write_attr_impl(const Node& node, std::string_view name, const T* values, hsize_t n, bool scalar) {
+  const std::string obj = node.path + " attribute '" + std::string(name) + "'";
+  Handle space(scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose);
+  if (!space.valid()) fail(node.file, obj, "cannot create dataspace");
+  const std::string nm(name);
+  Handle a(H5Acreate2(node.id(), nm.c_str(), Traits<T>::file(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!a.valid()) fail(node.file, obj, "cannot create attribute");
+  if (H5Awrite(a.get(), Traits<T>::mem(), values) < 0) fail(node.file, obj, "cannot write attribute");
+}
+}  // namespace
+
+void write_attr(const Node& node, std::string_view name, double value) { write_attr_impl(node, name, &value, 1, true); }
+void write_attr(const Node& node, std::string_view name, std::uint64_t value) {
+  write_attr_impl(node, name, &value, 1, true);
+}
+void write_attr(const Node& node, std::string_view name, std::span<const double> values) {
+  write_attr_impl(node, name, values.data(), values.size(), false);
+}
+void write_attr(const Node& node, std::string_view name, std::span<const std::uint64_t> values) {
+  write_attr_impl(node, name, values.data(), values.size(), false);
+}
+
+void write_attr(const Node& node, std::string_view name, std::string_view value) {
+  const std::string obj = node.path + " attribute '" + std::string(name) + "'";
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  // fixed-length, NUL-padded UTF-8 (HDF5 needs a size >= 1, so "" is stored as one NUL)
+  if (!type.valid() || H5Tset_size(type.get(), value.empty() ? 1 : value.size()) < 0 ||
+      H5Tset_strpad(type.get(), H5T_STR_NULLPAD) < 0 || H5Tset_cset(type.get(), H5T_CSET_UTF8) < 0)
+    fail(node.file, obj, "cannot make string type");
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  const std::string nm(name);
+  Handle a(H5Acreate2(node.id(), nm.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!a.valid()) fail(node.file, obj, "cannot create attribute");
+  const std::string buf = value.empty() ? std::string(1, '\0') : std::string(value);
+  if (H5Awrite(a.get(), type.get(), buf.data()) < 0) fail(node.file, obj, "cannot write attribute");
+}
+
+bool has_attr(const Node& node, std::string_view name) {
+  const std::string n(name);
+  return H5Aexists(node.id(), n.c_str()) > 0;
+}
+
+double read_attr_double(const Node& node, std::string_view name) { return read_scalar_attr<double>(node, name); }
+std::uint64_t read_attr_u64(const Node& node, std::string_view name) {
+  return read_scalar_attr<std::uint64_t>(node, name);
+}
+
+namespace {
+template <class T>
+std::vector<T> read_array_attr(const Node& node, std::string_view name, std::size_t n) {
+  const std::string obj = node.path + " attribute '" + std::string(name) + "'";
+  Handle a = open_attr(node, name);
+  Handle t(H5Aget_type(a.get()), H5Tclose);
+  Handle s(H5Aget_space(a.get()), H5Sclose);
+  if (!t.valid() || !s.valid()) fail(node.file, obj, "cannot inspect attribute");
+  if (H5Tget_class(t.get()) != Traits<T>::cls || H5Tget_size(t.get()) != sizeof(T))
+    throw IoError(node.file, obj, "dtype " + describe_type(t.get()) + ", expected " + Traits<T>::name);
+  const hssize_t np = H5Sget_simple_extent_npoints(s.get());
+  if (np != static_cast<hssize_t>(n))
+    throw IoError(node.file, obj, std::to_string(np) + " values, expected " + std::to_string(n));
+  std::vector<T> v(n);
+  if (H5Aread(a.get(), Traits<T>::mem(), v.data()) < 0) fail(node.file, obj, "cannot read attribute");
+  return v;
+}
+}  // namespace
+
+std::vector<double> read_attr_doubles(const Node& node, std::string_view name, std::size_t n) {
+  return read_array_attr<double>(node, name, n);
+}
+std::vector<std::uint64_t> read_attr_u64s(const Node& node, std::string_view name, std::size_t n) {
+  return read_array_attr<std::uint64_t>(node, name, n);
+}
+
+std::string read_attr_string(const Node& node, std::string_view name) {
+  const std::string obj = node.path + " attribute '" + std::string(name) + "'";
+  Handle a = open_attr(node, name);
+  Handle t(H5Aget_type(a.get()), H5Tclose);
+  if (!t.valid()) fail(node.file, obj, "cannot inspect attribute");
+  if (H5Tget_class(t.get()) != H5T_STRING) throw IoError(node.file, obj, "dtype " + describe_type(t.get()) + ", expected string");
+  if (H5Tis_variable_str(t.get()) > 0) {
+    Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mt.get(), H5T_VARIABLE);
+    char* p = nullptr;
+    if (H5Aread(a.get(), mt.get(), &p) < 0) fail(node.file, obj, "cannot read attribute");
+    std::string s = p ? p : "";
+    H5free_memory(p);
+    return s;
+  }
+  const std::size_t size = H5Tget_size(t.get());
+  std::string buf(size, '\0');
+  if (H5Aread(a.get(), t.get(), buf.data()) < 0) fail(node.file, obj, "cannot read attribute");
+  const std::size_t end = buf.find_last_not_of('\0');
+  buf.resize(end == std::string::npos ? 0 : end + 1);
+  return buf;
+}
+
+}  // namespace cgcm::io::h5

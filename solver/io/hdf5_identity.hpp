@@ -1,0 +1,37 @@
+#pragma once
+// The identity attributes every cgcm HDF5 file carries on its root group, and the
+// overwrite rule built on them: a file may be replaced by the run that wrote it, never by
+// another run unless the caller asks (overwrite_foreign).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "solver/io/hdf5_handles.hpp"
+#include "solver/io/run_info.hpp"
+
+namespace cgcm::io {
+
+struct FileIdentity {
+  std::string format;             // "cgcm-snapshot" or "cgcm-checkpoint"
+  std::uint64_t format_version = 0;
+  std::string cgcm_version;       // version of the cgcm that wrote the file
+  RunInfo run;
+};
+
+// Root attributes format, format_version, cgcm_version (this build), run_id, scene_text,
+// scene_hash.
+void write_identity(const h5::Node& root, std::string_view format, std::uint64_t format_version, const RunInfo& run);
+// Reads them back; a file without them, of another format or of a newer format version
+// throws IoError ("not a cgcm snapshot file ...").
+[[nodiscard]] FileIdentity read_identity(const h5::Node& root, std::string_view expected_format,
+                                         std::uint64_t max_format_version);
+
+// run_id of an existing cgcm HDF5 file; nullopt if it cannot be read or has none.
+[[nodiscard]] std::optional<std::string> hdf5_file_run_id(const std::filesystem::path& file);
+
+// Throws IoError if `file` exists and does not belong to run_id (unless overwrite_foreign).
+void check_may_overwrite(const std::filesystem::path& file, const std::string& run_id, bool overwrite_foreign);
+
+}  // namespace cgcm::io

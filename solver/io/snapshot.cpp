@@ -1,0 +1,241 @@
+#include "solver/io/snapshot.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include <stdexcept>
+
+#include "solver/io/atomic_file.hpp"
+#include "solver/io/error.hpp"
+#include "solver/io/hdf5_handles.hpp"
+#include "solver/io/hdf5_identity.hpp"
+
+namespace cgcm::io {
+
+namespace fs = std::filesystem;
+using dem::Vec3;
+
+ContactList make_contact_list(const dem::Particles& p, std::span<const dem::PairForce> pairs) {
+  ContactList c;
+  const std::size_t m = pairs.size();
+  c.id_i.reserve(m); c.id_j.reserve(m); c.branch.reserve(m); c.force_normal.reserve(m);
+  c.force_tangential.reserve(m); c.overlap.reserve(m); c.in_contact.reserve(m);
+  for (const dem::PairForce& pf : pairs) {
+    if (pf.i >= p.n_owned || pf.j >= p.n_owned)
+      throw std::out_of_range("make_contact_list: pair (" + std::to_string(pf.i) + ", " + std::to_string(pf.j) +
+                              ") refers past the owned particles");
+    const double dist = dem::norm(pf.r_ij);
+    const Vec3 n = dist > 0.0 ? (1.0 / dist) * pf.r_ij : Vec3{};
+    const Vec3 fn = dem::dot(pf.f_ij, n) * n;
+    c.id_i.push_back(p.id[pf.i]);
+    c.id_j.push_back(p.id[pf.j]);
+    c.branch.push_back(pf.r_ij);
+    c.force_normal.push_back(fn);
+    c.force_tangential.push_back(pf.f_ij - fn);
+    c.overlap.push_back(p.radius[pf.i] + p.radius[pf.j] - dist);
+    c.in_contact.push_back(pf.in_contact ? 1 : 0);
+  }
+  return c;
+}
+
+Snapshot make_snapshot(const dem::System& system, std::span<const dem::PairForce> pairs, RunInfo run) {
+  const dem::Particles& p = system.particles();
+  Snapshot s;
+  s.run = std::move(run);
+  s.cgcm_version = cgcm_version();
+  s.time = system.time();
+  s.dt = system.dt();
+  s.step = system.steps();
+  s.box_length = system.box().length;
+  const std::size_t n = p.n_owned;
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
+  s.id.reserve(n); s.material.reserve(n); s.radius.reserve(n); s.mass.reserve(n);
+  s.position.reserve(n); s.velocity.reserve(n); s.angular_velocity.reserve(n); s.force.reserve(n);
+  for (const std::uint32_t k : order) {
+    s.id.push_back(p.id[k]);
+    s.material.push_back(p.material[k]);
+    s.radius.push_back(p.radius[k]);
+    s.mass.push_back(p.mass[k]);
+    s.position.push_back(system.box().wrap(p.x[k]));
+    s.velocity.push_back(p.v[k]);
+    s.angular_velocity.push_back(p.omega[k]);
+    s.force.push_back(p.force[k]);
+  }
+  s.contacts = make_contact_list(p, pairs);
+  return s;
+}
+
+fs::path snapshot_path(const fs::path& dir, std::uint64_t step) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "snapshot_%012llu.h5", static_cast<unsigned long long>(step));
+  return dir / buf;
+}
+
+namespace {
+
+void check_sizes(const Snapshot& s) {
+  const std::size_t n = s.id.size();
+  const auto same = [&](std::size_t k, const char* what) {
+    if (k != n)
+      throw std::invalid_argument(std::string("write_snapshot: ") + what + " has " + std::to_string(k) +
+                                  " entries, id has " + std::to_string(n));
+  };
+  same(s.material.size(), "material"); same(s.radius.size(), "radius"); same(s.mass.size(), "mass");
+  same(s.position.size(), "position"); same(s.velocity.size(), "velocity");
+  same(s.angular_velocity.size(), "angular_velocity"); same(s.force.size(), "force");
+  const ContactList& c = s.contacts;
+  const std::size_t m = c.id_i.size();
+  for (const std::size_t k : {c.id_j.size(), c.branch.size(), c.force_normal.size(), c.force_tangential.size(),
+                              c.overlap.size(), c.in_contact.size()})
+    if (k != m) throw std::invalid_argument("write_snapshot: contact list arrays differ in length");
+}
+
+std::vector<hsize_t> field_dims(const CellGrid& g, int components) {
+  std::vector<hsize_t> d{g.n[2], g.n[1], g.n[0]};
+  if (components == 3) d.push_back(3);
+  return d;
+}
+
+}  // namespace
+
+void write_snapshot(const fs::path& file, const Snapshot& s, const WriteOptions& options) {
+  check_sizes(s);
+  if (s.gas) {
+    std::vector<FieldView> views;
+    for (const CellField& f : s.gas->fields) views.push_back(f.view());
+    validate_fields(s.gas->grid, views);
+  }
+  h5::QuietErrors quiet;
+  check_may_overwrite(file, s.run.run_id, options.overwrite_foreign);
+  write_atomically(file, [&](const fs::path& tmp) {
+    h5::Node root = h5::create_file(tmp);
+    root.file = file;  // errors name the file the user asked for
+    write_identity(root, snapshot_format, snapshot_format_version, s.run);
+    h5::write_attr(root, "time", s.time);
+    h5::write_attr(root, "dt", s.dt);
+    h5::write_attr(root, "step", s.step);
+    const double box[3] = {s.box_length.x, s.box_length.y, s.box_length.z};
+    h5::write_attr(root, "box_length", std::span<const double>(box));
+    {
+      h5::Node g = h5::create_group(root, "particles");
+      const hsize_t n = s.id.size();
+      h5::write_attr(g, "count", std::uint64_t{n});
+      h5::write_dataset<std::uint32_t>(g, "id", s.id, {n});
+      h5::write_dataset<std::uint32_t>(g, "material", s.material, {n});
+      h5::write_dataset<double>(g, "radius", s.radius, {n}, "m");
+      h5::write_dataset<double>(g, "mass", s.mass, {n}, "kg");
+      h5::write_vec3(g, "position", s.position, "m");
+      h5::write_vec3(g, "velocity", s.velocity, "m/s");
+      h5::write_vec3(g, "angular_velocity", s.angular_velocity, "1/s");
+      h5::write_vec3(g, "force", s.force, "N");
+    }
+    {
+      const ContactList& c = s.contacts;
+      h5::Node g = h5::create_group(root, "contacts");
+      const hsize_t m = c.size();
+      h5::write_attr(g, "count", std::uint64_t{m});
+      h5::write_dataset<std::uint32_t>(g, "id_i", c.id_i, {m});
+      h5::write_dataset<std::uint32_t>(g, "id_j", c.id_j, {m});
+      h5::write_vec3(g, "branch", c.branch, "m");
+      h5::write_vec3(g, "force_normal", c.force_normal, "N");
+      h5::write_vec3(g, "force_tangential", c.force_tangential, "N");
+      h5::write_dataset<double>(g, "overlap", c.overlap, {m}, "m");
+      h5::write_dataset<std::uint8_t>(g, "in_contact", c.in_contact, {m});
+    }
+    if (s.gas) {
+      h5::Node g = h5::create_group(root, "gas");
+      const CellGrid& grid = s.gas->grid;
+      const std::uint64_t cells[3] = {grid.n[0], grid.n[1], grid.n[2]};
+      h5::write_attr(g, "cells", std::span<const std::uint64_t>(cells));
+      h5::write_attr(g, "origin", std::span<const double>(grid.origin));
+      h5::write_attr(g, "spacing", std::span<const double>(grid.spacing));
+      for (const CellField& f : s.gas->fields)
+        h5::write_dataset<double>(g, f.name, f.values, field_dims(grid, f.components), f.units);
+    }
+    h5::close_file(root);
+  }, options.durable);
+}
+
+Snapshot read_snapshot(const fs::path& file) {
+  h5::QuietErrors quiet;
+  h5::Node root = h5::open_file(file);
+  Snapshot s;
+  const FileIdentity id = read_identity(root, snapshot_format, snapshot_format_version);
+  s.run = id.run;
+  s.cgcm_version = id.cgcm_version;
+  s.time = h5::read_attr_double(root, "time");
+  s.dt = h5::read_attr_double(root, "dt");
+  s.step = h5::read_attr_u64(root, "step");
+  const auto box = h5::read_attr_doubles(root, "box_length", 3);
+  s.box_length = {box[0], box[1], box[2]};
+  {
+    h5::Node g = h5::open_group(root, "particles");
+    std::vector<hsize_t> dims;
+    s.id = h5::read_dataset<std::uint32_t>(g, "id", {-1}, &dims);
+    const auto n = static_cast<long long>(dims[0]);
+    s.material = h5::read_dataset<std::uint32_t>(g, "material", {n});
+    s.radius = h5::read_dataset<double>(g, "radius", {n});
+    s.mass = h5::read_dataset<double>(g, "mass", {n});
+    s.position = h5::read_vec3(g, "position", n);
+    s.velocity = h5::read_vec3(g, "velocity", n);
+    s.angular_velocity = h5::read_vec3(g, "angular_velocity", n);
+    s.force = h5::read_vec3(g, "force", n);
+  }
+  {
+    h5::Node g = h5::open_group(root, "contacts");
+    ContactList& c = s.contacts;
+    std::vector<hsize_t> dims;
+    c.id_i = h5::read_dataset<std::uint32_t>(g, "id_i", {-1}, &dims);
+    const auto m = static_cast<long long>(dims[0]);
+    c.id_j = h5::read_dataset<std::uint32_t>(g, "id_j", {m});
+    c.branch = h5::read_vec3(g, "branch", m);
+    c.force_normal = h5::read_vec3(g, "force_normal", m);
+    c.force_tangential = h5::read_vec3(g, "force_tangential", m);
+    c.overlap = h5::read_dataset<double>(g, "overlap", {m});
+    c.in_contact = h5::read_dataset<std::uint8_t>(g, "in_contact", {m});
+  }
+  if (h5::has_link(root, "gas")) {
+    h5::Node g = h5::open_group(root, "gas");
+    GasFields gas;
+    const auto cells = h5::read_attr_u64s(g, "cells", 3);
+    const auto origin = h5::read_attr_doubles(g, "origin", 3);
+    const auto spacing = h5::read_attr_doubles(g, "spacing", 3);
+    for (std::size_t d = 0; d < 3; ++d) {
+      gas.grid.n[d] = cells[d];
+      gas.grid.origin[d] = origin[d];
+      gas.grid.spacing[d] = spacing[d];
+    }
+    // every dataset in the group is a field, in creation (= name) order
+    H5G_info_t info{};
+    if (H5Gget_info(g.id(), &info) < 0) throw IoError(file, g.path, "cannot list the gas fields: " + h5::last_error());
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+      const ssize_t len = H5Lget_name_by_idx(g.id(), ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+      if (len < 0) throw IoError(file, g.path, "cannot list the gas fields: " + h5::last_error());
+      std::string name(static_cast<std::size_t>(len) + 1, '\0');
+      H5Lget_name_by_idx(g.id(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), name.size(), H5P_DEFAULT);
+      name.resize(static_cast<std::size_t>(len));
+      const auto nz = static_cast<long long>(gas.grid.n[2]), ny = static_cast<long long>(gas.grid.n[1]),
+                 nx = static_cast<long long>(gas.grid.n[0]);
+      std::vector<hsize_t> dims;
+      CellField f;
+      f.name = name;
+      // rank decides: scalar (nz, ny, nx) or vector (nz, ny, nx, 3)
+      if (h5::dataset_shape(g, name).size() == 4) {
+        f.values = h5::read_dataset<double>(g, name, {nz, ny, nx, 3}, &dims);
+        f.components = 3;
+      } else {
+        f.values = h5::read_dataset<double>(g, name, {nz, ny, nx}, &dims);
+        f.components = 1;
+      }
+      h5::Node dn{h5::Handle(H5Dopen2(g.id(), name.c_str(), H5P_DEFAULT), H5Dclose), file, g.child(name)};
+      if (dn.handle.valid() && h5::has_attr(dn, "units")) f.units = h5::read_attr_string(dn, "units");
+      gas.fields.push_back(std::move(f));
+    }
+    s.gas = std::move(gas);
+  }
+  return s;
+}
+
+}  // namespace cgcm::io

@@ -1,0 +1,142 @@
+// Checkpoints: every per-particle array in storage order, the ghost images, the neighbour
+// list and the contact history survive write + read bit for bit; the id-keyed history
+// agrees with ContactHistory::find; truncated / wrong-kind files give clear errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "solver/io/checkpoint.hpp"
+#include "solver/io/error.hpp"
+#include "tests/io/sample_system.hpp"
+#include "tests/io/test_helpers.hpp"
+
+namespace cgcm::io {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::bitwise_equal;
+
+TEST(Checkpoint, CapturesTheSystemState) {
+  std::vector<dem::PairForce> pairs;
+  const dem::System s = testing::sample_system(pairs, 60);
+  const Checkpoint c = make_checkpoint(s, {"run-A", "scene", "h"});
+  const dem::Particles& p = s.particles();
+  EXPECT_EQ(c.particles.n_owned, p.n_owned);
+  EXPECT_EQ(c.particles.size(), p.n_owned);  // ghosts are not copied as particles
+  EXPECT_EQ(c.ghost_owner.size(), p.n_ghost());
+  EXPECT_GT(p.n_ghost(), 0u);
+  EXPECT_EQ(c.step, 60u);
+  EXPECT_EQ(c.rebuilds, s.rebuilds());
+  EXPECT_EQ(c.nl_partner.size(), s.neighbours().n_pairs());
+  ASSERT_EQ(c.history_values.size(), c.nl_partner.size());
+  // frictional contacts have a history, keyed (smaller id, larger id)
+  ASSERT_GT(c.history_id_a.size(), 20u);
+  EXPECT_EQ(c.history_id_a.size(), s.history().n_active());
+  for (std::size_t k = 0; k < c.history_id_a.size(); ++k) {
+    EXPECT_LT(c.history_id_a[k], c.history_id_b[k]);
+    const dem::Vec3 h = s.history().find(p, s.neighbours(), c.history_id_a[k], c.history_id_b[k]);
+    EXPECT_EQ(h.x, c.history_displacement[k].x);
+    EXPECT_EQ(h.y, c.history_displacement[k].y);
+    EXPECT_EQ(h.z, c.history_displacement[k].z);
+  }
+  EXPECT_TRUE(c.x_at_build.empty());  // not reachable through System's public API (README)
+}
+
+TEST(Checkpoint, RoundTripOfEveryArrayIsBitwise) {
+  const fs::path dir = testing::scratch_dir();
+  std::vector<dem::PairForce> pairs;
+  const dem::System s = testing::sample_system(pairs, 60);
+  Checkpoint c = make_checkpoint(s, {"run-A", "scene text\nwith lines", "h"});
+  c.particles.external_force[3] = {1e-9, -2e-9, 3e-300};  // a non-trivial coupling force
+  c.x_at_build = c.particles.x;                           // the optional dataset, when the DEM provides it
+  const fs::path file = checkpoint_path(dir);
+  write_checkpoint(file, c);
+  const Checkpoint r = read_checkpoint(file);
+  EXPECT_EQ(r.run.run_id, "run-A");
+  EXPECT_EQ(r.run.scene_text, "scene text\nwith lines");
+  EXPECT_EQ(r.cgcm_version, cgcm_version());
+  EXPECT_EQ(r.time, c.time);
+  EXPECT_EQ(r.dt, c.dt);
+  EXPECT_EQ(r.skin, c.skin);
+  EXPECT_EQ(r.step, c.step);
+  EXPECT_EQ(r.rebuilds, c.rebuilds);
+  EXPECT_EQ(r.box_length.y, c.box_length.y);
+  const dem::Particles &a = c.particles, &b = r.particles;
+  EXPECT_EQ(b.n_owned, a.n_owned);
+  EXPECT_TRUE(bitwise_equal(a.x, b.x));
+  EXPECT_TRUE(bitwise_equal(a.v, b.v));
+  EXPECT_TRUE(bitwise_equal(a.omega, b.omega));
+  EXPECT_TRUE(bitwise_equal(a.force, b.force));
+  EXPECT_TRUE(bitwise_equal(a.torque, b.torque));
+  EXPECT_TRUE(bitwise_equal(a.external_force, b.external_force));
+  EXPECT_TRUE(bitwise_equal(a.radius, b.radius));
+  EXPECT_TRUE(bitwise_equal(a.mass, b.mass));
+  EXPECT_TRUE(bitwise_equal(a.inv_mass, b.inv_mass));
+  EXPECT_TRUE(bitwise_equal(a.inv_inertia, b.inv_inertia));
+  EXPECT_TRUE(bitwise_equal(a.id, b.id));
+  EXPECT_TRUE(bitwise_equal(a.material, b.material));
+  EXPECT_TRUE(bitwise_equal(c.ghost_owner, r.ghost_owner));
+  EXPECT_TRUE(bitwise_equal(c.ghost_shift, r.ghost_shift));
+  EXPECT_TRUE(bitwise_equal(c.nl_first, r.nl_first));
+  EXPECT_TRUE(bitwise_equal(c.nl_partner, r.nl_partner));
+  EXPECT_TRUE(bitwise_equal(c.history_values, r.history_values));
+  EXPECT_TRUE(bitwise_equal(c.history_id_a, r.history_id_a));
+  EXPECT_TRUE(bitwise_equal(c.history_id_b, r.history_id_b));
+  EXPECT_TRUE(bitwise_equal(c.history_displacement, r.history_displacement));
+  EXPECT_TRUE(bitwise_equal(c.x_at_build, r.x_at_build));
+  // the restored particles are a valid start for a new System (same storage order)
+  EXPECT_NO_THROW(dem::System(testing::sample_config(), r.particles));
+}
+
+TEST(Checkpoint, FrictionlessSystemHasNoHistory) {
+  const fs::path dir = testing::scratch_dir();
+  dem::SystemConfig cfg = testing::sample_config();
+  cfg.effects.friction = false;
+  dem::System s(cfg, testing::sample_particles());
+  s.run(10);
+  const Checkpoint c = make_checkpoint(s, {"run-A", "", ""});
+  EXPECT_TRUE(c.history_id_a.empty());
+  write_checkpoint(dir / "c.h5", c);
+  const Checkpoint r = read_checkpoint(dir / "c.h5");
+  EXPECT_TRUE(bitwise_equal(c.history_values, r.history_values));
+  EXPECT_TRUE(bitwise_equal(c.particles.x, r.particles.x));
+}
+
+TEST(Checkpoint, TruncatedOrWrongKindOfFile) {
+  const fs::path dir = testing::scratch_dir();
+  std::vector<dem::PairForce> pairs;
+  const dem::System s = testing::sample_system(pairs, 5);
+  const fs::path file = dir / "c.h5";
+  write_checkpoint(file, make_checkpoint(s, {"run-A", "", ""}));
+  // a snapshot is not a checkpoint
+  const fs::path snap = dir / "snap.h5";
+  write_snapshot(snap, make_snapshot(s, pairs, {"run-A", "", ""}));
+  try {
+    (void)read_checkpoint(snap);
+    ADD_FAILURE() << "read a snapshot as a checkpoint";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"cgcm-snapshot\", expected \"cgcm-checkpoint\""), std::string::npos) << e.what();
+  }
+  fs::resize_file(file, fs::file_size(file) / 2);
+  try {
+    (void)read_checkpoint(file);
+    ADD_FAILURE() << "read a truncated checkpoint";
+  } catch (const IoError& e) {
+    EXPECT_EQ(e.file(), file);
+    EXPECT_NE(std::string(e.what()).find("c.h5"), std::string::npos);
+  }
+}
+
+TEST(Checkpoint, AnotherRunsCheckpointIsNotOverwritten) {
+  const fs::path dir = testing::scratch_dir();
+  std::vector<dem::PairForce> pairs;
+  const dem::System s = testing::sample_system(pairs, 5);
+  write_checkpoint(checkpoint_path(dir), make_checkpoint(s, {"run-A", "", ""}));
+  EXPECT_THROW(write_checkpoint(checkpoint_path(dir), make_checkpoint(s, {"run-B", "", ""})), IoError);
+  EXPECT_EQ(read_checkpoint(checkpoint_path(dir)).run.run_id, "run-A");
+  write_checkpoint(checkpoint_path(dir), make_checkpoint(s, {"run-B", "", ""}), {.overwrite_foreign = true});
+  EXPECT_EQ(read_checkpoint(checkpoint_path(dir)).run.run_id, "run-B");
+}
+
+}  // namespace
+}  // namespace cgcm::io
