@@ -259,6 +259,31 @@ void shear(const fs::path& dir, bool plots, bool quick) {
     }
   }
   fmt::print("  largest number of steady states found in the scan: {}\n", max_roots);
+  // Hysteresis test by continuation: sweep gammadot up, then down, each CVODE run starting
+  // from the previous steady state; with several stable roots the two sweeps would differ.
+  Csv hyst(dir / "shear_hysteresis.csv",
+           "Continuation sweeps of the shear steady state (CVODE from the previous steady T): up vs down in gammadot",
+           "model,phi,gamma_dot_1_s,T_up_m2_s2,T_down_m2_s2,rel_difference");
+  double worst = 0.0;
+  for (const auto& c : cases) {
+    for (double ph : {0.1, 0.3, 0.55}) {
+      Parameters p;
+      p.hamaker = c.A;
+      p.cohesive_pte_form = c.form;
+      const int m = quick ? 17 : 49;
+      std::vector<double> gds(static_cast<std::size_t>(m)), up(gds.size()), down(gds.size());
+      for (int i = 0; i < m; ++i) gds[static_cast<std::size_t>(i)] = std::pow(10.0, -3.0 + 8.0 * i / (m - 1));
+      double T = 1e-20;
+      for (std::size_t i = 0; i < gds.size(); ++i) up[i] = T = ode::steady_by_cvode(p, ph, gds[i], c.m, T).T;
+      for (std::size_t i = gds.size(); i-- > 0;) down[i] = T = ode::steady_by_cvode(p, ph, gds[i], c.m, T).T;
+      for (std::size_t i = 0; i < gds.size(); ++i) {
+        const double rd = std::abs(up[i] / down[i] - 1.0);
+        worst = std::max(worst, rd);
+        hyst.row("{},{},{:.6e},{:.10e},{:.10e},{:.2e}", c.name, ph, gds[i], up[i], down[i], rd);
+      }
+    }
+  }
+  fmt::print("  continuation up vs down: largest relative difference of the steady T {:.2e}\n", worst);
   csv.close();
   if (plots) {
     const std::string f = (dir / "shear_rheology.csv").string();
