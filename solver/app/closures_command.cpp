@@ -20,7 +20,7 @@ using closures::State;
 
 struct NumericKey {
   const char* key;
-  double State::*state_member;       // exactly one of the two members is set
+  double State::*state_member;  // exactly one of the two members is set
   double Parameters::*param_member;
   const char* help;
 };
@@ -78,7 +78,8 @@ double parse_number(const std::string& key, const std::string& text) {
 
 std::string closures_keys_help() {
   std::string s = "Keys (key=value, SI units):\n";
-  for (const auto& k : kKeys) s += "  " + std::string(k.key) + std::string(16 - std::string(k.key).size(), ' ') + k.help + "\n";
+  for (const auto& k : kKeys)
+    s += "  " + std::string(k.key) + std::string(16 - std::string(k.key).size(), ' ') + k.help + "\n";
   s += "  jamming         cap (default) | reject: phi >= phi_c\n";
   s += "  pte_form        table2 (default) | eq334: cohesive PTE balance (errata #5)\n";
   return s;
@@ -96,15 +97,21 @@ nlohmann::json closures_json(const std::vector<std::string>& assignments) {
     const std::string key = a.substr(0, eq), value = a.substr(eq + 1);
     if (!seen.emplace(key, value).second) throw std::invalid_argument("cgcm closures: key '" + key + "' given twice");
     if (key == "jamming") {
-      if (value == "cap") params.jamming_rule = closures::JammingRule::cap;
-      else if (value == "reject") params.jamming_rule = closures::JammingRule::reject;
-      else throw std::invalid_argument("cgcm closures: jamming=" + value + ": allowed values are cap, reject");
+      if (value == "cap")
+        params.jamming_rule = closures::JammingRule::cap;
+      else if (value == "reject")
+        params.jamming_rule = closures::JammingRule::reject;
+      else
+        throw std::invalid_argument("cgcm closures: jamming=" + value + ": allowed values are cap, reject");
       continue;
     }
     if (key == "pte_form") {
-      if (value == "table2") params.cohesive_pte_form = closures::CohesivePteForm::table2;
-      else if (value == "eq334") params.cohesive_pte_form = closures::CohesivePteForm::eq334;
-      else throw std::invalid_argument("cgcm closures: pte_form=" + value + ": allowed values are table2, eq334");
+      if (value == "table2")
+        params.cohesive_pte_form = closures::CohesivePteForm::table2;
+      else if (value == "eq334")
+        params.cohesive_pte_form = closures::CohesivePteForm::eq334;
+      else
+        throw std::invalid_argument("cgcm closures: pte_form=" + value + ": allowed values are table2, eq334");
       continue;
     }
     const NumericKey* found = nullptr;
@@ -118,8 +125,10 @@ nlohmann::json closures_json(const std::vector<std::string>& assignments) {
                                   "; `cgcm closures --help` lists the keys");
     }
     const double v = parse_number(key, value);
-    if (found->state_member != nullptr) state.*(found->state_member) = v;
-    else params.*(found->param_member) = v;
+    if (found->state_member != nullptr)
+      state.*(found->state_member) = v;
+    else
+      params.*(found->param_member) = v;
   }
 
   const auto quantities = closures::evaluate_all(state, params);  // validates

@@ -1,10 +1,9 @@
 #pragma once
 // `cgcm closures key=value ...`: every closure of Table 2 at one state, as one JSON object.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace CLI {
 class App;

@@ -1,11 +1,14 @@
 #include "solver/app/info_command.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <optional>
 
+#include "solver/app/scene_info.hpp"
 #include "solver/physics/characteristic_scales.hpp"
+#include "solver/scene/scene_reader.hpp"
 
 namespace cgcm::app {
 
@@ -56,11 +59,13 @@ nlohmann::json table1_json() {
   const auto m = physics::solve_modified_cohesion(coh.inputs);
   nlohmann::json out;
   out["table1"] = std::move(cases);
-  out["modified_cohesion"] = {
-      {"inputs", {{"Y_R", coh.inputs.young_real}, {"Y_S", coh.inputs.young_soft}, {"s_min_R", coh.inputs.s_min_real},
-                  {"d", coh.inputs.r_i + coh.inputs.r_k}}},
-      {"computed", {{"theta", m.theta}, {"s_min_S", m.s_min_soft}, {"s_o", m.s_o}}},
-      {"printed", {{"s_min_S", coh.s_min_soft.value}, {"s_o", coh.s_o.value}}}};
+  out["modified_cohesion"] = {{"inputs",
+                               {{"Y_R", coh.inputs.young_real},
+                                {"Y_S", coh.inputs.young_soft},
+                                {"s_min_R", coh.inputs.s_min_real},
+                                {"d", coh.inputs.r_i + coh.inputs.r_k}}},
+                              {"computed", {{"theta", m.theta}, {"s_min_S", m.s_min_soft}, {"s_o", m.s_o}}},
+                              {"printed", {{"s_min_S", coh.s_min_soft.value}, {"s_o", coh.s_o.value}}}};
   return out;
 }
 
@@ -91,10 +96,24 @@ std::string table1_text() {
 }
 
 void register_info_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("info", "Characteristic quantities (Table 1) computed by cgcm");
+  auto* cmd =
+      app.add_subcommand("info",
+                         "Without SCENE: Table 1's characteristic quantities computed by cgcm. With SCENE: what "
+                         "the scene simulates (Table 1 quantities, time step, particles, cells) and its cost");
   auto json = std::make_shared<bool>(false);
+  auto scene_file = std::make_shared<std::string>();
+  auto overrides = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("scene", *scene_file, "scene file (TOML)");
+  cmd->add_option("--set", *overrides, "override a scene key: table.key=value (repeatable)");
   cmd->add_flag("--json", *json, "machine-readable output");
-  cmd->callback([json] { std::cout << (*json ? table1_json().dump(2) + "\n" : table1_text()); });
+  cmd->callback([json, scene_file, overrides] {
+    if (scene_file->empty()) {
+      std::cout << (*json ? table1_json().dump(2) + "\n" : table1_text());
+      return;
+    }
+    const auto s = scene::read_scene(*scene_file, *overrides);
+    std::cout << (*json ? scene_info_json(s).dump(2) + "\n" : scene_info_text(s));
+  });
 }
 
 }  // namespace cgcm::app

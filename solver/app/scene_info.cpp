@@ -1,0 +1,138 @@
+#include "solver/app/scene_info.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "solver/dem/material.hpp"
+#include "solver/dem/time_step.hpp"
+#include "solver/physics/characteristic_scales.hpp"
+#include "solver/physics/modified_cohesion.hpp"
+#include "solver/scene/scene_reader.hpp"
+
+namespace cgcm::app {
+
+namespace {
+
+const char* name_of(scene::Cohesion c) {
+  return c == scene::Cohesion::off ? "off" : c == scene::Cohesion::plain ? "plain (eq. 2.8)" : "modified (eq. 2.10)";
+}
+
+}  // namespace
+
+nlohmann::json scene_info_json(const scene::Scene& s) {
+  const auto& m = s.material;
+  const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] + s.gravity[2] * s.gravity[2]);
+  const double volume = s.domain.size[0] * s.domain.size[1] * s.domain.size[2];
+  const double vp = std::numbers::pi * m.d * m.d * m.d / 6.0;
+
+  nlohmann::json j;
+  j["scene"] = {{"name", s.name}, {"file", s.file.string()}, {"hash", fmt::format("{:016x}", s.hash)}};
+  j["domain"] = {{"size_m", s.domain.size},
+                 {"size_d", {s.domain.size[0] / m.d, s.domain.size[1] / m.d, s.domain.size[2] / m.d}},
+                 {"periodic", s.domain.periodic}};
+  const double n_particles =
+      s.initial.kind == scene::InitialKind::file ? std::nan("") : std::round(s.initial.phi * volume / vp);
+  j["particles"] = {{"count_estimate", n_particles}, {"phi", s.initial.phi}, {"d", m.d}, {"rho_p", m.rho_p}};
+  j["effects"] = {{"gravity", s.effects.gravity},   {"friction", s.effects.friction},
+                  {"rotation", s.effects.rotation}, {"cohesion", name_of(s.effects.cohesion)},
+                  {"gas", s.effects.gas},           {"pressure_gradient_force", s.effects.pressure_gradient_force}};
+  if (s.effects.gas) {
+    std::array<long long, 3> cells{};
+    for (std::size_t k = 0; k < 3; ++k) cells[k] = std::llround(s.domain.size[k] / s.gas.cell_size);
+    j["gas"] = {{"cells", cells},
+                {"cell_count", cells[0] * cells[1] * cells[2]},
+                {"cell_size_d", s.gas.cell_size / m.d},
+                {"drag", s.gas.drag == scene::DragLawName::wen_yu ? "wen_yu" : "beetstra"},
+                {"coupling_interval", s.gas.coupling_interval}};
+  }
+
+  // Table 1 quantities for these particles in this gas at |g| (also when gravity is off: then for reference).
+  physics::ScaleInputs in;
+  in.d = m.d;
+  in.rho_p = m.rho_p;
+  in.g = g > 0.0 ? g : 9.81;
+  in.rho_g = s.gas.rho_g;
+  in.mu_g = s.gas.mu_g;
+  in.hamaker = m.A_real;
+  in.s_min = m.s_min_real;
+  in.drag.model = s.gas.drag == scene::DragLawName::wen_yu ? physics::DragModel::wen_yu : physics::DragModel::beetstra;
+  const auto sc = physics::characteristic_scales(in);
+  j["characteristic"] = {
+      {"g_used", in.g},    {"tau_st", sc.tau_st},       {"v_t", sc.v_t}, {"Fr_p", sc.froude}, {"Re_p", sc.reynolds},
+      {"St_p", sc.stokes}, {"F_coh_max", sc.f_coh_max}, {"Bo", sc.bond}};
+  if (s.effects.cohesion == scene::Cohesion::modified) {
+    const auto mc = physics::solve_modified_cohesion({m.Y_real, m.Y_soft, m.s_min_real, 0.5 * m.d, 0.5 * m.d});
+    j["modified_cohesion"] = {{"theta", mc.theta}, {"s_min_S", mc.s_min_soft}, {"s_o", mc.s_o}};
+  }
+
+  const dem::MaterialTable mats({dem::Material{m.Y_soft, m.nu, m.e_p, m.mu_p, m.rho_p}});
+  const double r_min = 0.5 * (m.d_min > 0.0 ? m.d_min : m.d);
+  const auto lim = dem::time_step_limit(mats, r_min, s.time_step.max_impact_speed, s.time_step.safety);
+  const double dt = s.time_step.rule == scene::TimeStepRule::explicit_dt ? s.time_step.dt : lim.recommended;
+  const double steps = std::ceil(s.run.duration / dt);
+  j["time_step"] = {{"rule", s.time_step.rule == scene::TimeStepRule::explicit_dt ? "explicit" : "auto"},
+                    {"dt", dt},
+                    {"stability_limit", lim.limit},
+                    {"hertz_contact_time", lim.hertz_time},
+                    {"rayleigh_time", lim.rayleigh_time},
+                    {"max_impact_speed", s.time_step.max_impact_speed}};
+  const double particle_steps = n_particles * steps;
+  j["run"] = {{"duration_s", s.run.duration},
+              {"duration_tau_st", s.run.duration / scene::stokes_time(s)},
+              {"steps", steps},
+              {"snapshots", s.run.snapshot_interval > 0.0 ? std::floor(s.run.duration / s.run.snapshot_interval * (1.0 + 1e-9)) : 1.0},
+              {"particle_steps", particle_steps},
+              {"estimated_core_hours", particle_steps / kEstimatedParticleStepsPerSecond / 3600.0},
+              {"estimate_basis_particle_steps_per_s", kEstimatedParticleStepsPerSecond}};
+  return j;
+}
+
+std::string scene_info_text(const scene::Scene& s) {
+  const auto j = scene_info_json(s);
+  std::string t;
+  t += fmt::format("scene {}  ({}, hash {})\n", s.name, s.file.string(), j["scene"]["hash"].get<std::string>());
+  const auto& sd = j["domain"]["size_d"];
+  t += fmt::format("  box            {:.6g} x {:.6g} x {:.6g} d  (periodic)\n", sd[0].get<double>(),
+                   sd[1].get<double>(), sd[2].get<double>());
+  t += fmt::format("  particles      ~{:.4g}  (phi = {:g}, d = {:g} m, rho_p = {:g} kg/m^3)\n",
+                   j["particles"]["count_estimate"].get<double>(), s.initial.phi, s.material.d, s.material.rho_p);
+  t += fmt::format("  effects        gravity {}, friction {}, rotation {}, cohesion {}, gas {}\n",
+                   s.effects.gravity ? "on" : "off", s.effects.friction ? "on" : "off",
+                   s.effects.rotation ? "on" : "off", j["effects"]["cohesion"].get<std::string>(),
+                   s.effects.gas ? "on" : "off");
+  if (j.contains("gas"))
+    t += fmt::format("  gas grid       {} cells of {:g} d, {} drag, {} DEM steps per gas step\n",
+                     j["gas"]["cell_count"].get<long long>(), j["gas"]["cell_size_d"].get<double>(),
+                     j["gas"]["drag"].get<std::string>(), s.gas.coupling_interval);
+  const auto& c = j["characteristic"];
+  t += fmt::format(
+      "  Table 1        tau_p^St = {:.4g} s, v_t = {:.4g} m/s, Fr_p = {:.4g}, Re_p = {:.4g}, St_p = {:.4g}{}\n",
+      c["tau_st"].get<double>(), c["v_t"].get<double>(), c["Fr_p"].get<double>(), c["Re_p"].get<double>(),
+      c["St_p"].get<double>(),
+      s.effects.gravity ? "" : fmt::format(" (at g = {:g}; gravity is off)", c["g_used"].get<double>()));
+  if (s.material.A_real > 0.0)
+    t += fmt::format("  cohesion       F_coh^max = {:.4g} N, Bo* = {:.4g}\n", c["F_coh_max"].get<double>(),
+                     c["Bo"].get<double>());
+  if (j.contains("modified_cohesion"))
+    t += fmt::format("  modified vdW   theta = {:.5g}, s_min^S = {:.5g} m, s_o = {:.5g} m\n",
+                     j["modified_cohesion"]["theta"].get<double>(), j["modified_cohesion"]["s_min_S"].get<double>(),
+                     j["modified_cohesion"]["s_o"].get<double>());
+  const auto& ts = j["time_step"];
+  t += fmt::format(
+      "  time step      dt = {:.4g} s ({}); limit {:.4g} s = min(t_c/10, 0.2 t_R), t_c = {:.4g} s at {:g} m/s, "
+      "t_R = {:.4g} s\n",
+      ts["dt"].get<double>(), ts["rule"].get<std::string>(), ts["stability_limit"].get<double>(),
+      ts["hertz_contact_time"].get<double>(), s.time_step.max_impact_speed, ts["rayleigh_time"].get<double>());
+  const auto& r = j["run"];
+  t += fmt::format("  run            {:.4g} s = {:.4g} tau_p^St, {:.4g} steps, {:g} snapshots\n",
+                   r["duration_s"].get<double>(), r["duration_tau_st"].get<double>(), r["steps"].get<double>(),
+                   r["snapshots"].get<double>());
+  t += fmt::format("  cost estimate  {:.4g} particle-steps ~ {:.3g} core-hours at {:.2g} particle-steps/s (DEM only)\n",
+                   r["particle_steps"].get<double>(), r["estimated_core_hours"].get<double>(),
+                   kEstimatedParticleStepsPerSecond);
+  return t;
+}
+
+}  // namespace cgcm::app
