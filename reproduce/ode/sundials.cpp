@@ -52,6 +52,7 @@ SolverStats& SolverStats::operator+=(const SolverStats& o) {
   jac_evals += o.jac_evals;
   root_evals += o.root_evals;
   restarts += o.restarts;
+  backtracks += o.backtracks;
   wall_s += o.wall_s;
   return *this;
 }
@@ -174,7 +175,6 @@ std::vector<int> Cvode::root_info() const {
 
 SolverStats Cvode::segment_stats() const {
   SolverStats s;
-  long v = 0;
   CVodeGetNumSteps(mem_, &s.steps);
   CVodeGetNumRhsEvals(mem_, &s.rhs_evals);
   CVodeGetNumErrTestFails(mem_, &s.err_test_fails);
@@ -183,7 +183,6 @@ SolverStats Cvode::segment_stats() const {
   CVodeGetNumJacEvals(mem_, &s.jac_evals);
   CVodeGetNumLinRhsEvals(mem_, &s.rhs_evals_jac);
   if (n_roots_ > 0) CVodeGetNumGEvals(mem_, &s.root_evals);
-  (void)v;
   s.step_attempts = s.steps + s.err_test_fails + s.newton_conv_fails;
   return s;
 }
@@ -259,7 +258,7 @@ KinsolResult kinsol_solve(const Context& ctx, const Residual& F, const std::vect
     KINGetNumFuncEvals(mem, &res.stats.rhs_evals);
     KINGetNumLinFuncEvals(mem, &res.stats.rhs_evals_jac);
     KINGetNumJacEvals(mem, &res.stats.jac_evals);
-    KINGetNumBacktrackOps(mem, &res.stats.err_test_fails);  // backtracks reported in this slot
+    KINGetNumBacktrackOps(mem, &res.stats.backtracks);
     KINGetFuncNorm(mem, &res.fnorm);
     res.stats.steps = res.stats.newton_iters;
     res.u = u.values();

@@ -29,6 +29,7 @@ struct SolverStats {
   long jac_evals = 0;          // Jacobian evaluations
   long root_evals = 0;         // root-function evaluations
   long restarts = 0;           // CVodeReInit calls (e.g. across a located kink)
+  long backtracks = 0;         // KINSOL line-search backtracks
   double wall_s = 0.0;         // wall time inside the solver calls
   [[nodiscard]] long total_rhs() const { return rhs_evals + rhs_evals_jac; }
   SolverStats& operator+=(const SolverStats& o);
@@ -136,7 +137,7 @@ struct KinsolResult {
   int flag = -99;  // KINSOL flag: 0 KIN_SUCCESS, 1 KIN_INITIAL_GUESS_OK, 2 KIN_STEP_LT_STPTOL
   std::vector<double> u;
   double fnorm = 0.0;  // scaled residual norm at exit
-  SolverStats stats;   // newton_iters, rhs_evals (= F evals), rhs_evals_jac, jac_evals
+  SolverStats stats;   // newton_iters, rhs_evals (= F evals), rhs_evals_jac, jac_evals, backtracks
   [[nodiscard]] bool ok() const { return flag >= 0; }
   [[nodiscard]] std::string flag_name() const;
 };
