@@ -49,8 +49,8 @@ void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
     vsum += vol_[i];
     msum += p.mass[i];
     const double q = vol_[i] * inv_vc;
-    stencil(g, kCellCentre, x_[i], kern).scatter(g, phi_c_, q);
-    for (int d = 0; d < 3; ++d) stencil(g, d, x_[i], kern).scatter(g, phi_f[u(d)], q);
+    stencil(g, kCellCentre, x_[i], kern).scatter(phi_c_, q);
+    for (int d = 0; d < 3; ++d) stencil(g, d, x_[i], kern).scatter(phi_f[u(d)], q);
   }
   particle_volume_ = vsum;
   for (std::size_t c = 0; c < n; ++c) fields_.eps_cell[c] = 1.0 - phi_c_[c];
@@ -66,13 +66,13 @@ void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
     std::fill(S[u(d)].begin(), S[u(d)].end(), 0.0);
   }
   for (std::size_t i = 0; i < np; ++i) {
-    const double eps = 1.0 - stencil(g, kCellCentre, x_[i], kern).gather(g, phi_c_);
+    const double eps = 1.0 - stencil(g, kCellCentre, x_[i], kern).gather(phi_c_);
     std::array<Stencil3D, 3> sf{};
     Vec3d uo{};
     double slip2 = 0.0;
     for (int d = 0; d < 3; ++d) {
       sf[u(d)] = stencil(g, d, x_[i], kern);
-      uo[u(d)] = sf[u(d)].gather(g, ug[u(d)]);
+      uo[u(d)] = sf[u(d)].gather(ug[u(d)]);
       const double w = uo[u(d)] - v_[i][u(d)];
       slip2 += w * w;
     }
@@ -87,8 +87,8 @@ void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
     eps_p_[i] = eps;
     u_old_[i] = uo;
     for (int d = 0; d < 3; ++d) {
-      sf[u(d)].scatter(g, K[u(d)], gam * inv_vc);
-      sf[u(d)].scatter(g, S[u(d)], gam * (v_[i][u(d)] - uo[u(d)]) * inv_vc);
+      sf[u(d)].scatter(K[u(d)], gam * inv_vc);
+      sf[u(d)].scatter(S[u(d)], gam * (v_[i][u(d)] - uo[u(d)]) * inv_vc);
     }
   }
   for (int d = 0; d < 3; ++d)
@@ -115,8 +115,8 @@ void TwoWayCoupling::particle_forces(const GasSolver& gas, std::span<Vec3d> forc
     Vec3d f{};
     for (int d = 0; d < 3; ++d) {
       const Stencil3D s = stencil(g, d, x_[i], params_.kernel);
-      const double grad_p = s.gather(g, gp[u(d)]) + rho_bar * gv[u(d)];  // grad p_g, §2.2
-      const double ugi = s.gather(g, ug[u(d)]);
+      const double grad_p = s.gather(gp[u(d)]) + rho_bar * gv[u(d)];  // grad p_g, §2.2
+      const double ugi = s.gather(ug[u(d)]);
       f[u(d)] = -vol_[i] * grad_p + gamma_[i] * (ugi - v_[i][u(d)]);   // f_{g->p} = -V_p grad p_g + f_d
     }
     force[i] = f;
@@ -132,12 +132,12 @@ GasStepStats TwoWayCoupling::step(const ParticleView& p, GasSolver& gas, double 
 
 Vec3d TwoWayCoupling::gas_velocity_at(const GasSolver& gas, const Vec3d& x) const {
   Vec3d r{};
-  for (int d = 0; d < 3; ++d) r[u(d)] = stencil(grid_, d, x, params_.kernel).gather(grid_, gas.velocity()[u(d)]);
+  for (int d = 0; d < 3; ++d) r[u(d)] = stencil(grid_, d, x, params_.kernel).gather(gas.velocity()[u(d)]);
   return r;
 }
 
 double TwoWayCoupling::void_fraction_at(const Vec3d& x) const {
-  return 1.0 - stencil(grid_, kCellCentre, x, params_.kernel).gather(grid_, phi_c_);
+  return 1.0 - stencil(grid_, kCellCentre, x, params_.kernel).gather(phi_c_);
 }
 
 Vec3d TwoWayCoupling::pressure_gradient_at(const GasSolver& gas, const Vec3d& x) const {
@@ -145,7 +145,7 @@ Vec3d TwoWayCoupling::pressure_gradient_at(const GasSolver& gas, const Vec3d& x)
   for (int d = 0; d < 3; ++d) {
     const Stencil3D s = stencil(grid_, d, x, params_.kernel);
     double acc = 0.0;
-    s.for_each(grid_, [&](std::size_t c, double w) { acc += w * gas.pressure_gradient(d, c); });
+    s.for_each([&](std::size_t c, double w) { acc += w * gas.pressure_gradient(d, c); });
     r[u(d)] = acc + gas.mixture_density() * gas.params().gravity[u(d)];
   }
   return r;

@@ -15,6 +15,7 @@
 // (any position, not only [0, L)) deposits onto the nodes across it.
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
@@ -41,58 +42,73 @@ struct Stencil1D {
 [[nodiscard]] inline Stencil1D stencil_1d(double x, double h, double offset, int n, MappingKernel kernel) noexcept {
   Stencil1D s;
   const double xi = x / h - offset;  // position in node units
-  auto wrap = [n](double i) {
-    const double m = std::fmod(i, static_cast<double>(n));
-    int r = static_cast<int>(m < 0.0 ? m + n : m);
-    return r >= n ? r - n : r;
+  auto wrap = [n](long i) {
+    const long r = i % n;
+    return static_cast<int>(r < 0 ? r + n : r);
   };
   if (kernel == MappingKernel::cic) {
-    const double i0 = std::floor(xi);
-    const double t = xi - i0;  // [0, 1)
+    const double f = std::floor(xi);
+    const double t = xi - f;  // [0, 1)
+    const auto i0 = static_cast<long>(f);
     s.count = 2;
-    s.idx = {wrap(i0), wrap(i0 + 1.0), 0};
+    s.idx = {wrap(i0), wrap(i0 + 1), 0};
     s.w = {1.0 - t, t, 0.0};
   } else {
-    const double i0 = std::floor(xi + 0.5);
-    const double t = xi - i0;  // [-1/2, 1/2)
+    const double f = std::floor(xi + 0.5);
+    const double t = xi - f;  // [-1/2, 1/2)
+    const auto i0 = static_cast<long>(f);
     s.count = 3;
-    s.idx = {wrap(i0 - 1.0), wrap(i0), wrap(i0 + 1.0)};
+    s.idx = {wrap(i0 - 1), wrap(i0), wrap(i0 + 1)};
     s.w = {0.5 * (0.5 - t) * (0.5 - t), 0.75 - t * t, 0.5 * (0.5 + t) * (0.5 + t)};
   }
   return s;
 }
 
-// 3-D weights of one particle for one MAC location.
+// 3-D weights of one particle for one MAC location: the tensor product, flattened to
+// (linear node index, weight) pairs.
 struct Stencil3D {
-  std::array<Stencil1D, 3> dir;
+  std::array<std::uint32_t, 27> node{};
+  std::array<double, 27> w{};
+  int count = 0;
 
-  template <class F>  // f(linear node index, weight)
-  void for_each(const Grid& g, F&& f) const {
-    for (int c = 0; c < dir[2].count; ++c)
-      for (int b = 0; b < dir[1].count; ++b) {
-        const double wbc = dir[1].w[static_cast<std::size_t>(b)] * dir[2].w[static_cast<std::size_t>(c)];
-        for (int a = 0; a < dir[0].count; ++a)
-          f(g.index(dir[0].idx[static_cast<std::size_t>(a)], dir[1].idx[static_cast<std::size_t>(b)], dir[2].idx[static_cast<std::size_t>(c)]),
-            dir[0].w[static_cast<std::size_t>(a)] * wbc);
+  Stencil3D() = default;
+  Stencil3D(const Grid& g, const std::array<Stencil1D, 3>& s) {
+    const std::size_t nx = static_cast<std::size_t>(g.n(0)), nxy = nx * static_cast<std::size_t>(g.n(1));
+    for (int c = 0; c < s[2].count; ++c)
+      for (int b = 0; b < s[1].count; ++b) {
+        const auto cu = static_cast<std::size_t>(c), bu = static_cast<std::size_t>(b);
+        const double wbc = s[1].w[bu] * s[2].w[cu];
+        const std::size_t base = nx * static_cast<std::size_t>(s[1].idx[bu]) + nxy * static_cast<std::size_t>(s[2].idx[cu]);
+        for (int a = 0; a < s[0].count; ++a) {
+          const auto au = static_cast<std::size_t>(a);
+          node[static_cast<std::size_t>(count)] = static_cast<std::uint32_t>(base + static_cast<std::size_t>(s[0].idx[au]));
+          w[static_cast<std::size_t>(count)] = s[0].w[au] * wbc;
+          ++count;
+        }
       }
   }
+
+  template <class F>  // f(linear node index, weight)
+  void for_each(F&& f) const {
+    for (int k = 0; k < count; ++k) f(std::size_t{node[static_cast<std::size_t>(k)]}, w[static_cast<std::size_t>(k)]);
+  }
   // Interpolated value sum_nodes w f[node].
-  [[nodiscard]] double gather(const Grid& g, const std::vector<double>& field) const {
+  [[nodiscard]] double gather(const std::vector<double>& field) const {
     double s = 0.0;
-    for_each(g, [&](std::size_t c, double w) { s += w * field[c]; });
+    for (int k = 0; k < count; ++k) s += w[static_cast<std::size_t>(k)] * field[node[static_cast<std::size_t>(k)]];
     return s;
   }
   // field[node] += w * value.
-  void scatter(const Grid& g, std::vector<double>& field, double value) const {
-    for_each(g, [&](std::size_t c, double w) { field[c] += w * value; });
+  void scatter(std::vector<double>& field, double value) const {
+    for (int k = 0; k < count; ++k) field[node[static_cast<std::size_t>(k)]] += w[static_cast<std::size_t>(k)] * value;
   }
 };
 
 [[nodiscard]] inline Stencil3D stencil(const Grid& g, int location, const Vec3d& x, MappingKernel kernel) noexcept {
-  Stencil3D s;
+  std::array<Stencil1D, 3> s;
   for (int d = 0; d < 3; ++d)
-    s.dir[static_cast<std::size_t>(d)] = stencil_1d(x[static_cast<std::size_t>(d)], g.h(), Grid::node_offset(location, d), g.n(d), kernel);
-  return s;
+    s[static_cast<std::size_t>(d)] = stencil_1d(x[static_cast<std::size_t>(d)], g.h(), Grid::node_offset(location, d), g.n(d), kernel);
+  return Stencil3D(g, s);
 }
 
 }  // namespace cgcm::gas

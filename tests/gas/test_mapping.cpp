@@ -111,8 +111,8 @@ TEST_P(GasMapping, InterpolationIsTransposeOfMapping) {
       const Vec3d x{u(rng), u(rng), u(rng)};
       const double q = u(rng);
       const Stencil3D s = stencil(g, loc, x, GetParam());
-      s.scatter(g, field, q);
-      rhs += q * s.gather(g, f);
+      s.scatter(field, q);
+      rhs += q * s.gather(f);
     }
     for (std::size_t c = 0; c < g.cells(); ++c) lhs += f[c] * field[c];
     EXPECT_NEAR(lhs, rhs, 1e-12 * std::abs(rhs)) << "location " << loc;
@@ -134,9 +134,9 @@ TEST_P(GasMapping, InterpolatesConstantsAndLinearFunctions) {
   std::uniform_real_distribution<double> any(-2.0, 3.0), inner(0.35, 0.85);
   for (int s = 0; s < 100; ++s) {
     const Vec3d xa{any(rng), any(rng), any(rng)};
-    EXPECT_NEAR(stencil(g, kFaceY, xa, GetParam()).gather(g, one), 1.0, 1e-14);
+    EXPECT_NEAR(stencil(g, kFaceY, xa, GetParam()).gather(one), 1.0, 1e-14);
     const Vec3d xi{inner(rng), inner(rng), inner(rng)};
-    EXPECT_NEAR(stencil(g, kFaceY, xi, GetParam()).gather(g, lin), 2.0 * xi[0] - 3.0 * xi[1] + 0.5 * xi[2], 1e-13);
+    EXPECT_NEAR(stencil(g, kFaceY, xi, GetParam()).gather(lin), 2.0 * xi[0] - 3.0 * xi[1] + 0.5 * xi[2], 1e-13);
   }
 }
 

@@ -65,6 +65,12 @@ TEST(GasTaylorGreen, DecayRateWithinOnePercent) {
   const double err = (r.rate - r.rate_exact) / r.rate_exact;
   std::printf("TG n=32: decay rate %.6g 1/s, exact %.6g 1/s, error %.3f %%\n", r.rate, r.rate_exact, 100 * err);
   EXPECT_LT(std::abs(err), 0.01);
+  // Hand derivation: sin(kx) is an eigenfunction of the 3-point second difference with
+  // eigenvalue -(2 - 2 cos(kh))/h^2, so the semi-discrete energy decays at
+  // 4 nu (2 - 2 cos(kh))/h^2 = 4 nu k^2 (1 - (kh)^2/12 + ...): -0.321 % at 32 cells.
+  const double h = 7.2e-3 / 32, k = 2.0 * std::numbers::pi / 7.2e-3, nu = test::kMuG / test::kRhoG;
+  const double rate_h = 4.0 * nu * (2.0 - 2.0 * std::cos(k * h)) / (h * h);
+  EXPECT_NEAR(r.rate, rate_h, 1e-4 * rate_h);
   EXPECT_LT(r.max_div, 1e-8 * 0.05 / (7.2e-3 / 32));  // discrete continuity to the solver tolerance
 }
 
