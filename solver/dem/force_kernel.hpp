@@ -13,6 +13,12 @@
 
 namespace cgcm::dem {
 
+// Zero a stored displacement only when it is not already zero: most listed pairs are
+// not touching, and skipping the store saves write traffic on the history array.
+inline void clear_history(Vec3& h) noexcept {
+  if (h.x != 0.0 || h.y != 0.0 || h.z != 0.0) h = {};
+}
+
 // Adds the pair forces (and torques when Rotation) of every listed pair to p.force and
 // p.torque of both partners (ghost partners included: fold them afterwards). Updates the
 // tangential history (one entry per list entry) when Law has one.
@@ -24,7 +30,7 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, std::vector<V
   const std::uint32_t* partner = nl.partner().data();
   const Vec3* x = p.x.data();
   const Vec3* v = p.v.data();
-  const Vec3* w = p.omega.data();
+  [[maybe_unused]] const Vec3* w = p.omega.data();
   const double* rad = p.radius.data();
   const double* mass = p.mass.data();
   const std::uint32_t* mat = p.material.data();
@@ -35,11 +41,7 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, std::vector<V
 
   for (std::size_t i = 0; i < n_own; ++i) {
     const Vec3 xi = x[i];
-    const Vec3 vi = v[i];
     const double ri = rad[i];
-    const double mi = mass[i];
-    const std::uint32_t mati = mat[i];
-    [[maybe_unused]] const Vec3 wi = Rotation ? w[i] : Vec3{};
     Vec3 fi{}, ti{};
     for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
       const std::uint32_t j = partner[k];
@@ -48,7 +50,7 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, std::vector<V
       const double sum = ri + rad[j];
       const double range = Law::range_factor * sum;
       if (r2 >= range * range) {
-        if constexpr (Law::has_history) hist[k] = {};
+        if constexpr (Law::has_history) clear_history(hist[k]);
         continue;
       }
       const double dist = std::sqrt(r2);
@@ -56,10 +58,11 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, std::vector<V
       const double delta = sum - dist;   // overlap (< 0: surface gap)
       Vec3 f{};
       if (delta > 0.0) {
-        const double mj = mass[j];
+        const double mi = mass[i], mj = mass[j];
+        const Vec3 vi = v[i];
         const double r_eff = ri * rad[j] / sum;
         const double m_eff = mi * mj / (mi + mj);
-        const PairConstants& c = materials(mati, mat[j]);
+        const PairConstants& c = materials(mat[i], mat[j]);
         const Vec3 vij = vi - v[j];
         const double vn = dot(vij, n);
         const auto fn = Law::Normal::force(c, delta, r_eff, m_eff, vn);
@@ -68,7 +71,7 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, std::vector<V
           // contact-point arms: |R_i| = r_i - delta/2, |R_j| = r_j - delta/2 (same point)
           const double ai = ri - 0.5 * delta, aj = rad[j] - 0.5 * delta;
           Vec3 vc = vij;
-          if constexpr (Rotation) vc -= cross(ai * wi + aj * w[j], n);
+          if constexpr (Rotation) vc -= cross(ai * w[i] + aj * w[j], n);
           const Vec3 vt = vc - dot(vc, n) * n;
           const Vec3 ft = law.tangential.force(c, n, vt, fn.sqrt_r_delta, m_eff, fn.elastic, fn.total, dt, hist[k]);
           f += ft;
@@ -79,7 +82,7 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, std::vector<V
           }
         }
       } else if constexpr (Law::has_history) {
-        hist[k] = {};
+        clear_history(hist[k]);
       }
       if constexpr (Law::cohesive) f -= law.cohesion.force(-delta, ri, rad[j]) * n;  // eqs. (2.8)/(2.10)
       fi += f;

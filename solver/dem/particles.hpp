@@ -4,6 +4,7 @@
 // halo copies later), refreshed from their owners every step. A ghost carries its
 // owner's id, radius, mass and material; ghost_owner[g - n_owned] is the owner's index
 // and ghost_shift[g - n_owned] the image offset (x_ghost = x_owner + shift).
+#include <algorithm>
 #include <cstdint>
 #include <numbers>
 #include <stdexcept>
@@ -59,6 +60,13 @@ struct Particles {
     external_force.push_back({});
     ++n_owned;
     return n_owned - 1;
+  }
+
+  // Reserve room for n entries (owned + ghosts) in the per-entry arrays.
+  void reserve(std::size_t n) {
+    x.reserve(n); v.reserve(n); omega.reserve(n); force.reserve(n); torque.reserve(n); radius.reserve(n);
+    mass.reserve(n); inv_mass.reserve(n); inv_inertia.reserve(n); id.reserve(n); material.reserve(n);
+    ghost_owner.reserve(n - std::min(n, n_owned)); ghost_shift.reserve(n - std::min(n, n_owned));
   }
 
   // Drop all ghosts (back to the owned entries only).

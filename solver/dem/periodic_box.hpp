@@ -42,6 +42,11 @@ struct PeriodicBox {
                                     " m is below twice the ghost range " + std::to_string(ghost_cut) + " m");
     p.clear_ghosts();
     for (std::size_t i = 0; i < p.n_owned; ++i) p.x[i] = wrap(p.x[i]);
+    {  // ghost count estimate: volume of the shell of thickness ghost_cut around the box
+      double inner = 1.0, outer = 1.0;
+      for (int d = 0; d < 3; ++d) outer *= (length[d] + 2.0 * ghost_cut) / length[d];
+      p.reserve(static_cast<std::size_t>(static_cast<double>(p.n_owned) * (outer - inner) * 1.1) + p.n_owned + 64);
+    }
     for (int d = 0; d < 3; ++d) {
       const std::size_t n_src = p.size();  // owned + ghosts of the previous directions
       Vec3 up{}, down{};

@@ -124,50 +124,52 @@ void System::compute_forces(std::vector<PairForce>* rec) {
   p_.fold_ghost_forces();
 }
 
-void System::kick(double half_dt) {
-  const std::size_t n = p_.n_owned;
-  for (std::size_t i = 0; i < n; ++i) p_.v[i] += (half_dt * p_.inv_mass[i]) * p_.force[i];
-  if (config_.effects.rotation)
-    for (std::size_t i = 0; i < n; ++i) p_.omega[i] += (half_dt * p_.inv_inertia[i]) * p_.torque[i];
-}
-
 void System::refresh_forces() {
   p_.refresh_ghosts();
   compute_forces(nullptr);
 }
 
-void System::step_and_record(std::vector<PairForce>& pairs) {
-  kick(0.5 * dt_);
-  const std::size_t n = p_.n_owned;
-  double max_d2 = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    p_.x[i] += dt_ * p_.v[i];
-    max_d2 = std::max(max_d2, norm2(p_.x[i] - x_at_build_[i]));
-  }
-  if (max_d2 > 0.25 * skin_ * skin_) rebuild();  // displacement > skin/2
-  else p_.refresh_ghosts();
-  compute_forces(&pairs);
-  kick(0.5 * dt_);
-  time_ += dt_;
-  ++steps_;
-  if (config_.check_finite) check_finite();
-}
+void System::step_and_record(std::vector<PairForce>& pairs) { advance(&pairs); }
 
-void System::step() {
-  kick(0.5 * dt_);
+void System::step() { advance(nullptr); }
+
+void System::advance(std::vector<PairForce>* rec) {
   const std::size_t n = p_.n_owned;
+  const double h = 0.5 * dt_;
   double max_d2 = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    p_.x[i] += dt_ * p_.v[i];
-    max_d2 = std::max(max_d2, norm2(p_.x[i] - x_at_build_[i]));
+  Vec3* x = p_.x.data();
+  Vec3* v = p_.v.data();
+  const Vec3* f = p_.force.data();
+  const double* inv_m = p_.inv_mass.data();
+  const Vec3* x0 = x_at_build_.data();
+  for (std::size_t i = 0; i < n; ++i) {  // half kick + drift
+    v[i] += (h * inv_m[i]) * f[i];
+    x[i] += dt_ * v[i];
+    max_d2 = std::max(max_d2, norm2(x[i] - x0[i]));
   }
-  if (max_d2 > 0.25 * skin_ * skin_) rebuild();
+  if (config_.effects.rotation)
+    for (std::size_t i = 0; i < n; ++i) p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
+  if (max_d2 > 0.25 * skin_ * skin_) rebuild();  // some particle moved more than skin/2
   else p_.refresh_ghosts();
-  compute_forces(nullptr);
-  kick(0.5 * dt_);
+  compute_forces(rec);
+  // second half kick; the sum of all updated values is non-finite iff one of them is
+  x = p_.x.data();
+  v = p_.v.data();
+  f = p_.force.data();
+  inv_m = p_.inv_mass.data();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] += (h * inv_m[i]) * f[i];
+    sum += (v[i].x + v[i].y + v[i].z) + (x[i].x + x[i].y + x[i].z);
+  }
+  if (config_.effects.rotation)
+    for (std::size_t i = 0; i < n; ++i) {
+      p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
+      sum += p_.omega[i].x + p_.omega[i].y + p_.omega[i].z;
+    }
   time_ += dt_;
   ++steps_;
-  if (config_.check_finite) check_finite();
+  if (config_.check_finite && !std::isfinite(sum)) check_finite();
 }
 
 void System::check_finite() const {

@@ -39,8 +39,8 @@ struct SystemConfig {
   double max_impact_speed = 1.0;  // [m/s] for the Hertz contact time
   double safety = 0.5;            // recommended dt = safety * limit
   bool i_know = false;            // allow an explicit dt above the stability limit
-  double skin_fraction = 0.1;     // Verlet skin = skin_fraction * largest diameter
-  bool check_finite = true;       // throw on a non-finite position or velocity
+  double skin_fraction = 0.3;     // Verlet skin = skin_fraction * largest diameter (0.3: see README)
+  bool check_finite = true;       // throw on a non-finite position, velocity or angular velocity
 };
 
 class System {
@@ -88,7 +88,7 @@ class System {
 
   void rebuild();
   void compute_forces(std::vector<PairForce>* rec);
-  void kick(double half_dt);
+  void advance(std::vector<PairForce>* rec);
   void check_finite() const;
 
   SystemConfig config_;

@@ -102,6 +102,7 @@ TEST(BinaryCollision, ElasticRepeatedCollisionsConserveEnergy) {
   const double r = 0.5 * d, v = 0.5;
   SystemConfig c;
   c.box.length = {2.5 * d, 2.5 * d, 2.5 * d};
+  c.skin_fraction = 0.1;  // the box must be at least 2 (d + skin) long
   c.materials = {Material{youngs, nu, 1.0, 0.0, rho}};
   c.effects = {false, false, CohesionModel::none};
   c.dt = hertz_time(v) / 1000.0;  // velocity-Verlet error per Hertz impact: ~5e-6 at t_c/100, ~3e-8 at t_c/1000
