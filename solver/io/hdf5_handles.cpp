@@ -1,5 +1,6 @@
 #include "solver/io/hdf5_handles.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <system_error>
 
@@ -130,6 +131,9 @@ Node create_file(const fs::path& file) {
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   // strong close: closing the file closes every object still open in it
   if (!fapl.valid() || H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0) fail(file, "", "cannot set up file access");
+  // HDF5 1.8 object format: checksummed metadata (corruption is detected, not parsed),
+  // readable by every HDF5 >= 1.8 (h5py, ParaView, MATLAB, ...)
+  if (H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110) < 0) fail(file, "", "cannot set up file access");
   const hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
   if (f < 0) fail(file, "", "cannot create HDF5 file");
   return make_node(f, H5Fclose, file, "/");
@@ -184,7 +188,22 @@ void write_dataset(const Node& parent, std::string_view name, std::span<const T>
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
   if (!space.valid()) fail(parent.file, obj, "cannot create dataspace");
   const std::string n(name);
-  Handle ds(H5Dcreate2(parent.id(), n.c_str(), Traits<T>::file(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  // Chunked with a Fletcher-32 checksum on the data (a flipped bit in a checkpoint is an
+  // error, not a silently different restart); chunks of at most ~1 MiB. Empty datasets
+  // (no contacts) stay contiguous: a chunk cannot be larger than a fixed extent.
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (!dcpl.valid()) fail(parent.file, obj, "cannot create dataset properties");
+  if (count > 0) {
+    std::vector<hsize_t> chunk = dims;
+    hsize_t row = 1;
+    for (std::size_t k = 1; k < dims.size(); ++k) row *= dims[k];
+    const hsize_t rows = std::max<hsize_t>(1, (hsize_t{1} << 20) / (sizeof(T) * row));
+    if (!chunk.empty()) chunk[0] = std::min(dims[0], rows);
+    if (!chunk.empty() && (H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
+                           H5Pset_fletcher32(dcpl.get()) < 0))
+      fail(parent.file, obj, "cannot set chunking/checksum");
+  }
+  Handle ds(H5Dcreate2(parent.id(), n.c_str(), Traits<T>::file(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
             H5Dclose);
   if (!ds.valid()) fail(parent.file, obj, "cannot create dataset");
   if (count > 0 && H5Dwrite(ds.get(), Traits<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)

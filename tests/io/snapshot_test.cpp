@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <numeric>
 
 #include "solver/io/error.hpp"
@@ -91,6 +92,7 @@ void expect_io_error(F&& f, std::initializer_list<std::string> fragments) {
     ADD_FAILURE() << "no IoError thrown";
   } catch (const IoError& e) {
     const std::string what = e.what();
+    std::cout << "  IoError: " << what << '\n';  // the message a user sees
     for (const std::string& frag : fragments) EXPECT_NE(what.find(frag), std::string::npos) << what;
   }
 }
@@ -167,6 +169,36 @@ TEST(Snapshot, TruncatedFileGivesAClearError) {
   fs::copy_file(file, tiny);
   fs::resize_file(tiny, 100);  // inside the superblock
   expect_io_error([&] { (void)read_snapshot(tiny); }, {"tiny.h5"});
+}
+
+// Flipped bytes anywhere in the file: either an IoError naming the file, or (when the
+// bytes are unused space) data identical to what was written; never a crash and never
+// silently different data (metadata and data are checksummed).
+TEST(Snapshot, CorruptBytesGiveAClearErrorNotWrongData) {
+  const fs::path dir = testing::scratch_dir();
+  const fs::path file = dir / "s.h5";
+  const Snapshot snap = sample_snapshot();
+  write_snapshot(file, snap);
+  const auto size = static_cast<std::size_t>(fs::file_size(file));
+  std::string bytes(size, '\0');
+  std::ifstream(file, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(size));
+  int detected = 0, tried = 0;
+  for (std::size_t at = 0; at + 64 <= size; at += size / 97 + 1) {
+    std::string bad = bytes;
+    for (std::size_t k = 0; k < 64; ++k) bad[at + k] = static_cast<char>(bad[at + k] ^ 0x5a);
+    const fs::path cut = dir / "corrupt.h5";
+    std::ofstream(cut, std::ios::binary | std::ios::trunc) << bad;
+    ++tried;
+    try {
+      const Snapshot back = read_snapshot(cut);
+      SCOPED_TRACE("undetected flip of bytes " + std::to_string(at) + " .. " + std::to_string(at + 64));
+      expect_same(snap, back);
+    } catch (const IoError& e) {
+      ++detected;
+      EXPECT_NE(std::string(e.what()).find("corrupt.h5"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_GT(detected, tried * 9 / 10);  // almost all of the file is checksummed
 }
 
 // Edit a written file through the raw HDF5 API.
