@@ -9,6 +9,7 @@ add_library(cgcm_io STATIC
   hdf5_identity.cpp
   pvd_index.cpp
   run_info.cpp
+  run_output.cpp
   snapshot.cpp
   vtk_series.cpp
   vtk_writers.cpp)
