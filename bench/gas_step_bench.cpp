@@ -3,7 +3,9 @@
 // per particle. Suspension: Table 1 particles (d = 75 um) at <phi> = 0.1, cells of 3 d.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -36,7 +38,23 @@ Suspension random_suspension(const Grid& g, double phi, unsigned seed) {
     s.r.push_back(0.5 * kD);
     s.m.push_back(1500.0 * vp);
   }
-  return s;
+  // cell order, as the DEM keeps its particles (System sorts them at every rebuild)
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  auto cell = [&](std::size_t i) {
+    const auto c = [&](int d) { return static_cast<int>(s.x[i][static_cast<std::size_t>(d)] / g.h()) % g.n(d); };
+    return g.index(c(0), c(1), c(2));
+  };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cell(a) < cell(b); });
+  Suspension t;
+  for (std::size_t i : order) {
+    t.x.push_back(s.x[i]);
+    t.v.push_back(s.v[i]);
+    t.f.push_back({});
+    t.r.push_back(s.r[i]);
+    t.m.push_back(s.m[i]);
+  }
+  return t;
 }
 
 GasParams params() {

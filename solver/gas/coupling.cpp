@@ -49,8 +49,9 @@ void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
     vsum += vol_[i];
     msum += p.mass[i];
     const double q = vol_[i] * inv_vc;
-    stencil(g, kCellCentre, x_[i], kern).scatter(phi_c_, q);
-    for (int d = 0; d < 3; ++d) stencil(g, d, x_[i], kern).scatter(phi_f[u(d)], q);
+    const std::array<Stencil3D, 4> st = stencils_all(g, x_[i], kern);
+    st[kCellCentre].scatter(phi_c_, q);
+    for (int d = 0; d < 3; ++d) st[u(d)].scatter(phi_f[u(d)], q);
   }
   particle_volume_ = vsum;
   for (std::size_t c = 0; c < n; ++c) fields_.eps_cell[c] = 1.0 - phi_c_[c];
@@ -66,12 +67,11 @@ void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
     std::fill(S[u(d)].begin(), S[u(d)].end(), 0.0);
   }
   for (std::size_t i = 0; i < np; ++i) {
-    const double eps = 1.0 - stencil(g, kCellCentre, x_[i], kern).gather(phi_c_);
-    std::array<Stencil3D, 3> sf{};
+    const std::array<Stencil3D, 4> sf = stencils_all(g, x_[i], kern);
+    const double eps = 1.0 - sf[kCellCentre].gather(phi_c_);
     Vec3d uo{};
     double slip2 = 0.0;
     for (int d = 0; d < 3; ++d) {
-      sf[u(d)] = stencil(g, d, x_[i], kern);
       uo[u(d)] = sf[u(d)].gather(ug[u(d)]);
       const double w = uo[u(d)] - v_[i][u(d)];
       slip2 += w * w;
@@ -113,8 +113,9 @@ void TwoWayCoupling::particle_forces(const GasSolver& gas, std::span<Vec3d> forc
   const double rho_bar = gas.mixture_density();
   for (std::size_t i = 0; i < np; ++i) {
     Vec3d f{};
+    const std::array<Stencil3D, 4> st = stencils_all(g, x_[i], params_.kernel);
     for (int d = 0; d < 3; ++d) {
-      const Stencil3D s = stencil(g, d, x_[i], params_.kernel);
+      const Stencil3D& s = st[u(d)];
       const double grad_p = s.gather(gp[u(d)]) + rho_bar * gv[u(d)];  // grad p_g, §2.2
       const double ugi = s.gather(ug[u(d)]);
       f[u(d)] = -vol_[i] * grad_p + gamma_[i] * (ugi - v_[i][u(d)]);   // f_{g->p} = -V_p grad p_g + f_d

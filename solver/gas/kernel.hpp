@@ -42,23 +42,25 @@ struct Stencil1D {
 [[nodiscard]] inline Stencil1D stencil_1d(double x, double h, double offset, int n, MappingKernel kernel) noexcept {
   Stencil1D s;
   const double xi = x / h - offset;  // position in node units
-  auto wrap = [n](long i) {
-    const long r = i % n;
+  // one integer modulo per call; the neighbours wrap by +-n
+  auto base = [n](double f) {
+    const long r = static_cast<long>(f) % n;
     return static_cast<int>(r < 0 ? r + n : r);
   };
+  auto up = [n](int i) { return i + 1 == n ? 0 : i + 1; };
   if (kernel == MappingKernel::cic) {
     const double f = std::floor(xi);
     const double t = xi - f;  // [0, 1)
-    const auto i0 = static_cast<long>(f);
+    const int i0 = base(f);
     s.count = 2;
-    s.idx = {wrap(i0), wrap(i0 + 1), 0};
+    s.idx = {i0, up(i0), 0};
     s.w = {1.0 - t, t, 0.0};
   } else {
     const double f = std::floor(xi + 0.5);
     const double t = xi - f;  // [-1/2, 1/2)
-    const auto i0 = static_cast<long>(f);
+    const int i0 = base(f);
     s.count = 3;
-    s.idx = {wrap(i0 - 1), wrap(i0), wrap(i0 + 1)};
+    s.idx = {i0 == 0 ? n - 1 : i0 - 1, i0, up(i0)};
     s.w = {0.5 * (0.5 - t) * (0.5 - t), 0.75 - t * t, 0.5 * (0.5 + t) * (0.5 + t)};
   }
   return s;
@@ -109,6 +111,19 @@ struct Stencil3D {
   for (int d = 0; d < 3; ++d)
     s[static_cast<std::size_t>(d)] = stencil_1d(x[static_cast<std::size_t>(d)], g.h(), Grid::node_offset(location, d), g.n(d), kernel);
   return Stencil3D(g, s);
+}
+
+// The stencils of all four MAC locations (faces x, y, z, cell centre) of one particle, from
+// the two distinct 1-D stencils (node offsets 0 and 1/2) per direction.
+[[nodiscard]] inline std::array<Stencil3D, 4> stencils_all(const Grid& g, const Vec3d& x, MappingKernel kernel) noexcept {
+  std::array<Stencil1D, 3> face, centre;
+  for (std::size_t d = 0; d < 3; ++d) {
+    const int n = g.n(static_cast<int>(d));
+    face[d] = stencil_1d(x[d], g.h(), 0.0, n, kernel);
+    centre[d] = stencil_1d(x[d], g.h(), 0.5, n, kernel);
+  }
+  return {Stencil3D(g, {face[0], centre[1], centre[2]}), Stencil3D(g, {centre[0], face[1], centre[2]}),
+          Stencil3D(g, {centre[0], centre[1], face[2]}), Stencil3D(g, centre)};
 }
 
 }  // namespace cgcm::gas

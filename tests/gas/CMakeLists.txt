@@ -5,3 +5,4 @@ cgcm_add_gtest(gas_taylor_green_test LABELS physics SOURCES test_taylor_green.cp
 cgcm_add_gtest(gas_suspension_test LABELS physics SOURCES test_suspension.cpp LIBS cgcm_gas)
 cgcm_add_gtest(gas_settling_test LABELS physics SOURCES test_settling.cpp LIBS cgcm_gas)
 cgcm_add_gtest(gas_dem_coupling_test LABELS physics SOURCES test_dem_coupling.cpp LIBS cgcm_gas_dem)
+cgcm_add_gtest(gas_coupling_interval_slow LABELS slow SOURCES slow_coupling_interval.cpp LIBS cgcm_gas_dem TIMEOUT 1200)

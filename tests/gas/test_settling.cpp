@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "solver/gas/coupling.hpp"
@@ -113,7 +114,8 @@ TEST_P(GasSettling, ReachesTable1TerminalVelocity) {
   EXPECT_NEAR(tau_sim, tau_law, 0.15 * tau_law);
 }
 
-INSTANTIATE_TEST_SUITE_P(Table1, GasSettling, ::testing::Values(SettlingCase{9.81, 0.219}, SettlingCase{2.45, 0.0597}));
+INSTANTIATE_TEST_SUITE_P(Table1, GasSettling, ::testing::Values(SettlingCase{9.81, 0.219}, SettlingCase{2.45, 0.0597}),
+                         [](const auto& p) { return p.param.g > 5.0 ? std::string("g9_81") : std::string("g2_45"); });
 
 }  // namespace
 }  // namespace cgcm::gas

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 #include <numeric>
+#include <string>
 
 #include "solver/gas/coupling.hpp"
 #include "solver/physics/drag.hpp"
@@ -106,7 +107,10 @@ TEST_P(GasHomogeneous, MeanSlipMatchesDragForceBalance) {
 INSTANTIATE_TEST_SUITE_P(Lattices, GasHomogeneous,
                          ::testing::Values(HomogeneousCase{2, 3.0, physics::DragModel::wen_yu},        // phi = 0.155
                                            HomogeneousCase{2, 2.4077, physics::DragModel::wen_yu},     // phi = 0.300
-                                           HomogeneousCase{2, 2.4077, physics::DragModel::beetstra}));
+                                           HomogeneousCase{2, 2.4077, physics::DragModel::beetstra}),
+                         [](const auto& p) {
+                           return std::string(p.param.h_over_d > 2.5 ? "phi0_155_" : "phi0_300_") + std::string(physics::to_string(p.param.law));
+                         });
 
 // Random suspension with random particle velocities and gravity: the total momentum of gas
 // and particles is conserved to round-off (the periodic drive carries exactly the mixture
