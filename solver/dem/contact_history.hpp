@@ -16,8 +16,11 @@ namespace cgcm::dem {
 
 class ContactHistory {
  public:
-  // One displacement per neighbour-list entry (zero = no contact).
+  // One displacement per neighbour-list entry (zero = no contact), and a flag per entry
+  // that is set while the displacement is non-zero (the force loop tests the byte, not
+  // the three doubles, for the many listed pairs that are not touching).
   std::vector<Vec3> values;
+  std::vector<std::uint8_t> active;
 
   // Before a rebuild: move every non-zero entry into the id-keyed store.
   void stash(const Particles& p, const NeighbourList& nl) {
@@ -26,8 +29,8 @@ class ContactHistory {
     const auto& partner = nl.partner();
     for (std::size_t i = 0; i + 1 < first.size(); ++i)
       for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+        if (!active[k]) continue;
         const Vec3& h = values[k];
-        if (h.x == 0.0 && h.y == 0.0 && h.z == 0.0) continue;
         const std::uint32_t a = p.id[i], b = p.id[partner[k]];
         store_.emplace(pair_key(a, b), a < b ? h : -h);
       }
@@ -37,12 +40,16 @@ class ContactHistory {
     const auto& first = nl.first();
     const auto& partner = nl.partner();
     values.assign(nl.n_pairs(), Vec3{});
+    active.assign(nl.n_pairs(), 0);
     if (store_.empty()) return;
     for (std::size_t i = 0; i + 1 < first.size(); ++i)
       for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
         const std::uint32_t a = p.id[i], b = p.id[partner[k]];
         const auto it = store_.find(pair_key(a, b));
-        if (it != store_.end()) values[k] = a < b ? it->second : -it->second;
+        if (it != store_.end()) {
+          values[k] = a < b ? it->second : -it->second;
+          active[k] = 1;
+        }
       }
   }
   // Contacts with a non-zero history (for diagnostics and tests).

@@ -13,17 +13,20 @@
 
 namespace cgcm::dem {
 
-// Zero a stored displacement only when it is not already zero: most listed pairs are
-// not touching, and skipping the store saves write traffic on the history array.
-inline void clear_history(Vec3& h) noexcept {
-  if (h.x != 0.0 || h.y != 0.0 || h.z != 0.0) h = {};
+// End a contact's history: most listed pairs are not touching, so only the flag byte is
+// read for them and the displacement is written only when a contact actually ends.
+inline void clear_history(std::uint8_t& active, Vec3& h) noexcept {
+  if (active) {
+    h = {};
+    active = 0;
+  }
 }
 
 // Adds the pair forces (and torques when Rotation) of every listed pair to p.force and
 // p.torque of both partners (ghost partners included: fold them afterwards). Updates the
 // tangential history (one entry per list entry) when Law has one.
 template <class Law, bool Rotation, bool Record>
-void accumulate_pair_forces(Particles& p, const NeighbourList& nl, std::vector<Vec3>& history,
+void accumulate_pair_forces(Particles& p, const NeighbourList& nl, ContactHistory& history,
                             const MaterialTable& materials, [[maybe_unused]] const Law& law,
                             [[maybe_unused]] double dt, [[maybe_unused]] std::vector<PairForce>* record) {
   const std::uint32_t* first = nl.first().data();
@@ -36,7 +39,8 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, std::vector<V
   const std::uint32_t* mat = p.material.data();
   Vec3* force = p.force.data();
   Vec3* torque = p.torque.data();
-  [[maybe_unused]] Vec3* hist = history.data();
+  [[maybe_unused]] Vec3* hist = history.values.data();
+  [[maybe_unused]] std::uint8_t* active = history.active.data();
   const std::size_t n_own = p.n_owned;
 
   for (std::size_t i = 0; i < n_own; ++i) {
@@ -50,7 +54,7 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, std::vector<V
       const double sum = ri + rad[j];
       const double range = Law::range_factor * sum;
       if (r2 >= range * range) {
-        if constexpr (Law::has_history) clear_history(hist[k]);
+        if constexpr (Law::has_history) clear_history(active[k], hist[k]);
         continue;
       }
       const double dist = std::sqrt(r2);
@@ -74,6 +78,7 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, std::vector<V
           if constexpr (Rotation) vc -= cross(ai * w[i] + aj * w[j], n);
           const Vec3 vt = vc - dot(vc, n) * n;
           const Vec3 ft = law.tangential.force(c, n, vt, fn.sqrt_r_delta, m_eff, fn.elastic, fn.total, dt, hist[k]);
+          active[k] = 1;
           f += ft;
           if constexpr (Rotation) {
             const Vec3 nxft = cross(n, ft);  // T_i = R_i x f_t, R_i = -a_i n; T_j = R_j x (-f_t), R_j = a_j n
@@ -82,7 +87,7 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, std::vector<V
           }
         }
       } else if constexpr (Law::has_history) {
-        clear_history(hist[k]);
+        clear_history(active[k], hist[k]);
       }
       if constexpr (Law::cohesive) f -= law.cohesion.force(-delta, ri, rad[j]) * n;  // eqs. (2.8)/(2.10)
       fi += f;

@@ -89,8 +89,6 @@ void NeighbourList::build(const Particles& p, double range_factor, double skin) 
         }
     first_[i + 1] = static_cast<std::uint32_t>(partner_.size());
   }
-  // partners in memory order: better locality in the force loop
-  for (std::size_t i = 0; i < n_own; ++i) std::sort(partner_.begin() + first_[i], partner_.begin() + first_[i + 1]);
 }
 
 std::vector<std::uint32_t> cell_sort_order(const Particles& p, const PeriodicBox& box, double cell) {

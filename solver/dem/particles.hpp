@@ -123,11 +123,12 @@ struct Particles {
   }
 
  private:
+  // gather through a scratch copy so that `a` keeps its capacity (ghosts follow)
   template <class T>
   static void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
-    std::vector<T> b(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
-    a.swap(b);
+    thread_local std::vector<T> scratch;
+    scratch.assign(a.begin(), a.end());
+    for (std::size_t k = 0; k < order.size(); ++k) a[k] = scratch[order[k]];
   }
   void resize_entries(std::size_t n) {
     x.resize(n); v.resize(n); omega.resize(n); force.resize(n); torque.resize(n); radius.resize(n);

@@ -26,7 +26,7 @@ void System::kernel(System& s, std::vector<PairForce>* rec) {
   if constexpr (Law::has_history) law.tangential.params = s.config_.tangential;
   if constexpr (std::is_same_v<typename Law::Cohesion, PlainVdw>) law.cohesion.params = s.config_.plain_vdw;
   if constexpr (std::is_same_v<typename Law::Cohesion, ModifiedVdw>) law.cohesion.params = s.config_.modified_vdw;
-  accumulate_pair_forces<Law, Rotation, Record>(s.p_, s.nl_, s.history_.values, s.materials_, law, s.dt_, rec);
+  accumulate_pair_forces<Law, Rotation, Record>(s.p_, s.nl_, s.history_, s.materials_, law, s.dt_, rec);
 }
 
 template <bool Record>
