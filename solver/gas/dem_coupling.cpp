@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace cgcm::gas {
 
@@ -48,6 +49,10 @@ GasStepStats DemGasCoupling::step() {
   const auto t1 = Clock::now();
   const GasStepStats st = gas_->step(gas_dt(), &coupling_->fields());
   const auto t2 = Clock::now();
+  const double cfl = gas_->cfl(gas_dt()).convective;
+  if (!(cfl <= max_cfl_))
+    throw std::runtime_error("DemGasCoupling: gas CFL " + std::to_string(cfl) + " exceeds " + std::to_string(max_cfl_) +
+                             " at t = " + std::to_string(gas_->time()) + " s; use fewer DEM steps per gas step");
   f_.resize(pv.size());
   coupling_->particle_forces(*gas_, f_);
   dem::Particles& p = dem_->particles();

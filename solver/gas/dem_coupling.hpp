@@ -32,15 +32,27 @@ struct CouplingCost {
   std::size_t gas_steps = 0;
 };
 
+// Default coupling interval, from tests/gas/slow_coupling_interval.cpp (README table): from
+// 5 to 100 DEM steps per gas step the mean slip changes by < 0.02 % and T by 1.3 % at 50,
+// 2.2 % at 100, while the gas + coupling share of the wall time falls from 93 % to 60 % (50)
+// and 42 % (100). 50 keeps T within ~1 % and the gas CFL small (dt_gas = 3.8e-5 s with the
+// DEM's default soft Young's modulus).
+inline constexpr int kDefaultDemStepsPerGasStep = 50;
+
 class DemGasCoupling {
  public:
   // dem_steps_per_gas_step >= 1 (the coupling interval). Maps the initial particle state
   // into the gas (eps without a continuity source). Throws std::invalid_argument when the
   // box, grid or gravity of the two sides disagree.
-  DemGasCoupling(dem::System& dem, GasSolver& gas, TwoWayCoupling& coupling, int dem_steps_per_gas_step);
+  DemGasCoupling(dem::System& dem, GasSolver& gas, TwoWayCoupling& coupling,
+                 int dem_steps_per_gas_step = kDefaultDemStepsPerGasStep);
 
-  // One coupling interval (steps 1-4 above).
+  // One coupling interval (steps 1-4 above). Throws std::runtime_error when the gas's
+  // convective CFL number |u| dt_gas / h exceeds max_cfl() after the gas step (the explicit
+  // convection would go unstable): shorten the coupling interval.
   GasStepStats step();
+  void set_max_cfl(double c) noexcept { max_cfl_ = c; }
+  [[nodiscard]] double max_cfl() const noexcept { return max_cfl_; }
   void run(std::size_t n_intervals) { for (std::size_t s = 0; s < n_intervals; ++s) step(); }
 
   [[nodiscard]] double gas_dt() const noexcept { return dem_->dt() * n_sub_; }
@@ -56,6 +68,7 @@ class DemGasCoupling {
   GasSolver* gas_;
   TwoWayCoupling* coupling_;
   int n_sub_;
+  double max_cfl_ = 1.0;
   std::vector<Vec3d> x_, v_, f_;
   std::vector<double> r_, m_;
   CouplingCost cost_;

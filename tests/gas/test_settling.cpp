@@ -117,5 +117,63 @@ TEST_P(GasSettling, ReachesTable1TerminalVelocity) {
 INSTANTIATE_TEST_SUITE_P(Table1, GasSettling, ::testing::Values(SettlingCase{9.81, 0.219}, SettlingCase{2.45, 0.0597}),
                          [](const auto& p) { return p.param.g > 5.0 ? std::string("g9_81") : std::string("g2_45"); });
 
+// Per cell, the gas's drag density equals minus the mapped particle drags, -sum_i W f_d,i / V_c
+// (paper: Phi_d = -sum_cell f_{g->p} / V_c), at steady state: the two differ only by
+// W gamma (u^{n+1} - u^n)(x_p) / V_c - K (u^{n+1} - u^n) (coupling.hpp).
+//  * a fixed random bed of 500 particles (gas relaxation time rho_g V / (N gamma) ~ 1 ms): the
+//    gas reaches a true steady state, the difference -> 0;
+//  * settling particle: steady only in the particle's frame; the gas at a fixed face changes per
+//    step by ~ (v_p dt / h) u', u' ~ 0.1 w the self-induced velocity, so the bound is 0.1 v_p dt / h.
+double drag_density_mismatch(bool hold_particle, double& bound) {
+  const Grid g(8, 8, 8, 3 * kD);
+  GasParams prm;
+  prm.gravity = {0.0, 0.0, -9.81};
+  prm.pressure.rtol = 1e-12;
+  GasSolver gas(g, prm);
+  TwoWayCoupling cp(g, CouplingParams{});
+  test::Cloud c;
+  if (hold_particle) c = test::random_cloud(500, {g.length(0), g.length(1), g.length(2)}, 0.0, 99);
+  else c.add({0.37 * g.length(0), 0.52 * g.length(1), 0.61 * g.length(2)}, {});
+  cp.initialize(c.view(), gas);
+  const double dt = 1e-4, vp = std::numbers::pi * kD * kD * kD / 6.0;
+  double rel = 0.0;
+  // settling: 7.7 tau_St; fixed bed: 40 ms = 30 drag relaxation times of the gas
+  const int steps = hold_particle ? 400 : 2000;
+  for (int s = 0; s < steps; ++s) {
+    cp.step(c.view(), gas, dt, c.f);
+    if (s == steps - 1) {
+      // particle drag f_d = f_{g->p} + V_p grad p_g at the mapping position
+      double worst = 0.0, scale = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        const auto du = static_cast<std::size_t>(d);
+        std::vector<double> mapped(g.cells(), 0.0);
+        for (std::size_t i = 0; i < c.size(); ++i) {
+          const Vec3d gp = cp.pressure_gradient_at(gas, c.x[i]);
+          stencil(g, d, c.x[i], MappingKernel::tsc).scatter(mapped, -(c.f[i][du] + vp * gp[du]) / g.cell_volume());
+        }
+        for (std::size_t q = 0; q < g.cells(); ++q) {
+          const double gas_side = cp.fields().drag_source[du][q] - cp.fields().drag_coefficient[du][q] * gas.velocity()[du][q];
+          worst = std::max(worst, std::abs(gas_side - mapped[q]));
+          scale = std::max(scale, std::abs(mapped[q]));
+        }
+      }
+      rel = worst / scale;
+      bound = hold_particle ? 1e-8 : 0.1 * std::abs(c.v[0][2]) * dt / g.h();
+    }
+    if (!hold_particle) c.advance(dt, prm.gravity);
+  }
+  return rel;
+}
+
+TEST(GasSettlingExchange, GasDragDensityIsMinusMappedParticleDragAtSteadyState) {
+  for (bool hold : {true, false}) {
+    double bound = 0.0;
+    const double rel = drag_density_mismatch(hold, bound);
+    std::printf("%s: max per-face |gas drag density + sum W f_d / V_c| = %.2e of max |Phi_d| (bound %.1e)\n",
+                hold ? "fixed random bed" : "settling particle", rel, bound);
+    EXPECT_LT(rel, bound);
+  }
+}
+
 }  // namespace
 }  // namespace cgcm::gas
