@@ -87,8 +87,13 @@ void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
     eps_p_[i] = eps;
     u_old_[i] = uo;
     for (int d = 0; d < 3; ++d) {
-      sf[u(d)].scatter(K[u(d)], gam * inv_vc);
-      sf[u(d)].scatter(S[u(d)], gam * (v_[i][u(d)] - uo[u(d)]) * inv_vc);
+      const double k = gam * inv_vc, sd = gam * (v_[i][u(d)] - uo[u(d)]) * inv_vc;
+      auto& kd = K[u(d)];
+      auto& s_d = S[u(d)];
+      sf[u(d)].for_each([&](std::size_t c, double w) {
+        kd[c] += w * k;
+        s_d[c] += w * sd;
+      });
     }
   }
   for (int d = 0; d < 3; ++d)

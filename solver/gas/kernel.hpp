@@ -44,7 +44,9 @@ struct Stencil1D {
   const double xi = x / h - offset;  // position in node units
   // one integer modulo per call; the neighbours wrap by +-n
   auto base = [n](double f) {
-    const long r = static_cast<long>(f) % n;
+    const auto i = static_cast<long>(f);
+    if (i >= 0 && i < n) return static_cast<int>(i);  // inside the box: no division
+    const long r = i % n;
     return static_cast<int>(r < 0 ? r + n : r);
   };
   auto up = [n](int i) { return i + 1 == n ? 0 : i + 1; };
@@ -66,43 +68,43 @@ struct Stencil1D {
   return s;
 }
 
-// 3-D weights of one particle for one MAC location: the tensor product, flattened to
-// (linear node index, weight) pairs.
+// 3-D weights of one particle for one MAC location: the tensor product of three 1-D
+// stencils, applied by loops unrolled for the kernel's node count (2 or 3 per direction).
 struct Stencil3D {
-  std::array<std::uint32_t, 27> node{};
-  std::array<double, 27> w{};
-  int count = 0;
+  std::array<Stencil1D, 3> dir{};
+  std::size_t nx = 0, nxy = 0;
 
   Stencil3D() = default;
-  Stencil3D(const Grid& g, const std::array<Stencil1D, 3>& s) {
-    const std::size_t nx = static_cast<std::size_t>(g.n(0)), nxy = nx * static_cast<std::size_t>(g.n(1));
-    for (int c = 0; c < s[2].count; ++c)
-      for (int b = 0; b < s[1].count; ++b) {
-        const auto cu = static_cast<std::size_t>(c), bu = static_cast<std::size_t>(b);
-        const double wbc = s[1].w[bu] * s[2].w[cu];
-        const std::size_t base = nx * static_cast<std::size_t>(s[1].idx[bu]) + nxy * static_cast<std::size_t>(s[2].idx[cu]);
-        for (int a = 0; a < s[0].count; ++a) {
-          const auto au = static_cast<std::size_t>(a);
-          node[static_cast<std::size_t>(count)] = static_cast<std::uint32_t>(base + static_cast<std::size_t>(s[0].idx[au]));
-          w[static_cast<std::size_t>(count)] = s[0].w[au] * wbc;
-          ++count;
-        }
-      }
-  }
+  Stencil3D(const Grid& g, const std::array<Stencil1D, 3>& s)
+      : dir(s), nx(static_cast<std::size_t>(g.n(0))), nxy(static_cast<std::size_t>(g.n(0)) * static_cast<std::size_t>(g.n(1))) {}
 
   template <class F>  // f(linear node index, weight)
   void for_each(F&& f) const {
-    for (int k = 0; k < count; ++k) f(std::size_t{node[static_cast<std::size_t>(k)]}, w[static_cast<std::size_t>(k)]);
+    if (dir[0].count == 3) apply<3>(f);
+    else apply<2>(f);
   }
   // Interpolated value sum_nodes w f[node].
   [[nodiscard]] double gather(const std::vector<double>& field) const {
     double s = 0.0;
-    for (int k = 0; k < count; ++k) s += w[static_cast<std::size_t>(k)] * field[node[static_cast<std::size_t>(k)]];
+    for_each([&](std::size_t c, double w) { s += w * field[c]; });
     return s;
   }
   // field[node] += w * value.
   void scatter(std::vector<double>& field, double value) const {
-    for (int k = 0; k < count; ++k) field[node[static_cast<std::size_t>(k)]] += w[static_cast<std::size_t>(k)] * value;
+    for_each([&](std::size_t c, double w) { field[c] += w * value; });
+  }
+
+ private:
+  template <int N, class F>
+  void apply(F& f) const {
+    for (std::size_t c = 0; c < N; ++c) {
+      const std::size_t zc = nxy * static_cast<std::size_t>(dir[2].idx[c]);
+      for (std::size_t b = 0; b < N; ++b) {
+        const double wbc = dir[1].w[b] * dir[2].w[c];
+        const std::size_t base = zc + nx * static_cast<std::size_t>(dir[1].idx[b]);
+        for (std::size_t a = 0; a < N; ++a) f(base + static_cast<std::size_t>(dir[0].idx[a]), dir[0].w[a] * wbc);
+      }
+    }
   }
 };
 
