@@ -1,5 +1,8 @@
 #include "solver/io/checkpoint.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/error.hpp"
 #include "solver/io/hdf5_handles.hpp"
@@ -52,6 +55,18 @@ Checkpoint make_checkpoint(const dem::System& system, RunInfo run) {
         c.history_displacement.push_back(a < b ? h : -h);
       }
   return c;
+}
+
+dem::Particles particles_with_ghosts(const Checkpoint& c) {
+  dem::Particles p = c.particles;
+  p.clear_ghosts();
+  for (std::size_t g = 0; g < c.ghost_owner.size(); ++g) {
+    if (c.ghost_owner[g] >= p.n_owned)
+      throw std::out_of_range("particles_with_ghosts: ghost " + std::to_string(g) + " has owner " +
+                              std::to_string(c.ghost_owner[g]) + " past the owned particles");
+    p.add_ghost(c.ghost_owner[g], c.ghost_shift[g]);
+  }
+  return p;
 }
 
 fs::path checkpoint_path(const fs::path& dir) { return dir / "checkpoint.h5"; }

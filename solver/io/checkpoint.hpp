@@ -43,6 +43,11 @@ struct Checkpoint {
   std::vector<dem::Vec3> x_at_build;
 };
 
+// The particles with their ghost entries re-created (add_ghost(owner, shift), the
+// DEM's own formula): every entry, owned and ghost, equals the System's bit for bit at
+// the time of the checkpoint. For a DEM restore hook (README, "Bit-exact restart").
+[[nodiscard]] dem::Particles particles_with_ghosts(const Checkpoint& checkpoint);
+
 [[nodiscard]] Checkpoint make_checkpoint(const dem::System& system, RunInfo run);
 
 // DIR/checkpoint.h5 (one per run, replaced atomically: the previous one stays valid

@@ -68,6 +68,7 @@ void configure(vtkXMLWriter* w) {
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
   w->SetCompressorTypeToZLib();
+  w->SetCompressionLevel(1);  // doubles compress little: level 5 (the default) costs ~2x the time for a few %
   w->SetHeaderTypeToUInt64();
 }
 

@@ -88,6 +88,41 @@ TEST(Checkpoint, RoundTripOfEveryArrayIsBitwise) {
   EXPECT_NO_THROW(dem::System(testing::sample_config(), r.particles));
 }
 
+TEST(Checkpoint, GhostEntriesAreRecreatedBitForBit) {
+  const fs::path dir = testing::scratch_dir();
+  std::vector<dem::PairForce> pairs;
+  const dem::System s = testing::sample_system(pairs, 60);
+  write_checkpoint(dir / "c.h5", make_checkpoint(s, {"run-A", "", ""}));
+  const dem::Particles q = particles_with_ghosts(read_checkpoint(dir / "c.h5"));
+  const dem::Particles& p = s.particles();
+  ASSERT_EQ(q.size(), p.size());
+  EXPECT_EQ(q.n_owned, p.n_owned);
+  EXPECT_TRUE(bitwise_equal(q.x, p.x));  // ghost positions included
+  // ghost v and omega are dead state at the end of a step in System (refreshed after the
+  // drift of the next step, before any use; they still hold the mid-step values): compare
+  // the owned entries, and the ghosts against their owners
+  const auto owned = [&](const std::vector<dem::Vec3>& a) {
+    return std::vector<dem::Vec3>(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(p.n_owned));
+  };
+  EXPECT_TRUE(bitwise_equal(owned(q.v), owned(p.v)));
+  EXPECT_TRUE(bitwise_equal(owned(q.omega), owned(p.omega)));
+  for (std::size_t g = 0; g < q.n_ghost(); ++g) {
+    EXPECT_EQ(q.v[q.n_owned + g].x, p.v[p.ghost_owner[g]].x);
+    EXPECT_EQ(q.omega[q.n_owned + g].z, p.omega[p.ghost_owner[g]].z);
+  }
+  EXPECT_TRUE(bitwise_equal(q.force, p.force));
+  EXPECT_TRUE(bitwise_equal(q.torque, p.torque));
+  EXPECT_TRUE(bitwise_equal(q.radius, p.radius));
+  EXPECT_TRUE(bitwise_equal(q.mass, p.mass));
+  EXPECT_TRUE(bitwise_equal(q.inv_mass, p.inv_mass));
+  EXPECT_TRUE(bitwise_equal(q.inv_inertia, p.inv_inertia));
+  EXPECT_TRUE(bitwise_equal(q.id, p.id));
+  EXPECT_TRUE(bitwise_equal(q.material, p.material));
+  EXPECT_TRUE(bitwise_equal(q.external_force, p.external_force));
+  EXPECT_TRUE(bitwise_equal(q.ghost_owner, p.ghost_owner));
+  EXPECT_TRUE(bitwise_equal(q.ghost_shift, p.ghost_shift));
+}
+
 TEST(Checkpoint, FrictionlessSystemHasNoHistory) {
   const fs::path dir = testing::scratch_dir();
   dem::SystemConfig cfg = testing::sample_config();
