@@ -35,7 +35,7 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, ContactHistor
   const Vec3* v = p.v.data();
   [[maybe_unused]] const Vec3* w = p.omega.data();
   const double* rad = p.radius.data();
-  const double* mass = p.mass.data();
+  const double* inv_mass = p.inv_mass.data();
   const std::uint32_t* mat = p.material.data();
   Vec3* force = p.force.data();
   Vec3* torque = p.torque.data();
@@ -62,10 +62,9 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, ContactHistor
       const double delta = sum - dist;   // overlap (< 0: surface gap)
       Vec3 f{};
       if (delta > 0.0) {
-        const double mi = mass[i], mj = mass[j];
         const Vec3 vi = v[i];
         const double r_eff = ri * rad[j] / sum;
-        const double m_eff = mi * mj / (mi + mj);
+        const double m_eff = 1.0 / (inv_mass[i] + inv_mass[j]);
         const PairConstants& c = materials(mat[i], mat[j]);
         const Vec3 vij = vi - v[j];
         const double vn = dot(vij, n);
@@ -77,7 +76,7 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, ContactHistor
           Vec3 vc = vij;
           if constexpr (Rotation) vc -= cross(ai * w[i] + aj * w[j], n);
           const Vec3 vt = vc - dot(vc, n) * n;
-          const Vec3 ft = law.tangential.force(c, n, vt, fn.sqrt_r_delta, m_eff, fn.elastic, fn.total, dt, hist[k]);
+          const Vec3 ft = law.tangential.force(c, n, vt, fn.sqrt_r_delta, fn.sqrt_srd_m, fn.elastic, fn.total, dt, hist[k]);
           active[k] = 1;
           f += ft;
           if constexpr (Rotation) {

@@ -9,8 +9,6 @@
 
 namespace cgcm::dem {
 
-inline constexpr double two_sqrt_five_sixths = 1.8257418583505538;  // 2 sqrt(5/6)
-
 // Hertz spring with viscoelastic damping, eq. (2.3) with S_n of eq. (2.6b).
 struct HertzNormal {
   struct Params {};  // everything comes from the materials
@@ -20,15 +18,17 @@ struct HertzNormal {
     double elastic;       // (4/3) Y* sqrt(r*) delta^{3/2}  (> 0, repulsive)
     double total;         // elastic + damping, along n
     double sqrt_r_delta;  // sqrt(r* delta), reused by the tangential part
+    double sqrt_srd_m;    // sqrt(sqrt(r* delta) m*), reused by the tangential damping
   };
   // vn = (v_i - v_j) . n  (< 0 while approaching)
   [[nodiscard]] static Result force(const PairConstants& c, double delta, double r_eff, double m_eff,
                                     double vn) noexcept {
     const double srd = std::sqrt(r_eff * delta);
     const double elastic = 4.0 / 3.0 * c.y_eff * srd * delta;
-    const double s_n = 2.0 * c.y_eff * srd;                                    // eq. (2.6b)
-    const double damping = two_sqrt_five_sixths * c.beta * std::sqrt(s_n * m_eff) * vn;  // eq. (2.3)
-    return {elastic, elastic + damping, srd};
+    // 2 sqrt(5/6) beta sqrt(S_n m*) v_n with S_n = 2 Y* sqrt(r* delta), eqs. (2.3), (2.6b)
+    const double q = std::sqrt(srd * m_eff);
+    const double damping = c.damp_n * q * vn;
+    return {elastic, elastic + damping, srd, q};
   }
 };
 
@@ -57,18 +57,23 @@ struct MindlinTangential {
   };
   [[no_unique_address]] Params params{};
 
+  // sqrt_srd_m = sqrt(sqrt(r* delta) m*) from the normal part.
   [[nodiscard]] Vec3 force(const PairConstants& c, const Vec3& n, const Vec3& vt, double sqrt_r_delta,
-                           double m_eff, double fn_elastic, double fn_total, double dt,
+                           double sqrt_srd_m, double fn_elastic, double fn_total, double dt,
                            Vec3& history) const noexcept {
     const double h2 = norm2(history);
     if (h2 > 0.0) {
-      history -= dot(history, n) * n;
-      const double h2_new = norm2(history);
-      if (h2_new > 0.0) history *= std::sqrt(h2 / h2_new);
+      const double hn = dot(history, n);
+      history -= hn * n;
+      // rescale to the old length: 1/sqrt(1 - x), x = hn^2/h2; x is tiny (the normal turns
+      // little in a step) and the series is exact to 1e-12 below x = 1e-4
+      const double x = hn * hn / h2;
+      if (x < 1e-4) history *= 1.0 + x * (0.5 + 0.375 * x);
+      else if (x < 1.0) history *= 1.0 / std::sqrt(1.0 - x);
     }
     history += dt * vt;
-    const double s_t = 8.0 * c.g_eff * sqrt_r_delta;                          // eq. (2.7b), errata #10
-    const double c_t = two_sqrt_five_sixths * c.beta * std::sqrt(s_t * m_eff);  // <= 0
+    const double s_t = 8.0 * c.g_eff * sqrt_r_delta;  // eq. (2.7b), errata #10
+    const double c_t = c.damp_t * sqrt_srd_m;         // 2 sqrt(5/6) beta sqrt(S_t m*) <= 0
     Vec3 ft = -s_t * history + c_t * vt;
     const double fn = params.cap == CoulombCap::total_normal ? fn_total : fn_elastic;
     const double cap = c.friction * std::fabs(fn);

@@ -18,6 +18,8 @@ struct Material {
   double density = 1500.0;   // rho_s [kg/m^3]
 };
 
+inline constexpr double two_sqrt_five_sixths = 1.8257418583505538;  // 2 sqrt(5/6) of eqs. (2.3)-(2.4)
+
 // beta of eq. (2.6a); beta <= 0, beta = 0 for e = 1.
 [[nodiscard]] inline double damping_beta(double e) {
   if (!(e > 0.0 && e <= 1.0)) throw std::invalid_argument("restitution coefficient must lie in (0, 1]");
@@ -31,6 +33,10 @@ struct PairConstants {
   double g_eff = 0.0;     // G*, eq. (2.7a) with errata #11
   double beta = 0.0;      // eq. (2.6a)
   double friction = 0.0;  // mu_p
+  // 2 sqrt(5/6) beta sqrt(2 Y*) and 2 sqrt(5/6) beta sqrt(8 G*): the damping prefactors of
+  // eqs. (2.3)-(2.4) once sqrt(S m*) = sqrt(2 Y* or 8 G*) sqrt(sqrt(r* delta) m*) is split
+  double damp_n = 0.0;
+  double damp_t = 0.0;
 };
 
 [[nodiscard]] inline PairConstants pair_constants(const Material& a, const Material& b) {
@@ -40,6 +46,8 @@ struct PairConstants {
                    2.0 * (2.0 - b.poisson) * (1.0 + b.poisson) / b.youngs);
   c.beta = damping_beta(std::min(a.restitution, b.restitution));
   c.friction = std::min(a.friction, b.friction);
+  c.damp_n = two_sqrt_five_sixths * c.beta * std::sqrt(2.0 * c.y_eff);
+  c.damp_t = two_sqrt_five_sixths * c.beta * std::sqrt(8.0 * c.g_eff);
   return c;
 }
 

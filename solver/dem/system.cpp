@@ -100,11 +100,12 @@ void System::rebuild() {
   if (config_.effects.friction && rebuilds_ > 0) history_.stash(p_, nl_);
   p_.clear_ghosts();
   for (std::size_t i = 0; i < p_.n_owned; ++i) p_.x[i] = config_.box.wrap(p_.x[i]);
-  p_.permute_owned(cell_sort_order(p_, config_.box, cell_));
+  const CellGrid grid = neighbour_grid(config_.box, ghost_cut_, cell_);
+  p_.permute_owned(cell_sort_order(p_, grid));
   config_.box.make_ghosts(p_, ghost_cut_);
-  nl_.build(p_, range_factor_, skin_);
+  nl_.build(p_, grid, range_factor_, skin_);
   if (config_.effects.friction) history_.restore(p_, nl_);
-  x_at_build_.assign(p_.x.begin(), p_.x.begin() + static_cast<std::ptrdiff_t>(p_.n_owned));
+  displacement_bound_ = 0.0;
   ++rebuilds_;
 }
 
@@ -136,20 +137,22 @@ void System::step() { advance(nullptr); }
 void System::advance(std::vector<PairForce>* rec) {
   const std::size_t n = p_.n_owned;
   const double h = 0.5 * dt_;
-  double max_d2 = 0.0;
+  double max_v2 = 0.0;
   Vec3* x = p_.x.data();
   Vec3* v = p_.v.data();
   const Vec3* f = p_.force.data();
   const double* inv_m = p_.inv_mass.data();
-  const Vec3* x0 = x_at_build_.data();
   for (std::size_t i = 0; i < n; ++i) {  // half kick + drift
     v[i] += (h * inv_m[i]) * f[i];
     x[i] += dt_ * v[i];
-    max_d2 = std::max(max_d2, norm2(x[i] - x0[i]));
+    max_v2 = std::max(max_v2, norm2(v[i]));
   }
   if (config_.effects.rotation)
     for (std::size_t i = 0; i < n; ++i) p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
-  if (max_d2 > 0.25 * skin_ * skin_) rebuild();  // some particle moved more than skin/2
+  // Rebuild once some particle may have moved more than skin/2 since the last build: the
+  // sum over steps of dt max|v| bounds every particle's displacement.
+  displacement_bound_ += dt_ * std::sqrt(max_v2);
+  if (displacement_bound_ > 0.5 * skin_) rebuild();
   else p_.refresh_ghosts();
   compute_forces(rec);
   // second half kick; the sum of all updated values is non-finite iff one of them is

@@ -106,7 +106,7 @@ class System {
   double dt_ = 0.0;
   double time_ = 0.0;
   std::uint64_t steps_ = 0, rebuilds_ = 0;
-  std::vector<Vec3> x_at_build_;
+  double displacement_bound_ = 0.0;  // upper bound of any displacement since the last build
 };
 
 }  // namespace cgcm::dem

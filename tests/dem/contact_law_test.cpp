@@ -37,19 +37,19 @@ TEST(ContactLaw, MindlinStickSlipAndHistoryRotation) {
   const PairConstants c = pair_constants(Material{}, Material{});
   MindlinTangential t;
   const Vec3 n{0, 0, 1};
-  const double srd = std::sqrt(18.75e-6 * 1e-6), fn = 1e-4, dt = 1e-7;
+  const double srd = std::sqrt(18.75e-6 * 1e-6), q = std::sqrt(srd * 1.66e-10), fn = 1e-4, dt = 1e-7;
   // stick: small history, force = -S_t t + c_t v_t
   Vec3 h{1e-9, 0, 0};
-  const Vec3 f = t.force(c, n, {0, 0, 0}, srd, 1.66e-10, fn, fn, dt, h);
+  const Vec3 f = t.force(c, n, {0, 0, 0}, srd, q, fn, fn, dt, h);
   EXPECT_NEAR(f.x, -8 * c.g_eff * srd * 1e-9, 1e-20);
   // history out of the tangent plane is rotated into it, keeping its length
   Vec3 tilted{3e-9, 0, 4e-9};
-  (void)t.force(c, n, {0, 0, 0}, srd, 1.66e-10, fn, fn, dt, tilted);
+  (void)t.force(c, n, {0, 0, 0}, srd, q, fn, fn, dt, tilted);
   EXPECT_NEAR(tilted.z, 0.0, 1e-24);
   EXPECT_NEAR(norm(tilted), 5e-9, 1e-20);
   // slip: large history, |f_t| capped at mu |f_n| and history rescaled to match
   Vec3 big{1e-5, 0, 0};  // S_t |t| = 3.9e-5 N against a cap of 0.5 * 1e-5 N
-  const Vec3 fs = t.force(c, n, {0.01, 0, 0}, srd, 1.66e-10, 1e-5, 1e-5, dt, big);
+  const Vec3 fs = t.force(c, n, {0.01, 0, 0}, srd, q, 1e-5, 1e-5, dt, big);
   EXPECT_NEAR(norm(fs), 0.5 * 1e-5, 1e-18);
   EXPECT_LT(fs.x, 0.0);
   EXPECT_LT(norm(big), 1e-5);
