@@ -5,12 +5,14 @@
 
 #include "solver/app/closures_command.hpp"
 #include "solver/app/info_command.hpp"
+#include "solver/app/run_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"cgcm: computationally generated constitutive models (Gu et al., J. Fluid Mech. 2019)"};
   app.require_subcommand(1);
   cgcm::app::register_closures_command(app);
   cgcm::app::register_info_command(app);
+  cgcm::app::register_run_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -79,13 +79,15 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
                     {"rayleigh_time", lim.rayleigh_time},
                     {"max_impact_speed", s.time_step.max_impact_speed}};
   const double particle_steps = n_particles * steps;
-  j["run"] = {{"duration_s", s.run.duration},
-              {"duration_tau_st", s.run.duration / scene::stokes_time(s)},
-              {"steps", steps},
-              {"snapshots", s.run.snapshot_interval > 0.0 ? std::floor(s.run.duration / s.run.snapshot_interval * (1.0 + 1e-9)) : 1.0},
-              {"particle_steps", particle_steps},
-              {"estimated_core_hours", particle_steps / kEstimatedParticleStepsPerSecond / 3600.0},
-              {"estimate_basis_particle_steps_per_s", kEstimatedParticleStepsPerSecond}};
+  j["run"] = {
+      {"duration_s", s.run.duration},
+      {"duration_tau_st", s.run.duration / scene::stokes_time(s)},
+      {"steps", steps},
+      {"snapshots",
+       s.run.snapshot_interval > 0.0 ? std::floor(s.run.duration / s.run.snapshot_interval * (1.0 + 1e-9)) : 1.0},
+      {"particle_steps", particle_steps},
+      {"estimated_core_hours", particle_steps / kEstimatedParticleStepsPerSecond / 3600.0},
+      {"estimate_basis_particle_steps_per_s", kEstimatedParticleStepsPerSecond}};
   return j;
 }
 

@@ -1,0 +1,46 @@
+#include "solver/app/run_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "solver/app/run_driver.hpp"
+#include "solver/scene/scene_reader.hpp"
+
+namespace cgcm::app {
+
+void register_run_command(CLI::App& app) {
+  auto* cmd =
+      app.add_subcommand("run", "Run a scene: VTK snapshots for ParaView, HDF5 snapshots, checkpoint, summary.json");
+  struct Args {
+    std::string scene;
+    std::string out;
+    std::vector<std::string> overrides;
+    bool force = false, quiet = false;
+    std::uint64_t max_steps = UINT64_MAX;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("scene", a->scene, "scene file (TOML)")->required();
+  cmd->add_option("--out", a->out, "output directory (default runs/<scene name>)");
+  cmd->add_option("--set", a->overrides, "override a scene key: table.key=value (repeatable; recorded in the outputs)");
+  cmd->add_flag("--force", a->force, "replace an earlier run's files in the output directory");
+  cmd->add_flag("--quiet", a->quiet, "no progress line");
+  cmd->add_option("--max-steps", a->max_steps, "stop after this many steps (checkpoint written)");
+  cmd->callback([a] {
+    const auto s = scene::read_scene(a->scene, a->overrides);
+    const auto summary = run_scene(s, {a->out, a->force, !a->quiet, a->max_steps});
+    const std::string status = summary["status"];
+    std::cout << "cgcm run: " << status << ": " << summary["steps"].get<std::uint64_t>() << " steps, "
+              << summary["snapshots"].get<std::size_t>() << " snapshots, " << summary["wall_s"].get<double>()
+              << " s wall, " << summary["particle_steps_per_s"].get<double>() << " particle-steps/s\n"
+              << "  ParaView: " << summary["outputs"]["paraview"].get<std::string>() << "\n";
+    if (status == "diverged") {
+      std::cerr << "cgcm: error: the run diverged: " << summary["error"].get<std::string>() << "\n";
+      std::exit(3);
+    }
+    if (status == "interrupted") std::exit(130);
+  });
+}
+
+}  // namespace cgcm::app

@@ -1,0 +1,170 @@
+#include "solver/app/run_driver.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <stdexcept>
+
+#include "solver/app/progress_line.hpp"
+#include "solver/io/atomic_file.hpp"
+#include "solver/io/checkpoint.hpp"
+#include "solver/io/coordination.hpp"
+#include "solver/io/run_info.hpp"
+#include "solver/io/snapshot.hpp"
+#include "solver/io/vtk_series.hpp"
+#include "solver/scene/scene_system.hpp"
+
+namespace cgcm::app {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int /*signal*/) { g_interrupted.store(true); }
+
+// Restores the previous SIGINT/SIGTERM handlers when the run ends.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    g_interrupted.store(false);
+    previous_int_ = std::signal(SIGINT, on_interrupt);
+    previous_term_ = std::signal(SIGTERM, on_interrupt);
+  }
+  ~InterruptGuard() {
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  void (*previous_int_)(int) = SIG_DFL;
+  void (*previous_term_)(int) = SIG_DFL;
+};
+
+// Kinetic energy (translational, rotational) and momentum of the owned particles.
+nlohmann::json budget(const dem::Particles& p) {
+  double kt = 0.0, kr = 0.0, mass = 0.0;
+  dem::Vec3 mom{};
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    kt += 0.5 * p.mass[i] * dot(p.v[i], p.v[i]);
+    kr += 0.5 * dot(p.omega[i], p.omega[i]) / p.inv_inertia[i];
+    mom += p.v[i] * p.mass[i];
+    mass += p.mass[i];
+  }
+  return {{"kinetic_translational_J", kt},
+          {"kinetic_rotational_J", kr},
+          {"momentum_kg_m_s", {mom.x, mom.y, mom.z}},
+          {"mass_kg", mass}};
+}
+
+bool holds_a_run(const std::filesystem::path& dir) {
+  for (const char* f : {"summary.json", "particles.pvd", "checkpoint.h5", "hdf5", "vtk", "scene.toml"})
+    if (std::filesystem::exists(dir / f)) return true;
+  return false;
+}
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  io::write_atomically(file, [&](const std::filesystem::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  });
+}
+
+}  // namespace
+
+nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
+  const std::filesystem::path dir =
+      options.out_dir.empty() ? std::filesystem::path("runs") / scene.name : options.out_dir;
+  if (holds_a_run(dir) && !options.force)
+    throw std::runtime_error(
+        fmt::format("{} already holds a run (summary.json, snapshots or a checkpoint); pass --force to "
+                    "replace it or --out another directory: nothing was written",
+                    dir.string()));
+  // Everything that can fail on the scene fails here, before any file is touched.
+  dem::System sys = scene::build_system(scene);
+
+  std::filesystem::create_directories(dir / "hdf5");
+  const io::RunInfo info{io::make_run_id(), scene.text, fmt::format("{:016x}", scene.hash)};
+  write_text(dir / "scene.toml", scene.text + "\n");
+  // Snapshots are written atomically (tmp + rename) but not fsync'ed (that costs ~0.5 s
+  // each here); the checkpoint and the summary are also flushed to disk.
+  io::VtkSeries vtk(dir, info.run_id, options.force, /*durable=*/false);
+  const io::WriteOptions snapshot_options{options.force, false};
+  const io::WriteOptions checkpoint_options{options.force, true};
+
+  nlohmann::json summary;
+  summary["scene"] = {{"name", scene.name}, {"file", scene.file.string()}, {"hash", info.scene_hash}};
+  summary["cgcm_version"] = io::cgcm_version();
+  summary["run_id"] = info.run_id;
+  summary["particles"] = sys.particles().n_owned;
+  summary["dt"] = sys.dt();
+  summary["budget_initial"] = budget(sys.particles());
+
+  std::vector<dem::PairForce> pairs;
+  std::size_t snapshots = 0;
+  const auto snapshot = [&] {
+    const auto& p = sys.particles();
+    if (scene.run.hdf5)
+      io::write_snapshot(io::snapshot_path(dir / "hdf5", sys.steps()), io::make_snapshot(sys, pairs, info),
+                         snapshot_options);
+    if (scene.run.vtk) vtk.write_particles(p, io::coordination_numbers(pairs, p.n_owned), sys.time(), sys.steps());
+    ++snapshots;
+  };
+
+  InterruptGuard guard;
+  ProgressLine progress(options.progress && ::isatty(STDERR_FILENO) != 0);
+  const double dt = sys.dt();
+  const double t_end = scene.run.duration;
+  const double interval = scene.run.snapshot_interval > 0.0 ? scene.run.snapshot_interval : t_end;
+  double next_snapshot = interval;
+  std::string status = "finished", error;
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::uint64_t step_start = sys.steps();
+  const double n = static_cast<double>(sys.particles().n_owned);
+  try {
+    while (sys.time() < t_end - 0.5 * dt && sys.steps() - step_start < options.max_steps) {
+      if (g_interrupted.load()) {
+        status = "interrupted";
+        break;
+      }
+      if (sys.time() + dt >= next_snapshot - 0.5 * dt) {
+        sys.step_and_record(pairs);
+        snapshot();
+        next_snapshot += interval;
+      } else {
+        sys.step();
+      }
+      progress.update(sys.time(), t_end, n * static_cast<double>(sys.steps() - step_start));
+    }
+  } catch (const std::exception& e) {
+    status = "diverged";
+    error = e.what();
+  }
+  progress.finish();
+  if (status == "finished" && sys.time() < t_end - 0.5 * dt) status = "stopped";
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  if (status != "diverged")
+    io::write_checkpoint(io::checkpoint_path(dir), io::make_checkpoint(sys, info), checkpoint_options);
+  const double steps = static_cast<double>(sys.steps() - step_start);
+  summary["status"] = status;
+  if (!error.empty()) summary["error"] = error;
+  summary["time_s"] = sys.time();
+  summary["steps"] = sys.steps();
+  summary["neighbour_rebuilds"] = sys.rebuilds();
+  summary["snapshots"] = snapshots;
+  summary["wall_s"] = wall;
+  summary["particle_steps_per_s"] = wall > 0.0 ? n * steps / wall : 0.0;
+  summary["budget_final"] = budget(sys.particles());
+  summary["outputs"] = {{"paraview", (dir / "particles.pvd").string()},
+                        {"hdf5", (dir / "hdf5").string()},
+                        {"checkpoint", status == "diverged" ? "" : io::checkpoint_path(dir).string()}};
+  write_text(dir / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace cgcm::app

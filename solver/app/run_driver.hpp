@@ -1,0 +1,37 @@
+#pragma once
+// One `cgcm run`: a validated scene stepped to its end with snapshots (VTK for ParaView,
+// HDF5 for the analysis), a checkpoint at the end or on Ctrl-C, and a JSON summary
+// (scene hash, version, steps, wall time, throughput, energy and momentum budgets).
+//
+// Output directory layout:
+//   scene.toml          the scene as run (overrides appended as comments)
+//   particles.pvd       open this in ParaView (the series of vtk/particles_<step>.vtp)
+//   vtk/                VTK data files
+//   hdf5/               snapshot_<step>.h5 (layout: solver/io/README.md)
+//   checkpoint.h5       the state at the end (or at Ctrl-C)
+//   summary.json        written last: its presence means the run finished
+
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "solver/scene/scene.hpp"
+
+namespace cgcm::app {
+
+struct RunOptions {
+  std::filesystem::path out_dir;         // empty: runs/<scene name>
+  bool force = false;                    // replace the files of an earlier run in out_dir
+  bool progress = true;                  // the live progress line (only on a terminal anyway)
+  std::uint64_t max_steps = UINT64_MAX;  // stop early (status "stopped"), e.g. to test restarts
+};
+
+// Runs the scene. Throws (before writing anything) for an out_dir holding another run
+// without `force`, and SceneError for an impossible scene. Returns the summary; the
+// summary's "status" is "finished", "stopped" (max_steps reached), "interrupted" (Ctrl-C: checkpoint written) or
+// "diverged" (a non-finite state: the error is in "error", earlier snapshots are kept).
+nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options);
+
+}  // namespace cgcm::app

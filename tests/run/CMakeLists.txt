@@ -1,0 +1,13 @@
+cgcm_add_gtest(test_run LABELS unit SOURCES test_run.cpp LIBS cgcm_app)
+
+# End to end with the real binary and real readers: a small gas-free scene run, opened
+# with VTK's XML readers (python3-vtk9, as ParaView would), and Ctrl-C writing a checkpoint.
+set(_scene ${PROJECT_SOURCE_DIR}/reproduce/scenes/dem/granular_gas_phi0.3.toml)
+set(_out ${CMAKE_CURRENT_BINARY_DIR}/cli_run)
+add_test(NAME cli.run_and_read_with_vtk
+         COMMAND bash -c "rm -rf '${_out}' && '$<TARGET_FILE:cgcm>' run '${_scene}' --out '${_out}' --set run.duration=5e-4 --set run.snapshot_interval=2.5e-4 --quiet && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/read_run_with_vtk.py' '${_out}'")
+set_tests_properties(cli.run_and_read_with_vtk PROPERTIES LABELS unit)
+set(_int ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupt)
+add_test(NAME cli.run_ctrl_c_writes_checkpoint
+         COMMAND bash -c "rm -rf '${_int}'; timeout --preserve-status -s INT 2 '$<TARGET_FILE:cgcm>' run '${_scene}' --out '${_int}' --set run.duration=10 --quiet; rc=$?; test $rc -eq 130 && test -f '${_int}/checkpoint.h5' && grep -q '\"status\": \"interrupted\"' '${_int}/summary.json'")
+set_tests_properties(cli.run_ctrl_c_writes_checkpoint PROPERTIES LABELS unit)

@@ -1,0 +1,98 @@
+// `cgcm run` end to end on a small scene: outputs, summary budgets, refusal to overwrite.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "solver/app/run_driver.hpp"
+#include "solver/io/snapshot.hpp"
+#include "solver/scene/scene_reader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kScene = R"(name = "tiny"
+seed = 3
+[domain]
+size = [8, 8, 8]
+[material]
+d = 1e-4
+Y_soft = 1e6
+[effects]
+friction = true
+rotation = true
+[initial]
+kind = "random"
+phi = 0.2
+speed_rms = 0.3
+[run]
+unit = "s"
+duration = 2e-4
+snapshot_interval = 1e-4
+)";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("cgcm_test_run_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(Run, WritesSnapshotsCheckpointAndSummary) {
+  const auto dir = fresh_dir("outputs");
+  const auto s = cgcm::scene::parse_scene(kScene, "tiny.toml");
+  const auto summary = cgcm::app::run_scene(s, {dir, false, false});
+  EXPECT_EQ(summary["status"], "finished");
+  EXPECT_EQ(summary["snapshots"].get<int>(), 2);
+  EXPECT_TRUE(fs::exists(dir / "particles.pvd"));
+  EXPECT_TRUE(fs::exists(dir / "checkpoint.h5"));
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+  EXPECT_TRUE(fs::exists(dir / "scene.toml"));
+  // momentum of a periodic, gravity-free box is conserved to round-off
+  const auto& p0 = summary["budget_initial"]["momentum_kg_m_s"];
+  const auto& p1 = summary["budget_final"]["momentum_kg_m_s"];
+  const double m = summary["budget_initial"]["mass_kg"].get<double>();
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(p1[k].get<double>(), p0[k].get<double>(), 1e-12 * m * 0.3);
+  // inelastic, frictional collisions only remove energy
+  const double e0 = summary["budget_initial"]["kinetic_translational_J"].get<double>() +
+                    summary["budget_initial"]["kinetic_rotational_J"].get<double>();
+  const double e1 = summary["budget_final"]["kinetic_translational_J"].get<double>() +
+                    summary["budget_final"]["kinetic_rotational_J"].get<double>();
+  EXPECT_LT(e1, e0);
+  EXPECT_GT(e1, 0.0);
+  // the last HDF5 snapshot holds every particle at the final time
+  std::vector<fs::path> snaps;
+  for (const auto& e : fs::directory_iterator(dir / "hdf5")) snaps.push_back(e.path());
+  ASSERT_EQ(snaps.size(), 2u);
+  std::sort(snaps.begin(), snaps.end());
+  const auto snap = cgcm::io::read_snapshot(snaps.back());
+  EXPECT_EQ(snap.n_particles(), summary["particles"].get<std::size_t>());
+  EXPECT_NEAR(snap.time, summary["time_s"].get<double>(), 1e-15);
+  EXPECT_EQ(snap.run.scene_hash, summary["scene"]["hash"].get<std::string>());
+  fs::remove_all(dir);
+}
+
+TEST(Run, RefusesToOverwriteAnotherRunAndWritesNothing) {
+  const auto dir = fresh_dir("refuse");
+  const auto s = cgcm::scene::parse_scene(kScene, "tiny.toml");
+  (void)cgcm::app::run_scene(s, {dir, false, false, 5});
+  const auto before = fs::last_write_time(dir / "summary.json");
+  EXPECT_THROW((void)cgcm::app::run_scene(s, {dir, false, false, 5}), std::runtime_error);
+  EXPECT_EQ(fs::last_write_time(dir / "summary.json"), before);
+  const auto again = cgcm::app::run_scene(s, {dir, true, false, 5});  // --force
+  EXPECT_EQ(again["status"], "stopped");
+  fs::remove_all(dir);
+}
+
+TEST(Run, ImpossibleSceneFailsBeforeWriting) {
+  const auto dir = fresh_dir("impossible");
+  std::string text = kScene;
+  text.replace(text.find("[effects]"), 9, "[effects]\ngas = true");
+  text += "[gas]\ncell_size = 3\n";
+  const auto s = cgcm::scene::parse_scene(text, "tiny.toml");
+  EXPECT_ANY_THROW((void)cgcm::app::run_scene(s, {dir, false, false}));
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+}  // namespace
