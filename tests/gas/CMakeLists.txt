@@ -6,3 +6,4 @@ cgcm_add_gtest(gas_suspension_test LABELS physics SOURCES test_suspension.cpp LI
 cgcm_add_gtest(gas_settling_test LABELS physics SOURCES test_settling.cpp LIBS cgcm_gas)
 cgcm_add_gtest(gas_dem_coupling_test LABELS physics SOURCES test_dem_coupling.cpp LIBS cgcm_gas_dem)
 cgcm_add_gtest(gas_coupling_interval_slow LABELS slow SOURCES slow_coupling_interval.cpp LIBS cgcm_gas_dem TIMEOUT 1200)
+cgcm_add_gtest(gas_fluidization_slow LABELS slow SOURCES slow_fluidization.cpp LIBS cgcm_gas_dem TIMEOUT 1200)
