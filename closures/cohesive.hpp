@@ -105,4 +105,21 @@ namespace cgcm::closures {
          cohesive_shear_stress(phi, T, gamma_dot, p) * std::abs(gamma_dot);
 }
 
+// Net PTE source of the cohesive closures in a homogeneous state, production - D, formed
+// without subtracting the yield-stress work gammadot tau_y W(x)/x from itself: in the eq334
+// form it sits in both cohesive_production and cohesive_dissipation, and at low T their
+// difference loses every digit. Use this (not the difference) in T equations:
+//   table2: -p_coh div + mu_b div^2 + (mu_s^* gammadot + tau_y W/x) gammadot - J(e_coh) - alpha_coh3 tau_y W/x sqrt(T)/d
+//   eq334 : -p_coh div + mu_b div^2 + mu_s^* gammadot^2 - J(e_coh)
+[[nodiscard]] inline double cohesive_pte_net_source(double phi, double T, double div_us, double gamma_dot,
+                                                    const Parameters& p) {
+  const double gd = std::abs(gamma_dot);
+  const double common = -cohesive_pressure(phi, T, p) * div_us + bulk_viscosity(phi, T, div_us, p) * div_us * div_us +
+                        shear_viscosity(phi, T, p) * gd * gd -
+                        dissipation(phi, T, div_us, cohesive_restitution(T, p), p);
+  if (p.cohesive_pte_form == CohesivePteForm::eq334) return common;
+  const double excess = cohesive_excess_shear_stress(phi, T, p);
+  return common + excess * (gd - p.alpha_coh3 * std::sqrt(regularised_T(T)) / p.d);
+}
+
 }  // namespace cgcm::closures

@@ -125,6 +125,28 @@ TEST(Limits, CohesivePteFormsAgreeWhereThePaperSaysTheyDo) {
             1e-3);
 }
 
+// The net source equals production - dissipation where that difference is well conditioned,
+// and stays exact in the eq334 form at low T, where the difference cancels catastrophically.
+TEST(Limits, CohesivePteNetSourceIsCancellationFree) {
+  for (auto form : {cc::CohesivePteForm::table2, cc::CohesivePteForm::eq334}) {
+    cc::Parameters p;
+    p.hamaker = 1e-18;
+    p.cohesive_pte_form = form;
+    const double phi = 0.3, T = 1e-2, div = -3.0, gd = 50.0;
+    const double net = cc::cohesive_pte_net_source(phi, T, div, gd, p);
+    const double diff = cc::cohesive_production(phi, T, div, gd, p) - cc::cohesive_dissipation(phi, T, div, gd, p);
+    EXPECT_NEAR(net, diff, 1e-12 * std::abs(cc::cohesive_production(phi, T, div, gd, p)));
+  }
+  cc::Parameters p;
+  p.hamaker = 1e-18;
+  p.cohesive_pte_form = cc::CohesivePteForm::eq334;
+  const double phi = 0.4, T = 1e-12, gd = 10.0;
+  // hand form: mu_s^* gd^2 - J(e_coh); at T = 1e-12 e_coh = 0
+  const double hand = cc::shear_viscosity(phi, T, p) * gd * gd - cc::dissipation(phi, T, 0.0, 0.0, p);
+  EXPECT_NEAR(cc::cohesive_pte_net_source(phi, T, 0.0, gd, p), hand, 1e-14 * std::abs(hand));
+  EXPECT_NE(hand, 0.0);
+}
+
 // e_coh from eq. (3.33): the restitution of a head-on cohesive collision at v^2 = T.
 TEST(Limits, CohesiveRestitutionThreshold) {
   cc::Parameters p;
