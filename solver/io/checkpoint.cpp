@@ -92,6 +92,7 @@ void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOpti
     h5::write_attr(root, "skin", c.skin);
     h5::write_attr(root, "step", c.step);
     h5::write_attr(root, "rebuilds", c.rebuilds);
+    if (c.displacement_bound) h5::write_attr(root, "displacement_bound", *c.displacement_bound);
     const double box[3] = {c.box_length.x, c.box_length.y, c.box_length.z};
     h5::write_attr(root, "box_length", std::span<const double>(box));
     {
@@ -119,7 +120,6 @@ void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOpti
       h5::Node g = h5::create_group(root, "neighbour_list");
       h5::write_dataset<std::uint32_t>(g, "first", c.nl_first, {c.nl_first.size()});
       h5::write_dataset<std::uint32_t>(g, "partner", c.nl_partner, {c.nl_partner.size()});
-      if (!c.x_at_build.empty()) h5::write_vec3(g, "x_at_build", c.x_at_build, "m");
     }
     {
       h5::Node g = h5::create_group(root, "contact_history");
@@ -144,6 +144,7 @@ Checkpoint read_checkpoint(const fs::path& file) {
   c.skin = h5::read_attr_double(root, "skin");
   c.step = h5::read_attr_u64(root, "step");
   c.rebuilds = h5::read_attr_u64(root, "rebuilds");
+  if (h5::has_attr(root, "displacement_bound")) c.displacement_bound = h5::read_attr_double(root, "displacement_bound");
   const auto box = h5::read_attr_doubles(root, "box_length", 3);
   c.box_length = {box[0], box[1], box[2]};
   long long n = 0;
@@ -192,7 +193,6 @@ Checkpoint read_checkpoint(const fs::path& file) {
       if (j >= static_cast<std::uint64_t>(n + ng))
         throw IoError(file, "/neighbour_list/partner", "entry " + std::to_string(j) + " past the " +
                                                            std::to_string(n + ng) + " owned + ghost entries");
-    if (h5::has_link(g, "x_at_build")) c.x_at_build = h5::read_vec3(g, "x_at_build", n);
   }
   {
     h5::Node g = h5::open_group(root, "contact_history");

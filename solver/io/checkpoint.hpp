@@ -5,6 +5,7 @@
 // listed in the README, section "Bit-exact restart".
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,9 +39,10 @@ struct Checkpoint {
   // a to b, as ContactHistory's store): enough to restore it after any rebuild.
   std::vector<std::uint32_t> history_id_a, history_id_b;
   std::vector<dem::Vec3> history_displacement;
-  // neighbour-list reference positions (x at the last rebuild): private in System, so
-  // empty until the DEM exposes them; written and read when present.
-  std::vector<dem::Vec3> x_at_build;
+  // the rebuild trigger: System's bound on any displacement since the last rebuild [m]
+  // (rebuild when > skin/2). Private in System, so unset until the DEM exposes it;
+  // written and read when set.
+  std::optional<double> displacement_bound;
 };
 
 // The particles with their ghost entries re-created (add_ghost(owner, shift), the

@@ -39,7 +39,7 @@ TEST(Checkpoint, CapturesTheSystemState) {
     EXPECT_EQ(h.y, c.history_displacement[k].y);
     EXPECT_EQ(h.z, c.history_displacement[k].z);
   }
-  EXPECT_TRUE(c.x_at_build.empty());  // not reachable through System's public API (README)
+  EXPECT_FALSE(c.displacement_bound.has_value());  // not reachable through System's public API (README)
 }
 
 TEST(Checkpoint, RoundTripOfEveryArrayIsBitwise) {
@@ -48,7 +48,7 @@ TEST(Checkpoint, RoundTripOfEveryArrayIsBitwise) {
   const dem::System s = testing::sample_system(pairs, 60);
   Checkpoint c = make_checkpoint(s, {"run-A", "scene text\nwith lines", "h"});
   c.particles.external_force[3] = {1e-9, -2e-9, 3e-300};  // a non-trivial coupling force
-  c.x_at_build = c.particles.x;                           // the optional dataset, when the DEM provides it
+  c.displacement_bound = 0.123456789e-6;                  // the optional attribute, when the DEM provides it
   const fs::path file = checkpoint_path(dir);
   write_checkpoint(file, c);
   const Checkpoint r = read_checkpoint(file);
@@ -83,7 +83,8 @@ TEST(Checkpoint, RoundTripOfEveryArrayIsBitwise) {
   EXPECT_TRUE(bitwise_equal(c.history_id_a, r.history_id_a));
   EXPECT_TRUE(bitwise_equal(c.history_id_b, r.history_id_b));
   EXPECT_TRUE(bitwise_equal(c.history_displacement, r.history_displacement));
-  EXPECT_TRUE(bitwise_equal(c.x_at_build, r.x_at_build));
+  ASSERT_TRUE(r.displacement_bound.has_value());
+  EXPECT_EQ(*r.displacement_bound, *c.displacement_bound);
   // the restored particles are a valid start for a new System (same storage order)
   EXPECT_NO_THROW(dem::System(testing::sample_config(), r.particles));
 }
