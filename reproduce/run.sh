@@ -25,4 +25,16 @@ if [ -x "$build/reproduce/ode/cgcm-ode-checks" ]; then
   "$build/reproduce/ode/cgcm-ode-checks" --out "$out/ode"
 fi
 
+echo "== DEM runs of the gas-free scenes (reproduce/scenes/dem) and their renderings"
+mkdir -p "$out/runs" "$out/snapshots"
+for scene in "$root"/reproduce/scenes/dem/*.toml; do
+  name=$(basename "$scene" .toml)
+  "$build/cgcm" run "$scene" --out "$out/runs/$name" --force --quiet
+  if command -v xvfb-run >/dev/null 2>&1; then
+    xvfb-run -a "$root/figures/render_snapshot.py" "$out/runs/$name" "$out/snapshots/$name.png" \
+      || echo "rendering $name failed (needs python3-vtk9 and xvfb)"
+  fi
+done
+
 echo "reproduce: outputs in $out"
+echo "  open a run in ParaView: paraview $out/runs/granular_gas_phi0.3/particles.pvd"

@@ -18,6 +18,7 @@ packages=(
   libfmt-dev               # formatting and log lines
   nlohmann-json3-dev       # JSON output of `cgcm info --json`, `cgcm closures`, run summaries
   gnuplot-nox              # PNG plots written by `make reproduce`
+  xvfb xauth               # headless X for the VTK snapshot renderings of `make reproduce`
 )
 
 missing=()
