@@ -147,6 +147,16 @@ TEST(Snapshot, EmptyContactListAndNoGas) {
   expect_same(snap, back);
 }
 
+TEST(Snapshot, LargeAndUnicodeSceneText) {
+  const fs::path dir = testing::scratch_dir();
+  Snapshot snap = sample_snapshot(false);
+  std::string text = "# φ = 0.3, ρ_p = 1500 kg/m³, Y^R\n";
+  while (text.size() < 300000) text += text;  // far beyond HDF5's 64 KiB compact attribute limit
+  snap.run.scene_text = text;
+  write_snapshot(dir / "s.h5", snap);
+  EXPECT_EQ(read_snapshot(dir / "s.h5").run.scene_text, text);
+}
+
 TEST(Snapshot, MissingAndNonHdf5Files) {
   const fs::path dir = testing::scratch_dir();
   expect_io_error([&] { (void)read_snapshot(dir / "nope.h5"); }, {"nope.h5", "no such file"});
