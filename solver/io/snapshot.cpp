@@ -85,6 +85,8 @@ void check_sizes(const Snapshot& s) {
   same(s.material.size(), "material"); same(s.radius.size(), "radius"); same(s.mass.size(), "mass");
   same(s.position.size(), "position"); same(s.velocity.size(), "velocity");
   same(s.angular_velocity.size(), "angular_velocity"); same(s.force.size(), "force");
+  if (!std::is_sorted(s.id.begin(), s.id.end()) || std::adjacent_find(s.id.begin(), s.id.end()) != s.id.end())
+    throw std::invalid_argument("write_snapshot: particle ids must be unique and ascending (make_snapshot sorts them)");
   const ContactList& c = s.contacts;
   const std::size_t m = c.id_i.size();
   for (const std::size_t k : {c.id_j.size(), c.branch.size(), c.force_normal.size(), c.force_tangential.size(),
@@ -182,6 +184,10 @@ Snapshot read_snapshot(const fs::path& file) {
     s.velocity = h5::read_vec3(g, "velocity", n);
     s.angular_velocity = h5::read_vec3(g, "angular_velocity", n);
     s.force = h5::read_vec3(g, "force", n);
+    if (h5::read_attr_u64(g, "count") != dims[0])
+      throw IoError(file, "/particles attribute 'count'", "does not match the " + std::to_string(dims[0]) + " particles");
+    if (!std::is_sorted(s.id.begin(), s.id.end()) || std::adjacent_find(s.id.begin(), s.id.end()) != s.id.end())
+      throw IoError(file, "/particles/id", "ids are not unique and ascending");
   }
   {
     h5::Node g = h5::open_group(root, "contacts");
@@ -195,6 +201,13 @@ Snapshot read_snapshot(const fs::path& file) {
     c.force_tangential = h5::read_vec3(g, "force_tangential", m);
     c.overlap = h5::read_dataset<double>(g, "overlap", {m});
     c.in_contact = h5::read_dataset<std::uint8_t>(g, "in_contact", {m});
+    if (h5::read_attr_u64(g, "count") != dims[0])
+      throw IoError(file, "/contacts attribute 'count'", "does not match the " + std::to_string(dims[0]) + " contacts");
+    for (std::size_t k = 0; k < c.size(); ++k)
+      for (const std::uint32_t pid : {c.id_i[k], c.id_j[k]})
+        if (!std::binary_search(s.id.begin(), s.id.end(), pid))
+          throw IoError(file, "/contacts/id_i, id_j", "contact " + std::to_string(k) + " names particle id " +
+                                                          std::to_string(pid) + ", which is not in /particles/id");
   }
   if (h5::has_link(root, "gas")) {
     h5::Node g = h5::open_group(root, "gas");

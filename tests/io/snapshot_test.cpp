@@ -257,6 +257,30 @@ TEST(Snapshot, WrongShapeAndDtypeAreNamed) {
   expect_io_error([&] { (void)read_snapshot(file); }, {"/particles/radius", "dtype float32", "expected float64"});
 }
 
+TEST(Snapshot, InconsistentContentIsNamed) {
+  const fs::path dir = testing::scratch_dir();
+  const fs::path file = dir / "s.h5";
+  const Snapshot snap = sample_snapshot(false);
+  write_snapshot(file, snap);
+  edit(file, [&](hid_t h) {  // every contact's id_i -> an id that no particle has
+    const hid_t ds = H5Dopen2(h, "/contacts/id_i", H5P_DEFAULT);
+    const std::vector<std::uint32_t> bad(snap.contacts.size(), 999999u);
+    EXPECT_GE(H5Dwrite(ds, H5T_NATIVE_UINT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, bad.data()), 0);
+    H5Dclose(ds);
+  });
+  expect_io_error([&] { (void)read_snapshot(file); }, {"s.h5", "/contacts/id_i", "particle id 999999"});
+  Snapshot dup = snap;
+  dup.id[1] = dup.id[0];
+  EXPECT_THROW(write_snapshot(file, dup), std::invalid_argument);  // never written ...
+  write_snapshot(file, snap);
+  edit(file, [&](hid_t h) {  // ... but a file edited elsewhere is caught on reading
+    const hid_t ds = H5Dopen2(h, "/particles/id", H5P_DEFAULT);
+    EXPECT_GE(H5Dwrite(ds, H5T_NATIVE_UINT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, dup.id.data()), 0);
+    H5Dclose(ds);
+  });
+  expect_io_error([&] { (void)read_snapshot(file); }, {"s.h5", "/particles/id", "not unique"});
+}
+
 TEST(Snapshot, ForeignHdf5FileIsRecognised) {
   const fs::path dir = testing::scratch_dir();
   const fs::path file = dir / "foreign.h5";
