@@ -25,7 +25,7 @@ struct SettlingRun {
   std::vector<double> t, slip, fall;  // local slip u_g(x_p) - v_p and fall speed relative to the mean gas
 };
 
-SettlingRun settle(double g_mag, double t_end, double dt, int n_cells, double h_over_d) {
+SettlingRun settle(double g_mag, double t_end, double dt, int n_cells, double h_over_d, double x_frac = 0.37) {
   const Grid g(n_cells, n_cells, n_cells, h_over_d * kD);
   GasParams prm;
   prm.gas = {kRhoG, kMuG};
@@ -33,7 +33,7 @@ SettlingRun settle(double g_mag, double t_end, double dt, int n_cells, double h_
   GasSolver gas(g, prm);
   TwoWayCoupling cp(g, CouplingParams{});
   test::Cloud c;
-  c.add({0.37 * g.length(0), 0.52 * g.length(1), 0.61 * g.length(2)}, {});
+  c.add({x_frac * g.length(0), 0.52 * g.length(1), 0.61 * g.length(2)}, {});
   cp.initialize(c.view(), gas);
   SettlingRun r;
   const int steps = static_cast<int>(std::lround(t_end / dt));
@@ -173,6 +173,17 @@ TEST(GasSettlingExchange, GasDragDensityIsMinusMappedParticleDragAtSteadyState) 
                 hold ? "fixed random bed" : "settling particle", rel, bound);
     EXPECT_LT(rel, bound);
   }
+}
+
+// The terminal slip does not depend on where the particle sits relative to the grid: with
+// the TSC kernel the particle's own phi at its centre varies only between ~0.0024 and ~0.004
+// (cell centre), so v_t stays within 2 % of Table 1 at a cell centre too (with the linear
+// CIC kernel a particle on a cell centre sees phi = V_p/V_c = 0.019 and settles ~4 % slow).
+TEST(GasSettlingPosition, TerminalSlipAtCellCentre) {
+  const double tau_st = physics::stokes_relaxation_time(kD, kRhoP, kMuG);
+  const SettlingRun r = settle(9.81, 8.0 * tau_st, 1e-4, 8, 3.0, 0.5 / 8.0);  // x on a cell centre
+  std::printf("cell centre: slip %.5f m/s (%.2f %% from Table 1)\n", r.slip.back(), 100 * (r.slip.back() / 0.219 - 1));
+  EXPECT_NEAR(r.slip.back(), 0.219, 0.02 * 0.219);
 }
 
 }  // namespace
