@@ -83,14 +83,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
-      if (r.run_type == Run::RT_Iteration) times_[r.benchmark_name()] = r.GetAdjustedRealTime();
+      if (r.run_type == Run::RT_Iteration) times_[r.benchmark_name()] = r.GetAdjustedCPUTime();
     ConsoleReporter::ReportRuns(runs);
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
     const auto bare = times_.find("BM_Effect/0/min_time:2.000");
     if (bare == times_.end()) return;
-    std::printf("\nEffect cost at phi = 0.3, N = 39304 (time per step / bare Hertz):\n");
+    std::printf("\nEffect cost at phi = 0.3, N = 39304 (CPU time per step / bare Hertz):\n");
     for (int k = 0; k < 5; ++k) {
       const auto it = times_.find("BM_Effect/" + std::to_string(k) + "/min_time:2.000");
       if (it != times_.end()) std::printf("  %-30s %.3f\n", effect_names[k], it->second / bare->second);

@@ -116,6 +116,10 @@ void System::compute_forces(std::vector<PairForce>* rec) {
     p_.force[i] = p_.external_force[i] + p_.mass[i] * g;
     p_.torque[i] = {};
   }
+  pair_forces(rec);
+}
+
+void System::pair_forces(std::vector<PairForce>* rec) {
   if (rec) {
     rec->clear();
     record_kernel_(*this, rec);
@@ -142,19 +146,27 @@ void System::advance(std::vector<PairForce>* rec) {
   Vec3* v = p_.v.data();
   const Vec3* f = p_.force.data();
   const double* inv_m = p_.inv_mass.data();
-  for (std::size_t i = 0; i < n; ++i) {  // half kick + drift
+  Vec3* fw = p_.force.data();
+  const Vec3* ext = p_.external_force.data();
+  const double* mass = p_.mass.data();
+  const Vec3 g = config_.gravity;
+  for (std::size_t i = 0; i < n; ++i) {  // half kick + drift; then start the new force sum
     v[i] += (h * inv_m[i]) * f[i];
     x[i] += dt_ * v[i];
     max_v2 = std::max(max_v2, norm2(v[i]));
+    fw[i] = ext[i] + mass[i] * g;
   }
   if (config_.effects.rotation)
-    for (std::size_t i = 0; i < n; ++i) p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
+    for (std::size_t i = 0; i < n; ++i) {
+      p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
+      p_.torque[i] = {};
+    }
   // Rebuild once some particle may have moved more than skin/2 since the last build: the
   // sum over steps of dt max|v| bounds every particle's displacement.
   displacement_bound_ += dt_ * std::sqrt(max_v2);
   if (displacement_bound_ > 0.5 * skin_) rebuild();
   else p_.refresh_ghosts();
-  compute_forces(rec);
+  pair_forces(rec);
   // second half kick; the sum of all updated values is non-finite iff one of them is
   x = p_.x.data();
   v = p_.v.data();

@@ -87,7 +87,8 @@ class System {
   static Kernel select_kernel(const Effects& e);
 
   void rebuild();
-  void compute_forces(std::vector<PairForce>* rec);
+  void compute_forces(std::vector<PairForce>* rec);  // external + gravity + pairs
+  void pair_forces(std::vector<PairForce>* rec);     // adds pair forces, folds ghosts
   void advance(std::vector<PairForce>* rec);
   void check_finite() const;
 
