@@ -44,11 +44,14 @@ Checkpoint make_checkpoint(const dem::System& system, RunInfo run) {
   c.nl_first = system.neighbours().first();
   c.nl_partner = system.neighbours().partner();
   c.history_values = system.history().values;
+  c.history_active = system.history().active;
+  const bool flags = c.history_active.size() == c.history_values.size();
   if (c.history_values.size() == c.nl_partner.size())  // empty when friction is off
     for (std::size_t i = 0; i + 1 < c.nl_first.size(); ++i)
       for (std::uint32_t k = c.nl_first[i]; k < c.nl_first[i + 1]; ++k) {
         const Vec3& h = c.history_values[k];
-        if (is_zero(h)) continue;
+        // the DEM stashes the entries flagged active (a new contact may be active with a zero value)
+        if (flags ? c.history_active[k] == 0 : is_zero(h)) continue;
         const std::uint32_t a = p.id[i], b = p.id[c.nl_partner[k]];
         c.history_id_a.push_back(a < b ? a : b);
         c.history_id_b.push_back(a < b ? b : a);
@@ -79,6 +82,8 @@ void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOpti
                               p.external_force.size()})
     if (k != n) throw std::invalid_argument("write_checkpoint: particle arrays must hold exactly n_owned entries");
   if (c.ghost_owner.size() != c.ghost_shift.size()) throw std::invalid_argument("write_checkpoint: ghost arrays differ");
+  if (c.history_active.size() != c.history_values.size())
+    throw std::invalid_argument("write_checkpoint: history values and active flags differ in length");
   if (c.history_id_a.size() != c.history_id_b.size() || c.history_id_a.size() != c.history_displacement.size())
     throw std::invalid_argument("write_checkpoint: keyed history arrays differ in length");
   h5::QuietErrors quiet;
@@ -124,6 +129,7 @@ void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOpti
     {
       h5::Node g = h5::create_group(root, "contact_history");
       h5::write_vec3(g, "values", c.history_values, "m");
+      h5::write_dataset<std::uint8_t>(g, "active", c.history_active, {c.history_active.size()});
       h5::write_dataset<std::uint32_t>(g, "id_a", c.history_id_a, {c.history_id_a.size()});
       h5::write_dataset<std::uint32_t>(g, "id_b", c.history_id_b, {c.history_id_b.size()});
       h5::write_vec3(g, "displacement", c.history_displacement, "m");
@@ -201,6 +207,7 @@ Checkpoint read_checkpoint(const fs::path& file) {
     if (!c.history_values.empty() && static_cast<long long>(c.history_values.size()) != np)
       throw IoError(file, "/contact_history/values", std::to_string(c.history_values.size()) +
                                                          " entries for " + std::to_string(np) + " neighbour-list pairs");
+    c.history_active = h5::read_dataset<std::uint8_t>(g, "active", {static_cast<long long>(c.history_values.size())});
     c.history_id_a = h5::read_dataset<std::uint32_t>(g, "id_a", {-1}, &dims);
     const auto k = static_cast<long long>(dims[0]);
     c.history_id_b = h5::read_dataset<std::uint32_t>(g, "id_b", {k});

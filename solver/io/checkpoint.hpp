@@ -33,9 +33,10 @@ struct Checkpoint {
   std::vector<dem::Vec3> ghost_shift;
   // neighbour list (CSR over owned entries; partners index owned + ghost entries)
   std::vector<std::uint32_t> nl_first, nl_partner;
-  // tangential history, one value per list entry (list order) ...
+  // tangential history, one value and one active flag per list entry (list order) ...
   std::vector<dem::Vec3> history_values;
-  // ... and the same non-zero entries keyed by ids (id_a < id_b, displacement oriented from
+  std::vector<std::uint8_t> history_active;
+  // ... and the same active entries keyed by ids (id_a < id_b, displacement oriented from
   // a to b, as ContactHistory's store): enough to restore it after any rebuild.
   std::vector<std::uint32_t> history_id_a, history_id_b;
   std::vector<dem::Vec3> history_displacement;

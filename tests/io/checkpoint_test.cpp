@@ -31,7 +31,11 @@ TEST(Checkpoint, CapturesTheSystemState) {
   ASSERT_EQ(c.history_values.size(), c.nl_partner.size());
   // frictional contacts have a history, keyed (smaller id, larger id)
   ASSERT_GT(c.history_id_a.size(), 20u);
-  EXPECT_EQ(c.history_id_a.size(), s.history().n_active());
+  ASSERT_EQ(c.history_active.size(), c.history_values.size());
+  std::size_t flagged = 0;
+  for (const auto a : c.history_active) flagged += a;
+  EXPECT_EQ(c.history_id_a.size(), flagged);
+  EXPECT_GE(flagged, s.history().n_active());  // n_active counts the non-zero values
   for (std::size_t k = 0; k < c.history_id_a.size(); ++k) {
     EXPECT_LT(c.history_id_a[k], c.history_id_b[k]);
     const dem::Vec3 h = s.history().find(p, s.neighbours(), c.history_id_a[k], c.history_id_b[k]);
@@ -80,6 +84,7 @@ TEST(Checkpoint, RoundTripOfEveryArrayIsBitwise) {
   EXPECT_TRUE(bitwise_equal(c.nl_first, r.nl_first));
   EXPECT_TRUE(bitwise_equal(c.nl_partner, r.nl_partner));
   EXPECT_TRUE(bitwise_equal(c.history_values, r.history_values));
+  EXPECT_TRUE(bitwise_equal(c.history_active, r.history_active));
   EXPECT_TRUE(bitwise_equal(c.history_id_a, r.history_id_a));
   EXPECT_TRUE(bitwise_equal(c.history_id_b, r.history_id_b));
   EXPECT_TRUE(bitwise_equal(c.history_displacement, r.history_displacement));
