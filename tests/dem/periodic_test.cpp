@@ -76,6 +76,58 @@ TEST(Periodic, MomentumConservedToRoundOff) {
   }
 }
 
+TEST(Periodic, PolydisperseTwoMaterialGasConservesMomentum) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PeriodicBox box;
+  Particles p = testing::granular_gas(9, d, 0.25, rho, 0.3, 4, box);
+  Particles q;  // same centres, radii 0.35-0.5 d, every third particle a second material
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    q.add(p.x[i], p.v[i], (0.35 + 0.15 * u(rng)) * d, i % 3 == 0 ? 2500.0 : rho, i % 3 == 0 ? 1u : 0u, p.id[i]);
+  SystemConfig c;
+  c.box = box;
+  c.materials = {Material{}, Material{5e6, 0.3, 0.7, 0.3, 2500}};
+  c.effects = {true, true, CohesionModel::plain};
+  c.max_impact_speed = 1.0;
+  System s(c, std::move(q));
+  const Vec3 p0 = testing::momentum(s.particles());
+  const double e0 = testing::kinetic_energy(s.particles());
+  s.run(800);
+  const Vec3 p1 = testing::momentum(s.particles());
+  const double scale = s.particles().mass[0] * 0.3 * static_cast<double>(s.particles().n_owned);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(p1[k], p0[k], 1e-13 * scale) << "component " << k;
+  EXPECT_LT(testing::kinetic_energy(s.particles()), e0);  // dissipative collisions happened
+}
+
+TEST(ExternalForces, HookAndGravityAddExactImpulse) {
+  // a gas with collisions: pair forces cancel, so the total momentum changes by exactly
+  // (sum of external forces + total weight) x time
+  PeriodicBox box;
+  Particles p = testing::granular_gas(8, d, 0.3, rho, 0.2, 8, box);
+  SystemConfig c;
+  c.box = box;
+  c.gravity = {0.0, 0.0, -9.81};
+  c.max_impact_speed = 1.0;
+  System s(c, std::move(p));
+  Particles& q = s.particles();
+  const Vec3 f_ext{2e-9, -1e-9, 0.5e-9};
+  double m_total = 0.0;
+  for (std::size_t i = 0; i < q.n_owned; ++i) m_total += q.mass[i];
+  const Vec3 p0 = testing::momentum(q);
+  const std::size_t steps = 300;
+  for (std::size_t k = 0; k < steps; ++k) {
+    // refilled every step by id order independence: the same force on every particle
+    for (std::size_t i = 0; i < q.n_owned; ++i) q.external_force[i] = f_ext;
+    if (k == 0) s.refresh_forces();
+    s.step();
+  }
+  const Vec3 dp = testing::momentum(q) - p0;
+  const double t = static_cast<double>(steps) * s.dt();
+  const double n = static_cast<double>(q.n_owned);
+  const Vec3 want{n * f_ext.x * t, n * f_ext.y * t, (n * f_ext.z - m_total * 9.81) * t};
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(dp[k], want[k], 1e-9 * std::fabs(want[k])) << "component " << k;
+}
+
 // A cohesive pair held in contact, spinning and sliding, carried across the periodic x face.
 struct PairState {
   Vec3 v_rel, w0, w1, hist;
