@@ -32,6 +32,7 @@ enable_testing()
 
 add_subdirectory(closures)
 add_subdirectory(solver)
+add_subdirectory(figures)
 add_subdirectory(reproduce)
 add_subdirectory(tests)
 add_subdirectory(bench)

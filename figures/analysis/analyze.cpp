@@ -1,0 +1,312 @@
+#include "figures/analysis/analyze.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <stdexcept>
+
+#include "figures/analysis/csv_table.hpp"
+#include "solver/io/vtk_series.hpp"
+
+namespace cgcm::analysis {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return nan;
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+std::string run_label(std::size_t k, const fs::path& dir) {
+  std::string base = fs::absolute(dir).lexically_normal().filename().string();
+  if (base.empty()) base = fs::absolute(dir).lexically_normal().parent_path().filename().string();
+  return fmt::format("run{}_{}", k, base);
+}
+}  // namespace
+
+RunSource find_snapshots(const fs::path& run_dir) {
+  RunSource src;
+  src.dir = run_dir;
+  if (fs::is_regular_file(run_dir)) {
+    src.snapshots.push_back(run_dir);
+    return src;
+  }
+  for (const fs::path& d : {run_dir / "hdf5", run_dir}) {
+    if (!fs::is_directory(d)) continue;
+    for (const auto& e : fs::directory_iterator(d)) {
+      const std::string name = e.path().filename().string();
+      if (e.is_regular_file() && name.starts_with("snapshot_") && name.ends_with(".h5")) src.snapshots.push_back(e.path());
+    }
+    if (!src.snapshots.empty()) break;
+  }
+  if (src.snapshots.empty()) throw std::runtime_error("no snapshot_*.h5 in " + run_dir.string() + " or its hdf5/");
+  std::sort(src.snapshots.begin(), src.snapshots.end());
+  return src;
+}
+
+std::vector<Vec3> gas_velocity(const io::Snapshot& snapshot, const MappingMesh& mesh) {
+  std::vector<Vec3> u;
+  if (!snapshot.gas || snapshot.gas->grid.n != mesh.n()) return u;
+  for (const auto& f : snapshot.gas->fields) {
+    if (f.name == "u_g" && f.components == 3 && f.values.size() == 3 * mesh.n_cells()) {
+      u.resize(mesh.n_cells());
+      for (std::size_t c = 0; c < u.size(); ++c) u[c] = {f.values[3 * c], f.values[3 * c + 1], f.values[3 * c + 2]};
+    }
+  }
+  return u;
+}
+
+AnalysisResult analyze_runs(const std::vector<fs::path>& run_dirs, const AnalysisOptions& options,
+                            const std::optional<fs::path>& vti_dir) {
+  if (run_dirs.empty()) throw std::invalid_argument("analyze_runs: no run directory");
+  if (options.div_bins == 0 || options.div_bins % 2 == 0) {
+    throw std::invalid_argument("analyze_runs: div_bins must be odd (a bin centred on div u_s = 0)");
+  }
+  AnalysisResult res;
+  res.options = options;
+  for (const auto& d : run_dirs) res.runs.push_back(find_snapshots(d));
+
+  std::vector<Sample> samples;
+  bool any_gas = false;
+  for (std::size_t r = 0; r < res.runs.size(); ++r) {
+    std::optional<io::VtkSeries> series;
+    for (const auto& file : res.runs[r].snapshots) {
+      const io::Snapshot snap = io::read_snapshot(file);
+      if (res.diameter == 0.0) {
+        res.diameter = options.diameter;
+        if (res.diameter == 0.0) {
+          double sum = 0.0;
+          for (double rad : snap.radius) sum += 2.0 * rad;
+          if (snap.n_particles() == 0) throw std::runtime_error("empty snapshot " + file.string());
+          res.diameter = sum / static_cast<double>(snap.n_particles());
+        }
+      }
+      const MappingMesh mesh(snap.box_length, options.cells_per_d * res.diameter);
+      res.mesh_n = mesh.n();
+      res.mesh_spacing = mesh.spacing();
+      const std::vector<Vec3> ug = gas_velocity(snap, mesh);
+      any_gas = any_gas || !ug.empty();
+      const CellFields f = compute_cell_fields(snap, mesh, options.fields, ug);
+      res.pairs_dropped += f.pairs_dropped;
+      res.interpolation_fallbacks += f.particles_interpolation_fallback;
+      append_samples(f, res.n_snapshots, samples, &res.cells_skipped);
+      ++res.n_snapshots;
+      if (vti_dir) {
+        if (!series) series.emplace(*vti_dir / run_label(r, res.runs[r].dir), snap.run.run_id);
+        const FieldArrays arrays = field_arrays(f);
+        const auto views = arrays.views();
+        series->write_fields(mesh.grid(), views, snap.time, snap.step);
+      }
+    }
+  }
+  res.n_samples = samples.size();
+
+  // Axes from the pooled samples.
+  std::vector<double> Ts, divs, slips;
+  for (const Sample& s : samples) {
+    if (s[Q::T] > 0.0) Ts.push_back(s[Q::T]);
+    if (std::isfinite(s[Q::div_u])) divs.push_back(s[Q::div_u]);
+    if (std::isfinite(s[Q::u_slip])) slips.push_back(s[Q::u_slip]);
+  }
+  if (Ts.empty()) throw std::runtime_error("analyze_runs: no cell with T > 0");
+  const Axis phi_axis{Q::phi, options.phi_lo, options.phi_hi, options.phi_bins, false};
+  double T_lo = quantile(Ts, 0.005), T_hi = quantile(Ts, 0.995);
+  if (!(T_hi > T_lo)) T_hi = 2.0 * T_lo;
+  const double decades = std::log10(T_hi / T_lo);
+  const auto nT = std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::ceil(decades * static_cast<double>(options.T_bins_per_decade))));
+  const Axis T_axis{Q::T, T_lo, T_hi * (1.0 + 1e-12), nT, true};
+  double div_max = options.div_max;
+  if (div_max == 0.0) {
+    double ss = 0.0;
+    for (double d : divs) ss += d * d;
+    div_max = divs.empty() ? 1.0 : 2.5 * std::sqrt(ss / static_cast<double>(divs.size()));
+    if (!(div_max > 0.0)) div_max = 1.0;
+  }
+  const Axis div_axis{Q::div_u, -div_max, div_max, options.div_bins, false};
+
+  const std::vector<Axis> a2{phi_axis, T_axis};
+  const std::vector<Axis> a3{phi_axis, T_axis, div_axis};
+  res.phi_T = bin_samples(samples, a2, options.min_count);
+  res.phi_T_div = bin_samples(samples, a3, options.min_count);
+  if (any_gas && !slips.empty()) {
+    const double smax = std::max(quantile(slips, 0.995), 1e-300);
+    const std::vector<Axis> as{phi_axis, T_axis, Axis{Q::u_slip, 0.0, smax * (1.0 + 1e-12), options.u_slip_bins, false}};
+    res.phi_T_slip = bin_samples(samples, as, options.min_count);
+  }
+  res.div_groups = extract_div_groups(res.phi_T_div);
+  res.shear = extract_shear(res.phi_T);
+  return res;
+}
+
+namespace {
+
+std::vector<std::string> meta_lines(const AnalysisResult& r) {
+  std::vector<std::string> m;
+  std::string runs = "runs:";
+  for (const auto& s : r.runs) runs += fmt::format(" {} ({} snapshots);", s.dir.string(), s.snapshots.size());
+  m.push_back(runs);
+  m.push_back(fmt::format("snapshots: {} in total (each one realisation; se = snapshot-to-snapshot s/sqrt(n))",
+                          r.n_snapshots));
+  m.push_back(fmt::format("mesh: {} x {} x {} cells of {:.6g} x {:.6g} x {:.6g} m ({:g} d requested, d = {:.6g} m), "
+                          "mapping = {}, pairs = {}",
+                          r.mesh_n[0], r.mesh_n[1], r.mesh_n[2], r.mesh_spacing[0], r.mesh_spacing[1],
+                          r.mesh_spacing[2], r.options.cells_per_d, r.diameter,
+                          r.options.fields.mapping == Mapping::divided ? "divided" : "centre",
+                          r.options.fields.pair_split == PairSplit::half_half ? "half_half" : "same_cell_only"));
+  m.push_back(fmt::format("samples: {} cells (skipped {} empty or without a valid gradient); min_count = {}",
+                          r.n_samples, r.cells_skipped, r.options.min_count));
+  return m;
+}
+
+CsvTable bin_table_csv(const AnalysisResult& r, const BinTable& t, const std::string& title,
+                       const std::vector<Bin>& bins) {
+  CsvTable csv;
+  csv.title = title;
+  csv.meta = meta_lines(r);
+  csv.meta.push_back(fmt::format("bins kept: {}, dropped (count < {}): {}, samples outside the axes: {}",
+                                 t.bins.size(), t.min_count, t.dropped.size(), t.samples_outside));
+  for (const Axis& a : t.axes) {
+    const std::string n(quantity_name(a.q)), u(quantity_unit(a.q));
+    csv.columns.push_back({"i_" + n, "1"});
+    csv.columns.push_back({n + "_lo", u});
+    csv.columns.push_back({n + "_hi", u});
+  }
+  csv.columns.push_back({"count", "1"});
+  csv.columns.push_back({"n_snapshots", "1"});
+  for (std::size_t k = 0; k < n_quantities; ++k) {
+    const std::string n(quantity_name(static_cast<Q>(k))), u(quantity_unit(static_cast<Q>(k)));
+    csv.columns.push_back({n, u});
+    csv.columns.push_back({n + "_se", u});
+  }
+  for (const Bin& b : bins) {
+    std::vector<double> row;
+    for (std::size_t a = 0; a < t.axes.size(); ++a) {
+      row.push_back(static_cast<double>(b.index[a]));
+      row.push_back(t.axes[a].lower(b.index[a]));
+      row.push_back(t.axes[a].upper(b.index[a]));
+    }
+    row.push_back(static_cast<double>(b.count));
+    row.push_back(static_cast<double>(b.n_snapshots));
+    for (std::size_t k = 0; k < n_quantities; ++k) {
+      row.push_back(b.stat[k].mean);
+      row.push_back(b.stat[k].se);
+    }
+    csv.rows.push_back(std::move(row));
+  }
+  return csv;
+}
+
+}  // namespace
+
+void write_tables(const AnalysisResult& r, const fs::path& out) {
+  fs::create_directories(out);
+  bin_table_csv(r, r.phi_T, "cgcm-analyze: bins (phi, T), mean of snapshot means and se", r.phi_T.bins)
+      .write(out / "bins_phi_T.csv");
+  bin_table_csv(r, r.phi_T_div, "cgcm-analyze: bins (phi, T, div u_s)", r.phi_T_div.bins)
+      .write(out / "bins_phi_T_div.csv");
+  if (r.phi_T_slip) {
+    bin_table_csv(r, *r.phi_T_slip, "cgcm-analyze: bins (phi, T, u_slip)", r.phi_T_slip->bins)
+        .write(out / "bins_phi_T_uslip.csv");
+  }
+  {  // dropped bins, all tables
+    CsvTable csv;
+    csv.title = "cgcm-analyze: bins dropped for count < min_count (table 2 = (phi,T), 3 = (phi,T,div), 4 = (phi,T,u_slip))";
+    csv.meta = meta_lines(r);
+    csv.columns = {{"table", "1"}, {"i_phi", "1"}, {"i_T", "1"}, {"i_3", "1"}, {"count", "1"}, {"n_snapshots", "1"}};
+    auto add = [&](double id, const BinTable& t) {
+      for (const Bin& b : t.dropped) {
+        csv.rows.push_back({id, static_cast<double>(b.index[0]), static_cast<double>(b.index[1]),
+                            b.index.size() > 2 ? static_cast<double>(b.index[2]) : nan, static_cast<double>(b.count),
+                            static_cast<double>(b.n_snapshots)});
+      }
+    };
+    add(2, r.phi_T);
+    add(3, r.phi_T_div);
+    if (r.phi_T_slip) add(4, *r.phi_T_slip);
+    csv.write(out / "dropped_bins.csv");
+  }
+  const std::vector<std::string> base = meta_lines(r);
+  {
+    CsvTable csv;
+    csv.title = "cgcm-analyze: pressure p = (1/3) tr sigma in the div u_s bin holding 0 (section 3.1.1)";
+    csv.meta = base;
+    csv.columns = {{"i_phi", "1"},           {"i_T", "1"},      {"phi", "1"},
+                   {"T", "m^2/s^2"},         {"rho_s", "kg/m^3"}, {"count", "1"},
+                   {"n_snapshots", "1"},     {"p", "Pa"},       {"p_se", "Pa"},
+                   {"p_kin", "Pa"},          {"p_kin_se", "Pa"}, {"p_over_rho_s_T", "1"},
+                   {"p_over_rho_s_T_se", "1"}, {"p_over_rho_s_phi_T", "1"}, {"p_over_rho_s_phi_T_se", "1"}};
+    for (const DivGroup& g : r.div_groups) {
+      if (!g.has_p) continue;
+      csv.rows.push_back({static_cast<double>(g.i_phi), static_cast<double>(g.i_T), g.phi, g.T, g.rho_s,
+                          static_cast<double>(g.p.count), static_cast<double>(g.p.n_snapshots), g.p.value, g.p.se,
+                          g.p_kin.value, g.p_kin.se, g.p_over_rho_T.value, g.p_over_rho_T.se, g.p_over_rho_phi_T.value,
+                          g.p_over_rho_phi_T.se});
+    }
+    csv.write(out / "pressure.csv");
+  }
+  auto fit_cols = [](const std::string& n, const std::string& u_i, const std::string& u_s) {
+    return std::vector<CsvColumn>{{n + "_intercept", u_i}, {n + "_intercept_se", u_i}, {n + "_slope", u_s},
+                                  {n + "_slope_se", u_s},  {n + "_n", "1"},           {n + "_chi2", "1"},
+                                  {n + "_weighted", "1"}};
+  };
+  auto fit_row = [](const LinearFit& f, std::vector<double>& row) {
+    row.insert(row.end(), {f.intercept, f.se_intercept, f.slope, f.se_slope, static_cast<double>(f.n), f.chi2,
+                           f.weighted ? 1.0 : 0.0});
+  };
+  {
+    CsvTable csv;
+    csv.title = "cgcm-analyze: bulk viscosity mu_b = slope of (1/3) tr sigma vs -div u_s, compaction (div < 0) and "
+                "dilation (div > 0) separately, weighted least squares (section 3.1.2)";
+    csv.meta = base;
+    csv.columns = {{"i_phi", "1"}, {"i_T", "1"}, {"phi", "1"}, {"T", "m^2/s^2"}, {"rho_s", "kg/m^3"}};
+    for (auto& c : fit_cols("compaction", "Pa", "Pa s")) csv.columns.push_back(c);
+    for (auto& c : fit_cols("dilation", "Pa", "Pa s")) csv.columns.push_back(c);
+    for (const DivGroup& g : r.div_groups) {
+      std::vector<double> row{static_cast<double>(g.i_phi), static_cast<double>(g.i_T), g.phi, g.T, g.rho_s};
+      fit_row(g.mu_b_compaction, row);
+      fit_row(g.mu_b_dilation, row);
+      csv.rows.push_back(std::move(row));
+    }
+    csv.write(out / "bulk_viscosity.csv");
+  }
+  {
+    CsvTable csv;
+    csv.title = "cgcm-analyze: -sigma:grad u_s = J_0 + J_u div u_s, J_0 = intercept, J_u = slope (section 3.1.4)";
+    csv.meta = base;
+    csv.columns = {{"i_phi", "1"}, {"i_T", "1"}, {"phi", "1"}, {"T", "m^2/s^2"}, {"rho_s", "kg/m^3"}};
+    for (auto& c : fit_cols("J", "W/m^3", "Pa")) csv.columns.push_back(c);
+    for (const DivGroup& g : r.div_groups) {
+      std::vector<double> row{static_cast<double>(g.i_phi), static_cast<double>(g.i_T), g.phi, g.T, g.rho_s};
+      fit_row(g.J, row);
+      csv.rows.push_back(std::move(row));
+    }
+    csv.write(out / "pte_balance.csv");
+  }
+  {
+    CsvTable csv;
+    csv.title = "cgcm-analyze: shear viscosity mu_s = <tau:2S>/<2S:2S> per snapshot (eq. 3.9), bins (phi, T)";
+    csv.meta = base;
+    csv.columns = {{"i_phi", "1"},        {"i_T", "1"},           {"phi", "1"},
+                   {"T", "m^2/s^2"},      {"rho_s", "kg/m^3"},    {"gamma_dot", "1/s"},
+                   {"count", "1"},        {"n_snapshots", "1"},   {"mu_s", "Pa s"},
+                   {"mu_s_se", "Pa s"},   {"mu_s_cell", "Pa s"},  {"mu_s_cell_se", "Pa s"},
+                   {"p", "Pa"},           {"p_se", "Pa"},         {"production", "W/m^3"},
+                   {"production_se", "W/m^3"}, {"p_over_rho_s_T", "1"}, {"p_over_rho_s_T_se", "1"}};
+    for (const ShearPoint& s : r.shear) {
+      csv.rows.push_back({static_cast<double>(s.i_phi), static_cast<double>(s.i_T), s.phi, s.T, s.rho_s, s.gamma_dot,
+                          static_cast<double>(s.count), static_cast<double>(s.n_snapshots), s.mu_s.value, s.mu_s.se,
+                          s.mu_s_cell.value, s.mu_s_cell.se, s.p.value, s.p.se, s.production.value, s.production.se,
+                          s.p_over_rho_T.value, s.p_over_rho_T.se});
+    }
+    csv.write(out / "shear_viscosity.csv");
+  }
+}
+
+}  // namespace cgcm::analysis

@@ -1,0 +1,75 @@
+#pragma once
+// The analysis pipeline behind cgcm-analyze: all snapshots of one or more runs -> per-cell
+// fields (optionally .vti files) -> pooled samples -> binnings (phi, T), (phi, T, div u_s),
+// (phi, T, u_slip) -> extraction (extraction.hpp) -> CSV tables.
+#include <array>
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "figures/analysis/binning.hpp"
+#include "figures/analysis/cell_fields.hpp"
+#include "figures/analysis/extraction.hpp"
+
+namespace cgcm::analysis {
+
+struct AnalysisOptions {
+  double cells_per_d = 3.0;   // mapping cell edge in particle diameters (appendix C)
+  double diameter = 0.0;      // d [m]; 0: number-mean diameter of the first snapshot
+  CellFieldOptions fields;
+  std::size_t min_count = 100;  // appendix D
+  // phi: uniform bins; the default 0.03 wide puts bin centres at 0.105, 0.195, 0.315,
+  // 0.405, 0.465 (the values of figure 3a).
+  double phi_lo = 0.0, phi_hi = 0.63;
+  std::size_t phi_bins = 21;
+  // T: logarithmic bins between the 0.5 % and 99.5 % quantiles of the pooled samples.
+  std::size_t T_bins_per_decade = 5;
+  // div u_s: an odd number of uniform bins, symmetric about 0, half-width `div_max`
+  // (0: 2.5 x the rms of div u_s over the pooled samples).
+  std::size_t div_bins = 9;
+  double div_max = 0.0;
+  // u_slip: uniform bins on [0, 99.5 % quantile].
+  std::size_t u_slip_bins = 6;
+};
+
+struct RunSource {
+  std::filesystem::path dir;
+  std::vector<std::filesystem::path> snapshots;  // sorted
+};
+
+// RUN_DIR/hdf5/snapshot_*.h5, or RUN_DIR/snapshot_*.h5, or RUN_DIR itself if it is a file.
+// Throws std::runtime_error when none is found.
+[[nodiscard]] RunSource find_snapshots(const std::filesystem::path& run_dir);
+
+struct AnalysisResult {
+  AnalysisOptions options;
+  std::vector<RunSource> runs;
+  std::size_t n_snapshots = 0;
+  double diameter = 0.0;
+  std::array<std::size_t, 3> mesh_n{};
+  std::array<double, 3> mesh_spacing{};
+  std::size_t n_samples = 0, cells_skipped = 0;
+  std::size_t pairs_dropped = 0, interpolation_fallbacks = 0;
+  BinTable phi_T, phi_T_div;
+  std::optional<BinTable> phi_T_slip;  // only when some snapshot carried a gas velocity
+  std::vector<DivGroup> div_groups;
+  std::vector<ShearPoint> shear;
+};
+
+// vti_dir: when given, the per-cell fields of every snapshot are written there as
+// <run label>/fields.pvd + vtk/fields_<step>.vti (cgcm_io's VtkSeries).
+[[nodiscard]] AnalysisResult analyze_runs(const std::vector<std::filesystem::path>& run_dirs,
+                                          const AnalysisOptions& options,
+                                          const std::optional<std::filesystem::path>& vti_dir = std::nullopt);
+
+// The gas velocity of a snapshot on the mapping mesh (field "u_g" of Snapshot::gas on a grid
+// of the same cell counts), empty when there is none.
+[[nodiscard]] std::vector<Vec3> gas_velocity(const io::Snapshot& snapshot, const MappingMesh& mesh);
+
+// bins_phi_T.csv, bins_phi_T_div.csv, bins_phi_T_uslip.csv, dropped_bins.csv, pressure.csv,
+// bulk_viscosity.csv, pte_balance.csv, shear_viscosity.csv in out_dir.
+void write_tables(const AnalysisResult& result, const std::filesystem::path& out_dir);
+
+}  // namespace cgcm::analysis

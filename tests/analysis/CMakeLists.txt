@@ -1,0 +1,22 @@
+# Analysis pipeline (figures/analysis): per-cell fields, binning, least squares and
+# extraction against hand calculations; one test on an actual `cgcm run`.
+cgcm_add_gtest(test_analysis LABELS unit
+  SOURCES mapping_mesh_test.cpp cell_fields_test.cpp binning_test.cpp
+  LIBS cgcm_analysis)
+
+# Real snapshots: the test runs build/cgcm itself (a small granular gas) into its build dir.
+cgcm_add_gtest(test_analysis_run LABELS unit SOURCES run_snapshot_test.cpp LIBS cgcm_analysis)
+add_dependencies(test_analysis_run cgcm)
+target_compile_definitions(test_analysis_run PRIVATE
+  CGCM_EXE="$<TARGET_FILE:cgcm>"
+  CGCM_SCENE_DIR="${PROJECT_SOURCE_DIR}/reproduce/scenes/dem"
+  CGCM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
+
+# Homogeneous cooling granular gas, longer run: binned p / (rho_s T H(phi)) near 1.
+cgcm_add_gtest(test_analysis_slow LABELS slow SOURCES cooling_gas_slow_test.cpp LIBS cgcm_analysis cgcm_closures
+  TIMEOUT 900)
+add_dependencies(test_analysis_slow cgcm)
+target_compile_definitions(test_analysis_slow PRIVATE
+  CGCM_EXE="$<TARGET_FILE:cgcm>"
+  CGCM_SCENE_DIR="${PROJECT_SOURCE_DIR}/reproduce/scenes/dem"
+  CGCM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
