@@ -4,3 +4,4 @@ target_link_libraries(cgcm-closure-curves PRIVATE cgcm_closures cgcm_physics CLI
 cgcm_warnings(cgcm-closure-curves)
 
 add_subdirectory(ode)
+add_subdirectory(accuracy)

@@ -1,0 +1,30 @@
+// cgcm-accuracy-cost --sweep timestep|softening|skin|all --out DIR [--quick]
+// What accuracy costs in time (issue 8): see reproduce/accuracy/README.md.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+
+#include "reproduce/accuracy/sweeps.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"DEM accuracy against cost: time step, softening (plain vs modified cohesion), neighbour skin"};
+  std::string sweep = "all", out = "accuracy";
+  bool quick = false;
+  app.add_option("--sweep", sweep, "timestep, softening, skin or all")
+      ->check(CLI::IsMember({"timestep", "softening", "skin", "all"}));
+  app.add_option("--out", out, "output directory for the CSV tables")->required();
+  app.add_flag("--quick", quick, "reduced sizes (seconds instead of minutes)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    std::filesystem::create_directories(out);
+    if (sweep == "timestep" || sweep == "all") cgcm::accuracy::sweep_timestep(out, quick);
+    if (sweep == "skin" || sweep == "all") cgcm::accuracy::sweep_skin(out, quick);
+    if (sweep == "softening" || sweep == "all") cgcm::accuracy::sweep_softening(out, quick);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cgcm-accuracy-cost: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

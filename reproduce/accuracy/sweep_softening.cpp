@@ -1,0 +1,145 @@
+// Sweep 2: softening Y^S from 1e5 Pa towards Y^R = 7e10 Pa.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "reproduce/accuracy/capture.hpp"
+#include "reproduce/accuracy/collision.hpp"
+#include "reproduce/accuracy/csv.hpp"
+#include "reproduce/accuracy/gas.hpp"
+#include "reproduce/accuracy/sweeps.hpp"
+#include "solver/physics/characteristic_scales.hpp"
+#include "solver/physics/modified_cohesion.hpp"
+
+namespace cgcm::accuracy {
+
+using cgcm::dem::CohesionModel;
+
+namespace {
+
+void softening_gas(const std::filesystem::path& out, bool quick) {
+  const double tau_st = physics::stokes_relaxation_time(diameter, density, 1.8e-5);
+  const std::vector<double> measured = quick ? std::vector<double>{1e5, 1e6, 1e7} : std::vector<double>{1e5, 3e5, 1e6, 1e7, 1e8, 1e9, 1e10, 7e10};
+  CsvTable t(out / "softening_gas.csv",
+             {"Frictionless cooling gas, phi = 0.1, e_p = 0.9, v_rms0 = 0.2 m/s, dt = t_c(0.6 m/s)/25, to T/T0 = 0.25 (quick: 0.5), mean of 3 seeds (quick 1)",
+              "measured = 0: wall time extrapolated from the stiffest measured Y with dt ~ t_c ~ Y^(-2/5) (same N)",
+              "haff_ratio = fitted cooling rate / Haff (g0 eq. 3.6); Z = p/(rho_s phi T) vs kinetic theory 1 + 2(1+e)phi g0"},
+             {"Y [Pa]", "measured [-]", "t_c [s]", "dt [s]", "haff_ratio [-]", "haff_ratio_sem [-]", "Z [-]", "Z_kinetic_theory [-]",
+              "contacts_per_particle [-]", "wall_per_sim_s [s/s]", "wall_per_tau_st [s]"});
+  GasSpec g;
+  g.n_side = quick ? 8 : 10;
+  g.k = 25;
+  double last_y = 0, last_wall = 0;
+  for (double y : measured) {
+    g.youngs = y;
+    const CoolingMean cm = haff_cooling_mean(g, quick ? 0.5 : 0.25, quick ? 1 : 3);
+    const CoolingResult& c = cm.mean;
+    const double w = c.wall_s / c.sim_time;
+    t.row({y, 1, pair_contact_time(y, 3 * g.v_rms), c.dt, c.slope_ratio, cm.slope_ratio_sem, c.z_measured, c.z_kinetic,
+           c.contact_fraction, w, w * tau_st});
+    std::printf("softening gas Y = %g: Haff %.4f, Z %.4f (KT %.4f), contacts/particle %.4f, wall/s %.1f\n", y, c.slope_ratio,
+                c.z_measured, c.z_kinetic, c.contact_fraction, w);
+    last_y = y;
+    last_wall = w;
+  }
+  for (double y : {1e10, 7e10}) {
+    if (y <= last_y) continue;
+    const double w = last_wall * std::pow(y / last_y, 0.4);
+    t.row({y, 0, pair_contact_time(y, 3 * g.v_rms), pair_contact_time(y, 3 * g.v_rms) / g.k, NAN, NAN, NAN, NAN, NAN, w, w * tau_st});
+  }
+}
+
+struct Case {
+  double hamaker;
+  double bond;
+};
+
+}  // namespace
+
+void sweep_softening(const std::filesystem::path& out, bool quick) {
+  softening_gas(out, quick);
+  const double mg = particle_mass() * 9.81;
+  std::vector<Case> cases;
+  for (double a : quick ? std::vector<double>{1e-19, 4e-18} : std::vector<double>{1e-19, 1e-18, 4e-18})
+    cases.push_back({a, physics::max_cohesive_force(a, diameter, s_min_real) / mg});
+  const std::vector<double> ys = quick ? std::vector<double>{1e5, 1e6, 1e7, 1e8, 7e10}
+                                       : std::vector<double>{1e5, 3e5, 1e6, 1e7, 1e8, 1e9, 1e10, 7e10};
+  const double e = 0.9, k = 50;
+  const std::vector<double> v_factors = {1.25, 1.5, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0};
+  CsvTable cap(out / "softening_capture.csv",
+               {"Head-on cohesive impacts, d = 75 um, e_p = 0.9, dt = t_c(v_c^EB)/50; capture speed by bisection to 1 %",
+                "model: 0 = plain eq. (2.8) with Y, 1 = modified eq. (2.10) with Y^S = Y (s_min^S, s_o from eqs. 2.11-2.12);",
+                "ratio = v_capture / v_capture(plain, Y^R = 7e10) (the real-particle reference); v_c_EB = energy balance, real W_adh;",
+                "solvable = 0: eqs. (2.11)-(2.12) have no solution for this Y^S (no run)"},
+               {"A [J]", "Bo* [-]", "Y [Pa]", "model [-]", "solvable [-]", "s_min_soft [m]", "s_o [m]", "v_capture [m/s]",
+                "ratio [-]", "v_c_EB [m/s]", "dt [s]", "wall_per_impact [s]"});
+  CsvTable res(out / "softening_restitution.csv",
+               {"Effective restitution e_coh = separation speed / impact speed at s_max, head-on, e_p = 0.9, dt = t_c(v)/50",
+                "v = factor * v_capture(plain, Y^R); model: 0 plain eq. (2.8), 1 modified eq. (2.10); e_ref = plain at Y^R"},
+               {"A [J]", "Bo* [-]", "Y [Pa]", "model [-]", "factor [-]", "v [m/s]", "e_coh [-]", "e_ref [-]"});
+  for (const Case& c : cases) {
+    // reference: the plain model with the real stiffness (both models coincide at Y^R)
+    CaptureSpec ref;
+    ref.youngs = young_real;
+    ref.restitution = e;
+    ref.k = k;
+    ref.cohesion = {CohesionModel::plain, c.hamaker};
+    const CaptureResult vr = capture_speed(ref);
+    std::vector<double> e_ref;
+    for (double f : v_factors) {
+      ImpactSpec s;
+      s.youngs = young_real;
+      s.restitution = e;
+      s.speed = f * vr.speed;
+      s.k = k;
+      s.cohesion = ref.cohesion;
+      e_ref.push_back(head_on_impact(s).restitution);
+    }
+    std::printf("softening capture A = %g (Bo* = %.0f): reference v_capture = %.4g m/s (%d impacts, %.1f s)\n", c.hamaker,
+                c.bond, vr.speed, vr.impacts, vr.wall_s);
+    for (double y : ys)
+      for (CohesionModel model : {CohesionModel::plain, CohesionModel::modified}) {
+        const double mcode = model == CohesionModel::plain ? 0 : 1;
+        double s_min_soft = s_min_real, s_o = 0;
+        if (model == CohesionModel::modified) {
+          try {
+            const auto p = modified_params(y, c.hamaker);
+            s_min_soft = p.s_min_soft;
+            s_o = p.s_o;
+          } catch (const physics::ModifiedCohesionError&) {
+            cap.row({c.hamaker, c.bond, y, mcode, 0, NAN, NAN, NAN, NAN, energy_balance_capture_speed(c.hamaker, e), NAN, NAN});
+            std::printf("  Y = %g modified: eqs. (2.11)-(2.12) have no solution\n", y);
+            continue;
+          }
+        }
+        CaptureResult r = vr;
+        if (y != young_real) {
+          CaptureSpec s = ref;
+          s.youngs = y;
+          s.cohesion.model = model;
+          r = capture_speed(s);
+        }
+        const double dt = pair_contact_time(y, capture_dt_speed(ref)) / k;
+        cap.row({c.hamaker, c.bond, y, mcode, 1, s_min_soft, s_o, r.speed, r.speed / vr.speed,
+                 energy_balance_capture_speed(c.hamaker, e), dt, r.wall_per_impact_s});
+        std::printf("  Y = %g %s: v_capture = %.4g m/s (ratio %.3f), %.3f s per impact\n", y,
+                    mcode ? "modified" : "plain", r.speed, r.speed / vr.speed, r.wall_per_impact_s);
+        for (std::size_t i = 0; i < v_factors.size(); ++i) {
+          double ec = e_ref[i];
+          if (y != young_real) {
+            ImpactSpec s;
+            s.youngs = y;
+            s.restitution = e;
+            s.speed = v_factors[i] * vr.speed;
+            s.k = k;
+            s.cohesion = {model, c.hamaker};
+            ec = head_on_impact(s).restitution;
+          }
+          res.row({c.hamaker, c.bond, y, mcode, v_factors[i], v_factors[i] * vr.speed, ec, e_ref[i]});
+        }
+      }
+  }
+}
+
+}  // namespace cgcm::accuracy
