@@ -26,7 +26,7 @@ void System::kernel(System& s, std::vector<PairForce>* rec) {
   if constexpr (Law::has_history) law.tangential.params = s.config_.tangential;
   if constexpr (std::is_same_v<typename Law::Cohesion, PlainVdw>) law.cohesion.params = s.config_.plain_vdw;
   if constexpr (std::is_same_v<typename Law::Cohesion, ModifiedVdw>) law.cohesion.params = s.config_.modified_vdw;
-  accumulate_pair_forces<Law, Rotation, Record>(s.p_, s.nl_, s.history_, s.materials_, law, s.dt_, rec);
+  accumulate_pair_forces<Law, Rotation, Record>(s.p_, s.nl_, s.history_, s.materials_, law, s.history_dt_, rec);
 }
 
 template <bool Record>
@@ -92,7 +92,7 @@ System::System(SystemConfig config, Particles particles)
   if (!config_.effects.rotation)
     for (std::size_t i = 0; i < p_.n_owned; ++i) p_.omega[i] = {};
   rebuild();
-  compute_forces(nullptr);
+  refresh_forces();
   check_finite();
 }
 
@@ -130,8 +130,11 @@ void System::pair_forces(std::vector<PairForce>* rec) {
 }
 
 void System::refresh_forces() {
+  // forces at the current state without advancing the tangential displacements
   p_.refresh_ghosts();
+  history_dt_ = 0.0;
   compute_forces(nullptr);
+  history_dt_ = dt_;
 }
 
 void System::step_and_record(std::vector<PairForce>& pairs) { advance(&pairs); }

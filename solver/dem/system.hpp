@@ -76,7 +76,8 @@ class System {
   [[nodiscard]] double max_overlap_fraction() const;
 
   // Recompute forces at the current state (e.g. after editing velocities or
-  // external_force outside step()); step() keeps them up to date otherwise.
+  // external_force outside step()); step() keeps them up to date otherwise. Does not
+  // advance the tangential displacements.
   void refresh_forces();
 
  private:
@@ -105,6 +106,7 @@ class System {
   double ghost_cut_ = 0.0;
   double cell_ = 0.0;
   double dt_ = 0.0;
+  double history_dt_ = 0.0;  // increment of the tangential displacements per force evaluation
   double time_ = 0.0;
   std::uint64_t steps_ = 0, rebuilds_ = 0;
   double displacement_bound_ = 0.0;  // upper bound of any displacement since the last build
