@@ -1,6 +1,6 @@
 add_subdirectory(physics)
 add_subdirectory(dem)
-add_subdirectory(scene)
-add_subdirectory(app)
 add_subdirectory(gas)
 add_subdirectory(io)
+add_subdirectory(scene)
+add_subdirectory(app)

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 
 #include "solver/app/progress_line.hpp"
@@ -15,7 +16,7 @@
 #include "solver/io/run_info.hpp"
 #include "solver/io/snapshot.hpp"
 #include "solver/io/vtk_series.hpp"
-#include "solver/scene/scene_system.hpp"
+#include "solver/scene/simulation.hpp"
 
 namespace cgcm::app {
 
@@ -85,7 +86,8 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
                     "replace it or --out another directory: nothing was written",
                     dir.string()));
   // Everything that can fail on the scene fails here, before any file is touched.
-  dem::System sys = scene::build_system(scene);
+  scene::Simulation sim(scene);
+  dem::System& sys = sim.dem();
 
   std::filesystem::create_directories(dir / "hdf5");
   const io::RunInfo info{io::make_run_id(), scene.text, fmt::format("{:016x}", scene.hash)};
@@ -102,22 +104,41 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   summary["run_id"] = info.run_id;
   summary["particles"] = sys.particles().n_owned;
   summary["dt"] = sys.dt();
+  if (sim.has_gas())
+    summary["gas"] = {{"cells", sim.gas_output().n}, {"dem_steps_per_gas_step", scene.gas.coupling_interval}};
   summary["budget_initial"] = budget(sys.particles());
 
   std::vector<dem::PairForce> pairs;
   std::size_t snapshots = 0;
   const auto snapshot = [&] {
     const auto& p = sys.particles();
-    if (scene.run.hdf5)
-      io::write_snapshot(io::snapshot_path(dir / "hdf5", sys.steps()), io::make_snapshot(sys, pairs, info),
-                         snapshot_options);
-    if (scene.run.vtk) vtk.write_particles(p, io::coordination_numbers(pairs, p.n_owned), sys.time(), sys.steps());
+    std::optional<io::GasFields> gas;
+    if (sim.has_gas()) {
+      const auto g = sim.gas_output();
+      io::GasFields f;
+      f.grid = {g.n, {0.0, 0.0, 0.0}, {g.h, g.h, g.h}};
+      f.fields = {{"phi", "1", 1, g.phi}, {"u_g", "m/s", 3, g.u_g}, {"p_g", "Pa", 1, g.p_g}};
+      gas = std::move(f);
+    }
+    if (scene.run.hdf5) {
+      io::Snapshot snap = io::make_snapshot(sys, pairs, info);
+      snap.gas = gas;
+      io::write_snapshot(io::snapshot_path(dir / "hdf5", sys.steps()), snap, snapshot_options);
+    }
+    if (scene.run.vtk) {
+      vtk.write_particles(p, io::coordination_numbers(pairs, p.n_owned), sys.time(), sys.steps());
+      if (gas) {
+        std::vector<io::FieldView> views;
+        for (const auto& f : gas->fields) views.push_back(f.view());
+        vtk.write_fields(gas->grid, views, sys.time(), sys.steps());
+      }
+    }
     ++snapshots;
   };
 
   InterruptGuard guard;
   ProgressLine progress(options.progress && ::isatty(STDERR_FILENO) != 0);
-  const double dt = sys.dt();
+  const double dt = sim.advance_time();  // one DEM step, or one coupling interval with gas
   const double t_end = scene.run.duration;
   const double interval = scene.run.snapshot_interval > 0.0 ? scene.run.snapshot_interval : t_end;
   double next_snapshot = interval;
@@ -132,11 +153,11 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
         break;
       }
       if (sys.time() + dt >= next_snapshot - 0.5 * dt) {
-        sys.step_and_record(pairs);
+        sim.advance(&pairs);
         snapshot();
         next_snapshot += interval;
       } else {
-        sys.step();
+        sim.advance();
       }
       progress.update(sys.time(), t_end, n * static_cast<double>(sys.steps() - step_start));
     }
@@ -160,6 +181,15 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   summary["wall_s"] = wall;
   summary["particle_steps_per_s"] = wall > 0.0 ? n * steps / wall : 0.0;
   summary["budget_final"] = budget(sys.particles());
+  if (const auto* drv = sim.gas_driver()) {
+    const auto& c = drv->cost();
+    const auto m = drv->total_momentum();
+    summary["gas"]["cost_s"] = {
+        {"dem", c.dem}, {"mapping", c.mapping}, {"gas", c.gas}, {"interpolation", c.interpolation}};
+    summary["gas"]["pressure_iterations_per_step"] =
+        c.gas_steps > 0 ? static_cast<double>(c.pressure_iterations) / static_cast<double>(c.gas_steps) : 0.0;
+    summary["gas"]["mixture_momentum_final_kg_m_s"] = {m[0], m[1], m[2]};
+  }
   summary["outputs"] = {{"paraview", (dir / "particles.pvd").string()},
                         {"hdf5", (dir / "hdf5").string()},
                         {"checkpoint", status == "diverged" ? "" : io::checkpoint_path(dir).string()}};

@@ -42,7 +42,7 @@ ParticleView DemGasCoupling::view() {
   return ParticleView{x_, v_, r_, m_};
 }
 
-GasStepStats DemGasCoupling::step() {
+GasStepStats DemGasCoupling::step(std::vector<dem::PairForce>* record_last) {
   const auto t0 = Clock::now();
   const ParticleView pv = view();
   coupling_->map(pv, *gas_);
@@ -62,7 +62,12 @@ GasStepStats DemGasCoupling::step() {
     p.external_force[i] = fn;
   }
   const auto t3 = Clock::now();
-  dem_->run(static_cast<std::size_t>(n_sub_));
+  if (record_last == nullptr) {
+    dem_->run(static_cast<std::size_t>(n_sub_));
+  } else {
+    dem_->run(static_cast<std::size_t>(n_sub_ - 1));
+    dem_->step_and_record(*record_last);
+  }
   const auto t4 = Clock::now();
   cost_.mapping += seconds(t0, t1);
   cost_.gas += seconds(t1, t2);

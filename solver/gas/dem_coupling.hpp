@@ -50,7 +50,8 @@ class DemGasCoupling {
   // One coupling interval (steps 1-4 above). Throws std::runtime_error when the gas's
   // convective CFL number |u| dt_gas / h exceeds max_cfl() after the gas step (the explicit
   // convection would go unstable): shorten the coupling interval.
-  GasStepStats step();
+  // With `record_last`, the interval's last DEM step records its pair forces (snapshots).
+  GasStepStats step(std::vector<dem::PairForce>* record_last = nullptr);
   void set_max_cfl(double c) noexcept { max_cfl_ = c; }
   [[nodiscard]] double max_cfl() const noexcept { return max_cfl_; }
   void run(std::size_t n_intervals) { for (std::size_t s = 0; s < n_intervals; ++s) step(); }

@@ -43,7 +43,9 @@ struct GasSpec {
   double mu_g = 1.8e-5;    // [Pa s]
   double cell_size = 0.0;  // [m] (paper: 3 d)
   DragLawName drag = DragLawName::wen_yu;
-  int coupling_interval = 1;  // DEM steps per gas step
+  // DEM steps per gas step; 50 is the measured default of solver/gas/README.md (T within
+  // ~1 %, mean slip within 0.02 % of the 5-step result at 40 % of the cost)
+  int coupling_interval = 50;
 };
 
 struct Effects {

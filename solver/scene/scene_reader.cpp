@@ -122,7 +122,7 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
     s.gas.mu_g = g->number("mu_g", s.gas.mu_g, Range::positive());
     s.gas.cell_size = g->number("cell_size", 3.0, {1.0, 1e6}) * d;
     s.gas.drag = g->choice("drag", 0, {"wen_yu", "beetstra"}) == 0 ? DragLawName::wen_yu : DragLawName::beetstra;
-    s.gas.coupling_interval = static_cast<int>(g->integer("coupling_interval", 1, 1, 10000));
+    s.gas.coupling_interval = static_cast<int>(g->integer("coupling_interval", s.gas.coupling_interval, 1, 10000));
     g->finish();
   } else {
     s.gas.cell_size = 3.0 * d;

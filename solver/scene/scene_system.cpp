@@ -36,10 +36,6 @@ dem::SystemConfig make_system_config(const Scene& s) {
 }
 
 dem::System build_system(const Scene& s) {
-  if (s.effects.gas)
-    throw SceneError(s.file.string() +
-                     ": [effects] gas = true: the gas phase is not yet coupled to the DEM in this "
-                     "version of cgcm; `cgcm info` describes the scene, `cgcm run` needs gas = false");
   dem::Particles p = make_initial_particles(s);
   if (s.initial.kind != InitialKind::random_dense) return dem::System(make_system_config(s), std::move(p));
 

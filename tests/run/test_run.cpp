@@ -85,11 +85,49 @@ TEST(Run, RefusesToOverwriteAnotherRunAndWritesNothing) {
   fs::remove_all(dir);
 }
 
+// A fluidized suspension: gas coupled, gravity on, the mean pressure gradient carrying the
+// mixture weight (§2.2). The snapshot holds the gas fields; mapped phi integrates to the
+// particle volume and the mixture (gas + particles) momentum stays at zero.
+TEST(Run, GasCoupledSceneWritesGasFields) {
+  const auto dir = fresh_dir("gas");
+  std::string text = kScene;
+  text.replace(text.find("size = [8, 8, 8]"), 16, "size = [12, 12, 24]");
+  text.replace(text.find("[effects]"), 9, "[effects]\ngas = true\ngravity = true");
+  text.replace(text.find("speed_rms = 0.3"), 15, "speed_rms = 0.0");
+  text.replace(text.find("duration = 2e-4"), 15, "duration = 1e-2");
+  text += "[gas]\ncell_size = 3\ncoupling_interval = 20\n[gravity]\ng = 9.81\n";
+  const auto s = cgcm::scene::parse_scene(text, "gas.toml");
+  const auto summary = cgcm::app::run_scene(s, {dir, false, false, 400});
+  ASSERT_EQ(summary["status"], "stopped") << summary.dump(2);
+  EXPECT_EQ(summary["gas"]["cells"][2].get<int>(), 8);
+  std::vector<fs::path> snaps;
+  for (const auto& e : fs::directory_iterator(dir / "hdf5")) snaps.push_back(e.path());
+  ASSERT_EQ(snaps.size(), 4u);  // every 1e-4 s = 5 coupling intervals of 20 steps of 1e-6 s
+  std::sort(snaps.begin(), snaps.end());
+  const auto snap = cgcm::io::read_snapshot(snaps.back());
+  ASSERT_TRUE(snap.gas.has_value());
+  double phi_sum = 0.0;
+  for (const auto& f : snap.gas->fields)
+    if (f.name == "phi")
+      for (double v : f.values) phi_sum += v;
+  const double vc = std::pow(3e-4, 3);
+  double vp = 0.0;
+  for (double r : snap.radius) vp += 4.0 / 3.0 * M_PI * r * r * r;
+  EXPECT_NEAR(phi_sum * vc, vp, 1e-12 * vp);
+  // particles fall under gravity; the gas is pushed up: the mixture momentum stays ~0
+  const auto& pm = summary["budget_final"]["momentum_kg_m_s"];
+  const auto& mm = summary["gas"]["mixture_momentum_final_kg_m_s"];
+  const double scale = std::abs(pm[2].get<double>());
+  EXPECT_LT(pm[2].get<double>(), 0.0);
+  EXPECT_LT(std::abs(mm[2].get<double>()), 1e-9 * scale);
+  fs::remove_all(dir);
+}
+
 TEST(Run, ImpossibleSceneFailsBeforeWriting) {
   const auto dir = fresh_dir("impossible");
   std::string text = kScene;
   text.replace(text.find("[effects]"), 9, "[effects]\ngas = true");
-  text += "[gas]\ncell_size = 3\n";
+  text += "[gas]\ncell_size = 3.5\n";  // does not divide the 8 d box
   const auto s = cgcm::scene::parse_scene(text, "tiny.toml");
   EXPECT_ANY_THROW((void)cgcm::app::run_scene(s, {dir, false, false}));
   EXPECT_FALSE(fs::exists(dir));

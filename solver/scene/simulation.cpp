@@ -1,0 +1,70 @@
+#include "solver/scene/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "solver/scene/scene_error.hpp"
+#include "solver/scene/scene_system.hpp"
+
+namespace cgcm::scene {
+
+Simulation::Simulation(const Scene& scene) : dem_(std::make_unique<dem::System>(build_system(scene))) {
+  if (!scene.effects.gas) return;
+  const double h = scene.gas.cell_size;
+  std::array<int, 3> n{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    n[k] = static_cast<int>(std::llround(scene.domain.size[k] / h));
+    if (n[k] < 1 || std::abs(n[k] * h - scene.domain.size[k]) > 1e-9 * scene.domain.size[k])
+      throw SceneError(fmt::format("{}: [gas] cell_size = {:g} d does not divide the box length {:g} d along {}",
+                                   scene.file.string(), h / scene.material.d, scene.domain.size[k] / scene.material.d,
+                                   "xyz"[k]));
+  }
+  if (!scene.effects.pressure_gradient_force)
+    throw SceneError(scene.file.string() +
+                     ": [effects] pressure_gradient_force = false is not supported by the gas coupling of this version "
+                     "(f_g->p = -V_p grad p_g + f_d always)");
+  const gas::Grid grid(n[0], n[1], n[2], h);
+  gas::GasParams gp;
+  gp.gas = {scene.gas.rho_g, scene.gas.mu_g};
+  const auto& g = dem_->config().gravity;
+  gp.gravity = {g.x, g.y, g.z};
+  gas_ = std::make_unique<gas::GasSolver>(grid, gp);
+  gas::CouplingParams cp;
+  cp.drag.model = scene.gas.drag == DragLawName::wen_yu ? physics::DragModel::wen_yu : physics::DragModel::beetstra;
+  coupling_ = std::make_unique<gas::TwoWayCoupling>(grid, cp);
+  driver_ = std::make_unique<gas::DemGasCoupling>(*dem_, *gas_, *coupling_, scene.gas.coupling_interval);
+}
+
+void Simulation::advance(std::vector<dem::PairForce>* record) {
+  if (driver_) {
+    driver_->step(record);
+  } else if (record != nullptr) {
+    dem_->step_and_record(*record);
+  } else {
+    dem_->step();
+  }
+}
+
+double Simulation::advance_time() const noexcept { return driver_ ? driver_->gas_dt() : dem_->dt(); }
+
+Simulation::GasOutput Simulation::gas_output() const {
+  GasOutput out;
+  if (!gas_) return out;
+  const gas::Grid& grid = gas_->grid();
+  out.n = {static_cast<std::size_t>(grid.n(0)), static_cast<std::size_t>(grid.n(1)),
+           static_cast<std::size_t>(grid.n(2))};
+  out.h = grid.h();
+  const std::size_t nc = grid.cells();
+  out.phi.assign(coupling_->solid_fraction().begin(), coupling_->solid_fraction().end());
+  out.p_g.assign(gas_->pressure().begin(), gas_->pressure().end());
+  out.u_g.resize(3 * nc);
+  const auto& u = gas_->velocity();
+  for (std::size_t c = 0; c < nc; ++c)
+    for (int d = 0; d < 3; ++d)  // centre value: mean of the lower and upper d-faces
+      out.u_g[3 * c + static_cast<std::size_t>(d)] =
+          0.5 * (u[static_cast<std::size_t>(d)][c] + u[static_cast<std::size_t>(d)][grid.upper(c, d)]);
+  return out;
+}
+
+}  // namespace cgcm::scene

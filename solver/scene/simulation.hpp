@@ -1,0 +1,51 @@
+#pragma once
+// A scene's simulation: the DEM system and, when the scene couples a gas, the gas solver
+// with the two-way coupling (solver/gas). advance() moves it by one unit: one DEM step,
+// or one coupling interval (gas step + coupling_interval DEM steps).
+
+#include <memory>
+#include <vector>
+
+#include "solver/dem/system.hpp"
+#include "solver/gas/coupling.hpp"
+#include "solver/gas/dem_coupling.hpp"
+#include "solver/gas/gas_solver.hpp"
+#include "solver/scene/scene.hpp"
+
+namespace cgcm::scene {
+
+class Simulation {
+ public:
+  // Throws SceneError for a scene that cannot be built (impossible insertion, a box that
+  // is not a whole number of gas cells, ...), before anything is written anywhere.
+  explicit Simulation(const Scene& scene);
+
+  // One unit of time advance(); with `record`, its last DEM step records the pair forces.
+  void advance(std::vector<dem::PairForce>* record = nullptr);
+  // Simulated time one advance() covers [s].
+  [[nodiscard]] double advance_time() const noexcept;
+
+  [[nodiscard]] dem::System& dem() noexcept { return *dem_; }
+  [[nodiscard]] const dem::System& dem() const noexcept { return *dem_; }
+  [[nodiscard]] bool has_gas() const noexcept { return gas_ != nullptr; }
+  [[nodiscard]] const gas::GasSolver* gas() const noexcept { return gas_.get(); }
+  [[nodiscard]] const gas::TwoWayCoupling* coupling() const noexcept { return coupling_.get(); }
+  [[nodiscard]] const gas::DemGasCoupling* gas_driver() const noexcept { return driver_.get(); }
+
+  // Cell-centred gas fields for output: phi (from the last mapping), u_g (face values
+  // averaged to centres), p_g'' (periodic part); x-fastest order.
+  struct GasOutput {
+    std::array<std::size_t, 3> n{};
+    double h = 0.0;
+    std::vector<double> phi, u_g, p_g;
+  };
+  [[nodiscard]] GasOutput gas_output() const;
+
+ private:
+  std::unique_ptr<dem::System> dem_;
+  std::unique_ptr<gas::GasSolver> gas_;
+  std::unique_ptr<gas::TwoWayCoupling> coupling_;
+  std::unique_ptr<gas::DemGasCoupling> driver_;
+};
+
+}  // namespace cgcm::scene
