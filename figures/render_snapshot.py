@@ -35,6 +35,24 @@ if args.array is None:
     args.array = "phi" if args.fields else "velocity"
 
 
+def read(reader_class):
+    reader = reader_class()
+    reader.SetFileName(str(run / entry.get("file")))
+    reader.Update()
+    return reader.GetOutput()
+
+
+def colour_table(array):
+    """Blue-to-red table over the array's range (vectors: magnitude)."""
+    lo, hi = array.GetRange(-1)
+    lut = vtk.vtkLookupTable()
+    lut.SetHueRange(0.667, 0.0)
+    lut.SetTableRange(lo, hi)
+    lut.SetVectorModeToMagnitude()
+    lut.Build()
+    return lut, lo, hi
+
+
 def render(actors, bounds, lut, title):
     bar = vtk.vtkScalarBarActor()
     bar.SetLookupTable(lut)
@@ -73,10 +91,7 @@ def render(actors, bounds, lut, title):
 
 
 if args.fields:
-    reader = vtk.vtkXMLImageDataReader()
-    reader.SetFileName(str(run / entry.get("file")))
-    reader.Update()
-    image = reader.GetOutput()
+    image = read(vtk.vtkXMLImageDataReader)
     array = image.GetCellData().GetArray(args.array)
     if array is None:
         sys.exit(f"no cell array '{args.array}' in {entry.get('file')}")
@@ -89,11 +104,7 @@ if args.fields:
     cut.SetInputData(image)
     cut.SetCutFunction(plane)
     cut.Update()
-    lo, hi = array.GetRange(-1)
-    lut = vtk.vtkLookupTable()
-    lut.SetHueRange(0.667, 0.0)
-    lut.SetTableRange(lo, hi)
-    lut.Build()
+    lut, lo, hi = colour_table(array)
     mapper = vtk.vtkDataSetMapper()
     mapper.SetInputConnection(cut.GetOutputPort())
     mapper.SetScalarModeToUseCellFieldData()
@@ -106,10 +117,7 @@ if args.fields:
     print(f"render_snapshot: {entry.get('file')} (t = {entry.get('timestep')} s, mid-x slice of {args.array}) -> {args.png}")
     sys.exit(0)
 
-reader = vtk.vtkXMLPolyDataReader()
-reader.SetFileName(str(run / entry.get("file")))
-reader.Update()
-poly = reader.GetOutput()
+poly = read(vtk.vtkXMLPolyDataReader)
 array = poly.GetPointData().GetArray(args.array)
 if array is None:
     sys.exit(f"no point array '{args.array}' in {entry.get('file')}")
@@ -126,12 +134,7 @@ glyph.SetScaleArray("radius")
 glyph.SetScaleModeToScaleByMagnitude()
 glyph.SetScalarModeToUsePointFieldData()
 glyph.SelectColorArray(args.array)
-lo, hi = array.GetRange(-1)
-lut = vtk.vtkLookupTable()
-lut.SetHueRange(0.667, 0.0)
-lut.SetTableRange(lo, hi)
-lut.SetVectorModeToMagnitude()
-lut.Build()
+lut, lo, hi = colour_table(array)
 glyph.SetLookupTable(lut)
 glyph.SetScalarRange(lo, hi)
 glyph.UseLookupTableScalarRangeOn()
