@@ -62,6 +62,8 @@ def main():
             mo, mt = statistics.median(ours), statistics.median(theirs)
             print(f"{phi:4.1f} {n:7d} {mo:15.3e} {mt:12.3e} {mo / mt:6.2f} {rss_ours / 1024:11.1f} {rss_theirs / 1024:15.1f}",
                   flush=True)
+            pairs = ", ".join(f"{o:.2e}/{t:.2e}" for o, t in zip(ours, theirs))
+            print(f"      runs (cgcm/LIGGGHTS, in order): {pairs}", flush=True)
 
 
 if __name__ == "__main__":
