@@ -79,6 +79,7 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
                     {"rayleigh_time", lim.rayleigh_time},
                     {"max_impact_speed", s.time_step.max_impact_speed}};
   const double particle_steps = n_particles * steps;
+  const double cost_factor = s.effects.gas ? kGasCouplingCostFactor : 1.0;
   j["run"] = {
       {"duration_s", s.run.duration},
       {"duration_tau_st", s.run.duration / scene::stokes_time(s)},
@@ -86,7 +87,7 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
       {"snapshots",
        s.run.snapshot_interval > 0.0 ? std::floor(s.run.duration / s.run.snapshot_interval * (1.0 + 1e-9)) : 1.0},
       {"particle_steps", particle_steps},
-      {"estimated_core_hours", particle_steps / kEstimatedParticleStepsPerSecond / 3600.0},
+      {"estimated_core_hours", cost_factor * particle_steps / kEstimatedParticleStepsPerSecond / 3600.0},
       {"estimate_basis_particle_steps_per_s", kEstimatedParticleStepsPerSecond}};
   return j;
 }
@@ -131,9 +132,9 @@ std::string scene_info_text(const scene::Scene& s) {
   t += fmt::format("  run            {:.4g} s = {:.4g} tau_p^St, {:.4g} steps, {:g} snapshots\n",
                    r["duration_s"].get<double>(), r["duration_tau_st"].get<double>(), r["steps"].get<double>(),
                    r["snapshots"].get<double>());
-  t += fmt::format("  cost estimate  {:.4g} particle-steps ~ {:.3g} core-hours at {:.2g} particle-steps/s (DEM only)\n",
+  t += fmt::format("  cost estimate  {:.4g} particle-steps ~ {:.3g} core-hours at {:.2g} particle-steps/s{}\n",
                    r["particle_steps"].get<double>(), r["estimated_core_hours"].get<double>(),
-                   kEstimatedParticleStepsPerSecond);
+                   kEstimatedParticleStepsPerSecond, s.effects.gas ? ", x 1.67 for the gas coupling" : "");
   return t;
 }
 
