@@ -6,6 +6,7 @@ add_library(cgcm_accuracy STATIC
   capture.cpp
   gas.cpp
   skin.cpp
+  clusters.cpp
   sweep_timestep.cpp
   sweep_softening.cpp
   sweep_skin.cpp)

@@ -41,9 +41,10 @@ struct CoolingResult {
   double slope_ratio = 0.0;   // measured d(1/sqrt T)/dt over Haff's K/2
   double z_measured = 0.0;    // time-mean p / (rho_s phi T) over the fit window
   double z_kinetic = 0.0;     // 1 + 2 (1 + e_p) phi g0
-  double contact_fraction = 0.0;  // mean fraction of particles' time spent in contact (pairs in contact * 2 / N)
+  double contact_fraction = 0.0;  // mean contacts per particle, 2 (pairs in contact) / N
   double t_end_over_t0 = 0.0;
-  double dt = 0.0, sim_time = 0.0, wall_s = 0.0, steps = 0.0;
+  double dt = 0.0, sim_time = 0.0, steps = 0.0;
+  double wall_s = 0.0;  // wall time of the DEM steps (sampling excluded, scaled to all steps) [s]
 };
 
 // Cools until Haff's law predicts T/T0 = t_end_ratio; fits after the first `transient`.

@@ -59,16 +59,20 @@ std::unordered_set<std::uint64_t> listed_pairs(const System& s) {
 
 }  // namespace
 
+double skin_wall(const GasSpec& gas, double skin_fraction, std::size_t steps) {
+  System s = make(gas, skin_fraction);
+  const Stopwatch clock;
+  s.run(steps);
+  return clock.seconds();
+}
+
 SkinResult skin_check(const GasSpec& gas, double skin_fraction, std::size_t steps, std::size_t timed_steps,
                       int timing_repeats, int frozen_starts) {
   SkinResult out;
   out.skin_fraction = skin_fraction;
-  out.wall_s = 1e300;
   for (int rep = 0; rep < timing_repeats; ++rep) {  // timed runs without checks
-    System s = make(gas, skin_fraction);
-    const Stopwatch clock;
-    s.run(timed_steps);
-    out.wall_s = std::min(out.wall_s, clock.seconds());
+    const double w = skin_wall(gas, skin_fraction, timed_steps);
+    out.wall_s = rep == 0 ? w : std::min(out.wall_s, w);
   }
   System s = make(gas, skin_fraction);
   const std::uint64_t rebuilds0 = s.rebuilds();

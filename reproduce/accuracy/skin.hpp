@@ -26,8 +26,11 @@ struct SkinResult {
 
 // `gas` gives the scene (its skin_fraction is replaced by `skin_fraction`).
 // `steps` checked steps; the wall time is the best of `timing_repeats` unchecked runs of
-// `timed_steps` steps.
+// `timed_steps` steps (timing_repeats = 0: no timing, wall_s stays 0).
 [[nodiscard]] SkinResult skin_check(const GasSpec& gas, double skin_fraction, std::size_t steps,
                                     std::size_t timed_steps, int timing_repeats = 3, int frozen_starts = 3);
+
+// Wall time of `steps` unchecked steps of the same gas with this skin (one run).
+[[nodiscard]] double skin_wall(const GasSpec& gas, double skin_fraction, std::size_t steps);
 
 }  // namespace cgcm::accuracy

@@ -21,7 +21,7 @@ void sweep_skin(const std::filesystem::path& out, bool quick) {
              {"Frictionless elastic gas, phi = 0.3, Y = 1e6 Pa, e_p = 1, v_rms0 = 0.2 m/s, dt = t_c(0.6 m/s)/25; skin = fraction * d",
               "missed = (pair, step) with centre distance < r_i + r_k (brute force, O(N^2)) absent from the engine's list;",
               "frozen_steps: steps until a list built once with this skin misses a contact (min / mean over 3 starts);",
-              "wall: best of 3 unchecked runs of timed_steps steps"},
+              "wall: best of 5 unchecked runs of timed_steps steps, in interleaved rounds over the skins"},
              {"skin_fraction [-]", "N [-]", "steps [-]", "timed_steps [-]", "missed [-]", "contact_pair_steps [-]", "rebuilds [-]",
               "steps_per_rebuild [-]", "frozen_steps_min [-]", "frozen_steps_mean [-]", "listed_pairs_per_particle [-]",
               "wall [s]", "wall_ratio_to_0.3 [-]"});
@@ -29,10 +29,16 @@ void sweep_skin(const std::filesystem::path& out, bool quick) {
                                               : std::vector<double>{0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.8};
   std::vector<SkinResult> rs;
   double wall_default = 0;
-  for (double f : fractions) {
-    rs.push_back(skin_check(g, f, steps, timed_steps));
-    if (f == 0.3) wall_default = rs.back().wall_s;
-  }
+  for (double f : fractions) rs.push_back(skin_check(g, f, steps, timed_steps, 0));
+  // timing in interleaved rounds (best of 5 per skin), so that a load change on the
+  // shared machine hits every skin alike
+  for (int round = 0; round < 5; ++round)
+    for (SkinResult& r : rs) {
+      const double w = skin_wall(g, r.skin_fraction, timed_steps);
+      r.wall_s = round == 0 ? w : std::min(r.wall_s, w);
+    }
+  for (const SkinResult& r : rs)
+    if (r.skin_fraction == 0.3) wall_default = r.wall_s;
   for (const SkinResult& r : rs) {
     t.row({r.skin_fraction, std::pow(static_cast<double>(g.n_side), 3), static_cast<double>(steps), static_cast<double>(timed_steps), r.missed_pair_steps,
            r.contact_pair_steps, r.rebuilds, r.steps_per_rebuild, r.frozen_steps_min, r.frozen_steps_mean,

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "reproduce/accuracy/capture.hpp"
+#include "reproduce/accuracy/clusters.hpp"
 #include "reproduce/accuracy/collision.hpp"
 #include "reproduce/accuracy/gas.hpp"
 
@@ -78,6 +79,25 @@ TEST(Softening, ContactsPerParticleScaleAsContactTime) {
   EXPECT_NEAR(soft.contact_fraction / stiff.contact_fraction, std::pow(100.0, 0.4), 0.25 * std::pow(100.0, 0.4));
   EXPECT_NEAR(stiff.z_measured / stiff.z_kinetic, 1.0, 0.03);
   EXPECT_LT(soft.slope_ratio, stiff.slope_ratio);
+}
+
+TEST(Softening, CohesiveGasCoordinationModifiedStaysPut) {
+  // 512 frictional spheres, Bo* = 960, 10 mean free times: measured coordination numbers
+  // modified 0.78, 0.79, 0.76 at Y^S = 1e6, 1e7, 1e8 (realisation spread ~2 %); plain at
+  // Y = 1e6: 3.4 (large clusters). Tolerance 15 % on the modified pair, plain > 2x.
+  ClusterGasSpec s;
+  s.model = CohesionModel::modified;
+  s.youngs = 1e6;
+  const ClusterResult soft = cohesive_gas(s);
+  s.youngs = 1e7;
+  const ClusterResult stiffer = cohesive_gas(s);
+  EXPECT_NEAR(stiffer.coordination / soft.coordination, 1.0, 0.15);
+  EXPECT_NEAR(stiffer.mean_cluster / soft.mean_cluster, 1.0, 0.15);
+  s.model = CohesionModel::plain;
+  s.youngs = 1e6;
+  const ClusterResult plain = cohesive_gas(s);
+  EXPECT_GT(plain.coordination, 2.0 * soft.coordination);
+  EXPECT_GT(plain.mean_cluster, 2.0 * soft.mean_cluster);
 }
 
 }  // namespace
