@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "output directory for the CSV tables")->required();
   app.add_flag("--quick", quick, "reduced sizes (seconds instead of minutes)");
   CLI11_PARSE(app, argc, argv);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines appear as they are written
   try {
     std::filesystem::create_directories(out);
     if (sweep == "timestep" || sweep == "all") cgcm::accuracy::sweep_timestep(out, quick);

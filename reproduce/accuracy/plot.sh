@@ -101,4 +101,27 @@ set key top right
 plot "skin.dat" using 1:13 w lp pt 7 t "wall time ratio"
 unset multiplot
 GP
-echo "plots: $dir/timestep.png softening_gas.png softening_capture.png skin.png"
+
+if [ -s softening_clusters.dat ]; then
+gnuplot <<GP
+set terminal pngcairo size 1200,500 font ",10"
+set datafile separator ","
+set output "$dir/softening_clusters.png"
+set multiplot layout 1,2 title "Sweep 2c: cohesive cooling gas (512 spheres, phi = 0.1, mu_p = 0.5), after 10 mean free times"
+set logscale xy
+set xlabel "Young's modulus Y (plain) or Y^S (modified) [Pa]"
+set ylabel "coordination number"
+set key top right
+plot "softening_clusters.dat" using 3:(\$1==1e-18 && \$4==0 ? \$5 : 1/0) w lp pt 7 lc 1 t "plain, Bo* = 960", \
+     "" using 3:(\$1==1e-18 && \$4==1 ? \$5 : 1/0) w lp pt 4 lc 1 dt 2 t "modified, Bo* = 960", \
+     "" using 3:(\$1==4e-18 && \$4==0 ? \$5 : 1/0) w lp pt 7 lc 2 t "plain, Bo* = 3840", \
+     "" using 3:(\$1==4e-18 && \$4==1 ? \$5 : 1/0) w lp pt 4 lc 2 dt 2 t "modified, Bo* = 3840"
+set ylabel "number-mean cluster size"
+plot "softening_clusters.dat" using 3:(\$1==1e-18 && \$4==0 ? \$6 : 1/0) w lp pt 7 lc 1 t "plain, Bo* = 960", \
+     "" using 3:(\$1==1e-18 && \$4==1 ? \$6 : 1/0) w lp pt 4 lc 1 dt 2 t "modified, Bo* = 960", \
+     "" using 3:(\$1==4e-18 && \$4==0 ? \$6 : 1/0) w lp pt 7 lc 2 t "plain, Bo* = 3840", \
+     "" using 3:(\$1==4e-18 && \$4==1 ? \$6 : 1/0) w lp pt 4 lc 2 dt 2 t "modified, Bo* = 3840"
+unset multiplot
+GP
+fi
+echo "plots: $dir/timestep.png softening_gas.png softening_capture.png softening_clusters.png skin.png"

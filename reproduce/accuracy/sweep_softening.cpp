@@ -53,34 +53,46 @@ void softening_gas(const std::filesystem::path& out, bool quick) {
 
 }  // namespace
 
-// (c) a small cohesive gas at Bo* = 960: coordination number and cluster sizes
+// (c) a small cohesive gas at Bo* = 960 and 3840: coordination number and cluster sizes
 void sweep_clusters(const std::filesystem::path& out, bool quick) {
-  const std::vector<double> ys = quick ? std::vector<double>{1e6, 1e7} : std::vector<double>{1e6, 1e7, 1e8, 1e9, 7e10};
   CsvTable t(out / "softening_clusters.csv",
-             {"Cohesive cooling gas: 512 spheres, phi = 0.1, A^R = 1e-18 J (Bo* = 960), e_p = 0.9, mu_p = 0.5, rotation,",
-              "v_rms0 = 0.02 m/s, 10 initial mean free times, dt = t_c(max(3 v_rms0, 2 v_c^EB))/25; averages over the last 20 %;",
+             {"Cohesive cooling gas: 512 spheres, phi = 0.1, e_p = 0.9, mu_p = 0.5, rotation, v_rms0 = 0.02 m/s,",
+              "10 initial mean free times, dt = t_c(max(3 v_rms0, 2 v_c^EB))/25; averages over the last 20 % of the run;",
               "model: 0 plain eq. (2.8) with Y, 1 modified eq. (2.10) with Y^S = Y (at Y^R both are the same model: one run)"},
-             {"Y [Pa]", "model [-]", "coordination [-]", "mean_cluster [-]", "weight_mean_cluster [-]", "largest_cluster [-]",
-              "singlet_fraction [-]", "T_end_over_T0 [-]", "dt [s]", "wall_per_sim_s [s/s]"});
+             {"A [J]", "Bo* [-]", "Y [Pa]", "model [-]", "coordination [-]", "mean_cluster [-]", "weight_mean_cluster [-]",
+              "largest_cluster [-]", "singlet_fraction [-]", "T_end_over_T0 [-]", "dt [s]", "wall [s]", "wall_per_sim_s [s/s]"});
   CsvTable h(out / "softening_cluster_sizes.csv",
              {"Cluster-size distribution at the end of the runs of softening_clusters.csv: fraction of particles in clusters of size s"},
-             {"Y [Pa]", "model [-]", "s [-]", "particle_fraction [-]"});
-  for (double y : ys)
-    for (CohesionModel model : {CohesionModel::plain, CohesionModel::modified}) {
-      if (y == young_real && model == CohesionModel::modified) continue;
-      ClusterGasSpec s;
-      s.youngs = y;
-      s.model = model;
-      const ClusterResult r = cohesive_gas(s);
-      const double m = model == CohesionModel::plain ? 0 : 1;
-      t.row({y, m, r.coordination, r.mean_cluster, r.weight_mean_cluster, r.largest_cluster, r.singlet_fraction, r.t_over_t0,
-             r.dt, r.wall_s / r.sim_time});
-      const double n = std::pow(static_cast<double>(s.n_side), 3);
-      for (std::size_t c = 1; c < r.size_histogram.size(); ++c)
-        if (r.size_histogram[c] > 0) h.row({y, m, static_cast<double>(c), r.size_histogram[c] / n});
-      std::printf("softening clusters Y = %g %s: coordination %.3f, mean cluster %.2f (weighted %.2f), largest %.0f, wall %.1f s\n", y,
-                  m ? "modified" : "plain", r.coordination, r.mean_cluster, r.weight_mean_cluster, r.largest_cluster, r.wall_s);
-    }
+             {"A [J]", "Y [Pa]", "model [-]", "s [-]", "particle_fraction [-]"});
+  const double mg = particle_mass() * 9.81;
+  struct Set {
+    double hamaker;
+    std::vector<double> ys;
+  };
+  const std::vector<Set> sets = quick ? std::vector<Set>{{1e-18, {1e6, 1e7}}}
+                                      : std::vector<Set>{{1e-18, {1e6, 1e7, 1e8, 1e9, 7e10}}, {4e-18, {1e6, 1e7, 7e10}}};
+  for (const Set& set : sets) {
+    const double bond = physics::max_cohesive_force(set.hamaker, diameter, s_min_real) / mg;
+    for (double y : set.ys)
+      for (CohesionModel model : {CohesionModel::plain, CohesionModel::modified}) {
+        if (y == young_real && model == CohesionModel::modified) continue;
+        ClusterGasSpec s;
+        s.youngs = y;
+        s.model = model;
+        s.hamaker = set.hamaker;
+        const ClusterResult r = cohesive_gas(s);
+        const double m = model == CohesionModel::plain ? 0 : 1;
+        t.row({set.hamaker, bond, y, m, r.coordination, r.mean_cluster, r.weight_mean_cluster, r.largest_cluster,
+               r.singlet_fraction, r.t_over_t0, r.dt, r.wall_s, r.wall_s / r.sim_time});
+        const double n = std::pow(static_cast<double>(s.n_side), 3);
+        for (std::size_t c = 1; c < r.size_histogram.size(); ++c)
+          if (r.size_histogram[c] > 0) h.row({set.hamaker, y, m, static_cast<double>(c), r.size_histogram[c] / n});
+        std::printf("clusters Bo* = %.0f Y = %g %s: coordination %.3f, mean cluster %.2f (weighted %.2f), largest %.0f, wall %.1f s\n",
+                    bond, y, m ? "modified" : "plain", r.coordination, r.mean_cluster, r.weight_mean_cluster, r.largest_cluster,
+                    r.wall_s);
+        std::fflush(stdout);
+      }
+  }
 }
 
 namespace {
