@@ -17,7 +17,7 @@ void register_run_command(CLI::App& app) {
     std::string scene;
     std::string out;
     std::vector<std::string> overrides;
-    bool force = false, quiet = false;
+    bool force = false, quiet = false, resume = false;
     std::uint64_t max_steps = UINT64_MAX;
   };
   auto a = std::make_shared<Args>();
@@ -25,11 +25,12 @@ void register_run_command(CLI::App& app) {
   cmd->add_option("--out", a->out, "output directory (default runs/<scene name>)");
   cmd->add_option("--set", a->overrides, "override a scene key: table.key=value (repeatable; recorded in the outputs)");
   cmd->add_flag("--force", a->force, "replace an earlier run's files in the output directory");
+  cmd->add_flag("--resume", a->resume, "continue the run in the output directory from its checkpoint (bit for bit)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_option("--max-steps", a->max_steps, "stop after this many steps (checkpoint written)");
   cmd->callback([a] {
     const auto s = scene::read_scene(a->scene, a->overrides);
-    const auto summary = run_scene(s, {a->out, a->force, !a->quiet, a->max_steps});
+    const auto summary = run_scene(s, {a->out, a->force, !a->quiet, a->max_steps, a->resume});
     const std::string status = summary["status"];
     std::cout << "cgcm run: " << status << ": " << summary["steps"].get<std::uint64_t>() << " steps, "
               << summary["snapshots"].get<std::size_t>() << " snapshots, " << summary["wall_s"].get<double>()

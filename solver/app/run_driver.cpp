@@ -4,8 +4,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -16,6 +18,8 @@
 #include "solver/io/run_info.hpp"
 #include "solver/io/snapshot.hpp"
 #include "solver/io/vtk_series.hpp"
+#include "solver/scene/scene_reader.hpp"
+#include "solver/scene/scene_system.hpp"
 #include "solver/scene/simulation.hpp"
 
 namespace cgcm::app {
@@ -80,23 +84,46 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
 nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   const std::filesystem::path dir =
       options.out_dir.empty() ? std::filesystem::path("runs") / scene.name : options.out_dir;
-  if (holds_a_run(dir) && !options.force)
-    throw std::runtime_error(
-        fmt::format("{} already holds a run (summary.json, snapshots or a checkpoint); pass --force to "
-                    "replace it or --out another directory: nothing was written",
-                    dir.string()));
-  // Everything that can fail on the scene fails here, before any file is touched.
-  scene::Simulation sim(scene);
+  std::unique_ptr<scene::Simulation> simulation;
+  io::RunInfo info;
+  if (options.resume) {
+    // Everything is checked before a file is touched: the checkpoint, the scene, the state.
+    if (!std::filesystem::exists(io::checkpoint_path(dir)))
+      throw std::runtime_error(fmt::format("--resume: {} holds no checkpoint.h5 to resume from", dir.string()));
+    const io::Checkpoint ck = io::read_checkpoint(io::checkpoint_path(dir));
+    const scene::Scene recorded = scene::parse_recorded_scene(ck.run.scene_text, (dir / "scene.toml").string());
+    if (!scene::same_physics(recorded, scene))
+      throw std::runtime_error(fmt::format(
+          "--resume: {} does not simulate the same physics as the run in {} (only the name, [run] duration, "
+          "snapshot_interval and outputs may change); start a new run with --out",
+          scene.file.string(), dir.string()));
+    simulation = std::make_unique<scene::Simulation>(
+        scene, dem::System::restore(scene::make_system_config(scene), io::system_state(ck)));
+    info = {ck.run.run_id, scene.text, fmt::format("{:016x}", scene.hash)};
+  } else {
+    if (holds_a_run(dir) && !options.force)
+      throw std::runtime_error(
+          fmt::format("{} already holds a run (summary.json, snapshots or a checkpoint); pass "
+                      "--resume to continue it, --force to replace it or --out another "
+                      "directory: nothing was written",
+                      dir.string()));
+    // Everything that can fail on the scene fails here, before any file is touched.
+    simulation = std::make_unique<scene::Simulation>(scene);
+    info = {io::make_run_id(), scene.text, fmt::format("{:016x}", scene.hash)};
+  }
+  scene::Simulation& sim = *simulation;
   dem::System& sys = sim.dem();
 
   std::filesystem::create_directories(dir / "hdf5");
-  const io::RunInfo info{io::make_run_id(), scene.text, fmt::format("{:016x}", scene.hash)};
   write_text(dir / "scene.toml", scene.text + "\n");
   // Snapshots are written atomically (tmp + rename) but not fsync'ed (that costs ~0.5 s
-  // each here); the checkpoint and the summary are also flushed to disk.
+  // each here); the checkpoint and the summary are also flushed to disk. A resumed run
+  // keeps its run id, so it may replace its own files.
+  const bool may_replace = options.force || options.resume;
   io::VtkSeries vtk(dir, info.run_id, options.force, /*durable=*/false);
-  const io::WriteOptions snapshot_options{options.force, false};
-  const io::WriteOptions checkpoint_options{options.force, true};
+  if (options.resume) vtk.drop_after(sys.time());
+  const io::WriteOptions snapshot_options{may_replace, false};
+  const io::WriteOptions checkpoint_options{may_replace, true};
 
   nlohmann::json summary;
   summary["scene"] = {{"name", scene.name}, {"file", scene.file.string()}, {"hash", info.scene_hash}};
@@ -107,6 +134,7 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   if (sim.has_gas())
     summary["gas"] = {{"cells", sim.gas_output().n}, {"dem_steps_per_gas_step", scene.gas.coupling_interval}};
   summary["budget_initial"] = budget(sys.particles());
+  if (options.resume) summary["resumed_at"] = {{"time_s", sys.time()}, {"step", sys.steps()}};
 
   std::vector<dem::PairForce> pairs;
   std::size_t snapshots = 0;
@@ -141,7 +169,8 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   const double dt = sim.advance_time();  // one DEM step, or one coupling interval with gas
   const double t_end = scene.run.duration;
   const double interval = scene.run.snapshot_interval > 0.0 ? scene.run.snapshot_interval : t_end;
-  double next_snapshot = interval;
+  // the first snapshot time after the current time (a resumed run continues the cadence)
+  double next_snapshot = interval * (std::floor(sys.time() / interval + 0.5 * dt / interval) + 1.0);
   std::string status = "finished", error;
   const auto wall_start = std::chrono::steady_clock::now();
   const std::uint64_t step_start = sys.steps();

@@ -26,6 +26,10 @@ struct RunOptions {
   bool force = false;                    // replace the files of an earlier run in out_dir
   bool progress = true;                  // the live progress line (only on a terminal anyway)
   std::uint64_t max_steps = UINT64_MAX;  // stop early (status "stopped"), e.g. to test restarts
+  // Continue the run in out_dir from its checkpoint, bit for bit (dem::System::restore). The
+  // scene must simulate the same physics (scene::same_physics: only the name, the run length
+  // and the output cadence may differ). Snapshots after the checkpoint time are replaced.
+  bool resume = false;
 };
 
 // Runs the scene. Throws (before writing anything) for an out_dir holding another run

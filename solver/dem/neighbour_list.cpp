@@ -83,4 +83,12 @@ std::vector<std::uint32_t> cell_sort_order(const Particles& p, const CellGrid& g
   return order;
 }
 
+void NeighbourList::assign(std::vector<std::uint32_t> first, std::vector<std::uint32_t> partner) {
+  if (first.empty() || first.front() != 0 || first.back() != partner.size() ||
+      !std::is_sorted(first.begin(), first.end()))
+    throw std::invalid_argument("NeighbourList::assign: not a CSR list (first must rise from 0 to the partner count)");
+  first_ = std::move(first);
+  partner_ = std::move(partner);
+}
+
 }  // namespace cgcm::dem

@@ -40,6 +40,9 @@ class NeighbourList {
   // List every pair with centre distance < range_factor (r_i + r_j) + skin. The owned
   // particles must be in cell_sort_order(grid) order and lie inside the grid.
   void build(const Particles& p, const CellGrid& grid, double range_factor, double skin);
+  // Install a list saved from a System (restart): CSR over the owned entries, partners
+  // indexing owned + ghost entries. Throws std::invalid_argument if it is not a CSR list.
+  void assign(std::vector<std::uint32_t> first, std::vector<std::uint32_t> partner);
 
   [[nodiscard]] const std::vector<std::uint32_t>& first() const noexcept { return first_; }
   [[nodiscard]] const std::vector<std::uint32_t>& partner() const noexcept { return partner_; }

@@ -96,6 +96,48 @@ System::System(SystemConfig config, Particles particles)
   check_finite();
 }
 
+SystemState System::save_state() const {
+  SystemState st;
+  st.particles = p_;
+  st.nl_first = nl_.first();
+  st.nl_partner = nl_.partner();
+  st.history_values = history_.values;
+  st.history_active = history_.active;
+  st.time = time_;
+  st.displacement_bound = displacement_bound_;
+  st.steps = steps_;
+  st.rebuilds = rebuilds_;
+  st.dt = dt_;
+  st.skin = skin_;
+  return st;
+}
+
+System System::restore(SystemConfig config, SystemState state) {
+  Particles owned = state.particles;
+  owned.clear_ghosts();
+  System s(std::move(config), std::move(owned));  // validation, kernels, dt, skin
+  if (s.dt_ != state.dt || s.skin_ != state.skin)
+    throw std::invalid_argument("System::restore: the saved state has dt = " + num(state.dt) + " s, skin = " +
+                                num(state.skin) + " m; this configuration gives dt = " + num(s.dt_) + " s, skin = " +
+                                num(s.skin_) + " m (not the run that saved it)");
+  const std::size_t n_pairs = state.nl_partner.size();
+  if (state.nl_first.size() != state.particles.n_owned + 1 ||
+      (s.config_.effects.friction &&
+       (state.history_values.size() != n_pairs || state.history_active.size() != n_pairs)))
+    throw std::invalid_argument("System::restore: neighbour list or history does not match the saved particles");
+  for (std::uint32_t j : state.nl_partner)
+    if (j >= state.particles.size()) throw std::invalid_argument("System::restore: neighbour index out of range");
+  s.p_ = std::move(state.particles);
+  s.nl_.assign(std::move(state.nl_first), std::move(state.nl_partner));
+  s.history_.values = std::move(state.history_values);
+  s.history_.active = std::move(state.history_active);
+  s.time_ = state.time;
+  s.steps_ = state.steps;
+  s.rebuilds_ = state.rebuilds;
+  s.displacement_bound_ = state.displacement_bound;
+  return s;
+}
+
 void System::rebuild() {
   if (config_.effects.friction && rebuilds_ > 0) history_.stash(p_, nl_);
   p_.clear_ghosts();

@@ -43,9 +43,32 @@ struct SystemConfig {
   bool check_finite = true;       // throw on a non-finite position, velocity or angular velocity
 };
 
+// Everything a System needs to continue a run bit for bit (checkpoint / restart): the
+// particles with their ghost images in storage order, the neighbour list and tangential
+// history of the last rebuild, the rebuild trigger and the counters. dt and skin are
+// kept to check that the restoring configuration is the saving one.
+struct SystemState {
+  Particles particles;  // owned + ghost entries exactly as stored (positions not re-wrapped)
+  std::vector<std::uint32_t> nl_first, nl_partner;
+  std::vector<Vec3> history_values;          // one per list entry
+  std::vector<std::uint8_t> history_active;  // one per list entry
+  double time = 0.0;
+  double displacement_bound = 0.0;  // sum of dt max|v| since the last rebuild
+  std::uint64_t steps = 0, rebuilds = 0;
+  double dt = 0.0, skin = 0.0;
+};
+
 class System {
  public:
   System(SystemConfig config, Particles particles);
+
+  // The state to save for a bit-exact restart, and a System continuing from it: N steps,
+  // save_state, restore, M steps equals N + M steps, bit for bit (tests/dem/restart_test).
+  // restore validates `config` as the constructor does and throws std::invalid_argument
+  // when the dt or skin it derives differ from the saved ones (a different scene) or the
+  // saved arrays are inconsistent; it performs no rebuild and no force evaluation.
+  [[nodiscard]] SystemState save_state() const;
+  [[nodiscard]] static System restore(SystemConfig config, SystemState state);
 
   // One velocity-Verlet step.
   void step();
@@ -72,6 +95,7 @@ class System {
   [[nodiscard]] std::uint64_t steps() const noexcept { return steps_; }
   [[nodiscard]] std::uint64_t rebuilds() const noexcept { return rebuilds_; }
   [[nodiscard]] double skin() const noexcept { return skin_; }
+  [[nodiscard]] double displacement_bound() const noexcept { return displacement_bound_; }
   // Largest overlap / (r_i + r_j) over the listed pairs.
   [[nodiscard]] double max_overlap_fraction() const;
 

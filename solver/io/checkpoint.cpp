@@ -32,6 +32,7 @@ Checkpoint make_checkpoint(const dem::System& system, RunInfo run) {
   c.skin = system.skin();
   c.step = system.steps();
   c.rebuilds = system.rebuilds();
+  c.displacement_bound = system.displacement_bound();
   c.box_length = system.box().length;
   dem::Particles& q = c.particles;
   q.x = head(p.x, n); q.v = head(p.v, n); q.omega = head(p.omega, n); q.force = head(p.force, n);
@@ -70,6 +71,26 @@ dem::Particles particles_with_ghosts(const Checkpoint& c) {
     p.add_ghost(c.ghost_owner[g], c.ghost_shift[g]);
   }
   return p;
+}
+
+dem::SystemState system_state(const Checkpoint& c) {
+  if (!c.displacement_bound)
+    throw IoError(fs::path{}, "displacement_bound",
+                  "checkpoint has no displacement_bound (written before bit-exact restart existed): cannot restore "
+                  "bit for bit");
+  dem::SystemState st;
+  st.particles = particles_with_ghosts(c);
+  st.nl_first = c.nl_first;
+  st.nl_partner = c.nl_partner;
+  st.history_values = c.history_values;
+  st.history_active = c.history_active;
+  st.time = c.time;
+  st.displacement_bound = *c.displacement_bound;
+  st.steps = c.step;
+  st.rebuilds = c.rebuilds;
+  st.dt = c.dt;
+  st.skin = c.skin;
+  return st;
 }
 
 fs::path checkpoint_path(const fs::path& dir) { return dir / "checkpoint.h5"; }

@@ -53,6 +53,10 @@ struct Checkpoint {
 
 [[nodiscard]] Checkpoint make_checkpoint(const dem::System& system, RunInfo run);
 
+// The DEM state of a checkpoint, for dem::System::restore (bit-exact restart). Throws
+// IoError when the checkpoint lacks the displacement bound (older files).
+[[nodiscard]] dem::SystemState system_state(const Checkpoint& checkpoint);
+
 // DIR/checkpoint.h5 (one per run, replaced atomically: the previous one stays valid
 // until the new one is complete).
 [[nodiscard]] std::filesystem::path checkpoint_path(const std::filesystem::path& dir);

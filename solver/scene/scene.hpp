@@ -22,6 +22,7 @@ enum class TimeStepRule { automatic, explicit_dt };
 struct Domain {
   std::array<double, 3> size{};  // box lengths [m]
   std::array<bool, 3> periodic{true, true, true};
+  bool operator==(const Domain&) const = default;
 };
 
 struct MaterialSpec {
@@ -36,6 +37,7 @@ struct MaterialSpec {
   double mu_p = 0.5;
   double A_real = 0.0;       // A^R [J]
   double s_min_real = 1e-9;  // s_min^R [m]
+  bool operator==(const MaterialSpec&) const = default;
 };
 
 struct GasSpec {
@@ -46,6 +48,7 @@ struct GasSpec {
   // DEM steps per gas step; 50 is the measured default of solver/gas/README.md (T within
   // ~1 %, mean slip within 0.02 % of the 5-step result at 40 % of the cost)
   int coupling_interval = 50;
+  bool operator==(const GasSpec&) const = default;
 };
 
 struct Effects {
@@ -55,6 +58,7 @@ struct Effects {
   Cohesion cohesion = Cohesion::off;
   bool gas = false;                     // two-way gas coupling (needs [gas])
   bool pressure_gradient_force = true;  // -V_p grad p_g on the particles (with gas)
+  bool operator==(const Effects&) const = default;
 };
 
 struct InitialSpec {
@@ -62,6 +66,7 @@ struct InitialSpec {
   double phi = 0.1;            // target solid fraction
   double speed_rms = 0.0;      // random initial velocities, rms per particle [m/s]
   std::filesystem::path file;  // for InitialKind::file (relative to the scene file)
+  bool operator==(const InitialSpec&) const = default;
 };
 
 struct TimeStepSpec {
@@ -70,6 +75,7 @@ struct TimeStepSpec {
   double safety = 0.5;            // automatic: dt = safety * stability limit
   double max_impact_speed = 1.0;  // [m/s] for the Hertz contact time
   bool i_know = false;            // accept an explicit dt above the stability limit
+  bool operator==(const TimeStepSpec&) const = default;
 };
 
 struct RunSpec {
@@ -77,6 +83,7 @@ struct RunSpec {
   double snapshot_interval = 0.0;  // [s]; 0 = only the final state
   bool vtk = true;
   bool hdf5 = true;
+  bool operator==(const RunSpec&) const = default;
 };
 
 struct Scene {
@@ -94,6 +101,14 @@ struct Scene {
   TimeStepSpec time_step;
   RunSpec run;
 };
+
+// True when two scenes simulate the same physics from the same start (everything but the
+// name, the file, the run length and the output cadence): a run may be resumed with a
+// scene that differs only in those.
+[[nodiscard]] inline bool same_physics(const Scene& a, const Scene& b) {
+  return a.seed == b.seed && a.domain == b.domain && a.material == b.material && a.gas == b.gas &&
+         a.gravity == b.gravity && a.effects == b.effects && a.initial == b.initial && a.time_step == b.time_step;
+}
 
 // Random close packing: the largest target phi a scene may ask for.
 inline constexpr double random_close_packing = 0.64;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -236,6 +237,21 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
   top.finish();
 
   return s;
+}
+
+Scene parse_recorded_scene(const std::string& recorded_text, const std::string& file_name) {
+  // parse_scene appends "\n# --set <override>" per override; peel them off the end.
+  std::string text = recorded_text;
+  std::vector<std::string> overrides;
+  const std::string marker = "\n# --set ";
+  while (true) {
+    const auto pos = text.rfind(marker);
+    if (pos == std::string::npos || text.find('\n', pos + 1) != std::string::npos) break;
+    overrides.push_back(text.substr(pos + marker.size()));
+    text.resize(pos);
+  }
+  std::reverse(overrides.begin(), overrides.end());
+  return parse_scene(text, file_name, overrides);
 }
 
 Scene read_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {

@@ -10,7 +10,18 @@
 namespace cgcm::scene {
 
 Simulation::Simulation(const Scene& scene) : dem_(std::make_unique<dem::System>(build_system(scene))) {
-  if (!scene.effects.gas) return;
+  if (scene.effects.gas) couple_gas(scene);
+}
+
+Simulation::Simulation(const Scene& scene, dem::System restored)
+    : dem_(std::make_unique<dem::System>(std::move(restored))) {
+  if (scene.effects.gas)
+    throw SceneError(scene.file.string() +
+                     ": resuming a gas-coupled run is not supported yet: the checkpoint holds the DEM state only "
+                     "(the gas velocity, pressure and time-stepping history are not saved)");
+}
+
+void Simulation::couple_gas(const Scene& scene) {
   const double h = scene.gas.cell_size;
   std::array<int, 3> n{};
   for (std::size_t k = 0; k < 3; ++k) {

@@ -19,6 +19,9 @@ class Simulation {
   // Throws SceneError for a scene that cannot be built (impossible insertion, a box that
   // is not a whole number of gas cells, ...), before anything is written anywhere.
   explicit Simulation(const Scene& scene);
+  // Continue a DEM system restored from a checkpoint (dem::System::restore). Gas-coupled
+  // scenes cannot be resumed yet (the checkpoint holds the DEM state only): SceneError.
+  Simulation(const Scene& scene, dem::System restored);
 
   // One unit of time advance(); with `record`, its last DEM step records the pair forces.
   void advance(std::vector<dem::PairForce>* record = nullptr);
@@ -42,6 +45,8 @@ class Simulation {
   [[nodiscard]] GasOutput gas_output() const;
 
  private:
+  void couple_gas(const Scene& scene);
+
   std::unique_ptr<dem::System> dem_;
   std::unique_ptr<gas::GasSolver> gas_;
   std::unique_ptr<gas::TwoWayCoupling> coupling_;

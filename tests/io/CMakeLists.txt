@@ -3,6 +3,7 @@ set(_vtk_modules VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
 cgcm_add_gtest(io_snapshot_test LABELS unit SOURCES snapshot_test.cpp LIBS cgcm_io)
 cgcm_add_gtest(io_checkpoint_test LABELS unit SOURCES checkpoint_test.cpp LIBS cgcm_io)
+cgcm_add_gtest(io_restart_test LABELS physics SOURCES restart_test.cpp LIBS cgcm_io)
 cgcm_add_gtest(io_run_output_test LABELS unit SOURCES run_output_test.cpp LIBS cgcm_io)
 cgcm_add_gtest(io_vtk_test LABELS unit SOURCES vtk_test.cpp LIBS cgcm_io ${_vtk_modules})
 vtk_module_autoinit(TARGETS io_vtk_test MODULES ${_vtk_modules})

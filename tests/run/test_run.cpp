@@ -1,11 +1,14 @@
 // `cgcm run` end to end on a small scene: outputs, summary budgets, refusal to overwrite.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "solver/app/run_driver.hpp"
+#include "solver/io/checkpoint.hpp"
 #include "solver/io/snapshot.hpp"
 #include "solver/scene/scene_reader.hpp"
 
@@ -121,6 +124,46 @@ TEST(Run, GasCoupledSceneWritesGasFields) {
   EXPECT_LT(pm[2].get<double>(), 0.0);
   EXPECT_LT(std::abs(mm[2].get<double>()), 1e-9 * scale);
   fs::remove_all(dir);
+}
+
+// N steps, stop (checkpoint), --resume to the end == one straight run, bit for bit.
+TEST(Run, ResumeIsBitExact) {
+  const auto straight_dir = fresh_dir("straight"), split_dir = fresh_dir("split");
+  const auto s = cgcm::scene::parse_scene(kScene, "tiny.toml");
+  const auto a = cgcm::app::run_scene(s, {straight_dir, false, false});
+  const auto first = cgcm::app::run_scene(s, {split_dir, false, false, 77});
+  ASSERT_EQ(first["status"], "stopped");
+  const auto second = cgcm::app::run_scene(s, {split_dir, false, false, UINT64_MAX, true});
+  ASSERT_EQ(second["status"], "finished");
+  EXPECT_EQ(second["resumed_at"]["step"].get<std::uint64_t>(), 77u);
+  EXPECT_EQ(second["steps"], a["steps"]);
+  const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(straight_dir));
+  const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(split_dir));
+  ASSERT_EQ(ca.particles.n_owned, cb.particles.n_owned);
+  EXPECT_EQ(
+      0, std::memcmp(ca.particles.x.data(), cb.particles.x.data(), ca.particles.x.size() * sizeof(ca.particles.x[0])));
+  EXPECT_EQ(
+      0, std::memcmp(ca.particles.v.data(), cb.particles.v.data(), ca.particles.v.size() * sizeof(ca.particles.v[0])));
+  EXPECT_EQ(ca.history_values.size(), cb.history_values.size());
+  EXPECT_EQ(0, std::memcmp(ca.history_values.data(), cb.history_values.data(),
+                           ca.history_values.size() * sizeof(ca.history_values[0])));
+  EXPECT_EQ(ca.time, cb.time);
+  // the same snapshots, same steps
+  std::vector<std::string> na, nb;
+  for (const auto& e : fs::directory_iterator(straight_dir / "hdf5")) na.push_back(e.path().filename());
+  for (const auto& e : fs::directory_iterator(split_dir / "hdf5")) nb.push_back(e.path().filename());
+  std::sort(na.begin(), na.end());
+  std::sort(nb.begin(), nb.end());
+  EXPECT_EQ(na, nb);
+  // another physics is refused; a longer duration is fine
+  const auto other = cgcm::scene::parse_scene(kScene, "tiny.toml", {"material.e_p=0.5"});
+  EXPECT_THROW((void)cgcm::app::run_scene(other, {split_dir, false, false, UINT64_MAX, true}), std::runtime_error);
+  const auto longer = cgcm::scene::parse_scene(kScene, "tiny.toml", {"run.duration=3e-4"});
+  const auto third = cgcm::app::run_scene(longer, {split_dir, false, false, UINT64_MAX, true});
+  EXPECT_EQ(third["status"], "finished");
+  EXPECT_NEAR(third["time_s"].get<double>(), 3e-4, s.run.duration * 1e-2);
+  fs::remove_all(straight_dir);
+  fs::remove_all(split_dir);
 }
 
 TEST(Run, ImpossibleSceneFailsBeforeWriting) {
