@@ -88,8 +88,8 @@ AnalysisResult analyze_runs(const std::vector<fs::path>& run_dirs, const Analysi
         }
       }
       const MappingMesh mesh(snap.box_length, options.cells_per_d * res.diameter);
-      res.mesh_n = mesh.n();
-      res.mesh_spacing = mesh.spacing();
+      res.mesh_n = res.runs[r].mesh_n = mesh.n();
+      res.mesh_spacing = res.runs[r].mesh_spacing = mesh.spacing();
       const std::vector<Vec3> ug = gas_velocity(snap, mesh);
       any_gas = any_gas || !ug.empty();
       const CellFields f = compute_cell_fields(snap, mesh, options.fields, ug);
@@ -98,7 +98,7 @@ AnalysisResult analyze_runs(const std::vector<fs::path>& run_dirs, const Analysi
       append_samples(f, res.n_snapshots, samples, &res.cells_skipped);
       ++res.n_snapshots;
       if (vti_dir) {
-        if (!series) series.emplace(*vti_dir / run_label(r, res.runs[r].dir), snap.run.run_id);
+        if (!series) series.emplace(*vti_dir / run_label(r, res.runs[r].dir), snap.run.run_id, options.overwrite_foreign);
         const FieldArrays arrays = field_arrays(f);
         const auto views = arrays.views();
         series->write_fields(mesh.grid(), views, snap.time, snap.step);
@@ -150,11 +150,14 @@ namespace {
 std::vector<std::string> meta_lines(const AnalysisResult& r) {
   std::vector<std::string> m;
   std::string runs = "runs:";
-  for (const auto& s : r.runs) runs += fmt::format(" {} ({} snapshots);", s.dir.string(), s.snapshots.size());
+  for (const auto& s : r.runs) {
+    runs += fmt::format(" {} ({} snapshots, mesh {}x{}x{});", s.dir.string(), s.snapshots.size(), s.mesh_n[0],
+                        s.mesh_n[1], s.mesh_n[2]);
+  }
   m.push_back(runs);
   m.push_back(fmt::format("snapshots: {} in total (each one realisation; se = snapshot-to-snapshot s/sqrt(n))",
                           r.n_snapshots));
-  m.push_back(fmt::format("mesh: {} x {} x {} cells of {:.6g} x {:.6g} x {:.6g} m ({:g} d requested, d = {:.6g} m), "
+  m.push_back(fmt::format("mesh (last run): {} x {} x {} cells of {:.6g} x {:.6g} x {:.6g} m ({:g} d requested, d = {:.6g} m), "
                           "mapping = {}, pairs = {}",
                           r.mesh_n[0], r.mesh_n[1], r.mesh_n[2], r.mesh_spacing[0], r.mesh_spacing[1],
                           r.mesh_spacing[2], r.options.cells_per_d, r.diameter,

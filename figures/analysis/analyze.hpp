@@ -32,11 +32,16 @@ struct AnalysisOptions {
   double div_max = 0.0;
   // u_slip: uniform bins on [0, 99.5 % quantile].
   std::size_t u_slip_bins = 6;
+  // .vti output: replace files of another run (cgcm_io refuses by default, e.g. when the
+  // run directory was re-run since the last analysis into the same output).
+  bool overwrite_foreign = false;
 };
 
 struct RunSource {
   std::filesystem::path dir;
   std::vector<std::filesystem::path> snapshots;  // sorted
+  std::array<std::size_t, 3> mesh_n{};             // mapping mesh of its (last) snapshot
+  std::array<double, 3> mesh_spacing{};
 };
 
 // RUN_DIR/hdf5/snapshot_*.h5, or RUN_DIR/snapshot_*.h5, or RUN_DIR itself if it is a file.
@@ -48,7 +53,7 @@ struct AnalysisResult {
   std::vector<RunSource> runs;
   std::size_t n_snapshots = 0;
   double diameter = 0.0;
-  std::array<std::size_t, 3> mesh_n{};
+  std::array<std::size_t, 3> mesh_n{};  // of the last snapshot read (per run: RunSource)
   std::array<double, 3> mesh_spacing{};
   std::size_t n_samples = 0, cells_skipped = 0;
   std::size_t pairs_dropped = 0, interpolation_fallbacks = 0;

@@ -51,7 +51,9 @@ TEST(RunSnapshots, KineticIdentityPerCell) {
 TEST(RunSnapshots, CollisionalPressureExceedsKineticAtPhi03) {
   AnalysisOptions opt;
   opt.min_count = 50;
-  const AnalysisResult r = analyze_runs({run_dir()}, opt, fs::path(CGCM_TEST_OUT) / "granular_gas_analysis" / "fields");
+  const fs::path out = fs::path(CGCM_TEST_OUT) / "granular_gas_analysis";
+  fs::remove_all(out);
+  const AnalysisResult r = analyze_runs({run_dir()}, opt, out / "fields");
   EXPECT_GE(r.n_snapshots, 10u);
   EXPECT_EQ(r.mesh_n[0], 7u);  // 20 d / 3 d -> 7 cells
   // Pooled over the cells with 0.27 <= phi < 0.33: sum p / sum rho_s phi T.
@@ -70,7 +72,6 @@ TEST(RunSnapshots, CollisionalPressureExceedsKineticAtPhi03) {
   std::printf("p / (rho_s phi T) at phi in [0.27, 0.33): %.3f over %zu cell samples\n", ratio, n);
   EXPECT_GT(ratio, 1.0);
   // Tables are written with their headers.
-  const fs::path out = fs::path(CGCM_TEST_OUT) / "granular_gas_analysis";
   write_tables(r, out);
   for (const char* name : {"bins_phi_T.csv", "bins_phi_T_div.csv", "pressure.csv", "bulk_viscosity.csv",
                            "pte_balance.csv", "shear_viscosity.csv", "dropped_bins.csv"}) {
@@ -80,7 +81,7 @@ TEST(RunSnapshots, CollisionalPressureExceedsKineticAtPhi03) {
     std::getline(is, l1);
     std::getline(is, l2);
     EXPECT_EQ(l1.rfind("# cgcm-analyze", 0), 0u) << name;
-    EXPECT_NE(l2.find("snapshots)"), std::string::npos) << name << ": " << l2;
+    EXPECT_NE(l2.find("12 snapshots, mesh 7x7x7);"), std::string::npos) << name << ": " << l2;
   }
   EXPECT_TRUE(fs::exists(out / "fields" / "run0_granular_gas_run" / "fields.pvd"));
 }
