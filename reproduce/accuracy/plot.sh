@@ -9,6 +9,12 @@ trap 'rm -rf "$tmp"' EXIT
 for f in "$dir"/*.csv; do
   grep -v '^#' "$f" | tail -n +2 > "$tmp/$(basename "$f" .csv).dat"
 done
+# one series (A, model) per contiguous block, ordered by Y, so that gnuplot joins its points
+for t in softening_capture softening_clusters; do
+  if [ -f "$tmp/$t.dat" ]; then
+    sort -t, -k1,1g -k4,4g -k3,3g "$tmp/$t.dat" > "$tmp/$t.sorted" && mv "$tmp/$t.sorted" "$tmp/$t.dat"
+  fi
+done
 cd "$tmp"
 
 gnuplot <<GP
