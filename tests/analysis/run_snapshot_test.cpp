@@ -15,22 +15,21 @@ using namespace cgcm::analysis;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path& run_dir() {
-  static const fs::path dir = [] {
-    const fs::path out = fs::path(CGCM_TEST_OUT) / "granular_gas_run";
-    fs::remove_all(out);
-    const std::string cmd = std::string("'") + CGCM_EXE + "' run '" + CGCM_SCENE_DIR +
-                            "/granular_gas_phi0.3.toml' --out '" + out.string() +
-                            "' --set run.duration=3e-3 --set run.snapshot_interval=2.5e-4 --quiet";
-    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("cgcm run failed: " + cmd);
-    return out;
-  }();
-  return dir;
+// One run per test process (ctest runs every TEST in its own process, possibly in
+// parallel: each test gets its own directory).
+fs::path run_dir(const std::string& name) {
+  const fs::path out = fs::path(CGCM_TEST_OUT) / ("granular_gas_run_" + name);
+  fs::remove_all(out);
+  const std::string cmd = std::string("'") + CGCM_EXE + "' run '" + CGCM_SCENE_DIR +
+                          "/granular_gas_phi0.3.toml' --out '" + out.string() +
+                          "' --set run.duration=3e-3 --set run.snapshot_interval=2.5e-4 --quiet";
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("cgcm run failed: " + cmd);
+  return out;
 }
 }  // namespace
 
 TEST(RunSnapshots, KineticIdentityPerCell) {
-  const RunSource src = find_snapshots(run_dir());
+  const RunSource src = find_snapshots(run_dir("identity"));
   ASSERT_GE(src.snapshots.size(), 10u);
   const cgcm::io::Snapshot snap = cgcm::io::read_snapshot(src.snapshots.back());
   ASSERT_GT(snap.contacts.size(), 0u);
@@ -53,7 +52,7 @@ TEST(RunSnapshots, CollisionalPressureExceedsKineticAtPhi03) {
   opt.min_count = 50;
   const fs::path out = fs::path(CGCM_TEST_OUT) / "granular_gas_analysis";
   fs::remove_all(out);
-  const AnalysisResult r = analyze_runs({run_dir()}, opt, out / "fields");
+  const AnalysisResult r = analyze_runs({run_dir("pressure")}, opt, out / "fields");
   EXPECT_GE(r.n_snapshots, 10u);
   EXPECT_EQ(r.mesh_n[0], 7u);  // 20 d / 3 d -> 7 cells
   // Pooled over the cells with 0.27 <= phi < 0.33: sum p / sum rho_s phi T.
@@ -81,7 +80,7 @@ TEST(RunSnapshots, CollisionalPressureExceedsKineticAtPhi03) {
     std::getline(is, l1);
     std::getline(is, l2);
     EXPECT_EQ(l1.rfind("# cgcm-analyze", 0), 0u) << name;
-    EXPECT_NE(l2.find("12 snapshots, mesh 7x7x7);"), std::string::npos) << name << ": " << l2;
+    EXPECT_NE(l2.find("granular_gas_run_pressure (12 snapshots, mesh 7x7x7);"), std::string::npos) << name << ": " << l2;
   }
-  EXPECT_TRUE(fs::exists(out / "fields" / "run0_granular_gas_run" / "fields.pvd"));
+  EXPECT_TRUE(fs::exists(out / "fields" / "run0_granular_gas_run_pressure" / "fields.pvd"));
 }
