@@ -3,6 +3,7 @@
 BUILD    ?= build
 JOBS     ?= $(shell nproc)
 CTEST_ARGS ?=
+PROFILE  ?= quick
 
 .PHONY: all deps configure build test test-all reproduce bench clean
 
@@ -27,8 +28,9 @@ test: build
 test-all: build
 	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure $(CTEST_ARGS)
 
+# PROFILE=quick (default) or PROFILE=full
 reproduce: build
-	./reproduce/run.sh $(BUILD)
+	PROFILE=$(PROFILE) ./reproduce/run.sh $(abspath $(BUILD))
 
 bench: build
 	./bench/run.sh $(BUILD)

@@ -3,8 +3,13 @@
 # reproduce/output/ (CSV tables with commented headers, PNG plots where gnuplot exists).
 #   closures/  Table 1 (computed vs printed) and the Table 2 model curves of Figs. 3-17
 #   ode/       SUNDIALS checks of the closed PTE and two-fluid ODEs (reproduce/ode/README.md)
+#   accuracy/  what accuracy costs in time: DEM time step, softening, skin (reproduce/accuracy/README.md)
+#   runs/, snapshots/  the gas-free scenes of reproduce/scenes/dem, run and rendered
+# PROFILE=quick (default: minutes) or PROFILE=full (the complete sweeps; much longer).
 set -euo pipefail
 build=${1:-build}
+profile=${PROFILE:-quick}
+case "$profile" in quick|full) ;; *) echo "PROFILE must be quick or full, not '$profile'" >&2; exit 2;; esac
 root=$(cd "$(dirname "$0")/.." && pwd)
 out="$root/reproduce/output"
 mkdir -p "$out"
@@ -20,10 +25,11 @@ else
   echo "gnuplot not found: CSV only (scripts/install-deps.sh installs gnuplot-nox)"
 fi
 
-if [ -x "$build/reproduce/ode/cgcm-ode-checks" ]; then
-  echo "== SUNDIALS ODE checks"
-  "$build/reproduce/ode/cgcm-ode-checks" --out "$out/ode"
-fi
+echo "== SUNDIALS ODE checks"
+"$build/reproduce/ode/cgcm-ode-checks" --out "$out/ode" $([ "$profile" = quick ] && echo --quick)
+
+echo "== What accuracy costs in time (profile $profile)"
+CGCM_BUILD="$build" "$root/reproduce/accuracy/run.sh" "$out/accuracy" $([ "$profile" = quick ] && echo --quick)
 
 echo "== DEM runs of the gas-free scenes (reproduce/scenes/dem) and their renderings"
 mkdir -p "$out/runs" "$out/snapshots"
