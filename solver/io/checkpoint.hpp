@@ -1,8 +1,7 @@
 #pragma once
-// Checkpoints for restart: the complete DEM state reachable through System's public API,
-// in storage order and bit for bit (layout in solver/io/README.md). What a bit-exact
-// restart still needs from the DEM (and the hook to load this back into a System) is
-// listed in the README, section "Bit-exact restart".
+// Checkpoints for restart: the complete DEM state (dem::System::save_state), in storage
+// order and bit for bit (layout in solver/io/README.md); system_state() turns one back into
+// the state dem::System::restore continues from bit for bit (README, "Bit-exact restart").
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -41,14 +40,14 @@ struct Checkpoint {
   std::vector<std::uint32_t> history_id_a, history_id_b;
   std::vector<dem::Vec3> history_displacement;
   // the rebuild trigger: System's bound on any displacement since the last rebuild [m]
-  // (rebuild when > skin/2). Private in System, so unset until the DEM exposes it;
-  // written and read when set.
+  // (rebuild when > skin/2), System::displacement_bound(). Optional only so that files
+  // written before it existed still read; system_state() requires it.
   std::optional<double> displacement_bound;
 };
 
 // The particles with their ghost entries re-created (add_ghost(owner, shift), the
 // DEM's own formula): every entry, owned and ghost, equals the System's bit for bit at
-// the time of the checkpoint. For a DEM restore hook (README, "Bit-exact restart").
+// the time of the checkpoint (used by system_state()).
 [[nodiscard]] dem::Particles particles_with_ghosts(const Checkpoint& checkpoint);
 
 [[nodiscard]] Checkpoint make_checkpoint(const dem::System& system, RunInfo run);

@@ -43,7 +43,9 @@ TEST(Checkpoint, CapturesTheSystemState) {
     EXPECT_EQ(h.y, c.history_displacement[k].y);
     EXPECT_EQ(h.z, c.history_displacement[k].z);
   }
-  EXPECT_FALSE(c.displacement_bound.has_value());  // not reachable through System's public API (README)
+  // the rebuild trigger, needed for a bit-exact restart (System::displacement_bound)
+  ASSERT_TRUE(c.displacement_bound.has_value());
+  EXPECT_EQ(*c.displacement_bound, s.displacement_bound());
 }
 
 TEST(Checkpoint, RoundTripOfEveryArrayIsBitwise) {
