@@ -65,6 +65,45 @@ nlohmann::json budget(const dem::Particles& p) {
           {"mass_kg", mass}};
 }
 
+// gas::GasState <-> the flat arrays of io::Checkpoint::Gas (face component d at d n + c).
+io::Checkpoint::Gas gas_checkpoint(const gas::GasState& st) {
+  io::Checkpoint::Gas g;
+  g.n_cells = st.p.size();
+  for (int d = 0; d < 3; ++d) {
+    const auto k = static_cast<std::size_t>(d);
+    g.u.insert(g.u.end(), st.u[k].begin(), st.u[k].end());
+    g.eps_face.insert(g.eps_face.end(), st.eps_f[k].begin(), st.eps_f[k].end());
+    g.h_prev.insert(g.h_prev.end(), st.h_prev[k].begin(), st.h_prev[k].end());
+  }
+  g.p = st.p;
+  g.eps_cell = st.eps_c;
+  g.rho_bar = st.rho_bar;
+  g.dt_prev = st.dt_prev;
+  g.time = st.time;
+  g.steps = st.steps;
+  return g;
+}
+
+std::optional<gas::GasState> gas_state(const io::Checkpoint& ck) {
+  if (!ck.gas) return std::nullopt;
+  const io::Checkpoint::Gas& g = *ck.gas;
+  const auto n = static_cast<std::ptrdiff_t>(g.n_cells);
+  gas::GasState st;
+  for (int d = 0; d < 3; ++d) {
+    const auto k = static_cast<std::size_t>(d);
+    st.u[k].assign(g.u.begin() + d * n, g.u.begin() + (d + 1) * n);
+    st.eps_f[k].assign(g.eps_face.begin() + d * n, g.eps_face.begin() + (d + 1) * n);
+    st.h_prev[k].assign(g.h_prev.begin() + d * n, g.h_prev.begin() + (d + 1) * n);
+  }
+  st.p = g.p;
+  st.eps_c = g.eps_cell;
+  st.rho_bar = g.rho_bar;
+  st.dt_prev = g.dt_prev;
+  st.time = g.time;
+  st.steps = static_cast<std::size_t>(g.steps);
+  return st;
+}
+
 bool holds_a_run(const std::filesystem::path& dir) {
   for (const char* f : {"summary.json", "particles.pvd", "checkpoint.h5", "hdf5", "vtk", "scene.toml"})
     if (std::filesystem::exists(dir / f)) return true;
@@ -98,7 +137,7 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
           "snapshot_interval and outputs may change); start a new run with --out",
           scene.file.string(), dir.string()));
     simulation = std::make_unique<scene::Simulation>(
-        scene, dem::System::restore(scene::make_system_config(scene), io::system_state(ck)));
+        scene, dem::System::restore(scene::make_system_config(scene), io::system_state(ck)), gas_state(ck));
     info = {ck.run.run_id, scene.text, fmt::format("{:016x}", scene.hash)};
   } else {
     if (holds_a_run(dir) && !options.force)
@@ -198,8 +237,11 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   if (status == "finished" && sys.time() < t_end - 0.5 * dt) status = "stopped";
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
-  if (status != "diverged")
-    io::write_checkpoint(io::checkpoint_path(dir), io::make_checkpoint(sys, info), checkpoint_options);
+  if (status != "diverged") {
+    io::Checkpoint ck = io::make_checkpoint(sys, info);
+    if (const auto* g = sim.gas()) ck.gas = gas_checkpoint(g->save_state());
+    io::write_checkpoint(io::checkpoint_path(dir), ck, checkpoint_options);
+  }
   const double steps = static_cast<double>(sys.steps() - step_start);
   summary["status"] = status;
   if (!error.empty()) summary["error"] = error;

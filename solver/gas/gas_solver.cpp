@@ -29,6 +29,27 @@ GasSolver::GasSolver(const Grid& grid, GasParams params)
   if (!(params_.eps_floor > 0.0 && params_.eps_floor <= 1.0)) throw std::invalid_argument("GasSolver: eps_floor must be in (0, 1]");
 }
 
+GasState GasSolver::save_state() const {
+  return {u_, eps_f_, h_prev_, p_, eps_c_, rho_bar_, dt_prev_, time_, steps_};
+}
+
+void GasSolver::restore(GasState st) {
+  const std::size_t n = grid_.cells();
+  bool ok = st.p.size() == n && st.eps_c.size() == n;
+  for (int d = 0; d < 3; ++d)
+    ok = ok && st.u[u(d)].size() == n && st.eps_f[u(d)].size() == n && st.h_prev[u(d)].size() == n;
+  if (!ok) throw std::invalid_argument("GasSolver::restore: the saved gas state does not fit this grid");
+  u_ = std::move(st.u);
+  eps_f_ = std::move(st.eps_f);
+  h_prev_ = std::move(st.h_prev);
+  p_ = std::move(st.p);
+  eps_c_ = std::move(st.eps_c);
+  rho_bar_ = st.rho_bar;
+  dt_prev_ = st.dt_prev;
+  time_ = st.time;
+  steps_ = st.steps;
+}
+
 void GasSolver::set_void_fraction(const ScalarField& eps_cell, const FaceField& eps_face) {
   const std::size_t n = grid_.cells();
   if (eps_cell.size() != n) throw std::invalid_argument("GasSolver::set_void_fraction: size mismatch");

@@ -74,6 +74,16 @@ struct CflNumbers {
   double viscous = 0.0;     // 6 nu dt / h^2 (keep below ~0.5 for the explicit AB2 viscous term)
 };
 
+// What a GasSolver needs to continue bit for bit (checkpoint / restart): the gas velocity,
+// pressure (the next solve's first guess), void fractions, the Adams-Bashforth history of
+// the explicit terms and the counters. Everything else is scratch rebuilt every step.
+struct GasState {
+  FaceField u, eps_f, h_prev;
+  ScalarField p, eps_c;
+  double rho_bar = 0.0, dt_prev = 0.0, time = 0.0;
+  std::size_t steps = 0;
+};
+
 class GasSolver {
  public:
   GasSolver(const Grid& grid, GasParams params);
@@ -83,6 +93,10 @@ class GasSolver {
   [[nodiscard]] const Grid& grid() const noexcept { return grid_; }
   [[nodiscard]] const GasParams& params() const noexcept { return params_; }
   void set_pressure_params(const PressureSolverParams& p) { params_.pressure = p; solver_.set_params(p); }
+
+  [[nodiscard]] GasState save_state() const;
+  // Throws std::invalid_argument when the arrays do not fit this grid.
+  void restore(GasState state);
 
   // Interstitial gas velocity u_g on the faces [m/s]; writable for initial conditions.
   [[nodiscard]] FaceField& velocity() noexcept { return u_; }

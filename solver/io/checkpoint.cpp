@@ -155,6 +155,25 @@ void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOpti
       h5::write_dataset<std::uint32_t>(g, "id_b", c.history_id_b, {c.history_id_b.size()});
       h5::write_vec3(g, "displacement", c.history_displacement, "m");
     }
+    if (c.gas) {
+      const Checkpoint::Gas& gs = *c.gas;
+      const hsize_t nc = gs.n_cells;
+      for (const std::size_t k : {gs.u.size(), gs.eps_face.size(), gs.h_prev.size()})
+        if (k != 3 * nc) throw std::invalid_argument("write_checkpoint: gas face fields must hold 3 n_cells values");
+      if (gs.p.size() != nc || gs.eps_cell.size() != nc)
+        throw std::invalid_argument("write_checkpoint: gas cell fields must hold n_cells values");
+      h5::Node g = h5::create_group(root, "gas");
+      h5::write_attr(g, "n_cells", gs.n_cells);
+      h5::write_attr(g, "rho_bar", gs.rho_bar);
+      h5::write_attr(g, "dt_prev", gs.dt_prev);
+      h5::write_attr(g, "time", gs.time);
+      h5::write_attr(g, "steps", gs.steps);
+      h5::write_dataset<double>(g, "u", gs.u, {3, nc}, "m/s");
+      h5::write_dataset<double>(g, "eps_face", gs.eps_face, {3, nc}, "1");
+      h5::write_dataset<double>(g, "h_prev", gs.h_prev, {3, nc}, "N/m^3");
+      h5::write_dataset<double>(g, "p", gs.p, {nc}, "Pa");
+      h5::write_dataset<double>(g, "eps_cell", gs.eps_cell, {nc}, "1");
+    }
     h5::close_file(root);
   }, options.durable);
 }
@@ -233,6 +252,22 @@ Checkpoint read_checkpoint(const fs::path& file) {
     const auto k = static_cast<long long>(dims[0]);
     c.history_id_b = h5::read_dataset<std::uint32_t>(g, "id_b", {k});
     c.history_displacement = h5::read_vec3(g, "displacement", k);
+  }
+  if (h5::has_link(root, "gas")) {
+    h5::Node g = h5::open_group(root, "gas");
+    Checkpoint::Gas gs;
+    gs.n_cells = h5::read_attr_u64(g, "n_cells");
+    const auto nc = static_cast<long long>(gs.n_cells);
+    gs.rho_bar = h5::read_attr_double(g, "rho_bar");
+    gs.dt_prev = h5::read_attr_double(g, "dt_prev");
+    gs.time = h5::read_attr_double(g, "time");
+    gs.steps = h5::read_attr_u64(g, "steps");
+    gs.u = h5::read_dataset<double>(g, "u", {3, nc});
+    gs.eps_face = h5::read_dataset<double>(g, "eps_face", {3, nc});
+    gs.h_prev = h5::read_dataset<double>(g, "h_prev", {3, nc});
+    gs.p = h5::read_dataset<double>(g, "p", {nc});
+    gs.eps_cell = h5::read_dataset<double>(g, "eps_cell", {nc});
+    c.gas = std::move(gs);
   }
   return c;
 }

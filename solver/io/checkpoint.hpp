@@ -43,6 +43,16 @@ struct Checkpoint {
   // (rebuild when > skin/2), System::displacement_bound(). Optional only so that files
   // written before it existed still read; system_state() requires it.
   std::optional<double> displacement_bound;
+  // Gas-coupled runs: the gas solver's state (gas::GasState flattened; io does not depend
+  // on the gas library). Face fields store component d at [d * n_cells + c].
+  struct Gas {
+    std::uint64_t n_cells = 0;
+    std::vector<double> u, eps_face, h_prev;  // 3 n_cells each
+    std::vector<double> p, eps_cell;          // n_cells each
+    double rho_bar = 0.0, dt_prev = 0.0, time = 0.0;
+    std::uint64_t steps = 0;
+  };
+  std::optional<Gas> gas;
 };
 
 // The particles with their ghost entries re-created (add_ghost(owner, shift), the

@@ -13,12 +13,13 @@ Simulation::Simulation(const Scene& scene) : dem_(std::make_unique<dem::System>(
   if (scene.effects.gas) couple_gas(scene);
 }
 
-Simulation::Simulation(const Scene& scene, dem::System restored)
+Simulation::Simulation(const Scene& scene, dem::System restored, std::optional<gas::GasState> gas_state)
     : dem_(std::make_unique<dem::System>(std::move(restored))) {
-  if (scene.effects.gas)
-    throw SceneError(scene.file.string() +
-                     ": resuming a gas-coupled run is not supported yet: the checkpoint holds the DEM state only "
-                     "(the gas velocity, pressure and time-stepping history are not saved)");
+  if (!scene.effects.gas) return;
+  if (!gas_state)
+    throw SceneError(scene.file.string() + ": the checkpoint holds no gas state for this gas-coupled scene");
+  couple_gas(scene);                     // maps the particles into a fresh gas ...
+  gas_->restore(std::move(*gas_state));  // ... then puts the saved gas back, bit for bit
 }
 
 void Simulation::couple_gas(const Scene& scene) {

@@ -4,6 +4,7 @@
 // or one coupling interval (gas step + coupling_interval DEM steps).
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "solver/dem/system.hpp"
@@ -19,9 +20,9 @@ class Simulation {
   // Throws SceneError for a scene that cannot be built (impossible insertion, a box that
   // is not a whole number of gas cells, ...), before anything is written anywhere.
   explicit Simulation(const Scene& scene);
-  // Continue a DEM system restored from a checkpoint (dem::System::restore). Gas-coupled
-  // scenes cannot be resumed yet (the checkpoint holds the DEM state only): SceneError.
-  Simulation(const Scene& scene, dem::System restored);
+  // Continue from a checkpoint: the DEM system restored with dem::System::restore and, for
+  // a gas-coupled scene, the saved gas state (SceneError when it is missing).
+  Simulation(const Scene& scene, dem::System restored, std::optional<gas::GasState> gas_state);
 
   // One unit of time advance(); with `record`, its last DEM step records the pair forces.
   void advance(std::vector<dem::PairForce>* record = nullptr);

@@ -166,6 +166,35 @@ TEST(Run, ResumeIsBitExact) {
   fs::remove_all(split_dir);
 }
 
+// The same for a gas-coupled run: DEM state and gas state (velocity, pressure, void
+// fractions, Adams-Bashforth history) restored bit for bit.
+TEST(Run, GasCoupledResumeIsBitExact) {
+  const auto straight_dir = fresh_dir("gas_straight"), split_dir = fresh_dir("gas_split");
+  std::string text = kScene;
+  text.replace(text.find("size = [8, 8, 8]"), 16, "size = [12, 12, 24]");
+  text.replace(text.find("[effects]"), 9, "[effects]\ngas = true\ngravity = true");
+  text += "[gas]\ncell_size = 3\ncoupling_interval = 10\n[gravity]\ng = 9.81\n";
+  const auto s = cgcm::scene::parse_scene(text, "gas.toml");
+  const auto a = cgcm::app::run_scene(s, {straight_dir, false, false});
+  ASSERT_EQ(a["status"], "finished");
+  const auto first = cgcm::app::run_scene(s, {split_dir, false, false, 70});  // 7 coupling intervals
+  ASSERT_EQ(first["status"], "stopped");
+  const auto second = cgcm::app::run_scene(s, {split_dir, false, false, UINT64_MAX, true});
+  ASSERT_EQ(second["status"], "finished");
+  const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(straight_dir));
+  const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(split_dir));
+  ASSERT_TRUE(ca.gas && cb.gas);
+  EXPECT_EQ(
+      0, std::memcmp(ca.particles.x.data(), cb.particles.x.data(), ca.particles.x.size() * sizeof(ca.particles.x[0])));
+  EXPECT_EQ(
+      0, std::memcmp(ca.particles.v.data(), cb.particles.v.data(), ca.particles.v.size() * sizeof(ca.particles.v[0])));
+  EXPECT_EQ(ca.gas->u, cb.gas->u);
+  EXPECT_EQ(ca.gas->p, cb.gas->p);
+  EXPECT_EQ(ca.gas->steps, cb.gas->steps);
+  fs::remove_all(straight_dir);
+  fs::remove_all(split_dir);
+}
+
 TEST(Run, ImpossibleSceneFailsBeforeWriting) {
   const auto dir = fresh_dir("impossible");
   std::string text = kScene;
