@@ -118,39 +118,46 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
   });
 }
 
-}  // namespace
-
-nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
-  const std::filesystem::path dir =
-      options.out_dir.empty() ? std::filesystem::path("runs") / scene.name : options.out_dir;
+// The simulation to step and the identity its files carry: a new run, or the run in `dir`
+// continued from its checkpoint. Everything is checked here, before a file is touched.
+struct Start {
   std::unique_ptr<scene::Simulation> simulation;
   io::RunInfo info;
-  if (options.resume) {
-    // Everything is checked before a file is touched: the checkpoint, the scene, the state.
-    if (!std::filesystem::exists(io::checkpoint_path(dir)))
-      throw std::runtime_error(fmt::format("--resume: {} holds no checkpoint.h5 to resume from", dir.string()));
-    const io::Checkpoint ck = io::read_checkpoint(io::checkpoint_path(dir));
-    const scene::Scene recorded = scene::parse_recorded_scene(ck.run.scene_text, (dir / "scene.toml").string());
-    if (!scene::same_physics(recorded, scene))
-      throw std::runtime_error(fmt::format(
-          "--resume: {} does not simulate the same physics as the run in {} (only the name, [run] duration, "
-          "snapshot_interval and outputs may change); start a new run with --out",
-          scene.file.string(), dir.string()));
-    simulation = std::make_unique<scene::Simulation>(
-        scene, dem::System::restore(scene::make_system_config(scene), io::system_state(ck)), gas_state(ck));
-    info = {ck.run.run_id, scene.text, fmt::format("{:016x}", scene.hash)};
-  } else {
+};
+
+Start open_run(const scene::Scene& scene, const RunOptions& options, const std::filesystem::path& dir) {
+  const std::string hash = fmt::format("{:016x}", scene.hash);
+  if (!options.resume) {
     if (holds_a_run(dir) && !options.force)
       throw std::runtime_error(
           fmt::format("{} already holds a run (summary.json, snapshots or a checkpoint); pass "
                       "--resume to continue it, --force to replace it or --out another "
                       "directory: nothing was written",
                       dir.string()));
-    // Everything that can fail on the scene fails here, before any file is touched.
-    simulation = std::make_unique<scene::Simulation>(scene);
-    info = {io::make_run_id(), scene.text, fmt::format("{:016x}", scene.hash)};
+    return {std::make_unique<scene::Simulation>(scene), {io::make_run_id(), scene.text, hash}};
   }
-  scene::Simulation& sim = *simulation;
+  if (!std::filesystem::exists(io::checkpoint_path(dir)))
+    throw std::runtime_error(fmt::format("--resume: {} holds no checkpoint.h5 to resume from", dir.string()));
+  const io::Checkpoint ck = io::read_checkpoint(io::checkpoint_path(dir));
+  const scene::Scene recorded = scene::parse_recorded_scene(ck.run.scene_text, (dir / "scene.toml").string());
+  if (!scene::same_physics(recorded, scene))
+    throw std::runtime_error(
+        fmt::format("--resume: {} does not simulate the same physics as the run in {} (only the name, [run] duration, "
+                    "snapshot_interval and outputs may change); start a new run with --out",
+                    scene.file.string(), dir.string()));
+  auto sim = std::make_unique<scene::Simulation>(
+      scene, dem::System::restore(scene::make_system_config(scene), io::system_state(ck)), gas_state(ck));
+  return {std::move(sim), {ck.run.run_id, scene.text, hash}};
+}
+
+}  // namespace
+
+nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
+  const std::filesystem::path dir =
+      options.out_dir.empty() ? std::filesystem::path("runs") / scene.name : options.out_dir;
+  Start start = open_run(scene, options, dir);
+  scene::Simulation& sim = *start.simulation;
+  const io::RunInfo& info = start.info;
   dem::System& sys = sim.dem();
 
   std::filesystem::create_directories(dir / "hdf5");
