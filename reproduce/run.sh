@@ -42,5 +42,30 @@ for scene in "$root"/reproduce/scenes/dem/*.toml; do
   fi
 done
 
+echo "== Analysis pipeline on a DEM run: snapshots -> per-cell fields -> (phi, T, div u_s) bins -> p"
+# A cooling granular gas (phi = 0.3, no gas phase) with 20 snapshots, analysed on a 3 d
+# mapping mesh; p/(rho_s T) per bin beside eq. (3.5) (the Fig. 3(b) comparison, here for a
+# granular gas rather than a fluidized suspension).
+gg="$out/runs/granular_gas_phi0.3_pipeline"
+"$build/cgcm" run "$root/reproduce/scenes/dem/granular_gas_phi0.3.toml" --out "$gg" --force --quiet \
+  --set run.duration=2e-2 --set run.snapshot_interval=1e-3
+"$build/cgcm-analyze" "$gg" --mesh 3 --out "$out/analysis/granular_gas_phi0.3" --overwrite
+if command -v gnuplot >/dev/null 2>&1; then
+  gnuplot <<GP
+set datafile separator ','
+set terminal pngcairo size 800,600 noenhanced
+set output '$out/analysis/granular_gas_phi0.3/pressure_vs_phi.png'
+set title 'p/(rho_s T) per (phi, T) bin of a cooling granular gas vs eq. (3.5)'
+set xlabel 'phi'
+set ylabel 'p / (rho_s T)'
+set logscale y
+set xrange [0:0.6]
+set key top left
+set grid
+plot '$out/analysis/granular_gas_phi0.3/pressure.csv' using 3:12:13 with yerrorbars pt 7 title 'cgcm-analyze bins', \
+     '$out/closures/fig03b_pressure.csv' using 1:2 with lines lw 2 title 'eq. (3.5)'
+GP
+fi
+
 echo "reproduce: outputs in $out"
 echo "  open a run in ParaView: paraview $out/runs/granular_gas_phi0.3/particles.pvd"
