@@ -10,6 +10,7 @@
 #include "reproduce/accuracy/collision.hpp"
 #include "reproduce/accuracy/gas.hpp"
 #include "reproduce/accuracy/timer.hpp"
+#include "solver/dem/observables.hpp"
 #include "solver/dem/granular_gas.hpp"
 
 namespace cgcm::accuracy {
@@ -18,14 +19,6 @@ using namespace cgcm::dem;
 
 namespace {
 
-double temperature(const Particles& p) {
-  Vec3 mean{};
-  for (std::size_t i = 0; i < p.n_owned; ++i) mean += p.v[i];
-  mean *= 1.0 / static_cast<double>(p.n_owned);
-  double s = 0;
-  for (std::size_t i = 0; i < p.n_owned; ++i) s += norm2(p.v[i] - mean);
-  return s / (3.0 * static_cast<double>(p.n_owned));
-}
 
 std::size_t find(std::vector<std::size_t>& parent, std::size_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -91,7 +84,7 @@ ClusterResult cohesive_gas(const ClusterGasSpec& spec) {
   c.dt = pair_contact_time(spec.youngs, v_dt) / spec.k;
   c.i_know = true;
   System s(c, std::move(p));
-  const double t0 = temperature(s.particles());
+  const double t0 = granular_temperature(s.particles());
   const double t_free = std::sqrt(std::numbers::pi) * diameter / (24.0 * spec.phi * g0_eq_3_6(spec.phi) * std::sqrt(t0));
   const auto steps = static_cast<std::size_t>(spec.free_times * t_free / s.dt());
   const std::size_t window = steps - steps / 5, every = std::max<std::size_t>(1, steps / 100);
@@ -120,7 +113,7 @@ ClusterResult cohesive_gas(const ClusterGasSpec& spec) {
   out.weight_mean_cluster /= samples;
   out.largest_cluster /= samples;
   out.singlet_fraction /= samples;
-  out.t_over_t0 = temperature(s.particles()) / t0;
+  out.t_over_t0 = granular_temperature(s.particles()) / t0;
   out.dt = s.dt();
   out.sim_time = s.time();
   out.steps = static_cast<double>(s.steps());

@@ -8,6 +8,7 @@
 #include "reproduce/accuracy/collision.hpp"
 #include "reproduce/accuracy/timer.hpp"
 #include "solver/dem/granular_gas.hpp"
+#include "solver/dem/observables.hpp"
 #include "solver/dem/system.hpp"
 
 namespace cgcm::accuracy {
@@ -34,20 +35,6 @@ System make_gas(const GasSpec& spec) {
   return System(c, std::move(p));
 }
 
-double temperature(const Particles& p) {  // T = <|v - <v>|^2>/3 (errata #2)
-  Vec3 mean{};
-  for (std::size_t i = 0; i < p.n_owned; ++i) mean += p.v[i];
-  mean *= 1.0 / static_cast<double>(p.n_owned);
-  double s = 0;
-  for (std::size_t i = 0; i < p.n_owned; ++i) s += norm2(p.v[i] - mean);
-  return s / (3.0 * static_cast<double>(p.n_owned));
-}
-
-double kinetic_energy(const Particles& p) {
-  double e = 0;
-  for (std::size_t i = 0; i < p.n_owned; ++i) e += 0.5 * p.mass[i] * norm2(p.v[i]);
-  return e;
-}
 
 // Hertz elastic energy of the recorded contacts, U = (8/15) Y* sqrt(r*) delta^{5/2}.
 double elastic_energy(const Particles& p, const std::vector<PairForce>& pairs, double youngs) {
@@ -74,11 +61,11 @@ ElasticResult elastic_drift(const GasSpec& spec, double free_times) {
   System s = make_gas(g);
   std::vector<PairForce> pairs;
   const Stopwatch clock;
-  const double t0 = temperature(s.particles());
+  const double t0 = granular_temperature(s.particles());
   const double t_run = free_times * free_time(g.phi, t0);
   const auto steps = static_cast<std::size_t>(t_run / s.dt());
   s.step_and_record(pairs);
-  const double e0 = kinetic_energy(s.particles()) + elastic_energy(s.particles(), pairs, g.youngs);
+  const double e0 = kinetic_energy(s.particles(), false) + elastic_energy(s.particles(), pairs, g.youngs);
   ElasticResult out;
   const std::size_t every = std::max<std::size_t>(1, steps / 200);
   for (std::size_t n = 1; n < steps; ++n) {
@@ -87,7 +74,7 @@ ElasticResult elastic_drift(const GasSpec& spec, double free_times) {
       continue;
     }
     s.step_and_record(pairs);
-    const double e = kinetic_energy(s.particles()) + elastic_energy(s.particles(), pairs, g.youngs);
+    const double e = kinetic_energy(s.particles(), false) + elastic_energy(s.particles(), pairs, g.youngs);
     out.max_drift = std::max(out.max_drift, std::fabs(e - e0) / e0);
     out.final_drift = (e - e0) / e0;
   }
@@ -104,7 +91,7 @@ CoolingResult haff_cooling(const GasSpec& spec, double t_end_ratio, double trans
   System s = make_gas(spec);
   const double e = spec.restitution, phi = spec.phi, g0 = g0_eq_3_6(phi);
   const double k_haff = 8 * phi * g0 * (1 - e * e) / (std::sqrt(std::numbers::pi) * diameter);
-  const double t0 = temperature(s.particles());
+  const double t0 = granular_temperature(s.particles());
   const double t_run = (1 / std::sqrt(t_end_ratio) - 1) / std::sqrt(t0) * 2 / k_haff;
   const auto steps = static_cast<std::size_t>(t_run / s.dt());
   const auto skip = static_cast<std::size_t>(transient * static_cast<double>(steps));
@@ -128,7 +115,7 @@ CoolingResult haff_cooling(const GasSpec& spec, double t_end_ratio, double trans
     }
     s.step_and_record(pairs);
     const Particles& p = s.particles();
-    const double t = temperature(p);
+    const double t = granular_temperature(p);
     double virial = 0;
     int in_contact = 0;
     for (const PairForce& f : pairs) {
@@ -162,7 +149,7 @@ CoolingResult haff_cooling(const GasSpec& spec, double t_end_ratio, double trans
   out.z_measured = z_sum / z_n;
   out.z_kinetic = 1 + 2 * (1 + e) * phi * g0;
   out.contact_fraction = contacts / z_n;
-  out.t_end_over_t0 = temperature(s.particles()) / t_fit0;
+  out.t_end_over_t0 = granular_temperature(s.particles()) / t_fit0;
   out.dt = s.dt();
   out.sim_time = s.time();
   out.steps = static_cast<double>(s.steps());

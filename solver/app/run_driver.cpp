@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "solver/app/progress_line.hpp"
+#include "solver/dem/observables.hpp"
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/checkpoint.hpp"
 #include "solver/io/coordination.hpp"
@@ -51,18 +52,12 @@ class InterruptGuard {
 
 // Kinetic energy (translational, rotational) and momentum of the owned particles.
 nlohmann::json budget(const dem::Particles& p) {
-  double kt = 0.0, kr = 0.0, mass = 0.0;
-  dem::Vec3 mom{};
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    kt += 0.5 * p.mass[i] * dot(p.v[i], p.v[i]);
-    kr += 0.5 * dot(p.omega[i], p.omega[i]) / p.inv_inertia[i];
-    mom += p.v[i] * p.mass[i];
-    mass += p.mass[i];
-  }
+  const double kt = dem::kinetic_energy(p, false);
+  const dem::Vec3 mom = dem::momentum(p);
   return {{"kinetic_translational_J", kt},
-          {"kinetic_rotational_J", kr},
+          {"kinetic_rotational_J", dem::kinetic_energy(p, true) - kt},
           {"momentum_kg_m_s", {mom.x, mom.y, mom.z}},
-          {"mass_kg", mass}};
+          {"mass_kg", dem::total_mass(p)}};
 }
 
 // gas::GasState <-> the flat arrays of io::Checkpoint::Gas (face component d at d n + c).

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <random>
 
+#include "solver/dem/observables.hpp"
 #include "solver/dem/system.hpp"
 #include "solver/gas/dem_coupling.hpp"
 #include "solver/physics/characteristic_scales.hpp"
@@ -26,15 +27,8 @@ double variance(const std::vector<double>& f) {
   return v / static_cast<double>(f.size());
 }
 
-double granular_temperature(const dem::Particles& q) {
-  const auto n = static_cast<double>(q.n_owned);
-  dem::Vec3 vm{};
-  for (std::size_t i = 0; i < q.n_owned; ++i) vm += q.v[i];
-  vm *= 1.0 / n;
-  double t = 0;
-  for (std::size_t i = 0; i < q.n_owned; ++i) t += dem::norm2(q.v[i] - vm);
-  return t / (3.0 * n);  // errata #2
-}
+using dem::granular_temperature;
+
 
 TEST(GasFluidizationSlow, ClustersFormAndTemperatureLevelsOff) {
   const double d = test::kD;

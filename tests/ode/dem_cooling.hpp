@@ -30,6 +30,7 @@
 #include "closures/kinetic_theory.hpp"
 #include "closures/parameters.hpp"
 #include "reproduce/ode/homogeneous_cooling.hpp"
+#include "solver/dem/observables.hpp"
 #include "solver/dem/time_step.hpp"
 #include "solver/scene/scene_reader.hpp"
 #include "solver/scene/scene_system.hpp"
@@ -96,14 +97,7 @@ inline Band ratio_band(double delta, double decay) {
 }
 inline constexpr double kinetic_rate_tolerance = 0.05;
 
-inline double dem_temperature(const dem::Particles& p) {
-  dem::Vec3 mean{};
-  for (std::size_t i = 0; i < p.n_owned; ++i) mean += p.v[i];
-  mean *= 1.0 / static_cast<double>(p.n_owned);
-  double s = 0.0;
-  for (std::size_t i = 0; i < p.n_owned; ++i) s += dem::norm2(p.v[i] - mean);
-  return s / (3.0 * static_cast<double>(p.n_owned));
-}
+inline double dem_temperature(const dem::Particles& p) { return dem::granular_temperature(p); }
 
 inline double dem_rotational_temperature(const dem::Particles& p) {
   double s = 0.0;
