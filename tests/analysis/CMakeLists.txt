@@ -13,11 +13,13 @@ target_compile_definitions(test_analysis_run PRIVATE
   CGCM_SCENE_DIR="${PROJECT_SOURCE_DIR}/reproduce/scenes/dem"
   CGCM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
 
-# Homogeneous cooling granular gas, longer run: binned p / (rho_s T H(phi)) near 1.
-cgcm_add_gtest(test_analysis_slow LABELS slow SOURCES cooling_gas_slow_test.cpp LIBS cgcm_analysis cgcm_closures
-  TIMEOUT 900)
-add_dependencies(test_analysis_slow cgcm)
-target_compile_definitions(test_analysis_slow PRIVATE
+# Figure-tolerance check (ctest -L figure), the Fig. 3(b) comparison on a homogeneous
+# cooling granular gas: binned p / (rho_s T H(phi)) within 0.15 of 1, and the ideal-gas
+# H = phi shown to fail the same check. ~30 s of one core.
+cgcm_add_gtest(test_figure3b_granular_gas LABELS figure SOURCES cooling_gas_slow_test.cpp
+  LIBS cgcm_analysis cgcm_closures TIMEOUT 900)
+add_dependencies(test_figure3b_granular_gas cgcm)
+target_compile_definitions(test_figure3b_granular_gas PRIVATE
   CGCM_EXE="$<TARGET_FILE:cgcm>"
   CGCM_SCENE_DIR="${PROJECT_SOURCE_DIR}/reproduce/scenes/dem"
   CGCM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
