@@ -11,7 +11,7 @@ add_library(cgcm_accuracy STATIC
   sweep_softening.cpp
   sweep_skin.cpp)
 target_include_directories(cgcm_accuracy PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cgcm_accuracy PUBLIC cgcm_dem cgcm_physics)
+target_link_libraries(cgcm_accuracy PUBLIC cgcm_dem cgcm_physics cgcm_closures)
 cgcm_warnings(cgcm_accuracy)
 
 add_executable(cgcm-accuracy-cost main.cpp)

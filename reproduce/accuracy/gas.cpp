@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "closures/kinetic_theory.hpp"
 #include "reproduce/accuracy/collision.hpp"
 #include "reproduce/accuracy/timer.hpp"
 #include "solver/dem/granular_gas.hpp"
@@ -15,11 +16,7 @@ namespace cgcm::accuracy {
 
 using namespace cgcm::dem;
 
-double g0_eq_3_6(double phi) {
-  return (1 - phi / 2) / std::pow(1 - phi, 3) + 0.58 * phi * phi / std::pow(0.61 - phi, 1.5);
-}
-
-namespace {
+double g0_eq_3_6(double phi) { return closures::radial_distribution(phi, closures::Parameters{}); }
 
 System make_gas(const GasSpec& spec) {
   PeriodicBox box;
@@ -35,6 +32,7 @@ System make_gas(const GasSpec& spec) {
   return System(c, std::move(p));
 }
 
+namespace {
 
 // Hertz elastic energy of the recorded contacts, U = (8/15) Y* sqrt(r*) delta^{5/2}.
 double elastic_energy(const Particles& p, const std::vector<PairForce>& pairs, double youngs) {

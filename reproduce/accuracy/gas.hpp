@@ -11,8 +11,11 @@
 //     Z_KT = 1 + 2 (1 + e_p) phi g0 (eq. 3.28 without cohesion).
 #include <cstddef>
 
+#include "solver/dem/system.hpp"
+
 namespace cgcm::accuracy {
 
+// g0 of eq. (3.6) with Table 2's phi_c and alpha_g0 (closures::radial_distribution).
 [[nodiscard]] double g0_eq_3_6(double phi);
 
 struct GasSpec {
@@ -25,6 +28,10 @@ struct GasSpec {
   double skin_fraction = 0.3;
   unsigned seed = 42;
 };
+
+// The frictionless granular gas of a spec: jittered lattice, Gaussian velocities,
+// dt = t_c(3 v_rms) / k (i_know: k may put dt above the engine's limit), spec.skin_fraction.
+[[nodiscard]] dem::System make_gas(const GasSpec& spec);
 
 struct ElasticResult {
   double max_drift = 0.0;       // max |E(t) - E(0)| / E(0) over the run

@@ -16,18 +16,9 @@ using namespace cgcm::dem;
 
 namespace {
 
-System make(const GasSpec& spec, double skin_fraction) {
-  PeriodicBox box;
-  Particles p = granular_gas(spec.n_side, diameter, spec.phi, density, spec.v_rms, spec.seed, box);
-  SystemConfig c;
-  c.box = box;
-  c.materials = {Material{spec.youngs, poisson, spec.restitution, 0.0, density}};
-  c.effects = {false, false, CohesionModel::none};
-  c.max_impact_speed = 3.0 * spec.v_rms;
-  c.dt = pair_contact_time(spec.youngs, c.max_impact_speed) / spec.k;
-  c.i_know = true;
-  c.skin_fraction = skin_fraction;
-  return System(c, std::move(p));
+System make(GasSpec spec, double skin_fraction) {
+  spec.skin_fraction = skin_fraction;
+  return make_gas(spec);
 }
 
 std::uint64_t key(std::uint32_t a, std::uint32_t b) {
