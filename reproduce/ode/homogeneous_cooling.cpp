@@ -28,20 +28,12 @@ double coh_clamp_temperature(const Parameters& p) {
 
 CoolingResult integrate_cooling(const Parameters& p, double phi, double T0, const std::vector<double>& t_out,
                                 const CoolingOptions& opts) {
-  const bool logT = opts.form == TForm::log_T;
   const bool coh = opts.cohesive && closures::cohesive_force_max(p) > 0.0;
-  auto temperature = [logT](double y) { return logT ? std::exp(y) : y; };
-  Rhs rhs = [&, logT, coh](double, const double* y, double* ydot) {
-    const double T = temperature(y[0]);
-    const double dT = cooling_dTdt(p, phi, T, coh);
-    ydot[0] = logT ? dT / T : dT;
-  };
-  CvodeOptions co;
-  co.rtol = opts.rtol;
-  co.atol = {opts.atol};
-  if (!logT) co.constraints = {2.0};
+  const TemperatureVariable var{opts.form};
+  auto temperature = [var](double y) { return var.T(y); };
   Context ctx;
-  Cvode cv(ctx, rhs, 0.0, {logT ? std::log(T0) : T0}, co);
+  Cvode cv(ctx, var.rhs([&, coh](double T) { return cooling_dTdt(p, phi, T, coh); }), 0.0, {var.y(T0)},
+           var.options(opts.rtol, opts.atol));
   const double T_clamp = coh_clamp_temperature(p);
   if (opts.locate_kinks || opts.T_stop > 0.0) {
     cv.set_roots(3, [&, coh, T_clamp](double, const double* y, double* g) {

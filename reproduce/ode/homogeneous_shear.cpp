@@ -68,19 +68,12 @@ void kink_functions(const Parameters& p, double phi, double T, ShearModel m, dou
 SteadyState steady_by_cvode(const Parameters& p, double phi, double gd, ShearModel m, double T0,
                             const SteadyOptions& opts) {
   const bool logT = opts.form == TForm::log_T;
-  auto temperature = [logT](double y) { return logT ? std::exp(y) : y; };
+  const TemperatureVariable var{opts.form};
+  auto temperature = [var](double y) { return var.T(y); };
   auto f_lnT = [&](double lnT) { const double T = std::exp(lnT); return shear_dTdt(p, phi, T, gd, m) / T; };
-  Rhs rhs = [&, logT](double, const double* y, double* ydot) {
-    const double T = temperature(y[0]);
-    const double dT = shear_dTdt(p, phi, T, gd, m);
-    ydot[0] = logT ? dT / T : dT;
-  };
-  CvodeOptions co;
-  co.rtol = opts.rtol;
-  co.atol = {opts.atol};
-  if (!logT) co.constraints = {2.0};
   Context ctx;
-  Cvode cv(ctx, rhs, 0.0, {logT ? std::log(T0) : T0}, co);
+  Cvode cv(ctx, var.rhs([&](double T) { return shear_dTdt(p, phi, T, gd, m); }), 0.0, {var.y(T0)},
+           var.options(opts.rtol, opts.atol));
   if (opts.locate_kinks)
     cv.set_roots(3, [&](double, const double* y, double* g) { kink_functions(p, phi, temperature(y[0]), m, g); });
 

@@ -4,6 +4,7 @@
 // that no step straddles a kink of the right-hand side (the min() bridges of Table 2, the
 // e_coh clamp, the J_coll,c floor). Roots listed as stops end the integration.
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -16,6 +17,29 @@ namespace cgcm::ode {
 enum class TForm {
   log_T,        // y = ln T: T > 0 by construction, relative accuracy at any scale (default)
   constrained,  // y = T with CVODE's inequality constraint T > 0 (CVodeSetConstraints 2.0)
+};
+
+// The state variable y of a scalar temperature equation dT/dt = f(T) in either TForm.
+struct TemperatureVariable {
+  TForm form = TForm::log_T;
+  [[nodiscard]] double T(double y) const { return form == TForm::log_T ? std::exp(y) : y; }
+  [[nodiscard]] double y(double T) const { return form == TForm::log_T ? std::log(T) : T; }
+  // dy/dt = (dT/dt) / T for ln T, dT/dt otherwise.
+  [[nodiscard]] Rhs rhs(std::function<double(double T)> dTdt) const {
+    return [dTdt = std::move(dTdt), *this](double, const double* y, double* ydot) {
+      const double T_ = T(y[0]);
+      const double dT = dTdt(T_);
+      ydot[0] = form == TForm::log_T ? dT / T_ : dT;
+    };
+  }
+  // Tolerances on y; the constrained form adds CVODE's T > 0 constraint.
+  [[nodiscard]] CvodeOptions options(double rtol, double atol) const {
+    CvodeOptions co;
+    co.rtol = rtol;
+    co.atol = {atol};
+    if (form == TForm::constrained) co.constraints = {2.0};
+    return co;
+  }
 };
 
 struct Event {
