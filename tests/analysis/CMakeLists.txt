@@ -1,7 +1,7 @@
 # Analysis pipeline (figures/analysis): per-cell fields, binning, least squares and
 # extraction against hand calculations; one test on an actual `cgcm run`.
 cgcm_add_gtest(test_analysis LABELS unit
-  SOURCES mapping_mesh_test.cpp cell_fields_test.cpp binning_test.cpp slip_pipeline_test.cpp
+  SOURCES mapping_mesh_test.cpp cell_fields_test.cpp binning_test.cpp slip_pipeline_test.cpp csv_table_test.cpp
   LIBS cgcm_analysis)
 target_compile_definitions(test_analysis PRIVATE CGCM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
 
