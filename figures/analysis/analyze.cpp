@@ -78,6 +78,10 @@ AnalysisResult analyze_runs(const std::vector<fs::path>& run_dirs, const Analysi
     std::optional<io::VtkSeries> series;
     for (const auto& file : res.runs[r].snapshots) {
       const io::Snapshot snap = io::read_snapshot(file);
+      if (snap.time < options.t_min) {
+        ++res.n_snapshots_skipped;
+        continue;
+      }
       if (res.diameter == 0.0) {
         res.diameter = options.diameter;
         if (res.diameter == 0.0) {
@@ -104,6 +108,10 @@ AnalysisResult analyze_runs(const std::vector<fs::path>& run_dirs, const Analysi
         series->write_fields(mesh.grid(), views, snap.time, snap.step);
       }
     }
+  }
+  if (res.n_snapshots == 0) {
+    throw std::runtime_error(fmt::format("analyze_runs: every one of the {} snapshots is before t_min = {:g} s",
+                                         res.n_snapshots_skipped, options.t_min));
   }
   res.n_samples = samples.size();
 
@@ -155,8 +163,9 @@ std::vector<std::string> meta_lines(const AnalysisResult& r) {
                         s.mesh_n[1], s.mesh_n[2]);
   }
   m.push_back(runs);
-  m.push_back(fmt::format("snapshots: {} in total (each one realisation; se = snapshot-to-snapshot s/sqrt(n))",
-                          r.n_snapshots));
+  m.push_back(fmt::format("snapshots: {} in total (each one realisation; se = snapshot-to-snapshot s/sqrt(n)); "
+                          "{} before t_min = {:g} s left out",
+                          r.n_snapshots, r.n_snapshots_skipped, r.options.t_min));
   m.push_back(fmt::format("mesh (last run): {} x {} x {} cells of {:.6g} x {:.6g} x {:.6g} m ({:g} d requested, d = {:.6g} m), "
                           "mapping = {}, pairs = {}",
                           r.mesh_n[0], r.mesh_n[1], r.mesh_n[2], r.mesh_spacing[0], r.mesh_spacing[1],

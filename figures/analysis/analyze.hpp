@@ -32,6 +32,9 @@ struct AnalysisOptions {
   double div_max = 0.0;
   // u_slip: uniform bins on [0, 99.5 % quantile].
   std::size_t u_slip_bins = 6;
+  // Snapshots with time < t_min [s] are not analysed (the warm-up to a statistical steady
+  // state; Gu et al. 2019 sec. 2.2: 10 tau_p^St).
+  double t_min = 0.0;
   // .vti output: replace files of another run (cgcm_io refuses by default, e.g. when the
   // run directory was re-run since the last analysis into the same output).
   bool overwrite_foreign = false;
@@ -52,6 +55,7 @@ struct AnalysisResult {
   AnalysisOptions options;
   std::vector<RunSource> runs;
   std::size_t n_snapshots = 0;
+  std::size_t n_snapshots_skipped = 0;  // time < options.t_min
   double diameter = 0.0;
   std::array<std::size_t, 3> mesh_n{};  // of the last snapshot read (per run: RunSource)
   std::array<double, 3> mesh_spacing{};

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--T-bins-per-decade", opt.T_bins_per_decade)->capture_default_str();
   app.add_option("--div-bins", opt.div_bins, "odd number of div u_s bins")->capture_default_str();
   app.add_option("--div-max", opt.div_max, "half-width of the div u_s axis [1/s] (0: 2.5 rms)")->capture_default_str();
+  app.add_option("--t-min", opt.t_min, "leave out snapshots before this time [s] (the warm-up)")->capture_default_str();
   app.add_flag("--no-vti", no_vti, "do not write the per-cell .vti files");
   app.add_flag("--overwrite", opt.overwrite_foreign, "replace .vti files written for another run");
   CLI11_PARSE(app, argc, argv);
