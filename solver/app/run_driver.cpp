@@ -202,6 +202,11 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
         vtk.write_fields(gas->grid, views, sys.time(), sys.steps());
       }
     }
+    // A checkpoint with every snapshot (atomic, not fsync'ed): a run killed outright (no
+    // Ctrl-C, e.g. a cluster's wall-time limit) resumes from its last snapshot with --resume.
+    io::Checkpoint ck = io::make_checkpoint(sys, info);
+    if (const auto* g = sim.gas()) ck.gas = gas_checkpoint(g->save_state());
+    io::write_checkpoint(io::checkpoint_path(dir), ck, snapshot_options);
     ++snapshots;
   };
 

@@ -26,7 +26,8 @@ struct RunOptions {
   bool force = false;                    // replace the files of an earlier run in out_dir
   bool progress = true;                  // the live progress line (only on a terminal anyway)
   std::uint64_t max_steps = UINT64_MAX;  // stop early (status "stopped"), e.g. to test restarts
-  // Continue the run in out_dir from its checkpoint, bit for bit (dem::System::restore). The
+  // Continue the run in out_dir from its checkpoint (written at the end, on Ctrl-C and with
+  // every snapshot, so also after a run was killed), bit for bit (dem::System::restore). The
   // scene must simulate the same physics (scene::same_physics: only the name, the run length
   // and the output cadence may differ). Snapshots after the checkpoint time are replaced.
   bool resume = false;

@@ -11,3 +11,5 @@ set(_int ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupt)
 add_test(NAME cli.run_ctrl_c_writes_checkpoint
          COMMAND bash -c "rm -rf '${_int}'; timeout --preserve-status -s INT 2 '$<TARGET_FILE:cgcm>' run '${_scene}' --out '${_int}' --set run.duration=10 --quiet; rc=$?; test $rc -eq 130 && test -f '${_int}/checkpoint.h5' && grep -q '\"status\": \"interrupted\"' '${_int}/summary.json'")
 set_tests_properties(cli.run_ctrl_c_writes_checkpoint PROPERTIES LABELS unit)
+add_dependencies(test_run cgcm)
+target_compile_definitions(test_run PRIVATE CGCM_EXE="$<TARGET_FILE:cgcm>")

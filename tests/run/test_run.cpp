@@ -166,6 +166,52 @@ TEST(Run, ResumeIsBitExact) {
   fs::remove_all(split_dir);
 }
 
+// A run killed outright (SIGKILL: no checkpoint at the end, no summary) resumes from the
+// checkpoint written with its last snapshot, and ends bit for bit where a straight run ends.
+TEST(Run, KilledRunResumesFromItsLastSnapshot) {
+  const auto straight_dir = fresh_dir("kill_straight"), killed_dir = fresh_dir("killed");
+  std::string text = kScene;
+  text.replace(text.find("duration = 2e-4"), 15, "duration = 4e-2");
+  text.replace(text.find("snapshot_interval = 1e-4"), 24, "snapshot_interval = 2e-3");
+  const fs::path scene_file = fs::temp_directory_path() / "cgcm_test_run_kill.toml";
+  {
+    std::ofstream os(scene_file);
+    os << text;
+  }
+  const auto s = cgcm::scene::parse_scene(text, scene_file.string());
+  const auto a = cgcm::app::run_scene(s, {straight_dir, false, false});
+  ASSERT_EQ(a["status"], "finished");
+  // start the real binary, kill -9 it as soon as its first checkpoint exists
+  const fs::path script = fs::temp_directory_path() / "cgcm_test_run_kill.sh";
+  {
+    std::ofstream os(script);
+    os << "'" CGCM_EXE "' run '" << scene_file.string() << "' --out '" << killed_dir.string() << "' --quiet &\n"
+       << "pid=$!\nfor i in $(seq 1 4000); do [ -f '" << killed_dir.string() << "/checkpoint.h5' ] && break; sleep 0.005; done\n"
+       << "kill -9 $pid\nwait $pid\nexit 0\n";
+  }
+  const std::string cmd = "bash '" + script.string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  ASSERT_TRUE(fs::exists(killed_dir / "checkpoint.h5"));
+  ASSERT_FALSE(fs::exists(killed_dir / "summary.json")) << "the run ended before it was killed: the test tests nothing";
+  const auto ck0 = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(killed_dir));
+  EXPECT_LT(ck0.time, s.run.duration);
+  const auto b = cgcm::app::run_scene(s, {killed_dir, false, false, UINT64_MAX, true});
+  ASSERT_EQ(b["status"], "finished");
+  EXPECT_GT(b["resumed_at"]["step"].get<std::uint64_t>(), 0u);
+  const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(straight_dir));
+  const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(killed_dir));
+  ASSERT_EQ(ca.particles.n_owned, cb.particles.n_owned);
+  EXPECT_EQ(
+      0, std::memcmp(ca.particles.x.data(), cb.particles.x.data(), ca.particles.x.size() * sizeof(ca.particles.x[0])));
+  EXPECT_EQ(
+      0, std::memcmp(ca.particles.v.data(), cb.particles.v.data(), ca.particles.v.size() * sizeof(ca.particles.v[0])));
+  EXPECT_EQ(ca.time, cb.time);
+  fs::remove_all(straight_dir);
+  fs::remove_all(killed_dir);
+  fs::remove(scene_file);
+  fs::remove(script);
+}
+
 // The same for a gas-coupled run: DEM state and gas state (velocity, pressure, void
 // fractions, Adams-Bashforth history) restored bit for bit.
 TEST(Run, GasCoupledResumeIsBitExact) {
