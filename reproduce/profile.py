@@ -1,0 +1,426 @@
+#!/usr/bin/env python3
+"""Run a reproduce profile: fluidization runs -> cgcm-analyze tables -> index.json -> fit, figures.
+
+    reproduce/profile.py PROFILE [--build build] [--out DIR] [--jobs N] [--dry-run] [--only a,b]
+
+PROFILE is quick, workstation or paper (reproduce/profiles/<name>.toml) or a path to such a
+file. Before anything runs, the plan is printed: every run with its particles, steps and the
+estimated core-hours (`cgcm info --json`), and the wall time at the profile's parallelism.
+Resumable: a run whose summary.json says "finished" for the same scene hash and duration is
+kept; a run with a checkpoint but no finished summary (interrupted or killed) continues with
+`cgcm run --resume`; an analysis whose stamp names the same run id, snapshots and options
+is kept. Layout and index.json: reproduce/profiles/README.md. Python standard library only.
+"""
+from __future__ import annotations
+
+import argparse
+import concurrent.futures as cf
+import csv
+import json
+import math
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+import tomllib
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+PROFILES = ROOT / "reproduce" / "profiles"
+ANALYSIS_KEYS = {"min_count", "T_bins_per_decade", "div_bins", "phi_bins", "div_max"}
+RUN_KEYS = {"name", "scene", "set", "warmup_tau_st", "mesh_d"}
+
+
+class ProfileError(Exception):
+    pass
+
+
+def load_profile(arg: str) -> tuple[Path, dict]:
+    path = Path(arg)
+    if not path.suffix:
+        path = PROFILES / f"{arg}.toml"
+    if not path.is_file():
+        known = ", ".join(sorted(p.stem for p in PROFILES.glob("*.toml")))
+        raise ProfileError(f"no profile '{arg}' ({path}); known: {known}")
+    with open(path, "rb") as f:
+        prof = tomllib.load(f)
+    for key in prof:
+        if key not in ("profile", "analysis", "run"):
+            raise ProfileError(f"{path}: unknown table [{key}] (allowed: profile, analysis, run)")
+    for key in prof.get("analysis", {}):
+        if key not in ANALYSIS_KEYS:
+            raise ProfileError(f"{path}: [analysis] {key} is not a known key (allowed: {', '.join(sorted(ANALYSIS_KEYS))})")
+    names = set()
+    for k, run in enumerate(prof.get("run", [])):
+        for key in run:
+            if key not in RUN_KEYS:
+                raise ProfileError(f"{path}: [[run]] #{k + 1} key '{key}' is not known (allowed: {', '.join(sorted(RUN_KEYS))})")
+        for key in ("name", "scene"):
+            if key not in run:
+                raise ProfileError(f"{path}: [[run]] #{k + 1} has no '{key}'")
+        if run["name"] in names:
+            raise ProfileError(f"{path}: run name '{run['name']}' appears twice")
+        names.add(run["name"])
+        run["scene_path"] = (path.parent / run["scene"]).resolve()
+        if not run["scene_path"].is_file():
+            raise ProfileError(f"{path}: run '{run['name']}': scene {run['scene_path']} does not exist")
+        if float(run.get("warmup_tau_st", 0.0)) < 0:
+            raise ProfileError(f"{path}: run '{run['name']}': warmup_tau_st must be >= 0")
+    if not prof.get("run"):
+        raise ProfileError(f"{path}: no [[run]]")
+    return path, prof
+
+
+def set_args(run: dict) -> list[str]:
+    out = []
+    for s in run.get("set", []):
+        out += ["--set", s]
+    return out
+
+
+def scene_info(cgcm: Path, run: dict) -> dict:
+    r = subprocess.run([str(cgcm), "info", str(run["scene_path"]), *set_args(run), "--json"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise ProfileError(f"run '{run['name']}': cgcm info failed:\n{r.stderr.strip()}")
+    return json.loads(r.stdout)
+
+
+def case_of(info: dict, scene_text: str) -> dict:
+    with_scene = tomllib.loads(scene_text)
+    mat, gas = with_scene.get("material", {}), with_scene.get("gas", {})
+    ch = info["characteristic"]
+    return {
+        "Fr_p": ch["Fr_p"], "phi_mean": info["particles"]["phi"], "Bo": ch.get("Bo", 0.0),
+        "drag": info.get("gas", {}).get("drag", "none"),
+        "cohesion": info["effects"]["cohesion"],
+        "d": info["particles"]["d"], "rho_p": info["particles"]["rho_p"], "g": ch["g_used"],
+        "v_t": ch["v_t"], "tau_st": ch["tau_st"], "A_real": float(mat.get("A_real", 0.0)),
+        "e_p": float(mat.get("e_p", 0.9)), "mu_p": float(mat.get("mu_p", 0.5)),
+        "mu_g": float(gas.get("mu_g", 1.8e-5)), "rho_g": float(gas.get("rho_g", 1.3)),
+    }
+
+
+def read_json(path: Path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, json.JSONDecodeError):
+        return None
+
+
+def run_state(run_dir: Path, info: dict) -> str:
+    """'done', 'resume', 'new' or 'replace' (the directory holds a run of another scene)."""
+    summary = read_json(run_dir / "summary.json")
+    duration = info["run"]["duration_s"]
+    if summary is not None:
+        same = summary.get("scene", {}).get("hash") == info["scene"]["hash"]
+        if same and summary.get("status") == "finished" and summary.get("time_s", 0.0) >= duration * (1 - 1e-9):
+            return "done"
+        if not same and summary.get("status") == "finished":
+            return "replace"
+    if (run_dir / "checkpoint.h5").is_file():
+        return "resume"
+    return "replace" if run_dir.exists() and any(run_dir.iterdir()) else "new"
+
+
+def log_line(log: Path, text: str) -> None:
+    with open(log, "a") as f:
+        f.write(text + "\n")
+
+
+def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict) -> dict:
+    state = run_state(run_dir, info)
+    book = run_dir.parent / f"{run['name']}.wall.json"  # wall time of every invocation
+    walls = read_json(book) or {"invocations": []}
+    if state == "done":
+        return {"state": "kept", "wall_s": sum(i["wall_s"] for i in walls["invocations"])}
+    run_dir.parent.mkdir(parents=True, exist_ok=True)
+    log = run_dir.parent / f"{run['name']}.log"
+    base = [str(cgcm), "run", str(run["scene_path"]), *set_args(run), "--out", str(run_dir), "--quiet"]
+    attempts = [base + ["--resume"], base + ["--force"]] if state == "resume" else [base + ["--force"]]
+    for k, cmd in enumerate(attempts):
+        t0 = time.monotonic()
+        with open(log, "a") as out:
+            out.write("$ " + " ".join(cmd) + "\n")
+            out.flush()
+            r = subprocess.run(cmd, stdout=out, stderr=subprocess.STDOUT)
+        wall = time.monotonic() - t0
+        walls["invocations"].append({"cmd": cmd[-1], "wall_s": wall, "rc": r.returncode})
+        book.write_text(json.dumps(walls, indent=1))
+        if r.returncode == 0:
+            return {"state": "resumed" if "--resume" in cmd else "ran",
+                    "wall_s": sum(i["wall_s"] for i in walls["invocations"] if i["rc"] == 0)}
+        if k + 1 < len(attempts):
+            log_line(log, "resume refused (see above): starting the run again with --force")
+    raise ProfileError(f"run '{run['name']}' failed (exit {r.returncode}); log: {log}")
+
+
+def snapshot_files(run_dir: Path) -> list[Path]:
+    return sorted((run_dir / "hdf5").glob("snapshot_*.h5"))
+
+
+def analysis_args(prof: dict) -> list[str]:
+    a = prof.get("analysis", {})
+    flag = {"min_count": "--min-count", "T_bins_per_decade": "--T-bins-per-decade", "div_bins": "--div-bins",
+            "phi_bins": "--phi-bins", "div_max": "--div-max"}
+    out = []
+    for key, value in sorted(a.items()):
+        out += [flag[key], str(value)]
+    return out
+
+
+def analyse(analyze: Path, prof: dict, run: dict, run_dir: Path, out_dir: Path, mesh: float,
+            t_min: float, vti: bool) -> dict:
+    summary = read_json(run_dir / "summary.json") or {}
+    snaps = [p.name for p in snapshot_files(run_dir)]
+    stamp = {"run_id": summary.get("run_id"), "snapshots": snaps, "mesh_d": mesh, "t_min": t_min,
+             "options": analysis_args(prof), "vti": vti}
+    old = read_json(out_dir / "stamp.json")
+    if old == stamp and (out_dir / "pressure.csv").is_file():
+        return {"state": "kept", **(read_json(out_dir / "timing.json") or {})}
+    cmd = [str(analyze), str(run_dir), "--mesh", str(mesh), "--out", str(out_dir), "--t-min", repr(t_min),
+           "--overwrite", *analysis_args(prof)]
+    if not vti:
+        cmd.append("--no-vti")
+    if out_dir.exists():
+        shutil.rmtree(out_dir)
+    out_dir.mkdir(parents=True)
+    t0 = time.monotonic()
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.monotonic() - t0
+    (out_dir / "cgcm-analyze.log").write_text("$ " + " ".join(cmd) + "\n" + r.stdout + r.stderr)
+    if r.returncode != 0:
+        raise ProfileError(f"cgcm-analyze failed for run '{run['name']}', mesh {mesh} d:\n{r.stderr.strip()}")
+    timing = {"analysis_wall_s": wall}
+    (out_dir / "timing.json").write_text(json.dumps(timing))
+    (out_dir / "stamp.json").write_text(json.dumps(stamp, indent=1))
+    return {"state": "ran", **timing}
+
+
+def read_table(path: Path) -> list[dict]:
+    with open(path) as f:
+        lines = [ln for ln in f if not ln.startswith("#")]
+    return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(lines)]
+
+
+def median_relative_se(rows: list[dict], value: str, se: str) -> tuple[float, int]:
+    rel = [abs(r[se] / r[value]) for r in rows
+           if math.isfinite(r.get(value, math.nan)) and math.isfinite(r.get(se, math.nan)) and r[value] != 0]
+    return (statistics.median(rel) if rel else math.nan), len(rel)
+
+
+def headline_errors(adir: Path) -> dict:
+    """The statistical error of the headline quantities of one analysis (median over bins of
+    the relative snapshot-to-snapshot standard error) and the number of bins behind each."""
+    out = {}
+    for key, table, value, se in (("p_over_rho_s_T", "pressure.csv", "p_over_rho_s_T", "p_over_rho_s_T_se"),
+                                  ("mu_s", "shear_viscosity.csv", "mu_s", "mu_s_se"),
+                                  ("J_0", "pte_balance.csv", "J_intercept", "J_intercept_se")):
+        f = adir / table
+        rows = read_table(f) if f.is_file() else []
+        e, n = median_relative_se(rows, value, se)
+        out[key] = {"median_relative_se": e, "bins": n}
+    return out
+
+
+def accuracy_cost(analyze: Path, prof: dict, index: dict, out: Path, jobs: int) -> None:
+    """Wall time against the statistical error of p/(rho_s T), mu_s and J_0, over box size and
+    mapping mesh (as run) and snapshot count (the first k snapshots after the warm-up)."""
+    rows = []
+    work = []
+    for run in index["runs"]:
+        run_dir = out / run["run_dir"]
+        snaps = [p for p in snapshot_files(run_dir)]
+        t_min = run["warmup_tau_st"] * run["case"]["tau_st"]
+        info = run["info"]
+        duration = info["run"]["duration_s"]
+        for a in run["analysis"]:
+            rows.append({"run": run["name"], "box_d": "x".join(f"{v:g}" for v in info["domain"]["size_d"]),
+                         "particles": info["particles"]["count_estimate"], "mesh_d": a["mesh_d"],
+                         "snapshots": run["snapshots_analysed"], "wall_s": run["wall_s"] + a.get("analysis_wall_s", 0.0),
+                         **{f"{k}_{m}": v for k, e in headline_errors(out / a["dir"]).items()
+                            for m, v in (("rel_se", e["median_relative_se"]), ("bins", e["bins"]))}})
+        # snapshot-count subsets on the 3 d mesh
+        n_after = run["snapshots_analysed"]
+        for k in sorted({max(2, n_after // 4), max(2, n_after // 2)}):
+            if k >= n_after:
+                continue
+            sub = out / "accuracy" / run["name"] / f"snapshots{k}"
+            work.append((run, run_dir, sub, k, t_min, duration))
+    def one(item):
+        run, run_dir, sub, k, t_min, duration = item
+        after = [p for p in snapshot_files(run_dir)][-run["snapshots_analysed"]:][:k]
+        stamp = {"files": [p.name for p in after], "options": analysis_args(prof)}
+        if read_json(sub / "stamp.json") != stamp:
+            if sub.exists():
+                shutil.rmtree(sub)
+            sub.mkdir(parents=True)
+            t0 = time.monotonic()
+            cmd = [str(analyze), *map(str, after), "--mesh", "3", "--out", str(sub), "--no-vti", *analysis_args(prof)]
+            r = subprocess.run(cmd, capture_output=True, text=True)
+            if r.returncode != 0:
+                raise ProfileError(f"cgcm-analyze (subset) failed: {r.stderr.strip()}")
+            (sub / "timing.json").write_text(json.dumps({"analysis_wall_s": time.monotonic() - t0}))
+            (sub / "stamp.json").write_text(json.dumps(stamp))
+        t_needed = t_min + k * float(run["info"]["run"]["duration_s"] - t_min) / run["snapshots_analysed"]
+        wall = run["wall_s"] * t_needed / duration + (read_json(sub / "timing.json") or {}).get("analysis_wall_s", 0.0)
+        info = run["info"]
+        return {"run": run["name"], "box_d": "x".join(f"{v:g}" for v in info["domain"]["size_d"]),
+                "particles": info["particles"]["count_estimate"], "mesh_d": 3, "snapshots": k, "wall_s": wall,
+                **{f"{q}_{m}": v for q, e in headline_errors(sub).items()
+                   for m, v in (("rel_se", e["median_relative_se"]), ("bins", e["bins"]))}}
+    with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
+        rows += list(ex.map(one, work))
+    rows.sort(key=lambda r: (r["run"], r["mesh_d"], r["snapshots"]))
+    dest = out / "accuracy_cost.csv"
+    cols = list(rows[0].keys()) if rows else []
+    with open(dest, "w") as f:
+        f.write(f"# What statistical accuracy costs in time, profile {index['profile']}: per run, mapping mesh and\n"
+                "# snapshot count, the wall time (run up to the last snapshot used + analysis) and the median over\n"
+                "# bins of the relative snapshot-to-snapshot standard error of p/(rho_s T) (pressure.csv),\n"
+                "# mu_s (shear_viscosity.csv) and J_0 (pte_balance.csv), with the number of bins behind each.\n")
+        f.write("# units: " + ",".join({"wall_s": "s"}.get(c, "1") for c in cols) + "\n")
+        w = csv.DictWriter(f, fieldnames=cols)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    print(f"  accuracy-cost table: {dest}")
+    for r in rows:
+        print(f"    {r['run']:<22} box {r['box_d']:<9} mesh {r['mesh_d']:g} d  {r['snapshots']:>3} snapshots  "
+              f"{r['wall_s']:7.0f} s   rel. se: p/(rho_s T) {r['p_over_rho_s_T_rel_se']:.3f} ({r['p_over_rho_s_T_bins']} bins), "
+              f"mu_s {r['mu_s_rel_se']:.3f} ({r['mu_s_bins']}), J_0 {r['J_0_rel_se']:.3f} ({r['J_0_bins']})")
+
+
+def has_subcommand(cgcm: Path, name: str) -> bool:
+    r = subprocess.run([str(cgcm), "--help"], capture_output=True, text=True)
+    return any(line.strip().startswith(name + " ") or line.strip() == name for line in r.stdout.splitlines())
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("profile")
+    ap.add_argument("--build", default=str(ROOT / "build"))
+    ap.add_argument("--out", help="output directory (default reproduce/output/<profile>)")
+    ap.add_argument("--jobs", type=int, help="runs at a time (default: the profile's 'parallel')")
+    ap.add_argument("--dry-run", action="store_true", help="print the plan and its cost, run nothing")
+    ap.add_argument("--only", help="comma-separated run names")
+    args = ap.parse_args()
+    try:
+        path, prof = load_profile(args.profile)
+        meta = prof.get("profile", {})
+        name = meta.get("name", path.stem)
+        build = Path(args.build).resolve()
+        cgcm, analyze = build / "cgcm", build / "cgcm-analyze"
+        for exe in (cgcm, analyze):
+            if not exe.is_file():
+                raise ProfileError(f"{exe} not found: build first (make build)")
+        out = Path(args.out).resolve() if args.out else ROOT / "reproduce" / "output" / name
+        jobs = args.jobs or int(meta.get("parallel", 1))
+        runs = prof["run"]
+        if args.only:
+            wanted = set(args.only.split(","))
+            unknown = wanted - {r["name"] for r in runs}
+            if unknown:
+                raise ProfileError(f"--only: no run named {', '.join(sorted(unknown))} in {path}")
+            runs = [r for r in runs if r["name"] in wanted]
+
+        # 1. the plan and its cost, before anything runs
+        infos = {r["name"]: scene_info(cgcm, r) for r in runs}
+        print(f"== profile {name} ({path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}): {len(runs)} runs, "
+              f"{jobs} at a time, output {out}")
+        total = 0.0
+        for r in runs:
+            i = infos[r["name"]]
+            state = run_state(out / "runs" / r["name"], i)
+            ch = i["characteristic"]
+            hours = i["run"]["estimated_core_hours"]
+            total += 0.0 if state == "done" else hours
+            print(f"  {r['name']:<22} {i['particles']['count_estimate']:>10.3g} particles  {i['run']['steps']:>9.3g} steps  "
+                  f"Fr_p {ch['Fr_p']:6.1f}  Bo* {ch.get('Bo', 0.0):6.0f}  ~{hours:8.3g} core-h  [{state}]")
+        print(f"  estimated cost of what is left: {total:.3g} core-hours, ~{total / max(1, jobs):.3g} h of wall time "
+              f"(basis: cgcm info's {infos[runs[0]['name']]['run']['estimate_basis_particle_steps_per_s']:.2g} "
+              "particle-steps/s per core; measured rates of finished runs are in their summary.json)")
+        if args.dry_run:
+            return 0
+        if meta.get("requires_confirmation") and os.environ.get("CGCM_PAPER_PROFILE") != "run":
+            print(f"profile {name} is a cluster-sized job: set CGCM_PAPER_PROFILE=run to start it anyway "
+                  "(the MPI domain decomposition is not in this version: one process per run)")
+            return 3
+
+        # 2. the runs
+        (out / "runs").mkdir(parents=True, exist_ok=True)
+        results = {}
+        with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
+            futs = {ex.submit(execute_run, cgcm, r, out / "runs" / r["name"], infos[r["name"]]): r for r in runs}
+            for fut in cf.as_completed(futs):
+                r = futs[fut]
+                res = fut.result()
+                results[r["name"]] = res
+                print(f"  run {r['name']:<22} {res['state']:<8} {res['wall_s']:8.1f} s of wall time", flush=True)
+
+        # 3. analysis of the snapshots after the warm-up, every mesh
+        tasks = []
+        for r in runs:
+            i = infos[r["name"]]
+            t_min = float(r.get("warmup_tau_st", 0.0)) * i["characteristic"]["tau_st"]
+            for m in r.get("mesh_d", meta.get("mesh_d", [3])):
+                adir = out / "analysis" / r["name"] / f"mesh{m:g}"
+                tasks.append((r, m, adir, t_min))
+        done = {}
+        with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
+            futs = {ex.submit(analyse, analyze, prof, r, out / "runs" / r["name"], adir, float(m), t_min,
+                              float(m) == 3.0): (r["name"], m, adir) for r, m, adir, t_min in tasks}
+            for fut in cf.as_completed(futs):
+                rn, m, adir = futs[fut]
+                done[(rn, m)] = fut.result()
+                print(f"  analysis {rn:<22} mesh {m:g} d  {done[(rn, m)]['state']}", flush=True)
+
+        # 4. index.json
+        index = {"profile": name, "profile_file": str(path), "runs": []}
+        for r in runs:
+            i = infos[r["name"]]
+            run_dir = out / "runs" / r["name"]
+            t_min = float(r.get("warmup_tau_st", 0.0)) * i["characteristic"]["tau_st"]
+            scene_text = (run_dir / "scene.toml").read_text()
+            n_after = 0  # snapshots after the warm-up, as cgcm-analyze counted them
+            log = (out / "analysis" / r["name"] / f"mesh{r.get('mesh_d', meta.get('mesh_d', [3]))[0]:g}" / "cgcm-analyze.log")
+            for line in log.read_text().splitlines():
+                if line.startswith("cgcm-analyze:") and "snapshots" in line:
+                    n_after = int(line.split(",")[1].split()[0])
+            index["runs"].append({
+                "name": r["name"], "case": case_of(i, scene_text), "info": i,
+                "run_dir": os.path.relpath(run_dir, out), "warmup_tau_st": float(r.get("warmup_tau_st", 0.0)),
+                "snapshots_analysed": n_after, "wall_s": results[r["name"]]["wall_s"],
+                "analysis": [{"mesh_d": float(m), "dir": os.path.relpath(out / "analysis" / r["name"] / f"mesh{m:g}", out),
+                              "analysis_wall_s": done[(r["name"], m)].get("analysis_wall_s", 0.0)}
+                             for m in r.get("mesh_d", meta.get("mesh_d", [3]))],
+            })
+        (out / "index.json").write_text(json.dumps(index, indent=1))
+        print(f"  index: {out / 'index.json'}")
+
+        # 5. what accuracy costs in time, this profile
+        accuracy_cost(analyze, prof, index, out, jobs)
+
+        # 6. fit and figures (when this build has them)
+        rc = 0
+        for sub, extra in (("fit", []), ("figures", ["--check"])):
+            if not has_subcommand(cgcm, sub):
+                print(f"  cgcm {sub}: not in this build")
+                continue
+            cmd = [str(cgcm), sub, str(out / "index.json"), "--out", str(out / sub), *extra]
+            print("  $ " + " ".join(cmd), flush=True)
+            r = subprocess.run(cmd)
+            if r.returncode != 0:
+                print(f"  cgcm {sub} exited with {r.returncode}")
+                rc = rc or r.returncode
+        return rc
+    except ProfileError as e:
+        print(f"profile: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
