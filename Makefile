@@ -28,7 +28,8 @@ test: build
 test-all: build
 	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure $(CTEST_ARGS)
 
-# PROFILE=quick (default) or PROFILE=full
+# PROFILE=quick (default, ~20 min on 2 cores), workstation (hours) or paper (a cluster job);
+# reproduce/profiles/README.md. Resumable: run it again and only what is missing is computed.
 reproduce: build
 	PROFILE=$(PROFILE) ./reproduce/run.sh $(abspath $(BUILD))
 

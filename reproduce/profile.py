@@ -307,6 +307,7 @@ def main() -> int:
     ap.add_argument("--jobs", type=int, help="runs at a time (default: the profile's 'parallel')")
     ap.add_argument("--dry-run", action="store_true", help="print the plan and its cost, run nothing")
     ap.add_argument("--only", help="comma-separated run names")
+    ap.add_argument("--no-fit-figures", action="store_true", help="stop after index.json and the accuracy-cost table")
     args = ap.parse_args()
     try:
         path, prof = load_profile(args.profile)
@@ -406,7 +407,7 @@ def main() -> int:
 
         # 6. fit and figures (when this build has them)
         rc = 0
-        for sub, extra in (("fit", []), ("figures", ["--check"])):
+        for sub, extra in [] if args.no_fit_figures else (("fit", []), ("figures", ["--check"])):
             if not has_subcommand(cgcm, sub):
                 print(f"  cgcm {sub}: not in this build")
                 continue

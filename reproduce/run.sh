@@ -5,11 +5,20 @@
 #   ode/       SUNDIALS checks of the closed PTE and two-fluid ODEs (reproduce/ode/README.md)
 #   accuracy/  what accuracy costs in time: DEM time step, softening, skin (reproduce/accuracy/README.md)
 #   runs/, snapshots/  the gas-free scenes of reproduce/scenes/dem, run and rendered
-# PROFILE=quick (default: minutes) or PROFILE=full (the complete sweeps; much longer).
+#   <profile>/  the fluidization runs of the profile, their analysis tables, index.json,
+#               the accuracy-cost table, cgcm fit and cgcm figures (reproduce/profiles/README.md)
+# PROFILE=quick (default: ~20 minutes on 2 cores), workstation (hours; the complete accuracy
+# sweeps too) or paper (Table 1 sizes: prints its cost and stops unless CGCM_PAPER_PROFILE=run).
+# `full` is the old name of workstation. Resumable: finished runs and analyses are kept.
 set -euo pipefail
 build=${1:-build}
 profile=${PROFILE:-quick}
-case "$profile" in quick|full) ;; *) echo "PROFILE must be quick or full, not '$profile'" >&2; exit 2;; esac
+case "$profile" in
+  quick|workstation|paper) ;;
+  full) profile=workstation ;;
+  *) echo "PROFILE must be quick, workstation or paper, not '$profile'" >&2; exit 2;;
+esac
+sweeps=$([ "$profile" = quick ] && echo --quick || true)
 root=$(cd "$(dirname "$0")/.." && pwd)
 out="$root/reproduce/output"
 mkdir -p "$out"
@@ -26,10 +35,10 @@ else
 fi
 
 echo "== SUNDIALS ODE checks"
-"$build/reproduce/ode/cgcm-ode-checks" --out "$out/ode" $([ "$profile" = quick ] && echo --quick)
+"$build/reproduce/ode/cgcm-ode-checks" --out "$out/ode" $sweeps
 
 echo "== What accuracy costs in time (profile $profile)"
-CGCM_BUILD="$build" "$root/reproduce/accuracy/run.sh" "$out/accuracy" $([ "$profile" = quick ] && echo --quick)
+CGCM_BUILD="$build" "$root/reproduce/accuracy/run.sh" "$out/accuracy" $sweeps
 
 echo "== DEM runs of the gas-free scenes (reproduce/scenes/dem) and their renderings"
 mkdir -p "$out/runs" "$out/snapshots"
@@ -67,5 +76,10 @@ plot '$out/analysis/granular_gas_phi0.3/pressure.csv' using 3:12:13 with yerrorb
 GP
 fi
 
+echo "== Fluidization runs of the $profile profile -> analysis -> index.json -> fit, figures"
+profile_rc=0
+python3 "$root/reproduce/profile.py" "$profile" --build "$build" --out "$out/$profile" || profile_rc=$?
+
 echo "reproduce: outputs in $out"
 echo "  open a run in ParaView: paraview $out/runs/granular_gas_phi0.3/particles.pvd"
+exit $profile_rc

@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""reproduce/profile.py end to end on a tiny profile (two gas-fluidized runs, seconds):
+index.json has the fields of the reproduce/profiles/README.md contract, a second call keeps
+every run and analysis, a killed run (no summary, a checkpoint) is resumed, a changed scene
+is rerun, and a malformed profile is refused naming the file and key.
+    profile_test.py BUILD_DIR WORK_DIR"""
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+here = Path(__file__).resolve().parent
+root = here.parent.parent
+build, work = Path(sys.argv[1]), Path(sys.argv[2])
+shutil.rmtree(work, ignore_errors=True)
+work.mkdir(parents=True)
+out = work / "out"
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+def profile(*extra, profile_file=here / "tiny_profile.toml"):
+    r = subprocess.run([sys.executable, str(root / "reproduce" / "profile.py"), str(profile_file), "--build", str(build),
+                        "--out", str(out), "--no-fit-figures", *extra], capture_output=True, text=True)
+    print(r.stdout + r.stderr)
+    return r
+
+
+r = profile()
+check(r.returncode == 0, "first call succeeds")
+check("estimated cost of what is left" in r.stdout and r.stdout.index("estimated cost") < r.stdout.index("run a"),
+      "the cost is printed before the runs start")
+index = json.loads((out / "index.json").read_text())
+check(index["profile"] == "tiny" and [x["name"] for x in index["runs"]] == ["a", "b"], "index lists both runs")
+a = index["runs"][0]
+for key in ("Fr_p", "phi_mean", "Bo", "drag", "cohesion", "d", "rho_p", "g", "v_t", "tau_st", "A_real", "e_p", "mu_p",
+            "mu_g", "rho_g"):
+    check(key in a["case"], f"case.{key} present")
+check(abs(a["case"]["phi_mean"] - 0.2) < 1e-12 and a["case"]["drag"] == "wen_yu", "case values from the scene")
+check([m["mesh_d"] for m in a["analysis"]] == [2.0, 3.0], "run a analysed on its two meshes")
+for m in a["analysis"]:
+    check((out / m["dir"] / "pressure.csv").is_file(), f"tables of {m['dir']}")
+# snapshots at 0.015, 0.03, 0.045, 0.06 tau_st; a warm-up of 0.02 tau_st leaves out the first
+check(a["snapshots_analysed"] == 3 and index["runs"][1]["snapshots_analysed"] == 4, f"snapshots after the warm-up counted ({a['snapshots_analysed']})")
+check(a["wall_s"] > 0 and (out / a["run_dir"] / "summary.json").is_file(), "wall time and run directory recorded")
+check((out / "accuracy_cost.csv").is_file(), "accuracy-cost table written")
+rows = [ln for ln in (out / "accuracy_cost.csv").read_text().splitlines() if not ln.startswith("#")]
+check(len(rows) >= 1 + 3 + 2, f"accuracy-cost rows: a mesh 2, a mesh 3, b mesh 2, and snapshot subsets ({len(rows) - 1})")
+
+r = profile()
+check(r.returncode == 0 and "run a                      kept" in r.stdout and "run b                      kept" in r.stdout,
+      "second call keeps both runs")
+check(r.stdout.count(" kept") >= 2 + 3, "second call keeps every analysis")
+
+(out / "runs" / "b" / "summary.json").unlink()  # as after a kill -9: only the checkpoint is left
+r = profile()
+check(r.returncode == 0 and "run b                      resumed" in r.stdout, "a killed run is resumed")
+
+changed = work / "changed.toml"
+changed.write_text((here / "tiny_profile.toml").read_text().replace('set = ["seed=5"]', 'set = ["seed=6"]')
+                   .replace('"tiny_fluidization.toml"', f'"{here / "tiny_fluidization.toml"}"'))
+r = profile(profile_file=changed)
+check(r.returncode == 0 and "run b                      ran" in r.stdout and "run a                      kept" in r.stdout,
+      "a changed scene is rerun, the unchanged one kept")
+
+bad = work / "bad.toml"
+bad.write_text(changed.read_text().replace("warmup_tau_st = 0.02\nmesh_d", "warmup_tau = 0.02\nmesh_d"))
+r = profile("--dry-run", profile_file=bad)
+check(r.returncode == 2 and "bad.toml" in r.stderr and "warmup_tau" in r.stderr, "unknown key refused naming file and key")
+
+print(f"{len(failures)} failures")
+sys.exit(1 if failures else 0)
