@@ -118,7 +118,9 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
   read_material(*mat, s.material);
   const double d = s.material.d;
 
+  std::string cell_size_where = file_name + ": [gas] cell_size";
   if (auto g = top.table("gas")) {
+    cell_size_where = g->where("cell_size");
     s.gas.rho_g = g->number("rho_g", s.gas.rho_g, Range::positive());
     s.gas.mu_g = g->number("mu_g", s.gas.mu_g, Range::positive());
     s.gas.cell_size = g->number("cell_size", 3.0, {1.0, 1e6}) * d;
@@ -236,6 +238,15 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
   run->finish();
   top.finish();
 
+  if (s.effects.gas) {  // the gas grid must tile the periodic box (checked here so `cgcm info` says it too)
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double n = s.domain.size[k] / s.gas.cell_size;
+      if (std::abs(n - std::round(n)) > 1e-9 * n || std::round(n) < 1.0)
+        throw SceneError(fmt::format("{} = {:g} d does not divide the box length {:g} d along {} (choose a box length "
+                                     "that is a multiple of the cell size)",
+                                     cell_size_where, s.gas.cell_size / d, s.domain.size[k] / d, "xyz"[k]));
+    }
+  }
   return s;
 }
 

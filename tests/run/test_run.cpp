@@ -244,8 +244,8 @@ TEST(Run, GasCoupledResumeIsBitExact) {
 TEST(Run, ImpossibleSceneFailsBeforeWriting) {
   const auto dir = fresh_dir("impossible");
   std::string text = kScene;
-  text.replace(text.find("[effects]"), 9, "[effects]\ngas = true");
-  text += "[gas]\ncell_size = 3.5\n";  // does not divide the 8 d box
+  text.replace(text.find("[effects]"), 9, "[effects]\ngas = true\npressure_gradient_force = false");
+  text += "[gas]\ncell_size = 4\n";  // a valid scene this version cannot simulate (found when the gas is built)
   const auto s = cgcm::scene::parse_scene(text, "tiny.toml");
   EXPECT_ANY_THROW((void)cgcm::app::run_scene(s, {dir, false, false}));
   EXPECT_FALSE(fs::exists(dir));

@@ -146,3 +146,14 @@ TEST(SceneReader, ShippedScenesAreValid) {
 }
 
 }  // namespace
+
+// The gas grid must tile the periodic box; the reader says so (with the line of cell_size),
+// so `cgcm info` refuses the scene just as `cgcm run` does.
+TEST(SceneReader, GasCellSizeMustDivideTheBox) {
+  const std::string gas = "\n[effects]\ngas = true\n[gas]\ncell_size = 3\n";
+  const std::string e = error_of(kMinimal + gas);  // 10 x 12 x 14 d: 3 d divides only 12
+  EXPECT_NE(e.find("scene.toml:21: [gas] cell_size = 3 d does not divide the box length 10 d along x"), std::string::npos)
+      << e;
+  EXPECT_EQ(error_of(kMinimal + gas, {"domain.size=[9,12,15]"}), "");
+  EXPECT_EQ(error_of(kMinimal + "\n[gas]\ncell_size = 3\n"), "");  // no gas effect: no grid, nothing to tile
+}
