@@ -30,6 +30,37 @@ std::string run_label(std::size_t k, const fs::path& dir) {
 }
 }  // namespace
 
+SnapshotStats snapshot_stats(const CellFields& f, std::size_t run, double time, bool analysed) {
+  SnapshotStats st;
+  st.run = run;
+  st.time = time;
+  st.analysed = analysed;
+  double s1 = 0.0, s2 = 0.0, mT = 0.0, m = 0.0, ms = 0.0, msl = 0.0, nz = 0.0, n = 0.0;
+  for (std::size_t c = 0; c < f.n_cells; ++c) {
+    s1 += f.phi[c];
+    s2 += f.phi[c] * f.phi[c];
+    if (f.mass[c] > 0.0) {
+      mT += f.mass[c] * f.T[c];
+      m += f.mass[c];
+      if (std::isfinite(f.u_slip[c])) {
+        msl += f.mass[c] * f.u_slip[c];
+        ms += f.mass[c];
+      }
+    }
+    if (f.count[c] > 0.0) {
+      nz += f.count[c] * f.Z[c];
+      n += f.count[c];
+    }
+  }
+  const double nc = static_cast<double>(f.n_cells);
+  st.phi_mean = s1 / nc;
+  st.phi_std = std::sqrt(std::max(0.0, s2 / nc - st.phi_mean * st.phi_mean));
+  st.T_mean = m > 0.0 ? mT / m : nan;
+  st.u_slip_mean = ms > 0.0 ? msl / ms : nan;
+  st.Z_mean = n > 0.0 ? nz / n : nan;
+  return st;
+}
+
 RunSource find_snapshots(const fs::path& run_dir) {
   RunSource src;
   src.dir = run_dir;
@@ -78,10 +109,8 @@ AnalysisResult analyze_runs(const std::vector<fs::path>& run_dirs, const Analysi
     std::optional<io::VtkSeries> series;
     for (const auto& file : res.runs[r].snapshots) {
       const io::Snapshot snap = io::read_snapshot(file);
-      if (snap.time < options.t_min) {
-        ++res.n_snapshots_skipped;
-        continue;
-      }
+      const bool analysed = snap.time >= options.t_min;
+      if (!analysed) ++res.n_snapshots_skipped;
       if (res.diameter == 0.0) {
         res.diameter = options.diameter;
         if (res.diameter == 0.0) {
@@ -97,6 +126,8 @@ AnalysisResult analyze_runs(const std::vector<fs::path>& run_dirs, const Analysi
       const std::vector<Vec3> ug = gas_velocity(snap, mesh);
       any_gas = any_gas || !ug.empty();
       const CellFields f = compute_cell_fields(snap, mesh, options.fields, ug);
+      res.series.push_back(snapshot_stats(f, r, snap.time, analysed));
+      if (!analysed) continue;
       res.pairs_dropped += f.pairs_dropped;
       res.interpolation_fallbacks += f.particles_interpolation_fallback;
       append_samples(f, res.n_snapshots, samples, &res.cells_skipped);
@@ -219,6 +250,18 @@ CsvTable bin_table_csv(const AnalysisResult& r, const BinTable& t, const std::st
 
 void write_tables(const AnalysisResult& r, const fs::path& out) {
   fs::create_directories(out);
+  {
+    CsvTable csv;
+    csv.title = "cgcm-analyze: domain statistics per snapshot (warm-up included: analysed = 0), to judge the steady state";
+    csv.meta = meta_lines(r);
+    csv.columns = {{"run", "1"},          {"time", "s"},         {"analysed", "1"},      {"phi_mean", "1"},
+                   {"phi_std", "1"},      {"T_mean", "m^2/s^2"}, {"u_slip_mean", "m/s"}, {"Z_mean", "1"}};
+    for (const SnapshotStats& st : r.series) {
+      csv.rows.push_back({static_cast<double>(st.run), st.time, st.analysed ? 1.0 : 0.0, st.phi_mean, st.phi_std,
+                          st.T_mean, st.u_slip_mean, st.Z_mean});
+    }
+    csv.write(out / "snapshot_series.csv");
+  }
   bin_table_csv(r, r.phi_T, "cgcm-analyze: bins (phi, T), mean of snapshot means and se", r.phi_T.bins)
       .write(out / "bins_phi_T.csv");
   bin_table_csv(r, r.phi_T_div, "cgcm-analyze: bins (phi, T, div u_s)", r.phi_T_div.bins)

@@ -51,11 +51,26 @@ struct RunSource {
 // Throws std::runtime_error when none is found.
 [[nodiscard]] RunSource find_snapshots(const std::filesystem::path& run_dir);
 
+// Domain statistics of one snapshot (warm-up snapshots included), to judge whether the run
+// is at a statistical steady state before t_min (Gu et al. 2019 sec. 2.2: 10 tau_p^St).
+struct SnapshotStats {
+  std::size_t run = 0;
+  double time = 0.0;                     // [s]
+  bool analysed = false;                 // time >= t_min
+  double phi_mean = 0.0, phi_std = 0.0;  // over cells (volume-weighted: equal cells)
+  double T_mean = 0.0;                   // mass-weighted cell T [m^2/s^2]
+  double u_slip_mean = 0.0;              // mass-weighted |u_g - u_s| [m/s] (NaN without gas)
+  double Z_mean = 0.0;                   // particle-weighted coordination number
+};
+
+[[nodiscard]] SnapshotStats snapshot_stats(const CellFields& f, std::size_t run, double time, bool analysed);
+
 struct AnalysisResult {
   AnalysisOptions options;
   std::vector<RunSource> runs;
   std::size_t n_snapshots = 0;
   std::size_t n_snapshots_skipped = 0;  // time < options.t_min
+  std::vector<SnapshotStats> series;     // every snapshot read, in order
   double diameter = 0.0;
   std::array<std::size_t, 3> mesh_n{};  // of the last snapshot read (per run: RunSource)
   std::array<double, 3> mesh_spacing{};
@@ -77,7 +92,7 @@ struct AnalysisResult {
 // of the same cell counts), empty when there is none.
 [[nodiscard]] std::vector<Vec3> gas_velocity(const io::Snapshot& snapshot, const MappingMesh& mesh);
 
-// bins_phi_T.csv, bins_phi_T_div.csv, bins_phi_T_uslip.csv, dropped_bins.csv, pressure.csv,
+// snapshot_series.csv, bins_phi_T.csv, bins_phi_T_div.csv, bins_phi_T_uslip.csv, dropped_bins.csv, pressure.csv,
 // bulk_viscosity.csv, pte_balance.csv, shear_viscosity.csv in out_dir.
 void write_tables(const AnalysisResult& result, const std::filesystem::path& out_dir);
 

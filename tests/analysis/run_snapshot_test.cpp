@@ -3,6 +3,7 @@
 // raising the pressure above the kinetic one, p / (rho_s phi T) > 1 at phi = 0.3.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -83,4 +84,26 @@ TEST(RunSnapshots, CollisionalPressureExceedsKineticAtPhi03) {
     EXPECT_NE(l2.find("granular_gas_run_pressure (12 snapshots, mesh 7x7x7);"), std::string::npos) << name << ": " << l2;
   }
   EXPECT_TRUE(fs::exists(out / "fields" / "run0_granular_gas_run_pressure" / "fields.pvd"));
+}
+
+// Warm-up snapshots (time < t_min) are left out of the bins but kept in the per-snapshot
+// series; the series' domain-mean phi is the run's phi (the cells tile the box) and a
+// cooling granular gas shows a falling T.
+TEST(RunSnapshots, WarmupLeftOutAndSnapshotSeries) {
+  AnalysisOptions opt;
+  opt.min_count = 50;
+  opt.t_min = 1.1e-3;  // snapshots every 2.5e-4 s: 4 before, 8 from 1.25e-3 s on
+  const AnalysisResult r = analyze_runs({run_dir("warmup")}, opt);
+  EXPECT_EQ(r.n_snapshots_skipped, 4u);
+  EXPECT_EQ(r.n_snapshots, 8u);
+  ASSERT_EQ(r.series.size(), 12u);
+  for (std::size_t k = 0; k < r.series.size(); ++k) {
+    EXPECT_EQ(r.series[k].analysed, k >= 4) << k;
+    EXPECT_NEAR(r.series[k].phi_mean, 0.3, 0.01) << k;
+    EXPECT_GT(r.series[k].phi_std, 0.0);
+    EXPECT_TRUE(std::isnan(r.series[k].u_slip_mean));  // no gas
+  }
+  EXPECT_LT(r.series.back().T_mean, 0.8 * r.series.front().T_mean);  // cooling
+  opt.t_min = 1.0;
+  EXPECT_THROW((void)analyze_runs({run_dir("warmup_all")}, opt), std::runtime_error);
 }
