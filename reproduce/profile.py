@@ -294,6 +294,40 @@ def accuracy_cost(analyze: Path, prof: dict, index: dict, out: Path, jobs: int) 
               f"mu_s {r['mu_s_rel_se']:.3f} ({r['mu_s_bins']}), J_0 {r['J_0_rel_se']:.3f} ({r['J_0_bins']})")
 
 
+def export_reference(out: Path, dest: Path) -> None:
+    """Copy what figure checks and readers need without the snapshots: index.json, every
+    analysis table (CSV, no .vti), the accuracy-cost table, the fit and the figure tables and
+    plots. The copy is a self-contained index (its analysis paths stay relative)."""
+    if not (out / "index.json").is_file():
+        raise ProfileError(f"--export-reference: {out / 'index.json'} does not exist: run the profile first")
+    if dest.exists():
+        shutil.rmtree(dest)
+    dest.mkdir(parents=True)
+    index = json.loads((out / "index.json").read_text())
+    index["exported_from"] = str(out)
+    index["note"] = "analysis tables of a profile run, without the snapshots (run_dir is not included)"
+    (dest / "index.json").write_text(json.dumps(index, indent=1))
+    n = 0
+    for run in index["runs"]:
+        for a in run["analysis"]:
+            for f in sorted((out / a["dir"]).glob("*.csv")):
+                target = dest / a["dir"] / f.name
+                target.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(f, target)
+                n += 1
+    for extra in ("accuracy_cost.csv",):
+        if (out / extra).is_file():
+            shutil.copy2(out / extra, dest / extra)
+            n += 1
+    for sub in ("fit", "figures"):
+        for f in sorted((out / sub).glob("*")) if (out / sub).is_dir() else []:
+            if f.suffix in (".csv", ".png", ".json", ".txt", ".gp") and f.is_file():
+                (dest / sub).mkdir(exist_ok=True)
+                shutil.copy2(f, dest / sub / f.name)
+                n += 1
+    print(f"  reference: {n} files copied to {dest}")
+
+
 def has_subcommand(cgcm: Path, name: str) -> bool:
     r = subprocess.run([str(cgcm), "--help"], capture_output=True, text=True)
     return any(line.strip().startswith(name + " ") or line.strip() == name for line in r.stdout.splitlines())
@@ -307,6 +341,8 @@ def main() -> int:
     ap.add_argument("--jobs", type=int, help="runs at a time (default: the profile's 'parallel')")
     ap.add_argument("--dry-run", action="store_true", help="print the plan and its cost, run nothing")
     ap.add_argument("--only", help="comma-separated run names")
+    ap.add_argument("--export-reference", metavar="DIR",
+                    help="after the run, copy index.json and every table (no snapshots) to DIR, e.g. figures/reference/quick")
     ap.add_argument("--no-fit-figures", action="store_true", help="stop after index.json and the accuracy-cost table")
     args = ap.parse_args()
     try:
@@ -417,6 +453,8 @@ def main() -> int:
             if r.returncode != 0:
                 print(f"  cgcm {sub} exited with {r.returncode}")
                 rc = rc or r.returncode
+        if args.export_reference:
+            export_reference(out, Path(args.export_reference).resolve())
         return rc
     except ProfileError as e:
         print(f"profile: {e}", file=sys.stderr)

@@ -58,6 +58,14 @@ check(r.returncode == 0 and "run a                      kept" in r.stdout and "r
       "second call keeps both runs")
 check(r.stdout.count(" kept") >= 2 + 3, "second call keeps every analysis")
 
+ref = work / "reference"
+r = profile("--export-reference", str(ref))
+exported = json.loads((ref / "index.json").read_text())
+check(r.returncode == 0 and [x["name"] for x in exported["runs"]] == ["a", "b"], "reference export: index.json")
+check(all((ref / m["dir"] / "pressure.csv").is_file() for x in exported["runs"] for m in x["analysis"]),
+      "reference export: every analysis table, at the index's relative paths")
+check(not list(ref.rglob("*.h5")) and not list(ref.rglob("*.vti")), "reference export: no snapshots, no .vti")
+
 (out / "runs" / "b" / "summary.json").unlink()  # as after a kill -9: only the checkpoint is left
 r = profile()
 check(r.returncode == 0 and "run b                      resumed" in r.stdout, "a killed run is resumed")
