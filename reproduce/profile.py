@@ -288,10 +288,41 @@ def accuracy_cost(analyze: Path, prof: dict, index: dict, out: Path, jobs: int) 
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
     print(f"  accuracy-cost table: {dest}")
+    plot_accuracy_cost(dest, cols, index["profile"])
     for r in rows:
         print(f"    {r['run']:<22} box {r['box_d']:<9} mesh {r['mesh_d']:g} d  {r['snapshots']:>3} snapshots  "
               f"{r['wall_s']:7.0f} s   rel. se: p/(rho_s T) {r['p_over_rho_s_T_rel_se']:.3f} ({r['p_over_rho_s_T_bins']} bins), "
               f"mu_s {r['mu_s_rel_se']:.3f} ({r['mu_s_bins']}), J_0 {r['J_0_rel_se']:.3f} ({r['J_0_bins']})")
+
+
+def plot_accuracy_cost(table: Path, cols: list[str], profile: str) -> None:
+    """accuracy_cost.png: relative standard error against wall time, one panel per headline
+    quantity, one point per row of the table (gnuplot, when installed)."""
+    if not shutil.which("gnuplot") or not cols:
+        return
+    c = {name: k + 1 for k, name in enumerate(cols)}
+    panels = []
+    for q, label in (("p_over_rho_s_T", "p/(rho_s T)"), ("mu_s", "mu_s"), ("J_0", "J_0")):
+        panels.append(f"""set title '{label}'
+plot '{table}' every ::0 using (column({c['wall_s']})):(column({c[q + '_rel_se']})):(column({c['snapshots']})) \\
+     with points pt 7 ps 1.2 lc palette notitle, \\
+     '' using (column({c['wall_s']})):(column({c[q + '_rel_se']})):(sprintf('%s %gd', strcol({c['run']}), column({c['mesh_d']}))) \\
+     with labels font ',7' offset 0,0.8 notitle""")
+    script = f"""set datafile separator ','
+set datafile commentschars '#'
+set key autotitle columnhead
+set terminal pngcairo size 1500,500 noenhanced
+set output '{table.with_suffix(".png")}'
+set multiplot layout 1,3 title 'profile {profile}: median relative standard error of the bins vs wall time (colour: snapshots)'
+set logscale xy
+set xlabel 'wall time [s] (run to the last snapshot used + analysis)'
+set ylabel 'median relative se'
+set grid
+set cbrange [0:*]
+""" + "\n".join(panels) + "\nunset multiplot\n"
+    gp = table.with_suffix(".gp")
+    gp.write_text(script)
+    subprocess.run(["gnuplot", str(gp)], capture_output=True)
 
 
 def export_reference(out: Path, dest: Path) -> None:
