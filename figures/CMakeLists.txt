@@ -1,1 +1,2 @@
 add_subdirectory(analysis)
+add_subdirectory(fit)

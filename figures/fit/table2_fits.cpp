@@ -28,15 +28,29 @@ struct Current {
   double alpha_J0 = 1.0;  // prefactor of J_0 (eq. 3.15 has none: published 1)
   std::map<std::string, bool> fitted;
   [[nodiscard]] double get(const std::string& name) const {
+    if (name == "alpha_J0") return alpha_J0;
+    return c.*(member(name));
+  }
+  static double cc::Parameters::*member(const std::string& name) {
     static const std::map<std::string, double cc::Parameters::*> m = {
         {"phi_c", &cc::Parameters::phi_c},         {"alpha_g0", &cc::Parameters::alpha_g0},
+        {"alpha_mub_com", &cc::Parameters::alpha_mub_com}, {"alpha_mub_dil", &cc::Parameters::alpha_mub_dil},
         {"alpha_mus_g", &cc::Parameters::alpha_mus_g}, {"alpha_0", &cc::Parameters::alpha_0},
         {"alpha_Jg", &cc::Parameters::alpha_Jg},   {"alpha_Ju", &cc::Parameters::alpha_Ju},
+        {"alpha_coh1", &cc::Parameters::alpha_coh1}, {"alpha_coh2", &cc::Parameters::alpha_coh2},
+        {"phi_a", &cc::Parameters::phi_a},
         {"f_phi_c3", &cc::Parameters::f_phi_c3},   {"f_phi_c2", &cc::Parameters::f_phi_c2},
         {"f_phi_c1", &cc::Parameters::f_phi_c1},   {"f_phi_c0", &cc::Parameters::f_phi_c0},
-        {"alpha_w", &cc::Parameters::alpha_w}};
-    if (name == "alpha_J0") return alpha_J0;
-    return c.*(m.at(name));
+        {"alpha_w", &cc::Parameters::alpha_w},     {"alpha_e", &cc::Parameters::alpha_e},
+        {"alpha_coh3", &cc::Parameters::alpha_coh3}};
+    return m.at(name);
+  }
+  void set(const std::string& name, double v) {
+    if (name == "alpha_J0") {
+      alpha_J0 = v;
+    } else {
+      c.*(member(name)) = v;
+    }
   }
   // "inputs: phi_c = 0.61 (fitted), alpha_g0 = 0.58 (published; not determined)"
   [[nodiscard]] std::string inputs(std::initializer_list<const char*> names) const {
@@ -168,13 +182,97 @@ class Fitter {
   Fitter(const FitInput& in, const FitOptions& opt, FitReport& rep) : in_(in), opt_(opt), rep_(rep) {}
 
   void run() {
-    fit_g0();
-    fit_mu_b();
-    fit_mu_s();
-    fit_J();
-    fit_coh_pressure();
-    fit_yield();
-    fit_e_coh();
+    using Group = void (Fitter::*)();
+    struct G {
+      Group fn;
+      std::vector<std::string> inputs;  // coefficients of earlier fits the model uses
+    };
+    const std::vector<G> groups = {
+        {&Fitter::fit_g0, {}},
+        {&Fitter::fit_mu_b, {"phi_c", "alpha_g0"}},
+        {&Fitter::fit_mu_s, {"phi_c", "alpha_g0"}},
+        {&Fitter::fit_J, {"phi_c", "alpha_g0"}},
+        {&Fitter::fit_coh_pressure, {"phi_c", "alpha_g0"}},
+        {&Fitter::fit_yield, {"phi_c", "alpha_g0", "alpha_mus_g", "alpha_0"}},
+        {&Fitter::fit_e_coh,
+         {"phi_c", "alpha_g0", "alpha_Jg", "alpha_J0", "f_phi_c3", "f_phi_c2", "f_phi_c1", "f_phi_c0", "alpha_w"}}};
+    const auto names = coefficient_names();
+    auto index = [&](const std::string& n) {
+      return static_cast<Eigen::Index>(std::find(names.begin(), names.end(), n) - names.begin());
+    };
+    Eigen::MatrixXd Sigma = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(names.size()), static_cast<Eigen::Index>(names.size()));
+    for (const G& g : groups) {
+      buf_.clear();
+      buf_blocks_.clear();
+      (this->*g.fn)();
+      std::vector<CoefficientFit> own = buf_;
+      const Eigen::MatrixXd C = buf_cov();
+      // Inputs fitted before, with their joint covariance: propagate (two-step estimator,
+      // independent data): Sigma_kk = C_k + G Sigma_UU G^T, Sigma_kU = G Sigma_UU,
+      // G_ku = d value_k / d input_u by central differences of the whole fit at +-0.1 se_u.
+      std::vector<std::string> U;
+      for (const auto& u : g.inputs) {
+        if (cur_.fitted[u]) U.push_back(u);
+      }
+      const auto k = static_cast<Eigen::Index>(own.size()), nu = static_cast<Eigen::Index>(U.size());
+      Eigen::MatrixXd Gm = Eigen::MatrixXd::Zero(k, nu);
+      bool propagated = true;
+      for (Eigen::Index j = 0; j < nu; ++j) {
+        const Eigen::Index ui = index(U[static_cast<std::size_t>(j)]);
+        const double h = 0.1 * std::sqrt(Sigma(ui, ui));
+        const Current saved = cur_;
+        std::vector<double> vp(static_cast<std::size_t>(k)), vm(static_cast<std::size_t>(k));
+        for (int sgn : {1, -1}) {
+          cur_.set(U[static_cast<std::size_t>(j)], saved.get(U[static_cast<std::size_t>(j)]) + sgn * h);
+          buf_.clear();
+          buf_blocks_.clear();
+          (this->*g.fn)();
+          for (Eigen::Index i = 0; i < k; ++i) (sgn > 0 ? vp : vm)[static_cast<std::size_t>(i)] = buf_[static_cast<std::size_t>(i)].value;
+          cur_ = saved;
+        }
+        for (Eigen::Index i = 0; i < k; ++i) {
+          if (!own[static_cast<std::size_t>(i)].determined) continue;
+          const double d = (vp[static_cast<std::size_t>(i)] - vm[static_cast<std::size_t>(i)]) / (2.0 * h);
+          if (std::isfinite(d)) {
+            Gm(i, j) = d;
+          } else {
+            propagated = false;
+          }
+        }
+      }
+      Eigen::MatrixXd SUU(nu, nu);
+      for (Eigen::Index a = 0; a < nu; ++a) {
+        for (Eigen::Index b = 0; b < nu; ++b) {
+          SUU(a, b) = Sigma(index(U[static_cast<std::size_t>(a)]), index(U[static_cast<std::size_t>(b)]));
+        }
+      }
+      const Eigen::MatrixXd Skk = C + Gm * SUU * Gm.transpose(), SkU = Gm * SUU;
+      std::string input_list;
+      for (const auto& u : U) input_list += (input_list.empty() ? "" : ", ") + u;
+      for (Eigen::Index i = 0; i < k; ++i) {
+        CoefficientFit& c = own[static_cast<std::size_t>(i)];
+        cur_.fitted[c.name] = c.determined;
+        if (!c.determined) continue;
+        const Eigen::Index ci = index(c.name);
+        for (Eigen::Index i2 = 0; i2 < k; ++i2) {
+          if (own[static_cast<std::size_t>(i2)].determined) Sigma(ci, index(own[static_cast<std::size_t>(i2)].name)) = Skk(i, i2);
+        }
+        for (Eigen::Index j = 0; j < nu; ++j) {
+          const Eigen::Index uj = index(U[static_cast<std::size_t>(j)]);
+          Sigma(ci, uj) = Sigma(uj, ci) = SkU(i, j);
+        }
+        if (nu > 0) {
+          const double own_se = c.se;
+          set_se(c, std::sqrt(Skk(i, i)));
+          c.notes = join({c.notes, fmt::format("se {:.3g} from this fit, {:.3g} with the uncertainty of {} propagated{}",
+                                               own_se, c.se, input_list, propagated ? "" : " (partly: a re-fit failed)")});
+        }
+      }
+      for (const auto& c : own) {
+        if (c.determined) cur_.set(c.name, c.value);
+        rep_.coefficients.push_back(c);
+      }
+    }
   }
 
  private:
@@ -182,13 +280,41 @@ class Fitter {
   const FitOptions& opt_;
   FitReport& rep_;
   Current cur_;
+  std::vector<CoefficientFit> buf_;            // the coefficients of the group being fitted
+  std::vector<Eigen::MatrixXd> buf_blocks_;    // their own covariance, one block per add_block
 
   cc::Parameters params(const Point& p) const { return point_params(in_.runs[p.run], p.rho_s, cur_.c); }
 
-  void add(CoefficientFit c) { rep_.coefficients.push_back(std::move(c)); }
-  void set(const std::string& name, const CoefficientFit& c, double cc::Parameters::*member) {
-    cur_.fitted[name] = c.determined;
-    if (c.determined && member) cur_.c.*member = c.value;
+  void set_se(CoefficientFit& c, double se) const {
+    c.se = se;
+    const double t = student_t_quantile_two_sided(opt_.level, static_cast<double>(std::max<std::size_t>(c.dof, 1)));
+    c.ci_low = c.value - t * se;
+    c.ci_high = c.value + t * se;
+  }
+  // A coefficient fitted on its own (its covariance block is se^2).
+  void add(CoefficientFit c) {
+    Eigen::MatrixXd b(1, 1);
+    b(0, 0) = c.determined ? c.se * c.se : 0.0;
+    buf_.push_back(std::move(c));
+    buf_blocks_.push_back(b);
+  }
+  // Coefficients of one joint fit with covariance r.covariance.
+  void add_joint(std::vector<CoefficientFit> cs, const LeastSquaresResult& r) {
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(cs.size()), static_cast<Eigen::Index>(cs.size()));
+    if (r.determined) b = r.covariance;
+    for (auto& c : cs) buf_.push_back(std::move(c));
+    buf_blocks_.push_back(b);
+  }
+  Eigen::MatrixXd buf_cov() {
+    const auto n = static_cast<Eigen::Index>(buf_.size());
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
+    Eigen::Index o = 0;
+    for (const auto& b : buf_blocks_) {
+      C.block(o, o, b.rows(), b.cols()) = b;
+      o += b.rows();
+    }
+    buf_blocks_.clear();
+    return C;
   }
 
   // ---- g0: phi_c, alpha_g0 from p/(rho_s T) = H(phi) = phi [1 + 4 eta phi g0], eqs. (3.4)-(3.6)
@@ -197,9 +323,7 @@ class Fitter {
     const PointSet ps = collect_points(in_, false, "pressure.csv", "p_over_rho_s_T", "p_over_rho_s_T_se");
     if (const std::string why = no_data_reason(ps, false); !why.empty()) {
       add(not_determined(s_phic, ps, why));
-      set("phi_c", rep_.coefficients.back(), nullptr);
       add(not_determined(s_ag0, ps, why));
-      set("alpha_g0", rep_.coefficients.back(), nullptr);
       return;
     }
     const auto& pts = ps.points;
@@ -228,10 +352,8 @@ class Fitter {
     const LeastSquaresResult r = levenberg_marquardt(model, v.y, v.se, start, scale, lm);
     const std::size_t runs = distinct_runs(pts);
     const std::string note = fmt::format("Levenberg-Marquardt, {} iterations; highest bin phi = {:.4g}", r.iterations, phi_max);
-    add(from_result(s_phic, ps, r, 0, runs, opt_.level, note));
-    set("phi_c", rep_.coefficients.back(), &cc::Parameters::phi_c);
-    add(from_result(s_ag0, ps, r, 1, runs, opt_.level, note));
-    set("alpha_g0", rep_.coefficients.back(), &cc::Parameters::alpha_g0);
+    add_joint({from_result(s_phic, ps, r, 0, runs, opt_.level, note), from_result(s_ag0, ps, r, 1, runs, opt_.level, note)},
+              r);
   }
 
   // ---- mu_b: slope of (1/3) tr sigma vs -div u_s = alpha_mub eta 8/(3 sqrt pi) phi^2 g0 rho_s d sqrt(T), eq. (3.8)
@@ -249,7 +371,6 @@ class Fitter {
                                          std::string(sd.prefix) + "_slope_se");
       if (const std::string why = no_data_reason(ps, false); !why.empty()) {
         add(not_determined(sd.spec, ps, why));
-        set(sd.spec.name, rep_.coefficients.back(), nullptr);
         continue;
       }
       const auto& pts = ps.points;
@@ -263,7 +384,6 @@ class Fitter {
       const LeastSquaresResult r = weighted_linear_least_squares(X, v.y, v.se, opt_.req);
       add(from_result(sd.spec, ps, r, 0, distinct_runs(pts), opt_.level,
                       "linear weighted least squares; " + cur_.inputs({"phi_c", "alpha_g0"})));
-      set(sd.spec.name, rep_.coefficients.back(), sd.member);
     }
   }
 
@@ -314,9 +434,7 @@ class Fitter {
     const PointSet ps = collect_points(in_, false, "shear_viscosity.csv", "mu_s", "mu_s_se");
     if (const std::string why = no_data_reason(ps, false); !why.empty()) {
       add(not_determined(s_g, ps, why));
-      set("alpha_mus_g", rep_.coefficients.back(), nullptr);
       add(not_determined(s_0, ps, why));
-      set("alpha_0", rep_.coefficients.back(), nullptr);
       return;
     }
     const TwoBranch tb = two_branch(ps, [&](const Point& p) {
@@ -331,14 +449,12 @@ class Fitter {
                                    opt_.level, "low-T branch mu_s,g; " + note);
     if (!a.determined) a.reason = "low-T (gravitational) branch: " + a.reason;
     add(a);
-    set("alpha_mus_g", a, &cc::Parameters::alpha_mus_g);
     // b = (2 + alpha_0)/6  ->  alpha_0 = 6 b - 2
     CoefficientFit b = from_result(s_0, ps, tb.fit.second, 0, distinct_runs(branch_points(tb, Branch::second)),
                                    opt_.level, "high-T branch mu_s,c, alpha_0 = 6 b - 2 with b = (2 + alpha_0)/6; " + note,
                                    6.0, -2.0);
     if (!b.determined) b.reason = "high-T (collisional) branch: " + b.reason;
     add(b);
-    set("alpha_0", b, &cc::Parameters::alpha_0);
   }
 
   // ---- J at div u_s = 0 (intercept J_0 of pte_balance.csv) = min(alpha_Jg J_g|1, alpha_J0 J_0), eqs. (3.15), (3.21)-(3.23);
@@ -351,10 +467,8 @@ class Fitter {
     if (const std::string why = no_data_reason(ps, false); !why.empty()) {
       for (const Spec* s : {&s_g, &s_0}) {
         add(not_determined(*s, ps, why));
-        set(s->name, rep_.coefficients.back(), nullptr);
       }
       add(not_determined(s_u, pu, "no collisional bins: " + why));
-      set("alpha_Ju", rep_.coefficients.back(), nullptr);
       return;
     }
     const TwoBranch tb = two_branch(ps, [&](const Point& p) {
@@ -369,27 +483,39 @@ class Fitter {
                                    opt_.level, "low-T branch J_coll,g; " + note);
     if (!a.determined) a.reason = "low-T (gravitational) branch: " + a.reason;
     add(a);
-    set("alpha_Jg", a, &cc::Parameters::alpha_Jg);
     CoefficientFit b = from_result(s_0, ps, tb.fit.second, 0, distinct_runs(branch_points(tb, Branch::second)),
                                    opt_.level, "high-T branch J_0 = alpha_J0 x eq. (3.15); " + note);
     if (!b.determined) b.reason = "high-T (collisional) branch: " + b.reason;
     add(b);
-    cur_.fitted["alpha_J0"] = b.determined;
-    if (b.determined) cur_.alpha_J0 = b.value;
 
-    // alpha_Ju over the rows assigned to the collisional branch
+    // alpha_Ju over the rows of the collisional branch, by a margin away from the crossover
+    const double aJg = a.determined ? a.value : HUGE_VAL, aJ0 = b.determined ? b.value : nan;
     std::set<std::pair<std::size_t, std::size_t>> collisional;
-    for (const auto& p : branch_points(tb, Branch::second)) collisional.insert({p.run, p.row});
+    std::size_t near_crossover = 0;
+    for (std::size_t i = 0; i < tb.pts.size(); ++i) {
+      if (tb.fit.branch[i] != Branch::second) continue;
+      const Point& p = tb.pts[i];
+      cc::Parameters P = params(p);
+      const double e = cc::effective_restitution(P);
+      P.alpha_Jg = 1.0;
+      if (aJ0 * cc::dissipation_J0(p.phi, p.T, e, P) * opt_.slope_margin <=
+          aJg * cc::dissipation_gravitational(p.phi, p.T, e, P)) {
+        collisional.insert({p.run, p.row});
+      } else {
+        ++near_crossover;
+      }
+    }
     std::vector<Point> pts;
     for (const auto& p : pu.points) {
       if (collisional.count({p.run, p.row})) pts.push_back(p);
     }
-    const std::string unote = fmt::format("slope over the {} bins of the high-T (collisional) branch of the J_0 fit "
-                                          "({} of them with a usable slope)",
-                                          tb.fit.n_second, pts.size());
+    const std::string unote = fmt::format("slope over the bins of the high-T (collisional) branch of the J_0 fit with "
+                                          "alpha_J0 J_0 x {:g} <= alpha_Jg J_g ({} of {}; {} nearer the crossover left "
+                                          "out), {} with a usable slope",
+                                          opt_.slope_margin, collisional.size(), tb.fit.n_second, near_crossover,
+                                          pts.size());
     if (pts.empty()) {
       add(not_determined(s_u, pu, "no bin of the high-T (collisional) branch has a usable J slope", unote));
-      set("alpha_Ju", rep_.coefficients.back(), nullptr);
       return;
     }
     const Vectors v = vectors(pts);
@@ -402,7 +528,6 @@ class Fitter {
     const LeastSquaresResult r = weighted_linear_least_squares(X, v.y, v.se, opt_.req);
     add(from_result(s_u, pu, r, 0, distinct_runs(pts), opt_.level,
                     join({unote, "linear weighted least squares", cur_.inputs({"phi_c", "alpha_g0"})})));
-    set("alpha_Ju", rep_.coefficients.back(), &cc::Parameters::alpha_Ju);
   }
 
   // Generic nonlinear fit of a cohesive group: spec per parameter, model per point.
@@ -420,7 +545,6 @@ class Fitter {
       for (Eigen::Index j = 0; j < np; ++j) {
         add(not_determined(g.specs[static_cast<std::size_t>(j)], ps, why.empty() ? "no bin inside the model's domain" : why,
                            extra_note));
-        set(g.specs[static_cast<std::size_t>(j)].name, rep_.coefficients.back(), nullptr);
       }
       return;
     }
@@ -444,10 +568,11 @@ class Fitter {
     const LeastSquaresResult r = levenberg_marquardt(model, v.y, v.se, start, g.scale, lm);
     const std::string note = join({fmt::format("Levenberg-Marquardt from the published values, {} iterations", r.iterations),
                                    extra_note});
+    std::vector<CoefficientFit> cs;
     for (Eigen::Index j = 0; j < np; ++j) {
-      add(from_result(g.specs[static_cast<std::size_t>(j)], ps, r, j, distinct_runs(pts), opt_.level, note));
-      set(g.specs[static_cast<std::size_t>(j)].name, rep_.coefficients.back(), g.members[static_cast<std::size_t>(j)]);
+      cs.push_back(from_result(g.specs[static_cast<std::size_t>(j)], ps, r, j, distinct_runs(pts), opt_.level, note));
     }
+    add_joint(std::move(cs), r);
   }
 
   // ---- cohesive pressure p = rho_s H T - alpha_coh1 F/d^2 phi^2 (+ alpha_coh2 F/d^2 (phi - phi_a)^2/(phi_c - phi)), eq. (3.28)

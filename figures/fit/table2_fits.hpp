@@ -46,6 +46,9 @@ struct CoefficientFit {
 struct FitOptions {
   double level = 0.95;      // confidence level of the intervals (Student t with the fit's dof)
   DataRequirement req{3};   // at least max(p + 1, 3) bins per fit
+  // alpha_Ju uses the collisional bins with alpha_J0 J_0 * slope_margin <= alpha_Jg J_g: near
+  // the crossover J_0 + J_u div u_s crosses J_g within the div range and the slope mixes both.
+  double slope_margin = 2.0;
 };
 
 struct FitReport {
