@@ -4,6 +4,9 @@ target_link_libraries(cgcm_app PUBLIC cgcm_closures cgcm_physics cgcm_scene cgcm
 target_include_directories(cgcm_app PUBLIC ${PROJECT_SOURCE_DIR})
 # cgcm fit: the Table 2 coefficient fits (figures/fit).
 target_link_libraries(cgcm_app PUBLIC cgcm_fit)
+# cgcm figures: figures 2-21 from a profile's analysis tables (figures/panels).
+target_sources(cgcm_app PRIVATE figures_command.cpp)
+target_link_libraries(cgcm_app PUBLIC cgcm_figures)
 cgcm_warnings(cgcm_app)
 
 add_executable(cgcm main.cpp)

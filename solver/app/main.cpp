@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "solver/app/closures_command.hpp"
+#include "solver/app/figures_command.hpp"
 #include "solver/app/fit_command.hpp"
 #include "solver/app/info_command.hpp"
 #include "solver/app/run_command.hpp"
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   cgcm::app::register_closures_command(app);
   cgcm::app::register_info_command(app);
   cgcm::app::register_run_command(app);
+  cgcm::app::register_figures_command(app);
   cgcm::app::register_fit_command(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,165 @@
+#pragma once
+// `cgcm figures`: the panels of figures 2-21 of Gu, Ozel, Kolehmainen & Sundaresan (J. Fluid
+// Mech. 2019) regenerated from the cgcm-analyze tables of a profile's runs (index.json,
+// reproduce/profiles/README.md), with the figure-tolerance checks of what the paper claims.
+//
+// One small definition per figure (figNN.cpp) builds Panels (a data table with standard
+// errors, an optional model-curve table, a plot description) and Checks from a Context that
+// selects runs by their physical case. README.md in this folder lists every figure.
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "closures/parameters.hpp"
+#include "figures/analysis/csv_table.hpp"
+
+namespace cgcm::figures {
+
+namespace fs = std::filesystem;
+using analysis::CsvColumn;
+using analysis::CsvTable;
+inline constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// ---------------------------------------------------------------- index.json
+struct Case {  // the physical case of a run (index.json "case", SI)
+  double Fr_p = nan, phi_mean = nan, Bo = 0.0;
+  std::string drag = "wen_yu", cohesion = "off";
+  double d = nan, rho_p = nan, g = nan, v_t = nan, tau_st = nan, A_real = 0.0;
+  double e_p = 0.9, mu_p = 0.5, mu_g = 1.8e-5, rho_g = 1.3;
+};
+
+struct AnalysisDir {
+  double mesh_d = 3.0;
+  fs::path dir;  // absolute
+};
+
+struct RunEntry {
+  std::string name;
+  Case c;
+  nlohmann::json info;
+  fs::path run_dir;  // absolute
+  std::vector<AnalysisDir> analysis;
+  [[nodiscard]] const AnalysisDir* mesh(double mesh_d) const;
+  // Closure parameters of this run (Table 1 material, Table 2 coefficients as defaults).
+  [[nodiscard]] closures::Parameters params() const;
+  // F_coh^max: info.characteristic.F_coh_max when present, else the closures' eq. (3.25).
+  [[nodiscard]] double F_coh_max() const;
+};
+
+struct Index {
+  fs::path file, base;
+  std::string profile;
+  std::vector<RunEntry> runs;
+};
+// Throws std::runtime_error naming the file and the offending entry.
+[[nodiscard]] Index load_index(const fs::path& index_json);
+
+// ---------------------------------------------------------------- run selection
+struct Selector {
+  std::optional<double> Fr_p;      // |Fr/Fr_p - 1| <= 0.15
+  std::optional<double> phi_mean;  // |<phi> - phi_mean| <= 0.02
+  std::optional<double> Bo;        // 0: Bo < 1; else |Bo/Bo* - 1| <= 0.15
+  std::optional<std::string> drag;
+  double mesh_d = 3.0;             // the run must have an analysis on this mesh
+  [[nodiscard]] bool matches(const RunEntry& r) const;
+  [[nodiscard]] std::string describe() const;  // "Fr_p ~ 65, <phi> = 0.1, Bo = 0, drag wen_yu, mesh 3 d"
+};
+
+// ---------------------------------------------------------------- checks
+enum class Status { pass, fail, not_enough_data };
+[[nodiscard]] const char* status_name(Status s);
+
+struct Check {
+  Check() = default;
+  Check(std::string fig, std::string id, std::string what, std::string rule)
+      : figure(std::move(fig)), name(std::move(id)), claim(std::move(what)), tolerance(std::move(rule)) {}
+  std::string figure;     // "fig03b"
+  std::string name;       // short id, unique within the figure
+  std::string claim;      // what the paper claims
+  std::string tolerance;  // the rule, its numbers and why
+  Status status = Status::not_enough_data;
+  double statistic = nan;  // the measured number the rule is applied to
+  double threshold = nan;  // its limit
+  std::string detail;      // what was measured
+};
+
+// ---------------------------------------------------------------- panels
+struct PlotSeries {
+  bool from_curves = false;         // rows of the curve table instead of the data table
+  std::string x, y, yerr;           // column names (yerr empty: none)
+  double key = nan;                 // rows whose "series" column equals key (NaN: all rows)
+  std::string label;
+  std::string style = "points";     // points | open | lines | dashed | dotted
+  int colour = -1;                  // gnuplot linecolor index (-1: the series' order)
+};
+
+struct Panel {
+  std::string id;  // file stem: "fig03a"
+  CsvTable data;   // first column "series" (integer key of the run / bin / branch)
+  std::optional<CsvTable> curves;  // written as <id>_curves.csv
+  std::string title, xlabel, ylabel;
+  bool logx = false, logy = false;
+  std::vector<PlotSeries> series;
+  // Snapshot renderings (Figs. 4, 11): no data table; render_snapshot.py arguments.
+  struct Render {
+    fs::path fields_dir;  // a fields.pvd folder of cgcm-analyze (or a run dir with particles.pvd)
+    std::string array;
+    bool fields = true;
+    std::string what;
+  };
+  std::optional<Render> render;
+};
+
+struct FigureResult {
+  std::vector<Panel> panels;
+  std::vector<Check> checks;
+  std::vector<std::string> skipped;  // "fig02: skipped: needs runs with ..."
+  std::vector<std::string> notes;    // what is drawn differently from the paper, and why
+};
+
+// Lazily read analysis tables, shared by the figure definitions.
+class Context {
+ public:
+  explicit Context(Index index) : index_(std::move(index)) {}
+  [[nodiscard]] const Index& index() const noexcept { return index_; }
+  [[nodiscard]] std::vector<const RunEntry*> select(const Selector& s) const;
+  // The table `file` (e.g. "pressure.csv") of run r on mesh mesh_d; nullptr if absent.
+  [[nodiscard]] const CsvTable* table(const RunEntry& r, double mesh_d, const std::string& file) const;
+
+ private:
+  Index index_;
+  mutable std::map<std::string, std::unique_ptr<CsvTable>> cache_;
+  mutable std::map<std::string, bool> missing_;
+};
+
+struct FigureDef {
+  int number;
+  std::string title;
+  std::function<FigureResult(const Context&)> build;
+};
+[[nodiscard]] const std::vector<FigureDef>& registry();
+
+// ---------------------------------------------------------------- driver
+struct Options {
+  std::vector<int> only;  // empty: all
+  bool check = false;
+  bool png = true;
+  std::string gnuplot = "gnuplot";  // looked up on PATH
+  fs::path render_script;           // figures/render_snapshot.py (empty: the source tree's)
+};
+struct Summary {
+  std::vector<Check> checks;
+  std::vector<std::string> written, skipped, notes;
+  std::size_t n_pass = 0, n_fail = 0, n_not_enough = 0;
+};
+// Builds every selected figure, writes DIR/figNN<p>.csv (+ _curves.csv, .gp, .png) and,
+// with check, DIR/checks.csv. Throws std::runtime_error for an unreadable index.
+[[nodiscard]] Summary run_figures(const fs::path& index_json, const fs::path& out_dir, const Options& opt);
+
+}  // namespace cgcm::figures

@@ -1,0 +1,323 @@
+// index.json, run selection, table cache, gnuplot scripts and the `cgcm figures` driver.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "closures/cohesive.hpp"
+#include "figures/panels/figure.hpp"
+#include "figures/panels/helpers.hpp"
+
+#ifndef CGCM_RENDER_SCRIPT
+#define CGCM_RENDER_SCRIPT ""
+#endif
+
+namespace cgcm::figures {
+
+// ---------------------------------------------------------------- index
+const AnalysisDir* RunEntry::mesh(double mesh_d) const {
+  for (const auto& a : analysis) {
+    if (std::abs(a.mesh_d - mesh_d) < 1e-9) return &a;
+  }
+  return nullptr;
+}
+
+closures::Parameters RunEntry::params() const {
+  closures::Parameters p;
+  if (std::isfinite(c.d)) p.d = c.d;
+  if (std::isfinite(c.rho_p)) p.rho_s = c.rho_p;
+  if (std::isfinite(c.g)) p.g = c.g;
+  p.e_p = c.e_p;
+  p.mu_p = c.mu_p;
+  p.rho_g = c.rho_g;
+  p.mu_g = c.mu_g;
+  p.hamaker = c.A_real;
+  return p;
+}
+
+double RunEntry::F_coh_max() const {
+  const auto* ch = info.is_object() && info.contains("characteristic") ? &info["characteristic"] : nullptr;
+  if (ch && ch->contains("F_coh_max") && (*ch)["F_coh_max"].is_number()) return (*ch)["F_coh_max"].get<double>();
+  return closures::cohesive_force_max(params());
+}
+
+Index load_index(const fs::path& file) {
+  std::ifstream is(file);
+  if (!is) throw std::runtime_error("cannot read " + file.string());
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(is);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file.string() + ": not JSON: " + e.what());
+  }
+  Index idx;
+  idx.file = fs::absolute(file);
+  idx.base = idx.file.parent_path();
+  idx.profile = j.value("profile", "");
+  if (!j.contains("runs") || !j["runs"].is_array()) throw std::runtime_error(file.string() + ": no \"runs\" array");
+  for (const auto& jr : j["runs"]) {
+    RunEntry r;
+    r.name = jr.value("name", "");
+    const std::string where = fmt::format("{}: run '{}'", file.string(), r.name);
+    if (!jr.contains("case")) throw std::runtime_error(where + ": no \"case\"");
+    const auto& c = jr["case"];
+    auto num = [&](const char* k, double& v) {
+      if (!c.contains(k)) return;
+      if (!c[k].is_number()) throw std::runtime_error(where + ": case." + k + " is not a number");
+      v = c[k].get<double>();
+    };
+    num("Fr_p", r.c.Fr_p);
+    num("phi_mean", r.c.phi_mean);
+    num("Bo", r.c.Bo);
+    num("d", r.c.d);
+    num("rho_p", r.c.rho_p);
+    num("g", r.c.g);
+    num("v_t", r.c.v_t);
+    num("tau_st", r.c.tau_st);
+    num("A_real", r.c.A_real);
+    num("e_p", r.c.e_p);
+    num("mu_p", r.c.mu_p);
+    num("mu_g", r.c.mu_g);
+    num("rho_g", r.c.rho_g);
+    r.c.drag = c.value("drag", std::string("wen_yu"));
+    r.c.cohesion = c.value("cohesion", std::string("off"));
+    for (const char* k : {"Fr_p", "phi_mean", "d", "rho_p", "g", "v_t"}) {
+      if (!c.contains(k)) throw std::runtime_error(where + ": case." + k + " missing");
+    }
+    r.info = jr.value("info", nlohmann::json::object());
+    r.run_dir = idx.base / jr.value("run_dir", "");
+    if (jr.contains("analysis")) {
+      for (const auto& a : jr["analysis"]) {
+        if (!a.contains("dir")) throw std::runtime_error(where + ": analysis entry without \"dir\"");
+        r.analysis.push_back({a.value("mesh_d", 3.0), idx.base / a["dir"].get<std::string>()});
+      }
+    }
+    idx.runs.push_back(std::move(r));
+  }
+  return idx;
+}
+
+// ---------------------------------------------------------------- selection
+bool Selector::matches(const RunEntry& r) const {
+  if (Fr_p && !(std::abs(r.c.Fr_p / *Fr_p - 1.0) <= 0.15)) return false;
+  if (phi_mean && !(std::abs(r.c.phi_mean - *phi_mean) <= 0.02)) return false;
+  if (Bo) {
+    if (*Bo == 0.0 ? !(r.c.Bo < 1.0) : !(std::abs(r.c.Bo / *Bo - 1.0) <= 0.15)) return false;
+  }
+  if (drag && r.c.drag != *drag) return false;
+  return r.mesh(mesh_d) != nullptr;
+}
+
+std::string Selector::describe() const {
+  std::vector<std::string> parts;
+  if (Fr_p) parts.push_back(fmt::format("Fr_p ~ {:g}", *Fr_p));
+  if (phi_mean) parts.push_back(fmt::format("<phi> = {:g}", *phi_mean));
+  if (Bo) parts.push_back(fmt::format("Bo* = {:g}", *Bo));
+  if (drag) parts.push_back("drag " + *drag);
+  parts.push_back(fmt::format("an analysis on the {:g} d mesh", mesh_d));
+  std::string s;
+  for (const auto& p : parts) s += (s.empty() ? "" : ", ") + p;
+  return s;
+}
+
+std::vector<const RunEntry*> Context::select(const Selector& s) const {
+  std::vector<const RunEntry*> out;
+  for (const auto& r : index_.runs) {
+    if (s.matches(r)) out.push_back(&r);
+  }
+  return out;
+}
+
+const CsvTable* Context::table(const RunEntry& r, double mesh_d, const std::string& file) const {
+  const AnalysisDir* a = r.mesh(mesh_d);
+  if (!a) return nullptr;
+  const fs::path path = a->dir / file;
+  const std::string key = path.string();
+  if (auto it = cache_.find(key); it != cache_.end()) return it->second.get();
+  if (missing_.count(key)) return nullptr;
+  if (!fs::exists(path)) {
+    missing_[key] = true;
+    return nullptr;
+  }
+  auto t = std::make_unique<CsvTable>(analysis::read_csv_table(path));
+  const CsvTable* p = t.get();
+  cache_[key] = std::move(t);
+  return p;
+}
+
+// ---------------------------------------------------------------- plotting
+namespace {
+
+bool on_path(const std::string& exe) {
+  if (exe.find('/') != std::string::npos) return fs::exists(exe);
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::stringstream ss(path);
+  std::string dir;
+  while (std::getline(ss, dir, ':')) {
+    if (!dir.empty() && fs::exists(fs::path(dir) / exe)) return true;
+  }
+  return false;
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("''") : std::string(1, ch);
+  return q + "'";
+}
+
+std::string gnuplot_script(const Panel& p) {
+  std::string s;
+  s += "# gnuplot script written by cgcm figures; run in this folder: gnuplot " + p.id + ".gp\n";
+  s += "set datafile separator ','\nset datafile missing 'nan'\n";
+  s += "set terminal pngcairo size 900,650 noenhanced font ',11'\n";
+  s += "set output " + quote(p.id + ".png") + "\n";
+  s += "set title " + quote(p.title) + "\n";
+  s += "set xlabel " + quote(p.xlabel) + "\nset ylabel " + quote(p.ylabel) + "\n";
+  if (p.logx) s += "set logscale x\nset format x '10^{%L}'\nset format x '%g'\n";
+  if (p.logy) s += "set logscale y\nset format y '%g'\n";
+  s += "set key outside right top box\nset grid\nset bars small\n";
+  std::vector<std::string> items;
+  int order = 0;
+  for (const PlotSeries& ps : p.series) {
+    const CsvTable& t = ps.from_curves ? *p.curves : p.data;
+    const std::string file = ps.from_curves ? p.id + "_curves.csv" : p.id + ".csv";
+    const std::size_t cs = t.column("series") + 1, cx = t.column(ps.x) + 1, cy = t.column(ps.y) + 1;
+    const std::string yexpr = std::isnan(ps.key)
+                                  ? fmt::format("(column({}))", cy)
+                                  : fmt::format("((abs(column({})-{})<0.5)?column({}):NaN)", cs, ps.key, cy);
+    const int lc = ps.colour >= 0 ? ps.colour : (order % 8) + 1;
+    ++order;
+    std::string using_ = fmt::format("using (column({})):{}", cx, yexpr);
+    std::string with;
+    const bool pts = ps.style == "points" || ps.style == "open";
+    if (ps.style == "palette") {
+      using_ += fmt::format(":(column({}))", t.column(ps.yerr) + 1);
+      with = "with points pt 5 ps 2.2 lc palette";
+    } else if (pts && !ps.yerr.empty()) {
+      using_ += fmt::format(":(column({}))", t.column(ps.yerr) + 1);
+      with = fmt::format("with yerrorbars pt {} ps 1.1 lc {}", ps.style == "open" ? 6 : 7, lc);
+    } else if (pts) {
+      with = fmt::format("with points pt {} ps 1.1 lc {}", ps.style == "open" ? 6 : 7, lc);
+    } else {
+      const int dt = ps.style == "dashed" ? 2 : ps.style == "dotted" ? 3 : 1;
+      with = fmt::format("with lines lw 2 dt {} lc {}", dt, lc);
+    }
+    items.push_back(quote(file) + " " + using_ + " " + with + " title " + quote(ps.label));
+  }
+  s += "plot ";
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", \\\n     " : "") + items[i];
+  s += "\n";
+  return s;
+}
+
+void write_checks_csv(const std::vector<Check>& checks, const fs::path& file) {
+  std::ofstream os(file);
+  auto q = [](const std::string& v) {
+    std::string o = "\"";
+    for (char ch : v) o += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return o + "\"";
+  };
+  os << "# cgcm figures --check: the figure-tolerance checks (status pass / fail / not enough data)\n";
+  os << "figure,name,status,statistic,threshold,claim,tolerance,detail\n";
+  for (const Check& c : checks) {
+    os << c.figure << ',' << c.name << ',' << status_name(c.status) << ',' << fmt::format("{:.6g}", c.statistic) << ','
+       << fmt::format("{:.6g}", c.threshold) << ',' << q(c.claim) << ',' << q(c.tolerance) << ',' << q(c.detail)
+       << '\n';
+  }
+  if (!os) throw std::runtime_error("cannot write " + file.string());
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- driver
+Summary run_figures(const fs::path& index_json, const fs::path& out_dir, const Options& opt) {
+  const Context ctx(load_index(index_json));
+  fs::create_directories(out_dir);
+  Summary sum;
+  const bool have_gnuplot = opt.png && on_path(opt.gnuplot);
+  const fs::path script = opt.render_script.empty() ? fs::path(CGCM_RENDER_SCRIPT) : opt.render_script;
+  const bool have_render = opt.png && on_path("xvfb-run") && !script.empty() && fs::exists(script);
+  if (opt.png && !have_gnuplot) sum.notes.push_back("no PNG plots: " + opt.gnuplot + " is not on PATH (the .gp scripts are written)");
+  std::set<int> only(opt.only.begin(), opt.only.end());
+  for (const FigureDef& def : registry()) {
+    if (!only.empty() && !only.count(def.number)) continue;
+    FigureResult res;
+    try {
+      res = def.build(ctx);
+    } catch (const std::exception& e) {
+      Check c{fmt::format("fig{:02d}", def.number), "built", "the figure can be built from the tables", "no error"};
+      c.status = Status::fail;
+      c.detail = e.what();
+      res.checks.push_back(c);
+    }
+    for (auto& s : res.skipped) sum.skipped.push_back(s);
+    for (auto& s : res.notes) sum.notes.push_back(s);
+    for (auto& c : res.checks) sum.checks.push_back(c);
+    for (const Panel& p : res.panels) {
+      if (p.render) {
+        const fs::path png = out_dir / (p.id + ".png");
+        std::ofstream note(out_dir / (p.id + ".txt"));
+        note << p.title << "\n" << p.render->what << "\nsource: " << p.render->fields_dir.string() << "\narray: "
+             << p.render->array << "\n";
+        if (!have_render) {
+          const std::string why = !opt.png ? "--no-png" : script.empty() || !fs::exists(script)
+                                                              ? "figures/render_snapshot.py not found"
+                                                              : "xvfb-run is not on PATH";
+          note << "not rendered: " << why << "\n";
+          sum.notes.push_back(fmt::format("{}: not rendered ({}); {}", p.id, why, p.render->what));
+        } else {
+          const std::string cmd = fmt::format("xvfb-run -a /usr/bin/python3 '{}' '{}' '{}' {} --array '{}' > '{}' 2>&1",
+                                              script.string(), p.render->fields_dir.string(), png.string(),
+                                              p.render->fields ? "--fields" : "", p.render->array,
+                                              (out_dir / (p.id + ".log")).string());
+          const int rc = std::system(cmd.c_str());
+          note << "command: " << cmd << "\nexit status: " << rc << "\n";
+          if (rc != 0 || !fs::exists(png)) {
+            sum.notes.push_back(fmt::format("{}: render_snapshot.py failed (exit {}), see {}.log", p.id, rc, p.id));
+          } else {
+            sum.written.push_back(png.string());
+          }
+        }
+        sum.written.push_back((out_dir / (p.id + ".txt")).string());
+        continue;
+      }
+      p.data.write(out_dir / (p.id + ".csv"));
+      sum.written.push_back((out_dir / (p.id + ".csv")).string());
+      if (p.curves) {
+        p.curves->write(out_dir / (p.id + "_curves.csv"));
+        sum.written.push_back((out_dir / (p.id + "_curves.csv")).string());
+      }
+      if (opt.png) {
+        std::ofstream gp(out_dir / (p.id + ".gp"));
+        gp << gnuplot_script(p);
+        gp.close();
+        if (have_gnuplot) {
+          const std::string cmd = fmt::format("cd '{}' && '{}' '{}.gp' > '{}.gnuplot.log' 2>&1", out_dir.string(),
+                                              opt.gnuplot, p.id, p.id);
+          const int rc = std::system(cmd.c_str());
+          if (rc != 0) {
+            sum.notes.push_back(fmt::format("{}: gnuplot failed (exit {}), see {}.gnuplot.log", p.id, rc, p.id));
+          } else {
+            fs::remove(out_dir / (p.id + ".gnuplot.log"));
+            sum.written.push_back((out_dir / (p.id + ".png")).string());
+          }
+        }
+      }
+    }
+  }
+  for (const Check& c : sum.checks) {
+    if (c.status == Status::pass) ++sum.n_pass;
+    if (c.status == Status::fail) ++sum.n_fail;
+    if (c.status == Status::not_enough_data) ++sum.n_not_enough;
+  }
+  if (opt.check) write_checks_csv(sum.checks, out_dir / "checks.csv");
+  return sum;
+}
+
+}  // namespace cgcm::figures

@@ -1,0 +1,157 @@
+#pragma once
+// Shared pieces of the figure definitions: table columns, grouping by phi bin, weighted
+// means, log-log slopes, the regime crossovers of Table 2, and the check rules.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "closures/parameters.hpp"
+#include "figures/panels/figure.hpp"
+
+namespace cgcm::figures {
+
+// ---------------------------------------------------------------- tables
+// Column `name` of t (throws naming the table when absent).
+[[nodiscard]] std::vector<double> col(const CsvTable& t, const std::string& name);
+// Meta lines naming the source: run, run_dir, mesh, file, and the table's own "runs:",
+// "snapshots:" and "mesh" lines.
+[[nodiscard]] std::vector<std::string> source_meta(const RunEntry& r, double mesh_d, const std::string& file,
+                                                   const CsvTable& t);
+// Legend text of a run: "Fr_p = 65, <phi> = 0.1" (+ ", Bo* = 960", ", Beetstra", mesh).
+[[nodiscard]] std::string run_label(const RunEntry& r);
+// The value of the meta line "snapshots: N in total" of a cgcm-analyze table (NaN if absent).
+[[nodiscard]] double total_snapshots(const CsvTable& t);
+
+// Rows of t grouped by the integer column `key` (e.g. i_phi), in key order.
+[[nodiscard]] std::map<long, std::vector<std::size_t>> group_rows(const CsvTable& t, const std::string& key);
+// The i_phi group of t whose mean phi is closest to target, within tol (-1 if none).
+[[nodiscard]] long phi_group_near(const CsvTable& t, double target, double tol = 0.016);
+
+// n points from lo to hi, uniform or logarithmic.
+[[nodiscard]] std::vector<double> grid(double lo, double hi, int n, bool log);
+
+// Appends the curve y(x) over xs as series `key` to a {series, x, y} curve table.
+void add_curve(CsvTable& curves, double key, const std::vector<double>& xs, const std::function<double(double)>& y);
+[[nodiscard]] CsvTable curve_table(const std::string& title, const CsvColumn& x, const CsvColumn& y);
+// A dashed slope line y = y0 (x/x0)^s through (x0, y0) over [lo, hi].
+void add_slope_line(CsvTable& curves, double key, double lo, double hi, double x0, double y0, double s);
+
+// ---------------------------------------------------------------- statistics
+struct Mean {
+  double value = nan, se = nan;
+  std::size_t n = 0;
+  bool weighted = false;
+};
+// Inverse-variance weighted mean of v when every se is finite and > 0; otherwise the plain
+// mean with se = s/sqrt(n) (NaN for n < 2). NaN values are left out.
+[[nodiscard]] Mean weighted_mean(const std::vector<double>& v, const std::vector<double>& se);
+
+struct SlopeFit {
+  double slope = nan, se = nan, intercept = nan;
+  std::size_t n = 0;
+  double decades = 0.0;  // span of log10 x
+  bool ok = false;
+};
+// Weighted fit of ln y against ln x (sigma_ln y = se/y), points with y > 0 and finite se.
+[[nodiscard]] SlopeFit log_slope(const std::vector<double>& x, const std::vector<double>& y,
+                                 const std::vector<double>& se);
+// Weighted fit of y against x.
+[[nodiscard]] SlopeFit lin_slope(const std::vector<double>& x, const std::vector<double>& y,
+                                 const std::vector<double>& se);
+
+// Ratio a/b with the first-order se (independent errors).
+[[nodiscard]] double ratio_se(double a, double sa, double b, double sb);
+
+// ---------------------------------------------------------------- Table 2 regimes
+// T where mu_s,g = mu_s,c (eq. 3.13): low-T regime below, high-T above.
+[[nodiscard]] double crossover_T_mu(double phi, const closures::Parameters& p);
+// T where J_coll,g = J_0 (eq. 3.23 at div u_s = 0). Not T_mu (errata #24).
+[[nodiscard]] double crossover_T_J(double phi, const closures::Parameters& p);
+// Factor kept between a bin and the model crossover before it counts as in a regime: the
+// data cross over smoothly while min() is sharp.
+inline constexpr double regime_margin = 2.0;
+
+// ---------------------------------------------------------------- checks
+// Slope of log y vs log x equals `expected`: pass when |s - expected| <= 3 se + allowance.
+// Not enough data when fewer than 3 points, less than 0.6 decades of x, or se > allowance
+// (the fit could not tell the expected slope from one `allowance` away).
+[[nodiscard]] Check slope_check(const std::string& fig, const std::string& name, const std::string& claim,
+                                const std::vector<double>& x, const std::vector<double>& y,
+                                const std::vector<double>& se, double expected, double allowance,
+                                const std::string& why);
+
+// Collapse onto a model: groups (e.g. a run's phi bin) of ratios data/model with se; each
+// group's weighted mean must lie within tol + 2 se of 1. Groups whose se exceeds tol are
+// uninformative and left out; fewer than min_groups informative groups: not enough data.
+struct RatioGroup {
+  std::string label;
+  std::vector<double> r, se;
+};
+[[nodiscard]] Check collapse_check(const std::string& fig, const std::string& name, const std::string& claim,
+                                   const std::vector<RatioGroup>& groups, double tol, const std::string& why,
+                                   std::size_t min_groups = 3);
+
+// A signed quantity is significantly of the given sign: sign * value > k se (k = 3).
+[[nodiscard]] Check sign_check(const std::string& fig, const std::string& name, const std::string& claim,
+                               const Mean& m, int sign, const std::string& why, double k = 3.0);
+
+// A check that cannot be done: the reason says what data is missing.
+[[nodiscard]] Check not_enough(const std::string& fig, const std::string& name, const std::string& claim,
+                               const std::string& tolerance, const std::string& reason);
+
+[[nodiscard]] std::string fmt_g(double v);
+
+}  // namespace cgcm::figures
+
+namespace cgcm::figures {
+
+// Value of column `name` in row i of t.
+[[nodiscard]] inline double at(const CsvTable& t, std::size_t i, const std::string& name) {
+  return t.rows[i][t.column(name)];
+}
+// "figNN<p>: skipped: needs runs with <selector>"
+[[nodiscard]] std::string skipped_msg(const std::string& id, const Selector& s, const std::string& extra = "");
+// A panel with a data table whose columns are series + cols.
+[[nodiscard]] Panel make_panel(const std::string& id, const std::string& title, const std::vector<CsvColumn>& cols,
+                               const std::string& xlabel, const std::string& ylabel, bool logx, bool logy);
+// Non-cohesive Wen & Yu runs of the paper's Froude numbers (figs. 3b, 5b, 7, 9: "various Fr_p
+// and <phi>"), mesh 3 d.
+[[nodiscard]] Selector non_cohesive(std::optional<double> Fr = std::nullopt, std::optional<double> phi = std::nullopt);
+
+}  // namespace cgcm::figures
+
+namespace cgcm::figures {
+
+// A scaled quantity vs phi for a set of runs, one series per run, one model line, and the
+// collapse check of the data onto the model (Figs. 7, 9, 10).
+struct VsPhiSpec {
+  std::string id, title, ylabel, yname, file;
+  // raw value and se of row i (NaN: leave the row out)
+  std::function<std::pair<double, double>(const CsvTable&, std::size_t)> value;
+  // the paper's scale of the value at (phi, T) for run r (value / scale is plotted)
+  std::function<double(double phi, double T, const RunEntry& r)> scale;
+  // the scaled model line
+  std::function<double(double phi, const closures::Parameters&)> model;
+  // which rows belong to the panel (e.g. the high-T regime)
+  std::function<bool(double phi, double T, const closures::Parameters&)> keep;
+  std::string model_label, model_style = "dashed", check_name, claim, why, keep_text;
+  double tol = 0.2;
+};
+void vs_phi_panel(const Context& ctx, const Selector& sel, const VsPhiSpec& spec, FigureResult& res);
+
+}  // namespace cgcm::figures
+
+namespace cgcm::figures {
+// T below which the cohesive correction of eq. (3.28) dominates the kinetic pressure:
+// |p_coh - rho_s H T| / (rho_s H) (Table 2; 0 where the correction vanishes).
+[[nodiscard]] double cohesive_T(double phi, const closures::Parameters& p);
+// The run's fields.pvd folder written by cgcm-analyze (DIR/fields/run*/), empty if none.
+[[nodiscard]] fs::path fields_dir(const RunEntry& r, double mesh_d = 3.0);
+// Cohesive selector: Fr_p = 65, <phi> = 0.3, Bo* = bo (0: non-cohesive), Wen & Yu.
+[[nodiscard]] Selector cohesive(double bo);
+}  // namespace cgcm::figures
+
+namespace cgcm::figures {
+// Rows of t whose integer column `key` equals value (by value: safe in a range-for).
+[[nodiscard]] std::vector<std::size_t> rows_where(const CsvTable& t, const std::string& key, long value);
+}  // namespace cgcm::figures

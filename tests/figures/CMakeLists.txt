@@ -1,0 +1,22 @@
+# cgcm figures (figures/panels): framework, CSV/plot output and the CLI (label unit); the
+# figure-tolerance checks on synthetic tables from correct and wrong closures (label figure).
+add_library(cgcm_figures_synthetic STATIC synthetic.cpp)
+target_link_libraries(cgcm_figures_synthetic PUBLIC cgcm_figures cgcm_analysis cgcm_closures nlohmann_json::nlohmann_json)
+target_include_directories(cgcm_figures_synthetic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+cgcm_warnings(cgcm_figures_synthetic)
+
+cgcm_add_gtest(test_figures LABELS unit SOURCES figures_test.cpp LIBS cgcm_figures_synthetic cgcm_app)
+add_dependencies(test_figures cgcm)
+target_compile_definitions(test_figures PRIVATE CGCM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}" CGCM_EXE="$<TARGET_FILE:cgcm>")
+
+cgcm_add_gtest(test_figure_checks LABELS figure SOURCES figure_checks_test.cpp LIBS cgcm_figures_synthetic)
+target_compile_definitions(test_figure_checks PRIVATE CGCM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
+
+# The committed quick-profile tables (figures/reference/quick/, added by the lead engineer):
+# `cgcm figures ... --check` must pass on them. Turns on when the index appears.
+set(CGCM_QUICK_REFERENCE ${PROJECT_SOURCE_DIR}/figures/reference/quick/index.json)
+if(EXISTS ${CGCM_QUICK_REFERENCE})
+  add_test(NAME figures.reference_quick_check
+           COMMAND $<TARGET_FILE:cgcm> figures ${CGCM_QUICK_REFERENCE} --out ${CMAKE_CURRENT_BINARY_DIR}/reference_quick --check)
+  set_tests_properties(figures.reference_quick_check PROPERTIES LABELS figure TIMEOUT 600)
+endif()
