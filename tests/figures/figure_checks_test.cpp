@@ -69,6 +69,7 @@ struct WrongCase {
   void (*set)(cgcm::test::Wrong&);
   std::vector<int> figs;
   std::vector<const char*> must_fail;
+  friend void PrintTo(const WrongCase& w, std::ostream* os) { *os << w.name; }
 };
 
 class WrongClosure : public ::testing::TestWithParam<WrongCase> {};

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <unistd.h>
 
 #include "figures/analysis/csv_table.hpp"
 #include "figures/panels/figure.hpp"
@@ -22,7 +23,9 @@ fs::path scratch(const std::string& name) {
   return d;
 }
 const fs::path& shared_index() {  // one synthetic profile for the tests below
-  static const fs::path idx = cgcm::test::write_synthetic_index(scratch("shared") / "in", cgcm::test::paper_runs(), {});
+  // one folder per process: ctest -j runs the tests of this file in parallel processes
+  static const fs::path idx = cgcm::test::write_synthetic_index(
+      scratch("shared_" + std::to_string(::getpid())) / "in", cgcm::test::paper_runs(), {});
   return idx;
 }
 std::string slurp(const fs::path& f) {
