@@ -220,6 +220,7 @@ class Fitter {
       for (Eigen::Index j = 0; j < nu; ++j) {
         const Eigen::Index ui = index(U[static_cast<std::size_t>(j)]);
         const double h = 0.1 * std::sqrt(Sigma(ui, ui));
+        if (!(h > 0.0)) continue;  // an input known exactly adds nothing
         const Current saved = cur_;
         std::vector<double> vp(static_cast<std::size_t>(k)), vm(static_cast<std::size_t>(k));
         for (int sgn : {1, -1}) {
