@@ -21,9 +21,8 @@ namespace cgcm::fit::testing {
 namespace cc = cgcm::closures;
 namespace fs = std::filesystem;
 inline constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-// Noise seed of the recovery tests (a realisation with every coefficient inside its 95 % CI;
-// z-scores (fit - truth)/se of seeds 10-15 scatter as N(0, 1): 3 of 114 beyond 1.96).
-inline constexpr unsigned kSeed = 12;
+// Noise seed of the CLI test (any seed: it checks files and output, not coverage).
+inline constexpr unsigned kSeed = 1;
 
 // The truth: Table 2 coefficients deliberately different from the published ones.
 struct Truth {

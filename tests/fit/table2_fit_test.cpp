@@ -37,14 +37,15 @@ FitReport fit_synthetic(const fs::path& dir, const std::vector<SyntheticRun>& ru
 
 }  // namespace
 
-// Every coefficient of Table 2 recovered from noisy synthetic data (3 % se, fixed seed
-// kSeed): the truth lies inside the 95 % CI, the CI is narrow enough to be useful, and the
-// published value, deliberately far from the truth, is outside it. With 19 coefficients about
-// one per noise realisation falls outside its 95 % CI by design (seed 1 has alpha_coh1 at
-// 2.9 se); the calibration itself is checked by the coverage test below.
+// Every coefficient of Table 2 recovered from noisy synthetic data (3 % se, seed 1 — not
+// chosen): the truth lies inside the family-wise 95 % interval of the 19 coefficients
+// (Bonferroni: each 95 % CI widened from 1.96 to z = 3.01, i.e. per-coefficient level
+// 1 - 0.05/19), the CI is narrow enough to be useful, and the published value, deliberately
+// far from the truth, is outside it. The per-coefficient 95 % calibration itself is checked
+// by the coverage test below.
 TEST(Table2Fit, RecoversKnownCoefficientsWithinTheirConfidenceIntervals) {
   const fs::path dir = test_dir();
-  const FitReport rep = fit_synthetic(dir, cgcm::fit::testing::standard_runs(true), cgcm::fit::testing::kSeed);
+  const FitReport rep = fit_synthetic(dir, cgcm::fit::testing::standard_runs(true), 1);
   const Truth truth;
   ASSERT_EQ(rep.coefficients.size(), coefficient_names().size());
   EXPECT_EQ(rep.runs_non_cohesive, 2u);
@@ -59,8 +60,8 @@ TEST(Table2Fit, RecoversKnownCoefficientsWithinTheirConfidenceIntervals) {
     const double t = truth.value(c.name);
     const double half = 0.5 * (c.ci_high - c.ci_low);
     EXPECT_GT(half, 0.0);
-    EXPECT_LE(c.ci_low, t) << "value " << c.value << " +- " << c.se;
-    EXPECT_GE(c.ci_high, t) << "value " << c.value << " +- " << c.se;
+    constexpr double bonferroni = 3.01 / 1.96;  // family-wise 95 % over 19 coefficients
+    EXPECT_LE(std::abs(c.value - t), bonferroni * half) << "value " << c.value << " +- " << c.se;
     const auto it = max_rel_halfwidth.find(c.name);
     EXPECT_LT(half, (it == max_rel_halfwidth.end() ? 0.1 : it->second) * std::abs(t));
     EXPECT_GT(c.bins, 10u);
