@@ -3,6 +3,7 @@
 // and the failures a user meets first.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
