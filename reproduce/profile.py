@@ -474,7 +474,9 @@ def main() -> int:
 
         # 6. fit and figures (when this build has them)
         rc = 0
-        for sub, extra in [] if args.no_fit_figures else (("fit", []), ("figures", ["--check"])):
+        deviations = ROOT / "figures" / "reference" / name / "expected_deviations.csv"
+        fig_args = ["--check"] + (["--expect-deviations", str(deviations)] if deviations.is_file() else [])
+        for sub, extra in [] if args.no_fit_figures else (("fit", []), ("figures", fig_args)):
             if not has_subcommand(cgcm, sub):
                 print(f"  cgcm {sub}: not in this build")
                 continue

@@ -2,9 +2,14 @@
 // `cgcm figures INDEX_JSON --out DIR [--only 3,5,7] [--check] [--no-png]`: every panel of
 // figures 2-21 of Gu et al. (2019) as CSV (+ gnuplot PNG) from the analysis tables a
 // profile's index.json lists (figures/panels/README.md). With --check, the figure-tolerance
-// checks go to DIR/checks.csv and a failed check makes the exit status 1.
+// checks go to DIR/checks.csv and a failed check makes the exit status 1; with
+// --expect-deviations FILE, the checks FILE lists as known deviations of this data from the
+// paper (figure,name,reason) fail without failing the run, and a listed check that passes
+// fails it (strict: the list stays current).
 
+#include <map>
 #include <string>
+#include <vector>
 
 #include "figures/panels/figure.hpp"
 
@@ -16,6 +21,16 @@ namespace cgcm::app {
 
 // The text summary printed by the command (checks, skipped figures, notes).
 [[nodiscard]] std::string figures_summary_text(const figures::Summary& s, bool check);
+
+// FILE: CSV lines figure,name,reason ('#' comments); key "figure/name" -> reason.
+[[nodiscard]] std::map<std::string, std::string> read_expected_deviations(const std::string& file);
+
+struct DeviationVerdict {
+  std::vector<std::string> expected_fail, untestable, unexpected_fail, unexpected_pass, unknown;
+  [[nodiscard]] bool ok() const noexcept { return unexpected_fail.empty() && unexpected_pass.empty() && unknown.empty(); }
+};
+[[nodiscard]] DeviationVerdict judge_deviations(const figures::Summary& s,
+                                                const std::map<std::string, std::string>& expected);
 
 void register_figures_command(CLI::App& app);
 

@@ -5,7 +5,7 @@ target_link_libraries(cgcm_figures_synthetic PUBLIC cgcm_figures cgcm_analysis c
 target_include_directories(cgcm_figures_synthetic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 cgcm_warnings(cgcm_figures_synthetic)
 
-cgcm_add_gtest(test_figures LABELS unit SOURCES figures_test.cpp LIBS cgcm_figures_synthetic cgcm_app)
+cgcm_add_gtest(test_figures LABELS unit SOURCES figures_test.cpp deviations_test.cpp LIBS cgcm_figures_synthetic cgcm_app)
 add_dependencies(test_figures cgcm)
 target_compile_definitions(test_figures PRIVATE CGCM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}" CGCM_EXE="$<TARGET_FILE:cgcm>")
 
@@ -13,10 +13,12 @@ cgcm_add_gtest(test_figure_checks LABELS figure SOURCES figure_checks_test.cpp L
 target_compile_definitions(test_figure_checks PRIVATE CGCM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
 
 # The committed quick-profile tables (figures/reference/quick/, added by the lead engineer):
-# `cgcm figures ... --check` must pass on them. Turns on when the index appears.
+# `cgcm figures ... --check` must pass on them, except the deviations from the paper listed
+# (with their reasons) in expected_deviations.csv beside them, which must still fail (strict).
 set(CGCM_QUICK_REFERENCE ${PROJECT_SOURCE_DIR}/figures/reference/quick/index.json)
 if(EXISTS ${CGCM_QUICK_REFERENCE})
   add_test(NAME figures.reference_quick_check
-           COMMAND $<TARGET_FILE:cgcm> figures ${CGCM_QUICK_REFERENCE} --out ${CMAKE_CURRENT_BINARY_DIR}/reference_quick --check)
+           COMMAND $<TARGET_FILE:cgcm> figures ${CGCM_QUICK_REFERENCE} --out ${CMAKE_CURRENT_BINARY_DIR}/reference_quick
+                   --check --no-png --expect-deviations ${PROJECT_SOURCE_DIR}/figures/reference/quick/expected_deviations.csv)
   set_tests_properties(figures.reference_quick_check PROPERTIES LABELS figure TIMEOUT 600)
 endif()
