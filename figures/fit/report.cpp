@@ -68,7 +68,7 @@ std::string report_text(const FitReport& r, const std::vector<const CoefficientF
       any_scaled = any_scaled || c->se_scaled;
       s += fmt::format("{:<14} {:<12} {:>11} {:>25} {:>10} {:>6} {:>5} {:>4} {:>9}  {}\n", c->name, c->group,
                        num(c->value), fmt::format("[{}, {}]", num(c->ci_low), num(c->ci_high)), num(c->published),
-                       c->published_inside_ci() ? "yes" : "NO", c->bins, c->runs,
+                       c->published_inside_ci() ? (c->unconstrained() ? "(yes)" : "yes") : "NO", c->bins, c->runs,
                        num(c->chi2_dof) + (c->se_scaled ? "*" : ""), c->source);
     } else {
       s += fmt::format("{:<14} {:<12} {:>11} {:>25} {:>10} {:>6} {:>5} {:>4} {:>9}  {}\n", c->name, c->group,
@@ -76,6 +76,12 @@ std::string report_text(const FitReport& r, const std::vector<const CoefficientF
     }
   }
   if (any_scaled) s += "\n* chi2/dof > 1: standard errors and intervals scaled by sqrt(chi2/dof)\n";
+  bool any_free = false;
+  for (const CoefficientFit* c : rows) any_free = any_free || (c->determined && c->unconstrained());
+  if (any_free) {
+    s += "(yes): the interval is wider than the value itself: the data do not constrain this coefficient, so "
+         "containing the published value says nothing\n";
+  }
   bool header = false;
   for (const CoefficientFit* c : rows) {
     if (c->determined) continue;
@@ -100,14 +106,15 @@ void write_report_csv(const FitReport& r, const std::vector<const CoefficientFit
   for (const auto& n : r.notes) os << "# " << n << "\n";
   os << "# units: 1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1\n";
   os << "name,group,equation,status,value,se,ci_low,ci_high,published,published_in_ci,bins,runs,skipped_rows,dof,"
-        "chi2_dof,se_scaled,source,reason,notes\n";
+        "chi2_dof,se_scaled,source,reason,notes,constrained\n";
   for (const CoefficientFit* c : rows) {
     os << csv_cell(c->name) << ',' << csv_cell(c->group) << ',' << csv_cell(c->equation) << ','
        << (c->determined ? "fitted" : "not determined") << ',' << csv_num(c->value) << ',' << csv_num(c->se) << ','
        << csv_num(c->ci_low) << ',' << csv_num(c->ci_high) << ',' << csv_num(c->published) << ','
        << (c->determined ? (c->published_inside_ci() ? "1" : "0") : "nan") << ',' << c->bins << ',' << c->runs << ','
        << c->skipped << ',' << c->dof << ',' << csv_num(c->chi2_dof) << ',' << (c->se_scaled ? 1 : 0) << ','
-       << csv_cell(c->source) << ',' << csv_cell(c->reason) << ',' << csv_cell(c->notes) << '\n';
+       << csv_cell(c->source) << ',' << csv_cell(c->reason) << ',' << csv_cell(c->notes) << ','
+       << (c->determined ? (c->unconstrained() ? "0" : "1") : "nan") << '\n';
   }
   if (!os) throw std::runtime_error("error writing " + file.string());
 }
@@ -127,6 +134,7 @@ nlohmann::json report_json(const FitReport& r, const std::vector<const Coefficie
                      {"equation", c->equation},
                      {"determined", c->determined},
                      {"value", jnum(c->value)},
+                     {"constrained", c->determined && !c->unconstrained()},
                      {"se", jnum(c->se)},
                      {"ci", {jnum(c->ci_low), jnum(c->ci_high)}},
                      {"published", jnum(c->published)},

@@ -13,6 +13,7 @@
 //   coh_pressure alpha_coh1, alpha_coh2, phi_a   pressure.csv    (cohesive)
 //   yield     f_phi_c3..c0, alpha_w        shear_viscosity.csv   (cohesive)
 //   e_coh     alpha_e, alpha_coh3          pte_balance.csv       (cohesive)
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -38,6 +39,9 @@ struct CoefficientFit {
   bool se_scaled = false; // se multiplied by sqrt(chi2/dof) (chi2/dof > 1)
   std::string source;     // table and columns
   std::string notes;      // regime, inputs taken from other fits, skipped rows
+  // The 95 % interval is wider than the value's magnitude (the interval contains 0 or more):
+  // the data do not constrain the coefficient.
+  [[nodiscard]] bool unconstrained() const noexcept { return determined && 0.5 * (ci_high - ci_low) >= std::abs(value); }
   [[nodiscard]] bool published_inside_ci() const noexcept {
     return determined && published >= ci_low && published <= ci_high;
   }

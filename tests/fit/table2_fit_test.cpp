@@ -221,6 +221,8 @@ TEST(Table2Fit, WeaklyConstrainedCoefficientGetsAWideInterval) {
   EXPECT_LE(c.ci_low, 2.2e-7);
   EXPECT_GE(c.ci_high, 2.2e-7);
   EXPECT_GT(0.5 * (c.ci_high - c.ci_low), 2.2e-7);
+  EXPECT_TRUE(c.unconstrained());  // flagged "(yes)" in the table, constrained = 0 in the CSV
   // alpha_coh3, seen directly in the same data, stays sharp
   EXPECT_LT(0.5 * (rep.at("alpha_coh3").ci_high - rep.at("alpha_coh3").ci_low), 0.1 * 0.8);
+  EXPECT_FALSE(rep.at("alpha_coh3").unconstrained());
 }
