@@ -221,8 +221,22 @@ TEST(Table2Fit, WeaklyConstrainedCoefficientGetsAWideInterval) {
   EXPECT_LE(c.ci_low, 2.2e-7);
   EXPECT_GE(c.ci_high, 2.2e-7);
   EXPECT_GT(0.5 * (c.ci_high - c.ci_low), 2.2e-7);
-  EXPECT_TRUE(c.unconstrained());  // flagged "(yes)" in the table, constrained = 0 in the CSV
   // alpha_coh3, seen directly in the same data, stays sharp
   EXPECT_LT(0.5 * (rep.at("alpha_coh3").ci_high - rep.at("alpha_coh3").ci_low), 0.1 * 0.8);
   EXPECT_FALSE(rep.at("alpha_coh3").unconstrained());
+}
+
+// "Unconstrained": the 95 % interval is at least as wide as the value (it reaches 0): such a
+// coefficient is flagged "(yes)" in the table and constrained = 0 in the CSV.
+TEST(Table2Fit, UnconstrainedMeansTheIntervalReachesZero) {
+  cgcm::fit::CoefficientFit c;
+  c.determined = true;
+  c.value = 1.0;
+  c.ci_low = -1.0, c.ci_high = 3.0;
+  EXPECT_TRUE(c.unconstrained());
+  c.ci_low = 0.5, c.ci_high = 1.5;
+  EXPECT_FALSE(c.unconstrained());
+  c.determined = false;
+  c.ci_low = -1.0, c.ci_high = 3.0;
+  EXPECT_FALSE(c.unconstrained());  // not determined is reported as such, not as unconstrained
 }
