@@ -136,7 +136,10 @@ def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict) -> dict:
     book = run_dir.parent / f"{run['name']}.wall.json"  # wall time of every invocation
     walls = read_json(book) or {"invocations": []}
     if state == "done":
-        return {"state": "kept", "wall_s": sum(i["wall_s"] for i in walls["invocations"])}
+        wall = sum(i["wall_s"] for i in walls["invocations"] if i.get("rc", 0) == 0)
+        if wall == 0.0:  # finished outside this driver (by hand, or its driver was stopped): the run's own record
+            wall = float((read_json(run_dir / "summary.json") or {}).get("wall_s", 0.0))
+        return {"state": "kept", "wall_s": wall}
     run_dir.parent.mkdir(parents=True, exist_ok=True)
     log = run_dir.parent / f"{run['name']}.log"
     base = [str(cgcm), "run", str(run["scene_path"]), *set_args(run), "--out", str(run_dir), "--quiet"]

@@ -557,7 +557,11 @@ class Fitter {
         cc::Parameters P = base[i];
         for (Eigen::Index j = 0; j < np; ++j) P.*(g.members[static_cast<std::size_t>(j)]) = th[j];
         double out = 0.0;
-        if (!point_model(th, pts[i], P, out)) return false;
+        try {  // a trial step outside a closure's domain (e.g. f_phi < 0: W of x < -1/e) is a rejected step
+          if (!point_model(th, pts[i], P, out)) return false;
+        } catch (const std::exception&) {
+          return false;
+        }
         pred[static_cast<Eigen::Index>(i)] = out;
       }
       return true;
