@@ -334,9 +334,13 @@ def export_reference(out: Path, dest: Path) -> None:
     plots. The copy is a self-contained index (its analysis paths stay relative)."""
     if not (out / "index.json").is_file():
         raise ProfileError(f"--export-reference: {out / 'index.json'} does not exist: run the profile first")
+    keep = {"expected_deviations.csv", "README.md"}  # written by hand beside the tables
     if dest.exists():
-        shutil.rmtree(dest)
-    dest.mkdir(parents=True)
+        for f in dest.iterdir():
+            if f.name in keep:
+                continue
+            shutil.rmtree(f) if f.is_dir() else f.unlink()
+    dest.mkdir(parents=True, exist_ok=True)
     index = json.loads((out / "index.json").read_text())
     index["exported_from"] = str(out)
     index["note"] = "analysis tables of a profile run, without the snapshots (run_dir is not included)"

@@ -1,0 +1,18 @@
+# gnuplot script written by cgcm figures; run in this folder: gnuplot fig13.gp
+set datafile separator ','
+set datafile missing 'nan'
+set terminal pngcairo size 900,650 noenhanced font ',11'
+set output 'fig13.png'
+set title 'Fig. 13: average coordination number vs dimensionless granular temperature, Bo* = 960'
+set xlabel 'T / v_t^2'
+set ylabel 'Z'
+set logscale x
+set format x '10^{%L}'
+set format x '%g'
+set key outside right top box
+set grid
+set bars small
+plot 'fig13.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'phi = 0.195', \
+     'fig13.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'phi = 0.315', \
+     'fig13.csv' using (column(3)):((abs(column(1)-3)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'phi = 0.405', \
+     'fig13.csv' using (column(3)):((abs(column(1)-4)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 5 title 'phi = 0.465'
