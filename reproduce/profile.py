@@ -114,10 +114,11 @@ def read_json(path: Path):
 def run_state(run_dir: Path, info: dict) -> str:
     """'done', 'resume', 'new' or 'replace' (the directory holds a run of another scene)."""
     summary = read_json(run_dir / "summary.json")
-    duration = info["run"]["duration_s"]
     if summary is not None:
         same = summary.get("scene", {}).get("hash") == info["scene"]["hash"]
-        if same and summary.get("status") == "finished" and summary.get("time_s", 0.0) >= duration * (1 - 1e-9):
+        # "finished" is written only when the run reached its duration (the same hash: the same
+        # duration); its last time may sit up to one coupling interval below the nominal end
+        if same and summary.get("status") == "finished":
             return "done"
         if not same and summary.get("status") == "finished":
             return "replace"
