@@ -24,13 +24,12 @@ double chi2_999(std::size_t dof) {
 FigureResult figure_02(const Context& ctx) {
   FigureResult res;
   const Selector s = non_cohesive(799.0, 0.1);
-  const auto runs = ctx.select(s);
-  const CsvTable* t = runs.empty() ? nullptr : ctx.table(*runs.front(), 3, "bins_phi_T_div.csv");
+  const auto [src, t] = ctx.first_table(s, "bins_phi_T_div.csv");
   if (!t) {
     res.skipped.push_back(skipped_msg("fig02", s));
     return res;
   }
-  const RunEntry& r = *runs.front();
+  const RunEntry& r = *src;
   const double vt = r.c.v_t, d = r.c.d;
   Panel p = make_panel("fig02", "Fig. 2: dimensionless trace of the stress vs dimensionless rate of dilation",
                        {{"phi", "1"}, {"T_over_vt2", "1"}, {"d_div_over_vt", "1"}, {"trace_over_rho_s_vt2", "1"},

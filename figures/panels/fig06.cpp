@@ -14,13 +14,12 @@ FigureResult slip_figure(const Context& ctx, bool shear) {
   FigureResult res;
   const std::string id = shear ? "fig06" : "fig08";
   const Selector s = non_cohesive(286.0, 0.3);
-  const auto runs = ctx.select(s);
-  const CsvTable* t = runs.empty() ? nullptr : ctx.table(*runs.front(), 3, "bins_phi_T_uslip.csv");
+  const auto [src, t] = ctx.first_table(s, "bins_phi_T_uslip.csv");
   if (!t) {
     res.skipped.push_back(skipped_msg(id, s, " and a (phi, T, u_slip) binning (bins_phi_T_uslip.csv: gas-coupled runs)"));
     return res;
   }
-  const RunEntry& r = *runs.front();
+  const RunEntry& r = *src;
   const auto pr = r.params();
   const double vt = r.c.v_t, d = r.c.d;
   const std::string yname = shear ? "mu_s_over_rho_s_d_vt" : "production_d_over_rho_s_vt3";

@@ -10,13 +10,12 @@ namespace cgcm::figures {
 FigureResult figure_13(const Context& ctx) {
   FigureResult res;
   const Selector s = cohesive(960.0);
-  const auto runs = ctx.select(s);
-  const CsvTable* t = runs.empty() ? nullptr : ctx.table(*runs.front(), 3, "bins_phi_T.csv");
+  const auto [src, t] = ctx.first_table(s, "bins_phi_T.csv");
   if (!t) {
     res.skipped.push_back(skipped_msg("fig13", s));
     return res;
   }
-  const RunEntry& r = *runs.front();
+  const RunEntry& r = *src;
   const double vt2 = r.c.v_t * r.c.v_t;
   Panel p = make_panel("fig13", "Fig. 13: average coordination number vs dimensionless granular temperature, Bo* = 960",
                        {{"phi", "1"}, {"T_over_vt2", "1"}, {"Z", "1"}, {"Z_se", "1"}}, "T / v_t^2", "Z", true, false);

@@ -13,13 +13,12 @@ namespace cgcm::figures {
 namespace {
 void panel(const Context& ctx, double bo, const std::string& id, FigureResult& res) {
   const Selector s = cohesive(bo);
-  const auto runs = ctx.select(s);
-  const CsvTable* t = runs.empty() ? nullptr : ctx.table(*runs.front(), 3, "shear_viscosity.csv");
+  const auto [src, t] = ctx.first_table(s, "shear_viscosity.csv");
   if (!t) {
     res.skipped.push_back(skipped_msg(id, s));
     return;
   }
-  const RunEntry& r = *runs.front();
+  const RunEntry& r = *src;
   const auto pr = r.params();
   const double vt2 = r.c.v_t * r.c.v_t;
   Panel p = make_panel(id, fmt::format("Fig. 15: dimensionless shear stress vs dimensionless T, {}",

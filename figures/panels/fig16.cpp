@@ -15,13 +15,12 @@ namespace cgcm::figures {
 FigureResult figure_16(const Context& ctx) {
   FigureResult res;
   const Selector s = cohesive(960.0);
-  const auto runs = ctx.select(s);
-  const CsvTable* t = runs.empty() ? nullptr : ctx.table(*runs.front(), 3, "shear_viscosity.csv");
+  const auto [src, t] = ctx.first_table(s, "shear_viscosity.csv");
   if (!t) {
     res.skipped.push_back(skipped_msg("fig16", s));
     return res;
   }
-  const RunEntry& r = *runs.front();
+  const RunEntry& r = *src;
   const auto pr = r.params();
   const double F = r.F_coh_max() / (r.c.d * r.c.d), vt2 = r.c.v_t * r.c.v_t;
   Panel a = make_panel("fig16a", "Fig. 16(a): scaled excess shear stress vs phi at different T, Bo* = 960",

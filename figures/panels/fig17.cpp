@@ -13,13 +13,12 @@ namespace cgcm::figures {
 FigureResult figure_17(const Context& ctx) {
   FigureResult res;
   const Selector s = cohesive(960.0);
-  const auto runs = ctx.select(s);
-  const CsvTable* t = runs.empty() ? nullptr : ctx.table(*runs.front(), 3, "bins_phi_T_div.csv");
+  const auto [src, t] = ctx.first_table(s, "bins_phi_T_div.csv");
   if (!t) {
     res.skipped.push_back(skipped_msg("fig17", s));
     return res;
   }
-  const RunEntry& r = *runs.front();
+  const RunEntry& r = *src;
   auto pr = r.params();
   auto pr334 = pr;
   pr334.cohesive_pte_form = closures::CohesivePteForm::eq334;

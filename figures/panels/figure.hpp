@@ -131,6 +131,13 @@ class Context {
   [[nodiscard]] std::vector<const RunEntry*> select(const Selector& s) const;
   // The table `file` (e.g. "pressure.csv") of run r on mesh mesh_d; nullptr if absent.
   [[nodiscard]] const CsvTable* table(const RunEntry& r, double mesh_d, const std::string& file) const;
+  // The source of a one-run panel: the first run `s` selects and its table `file` (both
+  // nullptr when there is no such run or it lacks the table).
+  struct Source {
+    const RunEntry* run = nullptr;
+    const CsvTable* table = nullptr;
+  };
+  [[nodiscard]] Source first_table(const Selector& s, const std::string& file, double mesh_d = 3.0) const;
 
  private:
   Index index_;

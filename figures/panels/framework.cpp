@@ -133,6 +133,13 @@ std::vector<const RunEntry*> Context::select(const Selector& s) const {
   return out;
 }
 
+Context::Source Context::first_table(const Selector& s, const std::string& file, double mesh_d) const {
+  const auto runs = select(s);
+  if (runs.empty()) return {};
+  const CsvTable* t = table(*runs.front(), mesh_d, file);
+  return t ? Source{runs.front(), t} : Source{};
+}
+
 const CsvTable* Context::table(const RunEntry& r, double mesh_d, const std::string& file) const {
   const AnalysisDir* a = r.mesh(mesh_d);
   if (!a) return nullptr;
