@@ -7,6 +7,7 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -113,6 +114,27 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
   });
 }
 
+// --force: the files an earlier run left in `dir` (only the names cgcm writes), so that no
+// snapshot of the old run survives among the new ones (an analysis pools every
+// hdf5/snapshot_*.h5 it finds). Called once the new run has been set up without error.
+void remove_previous_run(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  const auto remove_matching = [](const fs::path& d, const std::string& prefix, std::initializer_list<const char*> exts) {
+    if (!fs::is_directory(d)) return;
+    std::vector<fs::path> doomed;
+    for (const auto& e : fs::directory_iterator(d)) {
+      const std::string name = e.path().filename().string();
+      if (!e.is_regular_file() || !name.starts_with(prefix)) continue;
+      for (const char* x : exts)
+        if (name.ends_with(x)) doomed.push_back(e.path());
+    }
+    for (const auto& f : doomed) fs::remove(f);
+  };
+  remove_matching(dir / "hdf5", "snapshot_", {".h5", ".h5.tmp"});
+  remove_matching(dir / "vtk", "", {".vtp", ".vti", ".tmp"});
+  for (const char* f : {"particles.pvd", "fields.pvd", "checkpoint.h5", "summary.json"}) fs::remove(dir / f);
+}
+
 // The simulation to step and the identity its files carry: a new run, or the run in `dir`
 // continued from its checkpoint. Everything is checked here, before a file is touched.
 struct Start {
@@ -151,6 +173,7 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   const std::filesystem::path dir =
       options.out_dir.empty() ? std::filesystem::path("runs") / scene.name : options.out_dir;
   Start start = open_run(scene, options, dir);
+  if (options.force && !options.resume) remove_previous_run(dir);
   scene::Simulation& sim = *start.simulation;
   const io::RunInfo& info = start.info;
   dem::System& sys = sim.dem();

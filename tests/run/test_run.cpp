@@ -241,6 +241,22 @@ TEST(Run, GasCoupledResumeIsBitExact) {
   fs::remove_all(split_dir);
 }
 
+// --force over an earlier, longer run: none of its snapshots survive among the new ones.
+TEST(Run, ForceLeavesNoSnapshotOfTheEarlierRun) {
+  const auto dir = fresh_dir("force_replace");
+  const auto longer = cgcm::scene::parse_scene(kScene, "tiny.toml", {"run.duration=4e-4"});
+  ASSERT_EQ(cgcm::app::run_scene(longer, {dir, false, false})["snapshots"].get<int>(), 4);
+  const auto shorter = cgcm::scene::parse_scene(kScene, "tiny.toml");
+  const auto s = cgcm::app::run_scene(shorter, {dir, true, false});
+  ASSERT_EQ(s["snapshots"].get<int>(), 2);
+  std::size_t h5 = 0, vtp = 0;
+  for (const auto& e : fs::directory_iterator(dir / "hdf5")) h5 += e.path().extension() == ".h5";
+  for (const auto& e : fs::directory_iterator(dir / "vtk")) vtp += e.path().extension() == ".vtp";
+  EXPECT_EQ(h5, 2u);
+  EXPECT_EQ(vtp, 2u);
+  fs::remove_all(dir);
+}
+
 TEST(Run, ImpossibleSceneFailsBeforeWriting) {
   const auto dir = fresh_dir("impossible");
   std::string text = kScene;
