@@ -141,6 +141,8 @@ def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict) -> dict:
         if wall == 0.0:  # finished outside this driver (by hand, or its driver was stopped): the run's own record
             wall = float((read_json(run_dir / "summary.json") or {}).get("wall_s", 0.0))
         return {"state": "kept", "wall_s": wall}
+    if state in ("new", "replace"):  # a fresh run: the wall time of an earlier one does not count
+        walls = {"invocations": []}
     run_dir.parent.mkdir(parents=True, exist_ok=True)
     log = run_dir.parent / f"{run['name']}.log"
     base = [str(cgcm), "run", str(run["scene_path"]), *set_args(run), "--out", str(run_dir), "--quiet"]
@@ -257,7 +259,8 @@ def accuracy_cost(analyze: Path, prof: dict, index: dict, out: Path, jobs: int) 
     def one(item):
         run, run_dir, sub, k, t_min, duration = item
         after = [p for p in snapshot_files(run_dir)][-run["snapshots_analysed"]:][:k]
-        stamp = {"files": [p.name for p in after], "options": analysis_args(prof)}
+        run_id = (read_json(run_dir / "summary.json") or {}).get("run_id")
+        stamp = {"run_id": run_id, "files": [p.name for p in after], "options": analysis_args(prof)}
         if read_json(sub / "stamp.json") != stamp:
             if sub.exists():
                 shutil.rmtree(sub)

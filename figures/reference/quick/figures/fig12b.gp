@@ -14,9 +14,4 @@ set format y '%g'
 set key outside right top box
 set grid
 set bars small
-plot 'fig12b.csv' using (column(3)):((abs(column(1)-0)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'phi = 0.105', \
-     'fig12b_curves.csv' using (column(2)):((abs(column(1)-0)<0.5)?column(3):NaN) with lines lw 2 dt 3 lc 1 title 'eq. (3.28), phi = 0.105', \
-     'fig12b.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'phi = 0.195', \
-     'fig12b_curves.csv' using (column(2)):((abs(column(1)-1)<0.5)?column(3):NaN) with lines lw 2 dt 3 lc 2 title 'eq. (3.28), phi = 0.195', \
-     'fig12b.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'phi = 0.315', \
-     'fig12b_curves.csv' using (column(2)):((abs(column(1)-2)<0.5)?column(3):NaN) with lines lw 2 dt 3 lc 3 title 'eq. (3.28), phi = 0.315'
+plot 

@@ -12,7 +12,4 @@ set format x '%g'
 set key outside right top box
 set grid
 set bars small
-plot 'fig13.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'phi = 0.195', \
-     'fig13.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'phi = 0.315', \
-     'fig13.csv' using (column(3)):((abs(column(1)-3)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'phi = 0.405', \
-     'fig13.csv' using (column(3)):((abs(column(1)-4)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 5 title 'phi = 0.465'
+plot 'fig13.csv' using (column(3)):((abs(column(1)-3)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'phi = 0.405'

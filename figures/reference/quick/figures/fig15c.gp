@@ -19,8 +19,4 @@ plot 'fig15c.csv' using (column(3)):((abs(column(1)-0)<0.5)?column(4):NaN):(colu
      'fig15c.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'phi = 0.195', \
      'fig15c.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(6):NaN) with lines lw 2 dt 3 lc 2 title 'model, phi = 0.195', \
      'fig15c.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'phi = 0.315', \
-     'fig15c.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(6):NaN) with lines lw 2 dt 3 lc 3 title 'model, phi = 0.315', \
-     'fig15c.csv' using (column(3)):((abs(column(1)-3)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'phi = 0.405', \
-     'fig15c.csv' using (column(3)):((abs(column(1)-3)<0.5)?column(6):NaN) with lines lw 2 dt 3 lc 4 title 'model, phi = 0.405', \
-     'fig15c.csv' using (column(3)):((abs(column(1)-4)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 5 title 'phi = 0.465', \
-     'fig15c.csv' using (column(3)):((abs(column(1)-4)<0.5)?column(6):NaN) with lines lw 2 dt 3 lc 5 title 'model, phi = 0.465'
+     'fig15c.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(6):NaN) with lines lw 2 dt 3 lc 3 title 'model, phi = 0.315'

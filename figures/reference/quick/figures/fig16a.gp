@@ -11,23 +11,9 @@ set format y '%g'
 set key outside right top box
 set grid
 set bars small
-plot 'fig16a.csv' using (column(2)):((abs(column(1)-2)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'T/v_t^2 = 6.9e-12', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-3)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'T/v_t^2 = 1.2e-11', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-4)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'T/v_t^2 = 2.1e-11', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-5)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'T/v_t^2 = 3.7e-11', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-6)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 5 title 'T/v_t^2 = 6.4e-11', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-7)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 6 title 'T/v_t^2 = 1.1e-10', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-8)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 7 title 'T/v_t^2 = 2e-10', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-9)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 8 title 'T/v_t^2 = 3.5e-10', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-10)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'T/v_t^2 = 6.2e-10', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-11)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'T/v_t^2 = 1e-09', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-12)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'T/v_t^2 = 1.9e-09', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-13)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'T/v_t^2 = 3.6e-09', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-14)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 5 title 'T/v_t^2 = 6.2e-09', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-15)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 6 title 'T/v_t^2 = 1.1e-08', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-16)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 7 title 'T/v_t^2 = 1.9e-08', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-17)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 8 title 'T/v_t^2 = 3.5e-08', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-18)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'T/v_t^2 = 5.7e-08', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-19)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'T/v_t^2 = 1e-07', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-20)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'T/v_t^2 = 1.8e-07', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-21)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'T/v_t^2 = 3.1e-07'
+plot 'fig16a.csv' using (column(2)):((abs(column(1)-6)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'T/v_t^2 = 4.3e-11', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-7)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'T/v_t^2 = 7.8e-11', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-8)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'T/v_t^2 = 1.3e-10', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-9)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'T/v_t^2 = 2.2e-10', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-10)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 5 title 'T/v_t^2 = 4.2e-10', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-11)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 6 title 'T/v_t^2 = 7.2e-10'

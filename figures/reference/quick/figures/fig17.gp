@@ -14,12 +14,4 @@ set format y '%g'
 set key outside right top box
 set grid
 set bars small
-plot 'fig17.csv' using (column(3)):((abs(column(1)-0)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'phi = 0.195', \
-     'fig17.csv' using (column(3)):((abs(column(1)-0)<0.5)?column(6):NaN) with lines lw 2 dt 1 lc 1 title 'Table 2 (3.34 family), phi = 0.195', \
-     'fig17.csv' using (column(3)):((abs(column(1)-0)<0.5)?column(8):NaN) with lines lw 2 dt 3 lc 1 title 'non-cohesive (3.23), phi = 0.195', \
-     'fig17.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'phi = 0.315', \
-     'fig17.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(6):NaN) with lines lw 2 dt 1 lc 2 title 'Table 2 (3.34 family), phi = 0.315', \
-     'fig17.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(8):NaN) with lines lw 2 dt 3 lc 2 title 'non-cohesive (3.23), phi = 0.315', \
-     'fig17.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'phi = 0.465', \
-     'fig17.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(6):NaN) with lines lw 2 dt 1 lc 3 title 'Table 2 (3.34 family), phi = 0.465', \
-     'fig17.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(8):NaN) with lines lw 2 dt 3 lc 3 title 'non-cohesive (3.23), phi = 0.465'
+plot 
