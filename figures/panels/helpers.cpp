@@ -30,7 +30,7 @@ std::string run_label(const RunEntry& r) {
   std::string s = fmt::format("Fr_p = {:.0f}, <phi> = {:g}", r.c.Fr_p, r.c.phi_mean);
   if (r.c.Bo >= 1.0) s += fmt::format(", Bo* = {:.0f}", r.c.Bo);
   if (r.c.drag != "wen_yu") s += ", " + r.c.drag;
-  return s;
+  return s + " (" + r.name + ")";  // the run's name: two runs of one case (box sizes, seeds) stay apart
 }
 
 double total_snapshots(const CsvTable& t) {

@@ -17,7 +17,8 @@ namespace cgcm::figures {
 // "snapshots:" and "mesh" lines.
 [[nodiscard]] std::vector<std::string> source_meta(const RunEntry& r, double mesh_d, const std::string& file,
                                                    const CsvTable& t);
-// Legend text of a run: "Fr_p = 65, <phi> = 0.1" (+ ", Bo* = 960", ", Beetstra", mesh).
+// Legend text of a run: "Fr_p = 65, <phi> = 0.1" (+ ", Bo* = 960", ", beetstra") and the run
+// name in brackets, so that two runs of one case (box sizes, seeds) stay apart.
 [[nodiscard]] std::string run_label(const RunEntry& r);
 // The value of the meta line "snapshots: N in total" of a cgcm-analyze table (NaN if absent).
 [[nodiscard]] double total_snapshots(const CsvTable& t);
