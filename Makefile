@@ -28,7 +28,7 @@ test: build
 test-all: build
 	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure $(CTEST_ARGS)
 
-# PROFILE=quick (default, ~20 min on 2 cores), workstation (hours) or paper (a cluster job);
+# PROFILE=quick (default, ~25 min on 2 cores, measured), workstation (hours) or paper (a cluster job);
 # reproduce/profiles/README.md. Resumable: run it again and only what is missing is computed.
 reproduce: build
 	PROFILE=$(PROFILE) ./reproduce/run.sh $(abspath $(BUILD))

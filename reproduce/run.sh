@@ -7,7 +7,7 @@
 #   runs/, snapshots/  the gas-free scenes of reproduce/scenes/dem, run and rendered
 #   <profile>/  the fluidization runs of the profile, their analysis tables, index.json,
 #               the accuracy-cost table, cgcm fit and cgcm figures (reproduce/profiles/README.md)
-# PROFILE=quick (default: ~20 minutes on 2 cores), workstation (hours; the complete accuracy
+# PROFILE=quick (default: ~25 minutes on 2 cores, measured), workstation (hours; the complete accuracy
 # sweeps too) or paper (Table 1 sizes: prints its cost and stops unless CGCM_PAPER_PROFILE=run).
 # `full` is the old name of workstation. Resumable: finished runs and analyses are kept.
 set -euo pipefail
