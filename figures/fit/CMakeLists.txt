@@ -9,7 +9,7 @@ add_library(cgcm_fit STATIC
   table2_fits.cpp
   report.cpp)
 target_include_directories(cgcm_fit PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cgcm_fit PUBLIC cgcm_analysis cgcm_closures Eigen3::Eigen nlohmann_json::nlohmann_json
+target_link_libraries(cgcm_fit PUBLIC cgcm_analysis cgcm_profile_index cgcm_closures Eigen3::Eigen nlohmann_json::nlohmann_json
                       PRIVATE fmt::fmt)
 target_compile_features(cgcm_fit PUBLIC cxx_std_20)
 cgcm_warnings(cgcm_fit)

@@ -2,74 +2,38 @@
 
 #include <cmath>
 #include <fmt/format.h>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include "figures/profile_index/profile_index.hpp"
 
 namespace cgcm::fit {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-double number(const nlohmann::json& obj, const char* key, const std::string& where) {
-  if (!obj.contains(key) || !obj[key].is_number()) {
-    throw std::runtime_error(fmt::format("{}: '{}' missing or not a number", where, key));
-  }
-  return obj[key].get<double>();
-}
-
-}  // namespace
-
 FitInput read_index(const fs::path& index_json, double mesh_d) {
-  std::ifstream is(index_json);
-  if (!is) throw std::runtime_error("cannot read " + index_json.string());
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(is);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(fmt::format("{}: not valid JSON: {}", index_json.string(), e.what()));
-  }
-  if (!j.contains("runs") || !j["runs"].is_array()) {
-    throw std::runtime_error(index_json.string() + ": no 'runs' array (reproduce/profiles/README.md)");
-  }
+  const profile::Index idx = profile::load_index(index_json);
   FitInput in;
-  in.index_file = fs::absolute(index_json);
+  in.index_file = idx.file;
   in.mesh_d = mesh_d;
-  const fs::path base = in.index_file.parent_path();
-  std::size_t k = 0;
-  for (const auto& r : j["runs"]) {
+  for (const profile::RunEntry& e : idx.runs) {
     RunInfo run;
-    run.name = r.contains("name") && r["name"].is_string() ? r["name"].get<std::string>() : fmt::format("run{}", k);
-    const std::string where = fmt::format("{}: run '{}': case", index_json.string(), run.name);
-    if (!r.contains("case") || !r["case"].is_object()) throw std::runtime_error(where + " missing");
-    const auto& c = r["case"];
-    run.d = number(c, "d", where);
-    run.rho_p = number(c, "rho_p", where);
-    run.g = number(c, "g", where);
-    run.e_p = number(c, "e_p", where);
-    run.mu_p = number(c, "mu_p", where);
-    run.Bo = number(c, "Bo", where);
+    run.name = e.name;
+    run.d = e.c.d;
+    run.rho_p = e.c.rho_p;
+    run.g = e.c.g;
+    run.e_p = e.c.e_p;
+    run.mu_p = e.c.mu_p;
+    run.Bo = e.c.Bo;
     run.cohesive = run.Bo > 0.0;
-    if (r.contains("info") && r["info"].contains("characteristic") &&
-        r["info"]["characteristic"].contains("F_coh_max") && r["info"]["characteristic"]["F_coh_max"].is_number()) {
-      run.F_coh_max = r["info"]["characteristic"]["F_coh_max"].get<double>();
-    }
+    const auto* ch = e.info.contains("characteristic") ? &e.info["characteristic"] : nullptr;
+    if (ch && ch->contains("F_coh_max") && (*ch)["F_coh_max"].is_number()) run.F_coh_max = (*ch)["F_coh_max"].get<double>();
     if (run.cohesive && !(run.F_coh_max > 0.0)) {
       throw std::runtime_error(fmt::format("{}: run '{}' has Bo = {:g} but no info.characteristic.F_coh_max > 0",
                                            index_json.string(), run.name, run.Bo));
     }
-    if (r.contains("analysis") && r["analysis"].is_array()) {
-      for (const auto& a : r["analysis"]) {
-        if (a.contains("mesh_d") && a["mesh_d"].is_number() && a["mesh_d"].get<double>() == mesh_d &&
-            a.contains("dir") && a["dir"].is_string()) {
-          run.tables = (base / a["dir"].get<std::string>()).lexically_normal();
-        }
-      }
-    }
+    if (const profile::AnalysisDir* a = e.mesh(mesh_d)) run.tables = a->dir;
     if (run.tables.empty()) run.problem = fmt::format("no analysis with mesh_d = {:g}", mesh_d);
     in.runs.push_back(std::move(run));
-    ++k;
   }
   return in;
 }

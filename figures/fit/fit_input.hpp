@@ -28,8 +28,8 @@ struct FitInput {
   std::vector<RunInfo> runs;
 };
 
-// Throws std::runtime_error naming the file and the key for a missing file, bad JSON, or a
-// run without the case fields a fit needs. A run without an analysis of mesh_d is kept with
+// The runs of index.json as profile::load_index reads them (figures/profile_index; its errors
+// name the file, run and key), plus F_coh^max, required for a cohesive run. A run without an analysis of mesh_d is kept with
 // `problem` set (reported, not fatal).
 [[nodiscard]] FitInput read_index(const std::filesystem::path& index_json, double mesh_d = 3.0);
 

@@ -18,6 +18,7 @@
 
 #include "closures/parameters.hpp"
 #include "figures/analysis/csv_table.hpp"
+#include "figures/profile_index/profile_index.hpp"
 
 namespace cgcm::figures {
 
@@ -27,38 +28,12 @@ using analysis::CsvTable;
 inline constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 // ---------------------------------------------------------------- index.json
-struct Case {  // the physical case of a run (index.json "case", SI)
-  double Fr_p = nan, phi_mean = nan, Bo = 0.0;
-  std::string drag = "wen_yu", cohesion = "off";
-  double d = nan, rho_p = nan, g = nan, v_t = nan, tau_st = nan, A_real = 0.0;
-  double e_p = 0.9, mu_p = 0.5, mu_g = 1.8e-5, rho_g = 1.3;
-};
-
-struct AnalysisDir {
-  double mesh_d = 3.0;
-  fs::path dir;  // absolute
-};
-
-struct RunEntry {
-  std::string name;
-  Case c;
-  nlohmann::json info;
-  fs::path run_dir;  // absolute
-  std::vector<AnalysisDir> analysis;
-  [[nodiscard]] const AnalysisDir* mesh(double mesh_d) const;
-  // Closure parameters of this run (Table 1 material, Table 2 coefficients as defaults).
-  [[nodiscard]] closures::Parameters params() const;
-  // F_coh^max: info.characteristic.F_coh_max when present, else the closures' eq. (3.25).
-  [[nodiscard]] double F_coh_max() const;
-};
-
-struct Index {
-  fs::path file, base;
-  std::string profile;
-  std::vector<RunEntry> runs;
-};
-// Throws std::runtime_error naming the file and the offending entry.
-[[nodiscard]] Index load_index(const fs::path& index_json);
+// (figures/profile_index: one reader for cgcm figures and cgcm fit)
+using profile::AnalysisDir;
+using profile::Case;
+using profile::Index;
+using profile::load_index;
+using profile::RunEntry;
 
 // ---------------------------------------------------------------- run selection
 struct Selector {
