@@ -200,6 +200,12 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   summary["budget_initial"] = budget(sys.particles());
   if (options.resume) summary["resumed_at"] = {{"time_s", sys.time()}, {"step", sys.steps()}};
 
+  // DEM state, contact history and (with gas) the gas state, for a bit-exact --resume
+  const auto checkpoint = [&](const io::WriteOptions& how) {
+    io::Checkpoint ck = io::make_checkpoint(sys, info);
+    if (const auto* g = sim.gas()) ck.gas = gas_checkpoint(g->save_state());
+    io::write_checkpoint(io::checkpoint_path(dir), ck, how);
+  };
   std::vector<dem::PairForce> pairs;
   std::size_t snapshots = 0;
   const auto snapshot = [&] {
@@ -227,9 +233,7 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
     }
     // A checkpoint with every snapshot (atomic, not fsync'ed): a run killed outright (no
     // Ctrl-C, e.g. a cluster's wall-time limit) resumes from its last snapshot with --resume.
-    io::Checkpoint ck = io::make_checkpoint(sys, info);
-    if (const auto* g = sim.gas()) ck.gas = gas_checkpoint(g->save_state());
-    io::write_checkpoint(io::checkpoint_path(dir), ck, snapshot_options);
+    checkpoint(snapshot_options);
     ++snapshots;
   };
 
@@ -267,11 +271,7 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   if (status == "finished" && sys.time() < t_end - 0.5 * dt) status = "stopped";
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
-  if (status != "diverged") {
-    io::Checkpoint ck = io::make_checkpoint(sys, info);
-    if (const auto* g = sim.gas()) ck.gas = gas_checkpoint(g->save_state());
-    io::write_checkpoint(io::checkpoint_path(dir), ck, checkpoint_options);
-  }
+  if (status != "diverged") checkpoint(checkpoint_options);
   const double steps = static_cast<double>(sys.steps() - step_start);
   summary["status"] = status;
   if (!error.empty()) summary["error"] = error;
