@@ -164,6 +164,16 @@ def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict) -> dict:
     raise ProfileError(f"run '{run['name']}' failed (exit {r.returncode}); log: {log}")
 
 
+def meshes_of(run: dict, meta: dict) -> list:
+    """The mapping meshes a run is analysed on: its own mesh_d, else the profile's."""
+    return run.get("mesh_d", meta.get("mesh_d", [3]))
+
+
+def snapshots_analysed(adir: Path) -> int:
+    """Snapshots after the warm-up in an analysis (rows of snapshot_series.csv with analysed = 1)."""
+    return sum(1 for row in read_table(adir / "snapshot_series.csv") if row["analysed"] == 1.0)
+
+
 def snapshot_files(run_dir: Path) -> list[Path]:
     return sorted((run_dir / "hdf5").glob("snapshot_*.h5"))
 
@@ -232,6 +242,17 @@ def headline_errors(adir: Path) -> dict:
     return out
 
 
+def cost_row(run: dict, mesh_d: float, snapshots: int, wall_s: float, adir: Path) -> dict:
+    """One row of accuracy_cost.csv: the run, its box, the mesh and snapshot count, the wall
+    time and the headline errors of the analysis in adir."""
+    info = run["info"]
+    return {"run": run["name"], "box_d": "x".join(f"{v:g}" for v in info["domain"]["size_d"]),
+            "particles": info["particles"]["count_estimate"], "mesh_d": mesh_d, "snapshots": snapshots,
+            "wall_s": wall_s,
+            **{f"{q}_{m}": v for q, e in headline_errors(adir).items()
+               for m, v in (("rel_se", e["median_relative_se"]), ("bins", e["bins"]))}}
+
+
 def accuracy_cost(analyze: Path, prof: dict, index: dict, out: Path, jobs: int) -> None:
     """Wall time against the statistical error of p/(rho_s T), mu_s and J_0, over box size and
     mapping mesh (as run) and snapshot count (the first k snapshots after the warm-up)."""
@@ -239,16 +260,11 @@ def accuracy_cost(analyze: Path, prof: dict, index: dict, out: Path, jobs: int) 
     work = []
     for run in index["runs"]:
         run_dir = out / run["run_dir"]
-        snaps = [p for p in snapshot_files(run_dir)]
         t_min = run["warmup_tau_st"] * run["case"]["tau_st"]
-        info = run["info"]
-        duration = info["run"]["duration_s"]
+        duration = run["info"]["run"]["duration_s"]
         for a in run["analysis"]:
-            rows.append({"run": run["name"], "box_d": "x".join(f"{v:g}" for v in info["domain"]["size_d"]),
-                         "particles": info["particles"]["count_estimate"], "mesh_d": a["mesh_d"],
-                         "snapshots": run["snapshots_analysed"], "wall_s": run["wall_s"] + a.get("analysis_wall_s", 0.0),
-                         **{f"{k}_{m}": v for k, e in headline_errors(out / a["dir"]).items()
-                            for m, v in (("rel_se", e["median_relative_se"]), ("bins", e["bins"]))}})
+            rows.append(cost_row(run, a["mesh_d"], run["snapshots_analysed"],
+                                 run["wall_s"] + a.get("analysis_wall_s", 0.0), out / a["dir"]))
         # snapshot-count subsets on the 3 d mesh
         n_after = run["snapshots_analysed"]
         for k in sorted({max(2, n_after // 4), max(2, n_after // 2)}):
@@ -272,13 +288,9 @@ def accuracy_cost(analyze: Path, prof: dict, index: dict, out: Path, jobs: int) 
                 raise ProfileError(f"cgcm-analyze (subset) failed: {r.stderr.strip()}")
             (sub / "timing.json").write_text(json.dumps({"analysis_wall_s": time.monotonic() - t0}))
             (sub / "stamp.json").write_text(json.dumps(stamp))
-        t_needed = t_min + k * float(run["info"]["run"]["duration_s"] - t_min) / run["snapshots_analysed"]
+        t_needed = t_min + k * (duration - t_min) / run["snapshots_analysed"]
         wall = run["wall_s"] * t_needed / duration + (read_json(sub / "timing.json") or {}).get("analysis_wall_s", 0.0)
-        info = run["info"]
-        return {"run": run["name"], "box_d": "x".join(f"{v:g}" for v in info["domain"]["size_d"]),
-                "particles": info["particles"]["count_estimate"], "mesh_d": 3, "snapshots": k, "wall_s": wall,
-                **{f"{q}_{m}": v for q, e in headline_errors(sub).items()
-                   for m, v in (("rel_se", e["median_relative_se"]), ("bins", e["bins"]))}}
+        return cost_row(run, 3, k, wall, sub)
     with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
         rows += list(ex.map(one, work))
     rows.sort(key=lambda r: (r["run"], r["mesh_d"], r["snapshots"]))
@@ -445,7 +457,7 @@ def main() -> int:
         for r in runs:
             i = infos[r["name"]]
             t_min = float(r.get("warmup_tau_st", 0.0)) * i["characteristic"]["tau_st"]
-            for m in r.get("mesh_d", meta.get("mesh_d", [3])):
+            for m in meshes_of(r, meta):
                 adir = out / "analysis" / r["name"] / f"mesh{m:g}"
                 tasks.append((r, m, adir, t_min))
         done = {}
@@ -462,20 +474,15 @@ def main() -> int:
         for r in runs:
             i = infos[r["name"]]
             run_dir = out / "runs" / r["name"]
-            t_min = float(r.get("warmup_tau_st", 0.0)) * i["characteristic"]["tau_st"]
             scene_text = (run_dir / "scene.toml").read_text()
-            n_after = 0  # snapshots after the warm-up, as cgcm-analyze counted them
-            log = (out / "analysis" / r["name"] / f"mesh{r.get('mesh_d', meta.get('mesh_d', [3]))[0]:g}" / "cgcm-analyze.log")
-            for line in log.read_text().splitlines():
-                if line.startswith("cgcm-analyze:") and "snapshots" in line:
-                    n_after = int(line.split(",")[1].split()[0])
+            n_after = snapshots_analysed(out / "analysis" / r["name"] / f"mesh{meshes_of(r, meta)[0]:g}")
             index["runs"].append({
                 "name": r["name"], "case": case_of(i, scene_text), "info": i,
                 "run_dir": os.path.relpath(run_dir, out), "warmup_tau_st": float(r.get("warmup_tau_st", 0.0)),
                 "snapshots_analysed": n_after, "wall_s": results[r["name"]]["wall_s"],
                 "analysis": [{"mesh_d": float(m), "dir": os.path.relpath(out / "analysis" / r["name"] / f"mesh{m:g}", out),
                               "analysis_wall_s": done[(r["name"], m)].get("analysis_wall_s", 0.0)}
-                             for m in r.get("mesh_d", meta.get("mesh_d", [3]))],
+                             for m in meshes_of(r, meta)],
             })
         (out / "index.json").write_text(json.dumps(index, indent=1))
         print(f"  index: {out / 'index.json'}")
