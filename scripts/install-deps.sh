@@ -20,7 +20,15 @@ packages=(
   nlohmann-json3-dev       # JSON output of `cgcm info --json`, `cgcm closures`, run summaries
   gnuplot-nox              # PNG plots written by `make reproduce`
   xvfb xauth               # headless X for the VTK snapshot renderings of `make reproduce`
+  python3                  # Debian's interpreter (/usr/bin/python3) for the tests and `make reproduce`
 )
+# The Python modules the project imports, each with its package: scripts/python-modules.txt
+# (tests/deps/python_imports_test.py keeps that list complete).
+here=$(cd "$(dirname "$0")" && pwd)
+while read -r module package _; do
+  case "$module" in ''|'#'*) continue ;; esac
+  packages+=("$package")
+done < "$here/python-modules.txt"
 
 missing=()
 for p in "${packages[@]}"; do

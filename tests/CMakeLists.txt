@@ -1,3 +1,4 @@
+add_subdirectory(deps)
 add_subdirectory(closures)
 add_subdirectory(physics)
 add_subdirectory(dem)
