@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CgcmWarnings)   # cgcm_warnings(target): -Wall -Wextra ... on our code only
 include(CgcmTesting)    # cgcm_add_gtest(name LABELS ... SOURCES ... LIBS ...)
+include(CgcmSanitize)   # -DCGCM_SANITIZE=address,undefined (make test-sanitize)
 
 # ---- dependencies (Debian 12 packages, installed by scripts/install-deps.sh)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -35,4 +36,7 @@ add_subdirectory(solver)
 add_subdirectory(figures)
 add_subdirectory(reproduce)
 add_subdirectory(tests)
-add_subdirectory(bench)
+# Benchmarks measure speed, which a sanitized build does not have.
+if(NOT CGCM_SANITIZE)
+  add_subdirectory(bench)
+endif()
