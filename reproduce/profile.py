@@ -9,7 +9,10 @@ estimated core-hours (`cgcm info --json`), and the wall time at the profile's pa
 Resumable: a run whose summary.json says "finished" for the same scene hash and duration is
 kept; a run with a checkpoint but no finished summary (interrupted or killed) continues with
 `cgcm run --resume`; an analysis whose stamp names the same run id, snapshots and options
-is kept. Layout and index.json: reproduce/profiles/README.md. Python standard library only.
+is kept. Layout and index.json: reproduce/profiles/README.md. Every path written into the
+output folder (index.json, the tables' "# runs:" headers, what cgcm fit and cgcm figures echo)
+is relative to the folder holding index.json, so the folder can be copied or committed.
+Python standard library only.
 """
 from __future__ import annotations
 
@@ -103,6 +106,12 @@ def case_of(info: dict, scene_text: str) -> dict:
     }
 
 
+def relative_to(path, base: Path) -> str:
+    """path (absolute, or relative to base) relative to base, lexically: the rule for every path
+    written into a profile's output folder, base being the folder of index.json."""
+    return os.path.relpath(os.path.join(base, path), base)
+
+
 def read_json(path: Path):
     try:
         with open(path) as f:
@@ -188,17 +197,22 @@ def analysis_args(prof: dict) -> list[str]:
     return out
 
 
+# cgcm-analyze writes the run paths of its "# runs:" header relative to the index folder; the
+# stamps say so, so that tables written with absolute paths by an older driver are redone.
+HEADER_PATHS = "relative to the index folder"
+
+
 def analyse(analyze: Path, prof: dict, run: dict, run_dir: Path, out_dir: Path, mesh: float,
-            t_min: float, vti: bool) -> dict:
+            t_min: float, vti: bool, base: Path) -> dict:
     summary = read_json(run_dir / "summary.json") or {}
     snaps = [p.name for p in snapshot_files(run_dir)]
     stamp = {"run_id": summary.get("run_id"), "snapshots": snaps, "mesh_d": mesh, "t_min": t_min,
-             "options": analysis_args(prof), "vti": vti}
+             "options": analysis_args(prof), "vti": vti, "header_paths": HEADER_PATHS}
     old = read_json(out_dir / "stamp.json")
     if old == stamp and (out_dir / "pressure.csv").is_file():
         return {"state": "kept", **(read_json(out_dir / "timing.json") or {})}
     cmd = [str(analyze), str(run_dir), "--mesh", str(mesh), "--out", str(out_dir), "--t-min", repr(t_min),
-           "--overwrite", *analysis_args(prof)]
+           "--overwrite", "--relative-to", str(base), *analysis_args(prof)]
     if not vti:
         cmd.append("--no-vti")
     if out_dir.exists():
@@ -276,13 +290,15 @@ def accuracy_cost(analyze: Path, prof: dict, index: dict, out: Path, jobs: int) 
         run, run_dir, sub, k, t_min, duration = item
         after = [p for p in snapshot_files(run_dir)][-run["snapshots_analysed"]:][:k]
         run_id = (read_json(run_dir / "summary.json") or {}).get("run_id")
-        stamp = {"run_id": run_id, "files": [p.name for p in after], "options": analysis_args(prof)}
+        stamp = {"run_id": run_id, "files": [p.name for p in after], "options": analysis_args(prof),
+                 "header_paths": HEADER_PATHS}
         if read_json(sub / "stamp.json") != stamp:
             if sub.exists():
                 shutil.rmtree(sub)
             sub.mkdir(parents=True)
             t0 = time.monotonic()
-            cmd = [str(analyze), *map(str, after), "--mesh", "3", "--out", str(sub), "--no-vti", *analysis_args(prof)]
+            cmd = [str(analyze), *map(str, after), "--mesh", "3", "--out", str(sub), "--no-vti",
+                   "--relative-to", str(out), *analysis_args(prof)]
             r = subprocess.run(cmd, capture_output=True, text=True)
             if r.returncode != 0:
                 raise ProfileError(f"cgcm-analyze (subset) failed: {r.stderr.strip()}")
@@ -323,7 +339,7 @@ def plot_accuracy_cost(table: Path, cols: list[str], profile: str) -> None:
     panels = []
     for q, label in (("p_over_rho_s_T", "p/(rho_s T)"), ("mu_s", "mu_s"), ("J_0", "J_0")):
         panels.append(f"""set title '{label}'
-plot '{table}' every ::0 using (column({c['wall_s']})):(column({c[q + '_rel_se']})):(column({c['snapshots']})) \\
+plot '{table.name}' every ::0 using (column({c['wall_s']})):(column({c[q + '_rel_se']})):(column({c['snapshots']})) \\
      with points pt 7 ps 1.2 lc palette notitle, \\
      '' using (column({c['wall_s']})):(column({c[q + '_rel_se']})):(sprintf('%s %gd', strcol({c['run']}), column({c['mesh_d']}))) \\
      with labels font ',7' offset 0,0.8 notitle""")
@@ -331,7 +347,7 @@ plot '{table}' every ::0 using (column({c['wall_s']})):(column({c[q + '_rel_se']
 set datafile commentschars '#'
 set key autotitle columnhead
 set terminal pngcairo size 1500,500 noenhanced
-set output '{table.with_suffix(".png")}'
+set output '{table.with_suffix(".png").name}'
 set multiplot layout 1,3 title 'profile {profile}: median relative standard error of the bins vs wall time (colour: snapshots)'
 set logscale xy
 set xlabel 'wall time [s] (run to the last snapshot used + analysis)'
@@ -341,13 +357,16 @@ set cbrange [0:*]
 """ + "\n".join(panels) + "\nunset multiplot\n"
     gp = table.with_suffix(".gp")
     gp.write_text(script)
-    subprocess.run(["gnuplot", str(gp)], capture_output=True)
+    subprocess.run(["gnuplot", gp.name], capture_output=True, cwd=table.parent)  # the script names files, not paths
 
 
 def export_reference(out: Path, dest: Path) -> None:
     """Copy what figure checks and readers need without the snapshots: index.json, every
     analysis table (CSV, no .vti), the accuracy-cost table, the fit and the figure tables and
-    plots. The copy is a self-contained index (its analysis paths stay relative)."""
+    plots. The copy is a self-contained index: the analysis tables keep their paths relative to
+    the index, run_dir keeps naming the (not copied) run folder of that layout, and the paths
+    that point outside the output folder (profile file, scene files, where it was exported
+    from) are rewritten relative to the copy's folder."""
     if not (out / "index.json").is_file():
         raise ProfileError(f"--export-reference: {out / 'index.json'} does not exist: run the profile first")
     keep = {"expected_deviations.csv", "README.md"}  # written by hand beside the tables
@@ -358,7 +377,16 @@ def export_reference(out: Path, dest: Path) -> None:
             shutil.rmtree(f) if f.is_dir() else f.unlink()
     dest.mkdir(parents=True, exist_ok=True)
     index = json.loads((out / "index.json").read_text())
-    index["exported_from"] = str(out)
+
+    def rebase(p: str) -> str:
+        return os.path.relpath(os.path.join(out, p), dest)
+    if "profile_file" in index:
+        index["profile_file"] = rebase(index["profile_file"])
+    for run in index["runs"]:
+        scene = run.get("info", {}).get("scene", {})
+        if "file" in scene:
+            scene["file"] = rebase(scene["file"])
+    index["exported_from"] = rebase(".")
     index["note"] = "analysis tables of a profile run, without the snapshots (run_dir is not included)"
     (dest / "index.json").write_text(json.dumps(index, indent=1))
     n = 0
@@ -463,24 +491,25 @@ def main() -> int:
         done = {}
         with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
             futs = {ex.submit(analyse, analyze, prof, r, out / "runs" / r["name"], adir, float(m), t_min,
-                              float(m) == 3.0): (r["name"], m, adir) for r, m, adir, t_min in tasks}
+                              float(m) == 3.0, out): (r["name"], m, adir) for r, m, adir, t_min in tasks}
             for fut in cf.as_completed(futs):
                 rn, m, adir = futs[fut]
                 done[(rn, m)] = fut.result()
                 print(f"  analysis {rn:<22} mesh {m:g} d  {done[(rn, m)]['state']}", flush=True)
 
         # 4. index.json
-        index = {"profile": name, "profile_file": str(path), "runs": []}
+        index = {"profile": name, "profile_file": relative_to(os.path.abspath(path), out), "runs": []}
         for r in runs:
-            i = infos[r["name"]]
+            i = dict(infos[r["name"]])
+            i["scene"] = {**i["scene"], "file": relative_to(i["scene"]["file"], out)}
             run_dir = out / "runs" / r["name"]
             scene_text = (run_dir / "scene.toml").read_text()
             n_after = snapshots_analysed(out / "analysis" / r["name"] / f"mesh{meshes_of(r, meta)[0]:g}")
             index["runs"].append({
                 "name": r["name"], "case": case_of(i, scene_text), "info": i,
-                "run_dir": os.path.relpath(run_dir, out), "warmup_tau_st": float(r.get("warmup_tau_st", 0.0)),
+                "run_dir": relative_to(run_dir, out), "warmup_tau_st": float(r.get("warmup_tau_st", 0.0)),
                 "snapshots_analysed": n_after, "wall_s": results[r["name"]]["wall_s"],
-                "analysis": [{"mesh_d": float(m), "dir": os.path.relpath(out / "analysis" / r["name"] / f"mesh{m:g}", out),
+                "analysis": [{"mesh_d": float(m), "dir": relative_to(out / "analysis" / r["name"] / f"mesh{m:g}", out),
                               "analysis_wall_s": done[(r["name"], m)].get("analysis_wall_s", 0.0)}
                              for m in meshes_of(r, meta)],
             })

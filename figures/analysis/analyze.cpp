@@ -186,12 +186,21 @@ AnalysisResult analyze_runs(const std::vector<fs::path>& run_dirs, const Analysi
 
 namespace {
 
-std::vector<std::string> meta_lines(const AnalysisResult& r) {
+// p relative to base, lexically (symbolic links are not resolved: the text must follow from
+// the paths given, not from how this machine's file system is mounted).
+fs::path relative_to(const fs::path& p, const fs::path& base) {
+  fs::path b = fs::absolute(base).lexically_normal();
+  if (!b.has_filename()) b = b.parent_path();  // "dir/": the trailing empty element is no component
+  const fs::path rel = fs::absolute(p).lexically_normal().lexically_relative(b);
+  return rel.empty() ? p : rel;
+}
+
+std::vector<std::string> meta_lines(const AnalysisResult& r, const fs::path& paths_base) {
   std::vector<std::string> m;
   std::string runs = "runs:";
   for (const auto& s : r.runs) {
-    runs += fmt::format(" {} ({} snapshots, mesh {}x{}x{});", s.dir.string(), s.snapshots.size(), s.mesh_n[0],
-                        s.mesh_n[1], s.mesh_n[2]);
+    runs += fmt::format(" {} ({} snapshots, mesh {}x{}x{});", relative_to(s.dir, paths_base).string(),
+                        s.snapshots.size(), s.mesh_n[0], s.mesh_n[1], s.mesh_n[2]);
   }
   m.push_back(runs);
   m.push_back(fmt::format("snapshots: {} in total (each one realisation; se = snapshot-to-snapshot s/sqrt(n)); "
@@ -208,11 +217,11 @@ std::vector<std::string> meta_lines(const AnalysisResult& r) {
   return m;
 }
 
-CsvTable bin_table_csv(const AnalysisResult& r, const BinTable& t, const std::string& title,
+CsvTable bin_table_csv(const std::vector<std::string>& meta, const BinTable& t, const std::string& title,
                        const std::vector<Bin>& bins) {
   CsvTable csv;
   csv.title = title;
-  csv.meta = meta_lines(r);
+  csv.meta = meta;
   csv.meta.push_back(fmt::format("bins kept: {}, dropped (count < {}): {}, samples outside the axes: {}",
                                  t.bins.size(), t.min_count, t.dropped.size(), t.samples_outside));
   for (const Axis& a : t.axes) {
@@ -248,12 +257,14 @@ CsvTable bin_table_csv(const AnalysisResult& r, const BinTable& t, const std::st
 
 }  // namespace
 
-void write_tables(const AnalysisResult& r, const fs::path& out) {
+void write_tables(const AnalysisResult& r, const fs::path& out, const fs::path& paths_relative_to) {
   fs::create_directories(out);
+  const std::vector<std::string> base =
+      meta_lines(r, paths_relative_to.empty() ? fs::current_path() : paths_relative_to);
   {
     CsvTable csv;
     csv.title = "cgcm-analyze: domain statistics per snapshot (warm-up included: analysed = 0), to judge the steady state";
-    csv.meta = meta_lines(r);
+    csv.meta = base;
     csv.columns = {{"run", "1"},          {"time", "s"},         {"analysed", "1"},      {"phi_mean", "1"},
                    {"phi_std", "1"},      {"T_mean", "m^2/s^2"}, {"u_slip_mean", "m/s"}, {"Z_mean", "1"}};
     for (const SnapshotStats& st : r.series) {
@@ -262,18 +273,18 @@ void write_tables(const AnalysisResult& r, const fs::path& out) {
     }
     csv.write(out / "snapshot_series.csv");
   }
-  bin_table_csv(r, r.phi_T, "cgcm-analyze: bins (phi, T), mean of snapshot means and se", r.phi_T.bins)
+  bin_table_csv(base, r.phi_T, "cgcm-analyze: bins (phi, T), mean of snapshot means and se", r.phi_T.bins)
       .write(out / "bins_phi_T.csv");
-  bin_table_csv(r, r.phi_T_div, "cgcm-analyze: bins (phi, T, div u_s)", r.phi_T_div.bins)
+  bin_table_csv(base, r.phi_T_div, "cgcm-analyze: bins (phi, T, div u_s)", r.phi_T_div.bins)
       .write(out / "bins_phi_T_div.csv");
   if (r.phi_T_slip) {
-    bin_table_csv(r, *r.phi_T_slip, "cgcm-analyze: bins (phi, T, u_slip)", r.phi_T_slip->bins)
+    bin_table_csv(base, *r.phi_T_slip, "cgcm-analyze: bins (phi, T, u_slip)", r.phi_T_slip->bins)
         .write(out / "bins_phi_T_uslip.csv");
   }
   {  // dropped bins, all tables
     CsvTable csv;
     csv.title = "cgcm-analyze: bins dropped for count < min_count (table 2 = (phi,T), 3 = (phi,T,div), 4 = (phi,T,u_slip))";
-    csv.meta = meta_lines(r);
+    csv.meta = base;
     csv.columns = {{"table", "1"}, {"i_phi", "1"}, {"i_T", "1"}, {"i_3", "1"}, {"count", "1"}, {"n_snapshots", "1"}};
     auto add = [&](double id, const BinTable& t) {
       for (const Bin& b : t.dropped) {
@@ -287,7 +298,6 @@ void write_tables(const AnalysisResult& r, const fs::path& out) {
     if (r.phi_T_slip) add(4, *r.phi_T_slip);
     csv.write(out / "dropped_bins.csv");
   }
-  const std::vector<std::string> base = meta_lines(r);
   {
     CsvTable csv;
     csv.title = "cgcm-analyze: pressure p = (1/3) tr sigma in the div u_s bin holding 0 (section 3.1.1)";

@@ -93,7 +93,10 @@ struct AnalysisResult {
 [[nodiscard]] std::vector<Vec3> gas_velocity(const io::Snapshot& snapshot, const MappingMesh& mesh);
 
 // snapshot_series.csv, bins_phi_T.csv, bins_phi_T_div.csv, bins_phi_T_uslip.csv, dropped_bins.csv, pressure.csv,
-// bulk_viscosity.csv, pte_balance.csv, shear_viscosity.csv in out_dir.
-void write_tables(const AnalysisResult& result, const std::filesystem::path& out_dir);
+// bulk_viscosity.csv, pte_balance.csv, shear_viscosity.csv in out_dir. The "# runs:" header line
+// names each run directory (or snapshot file) relative to paths_relative_to (empty: the
+// current directory), so that tables copied elsewhere do not carry this machine's paths.
+void write_tables(const AnalysisResult& result, const std::filesystem::path& out_dir,
+                  const std::filesystem::path& paths_relative_to = {});
 
 }  // namespace cgcm::analysis

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   CLI::App app{"cgcm-analyze: coarse-grained fields, binning and extraction from cgcm snapshots (Gu et al. 2019, sec. 3)"};
   std::vector<std::string> runs;
   std::string out = "analysis";
+  std::string relative_to;
   std::string mapping = "divided", pairs = "half_half";
   bool no_vti = false;
   AnalysisOptions opt;
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
   app.add_option("--div-max", opt.div_max, "half-width of the div u_s axis [1/s] (0: 2.5 rms)")->capture_default_str();
   app.add_option("--t-min", opt.t_min, "leave out snapshots before this time [s] (the warm-up)")->capture_default_str();
   app.add_flag("--no-vti", no_vti, "do not write the per-cell .vti files");
+  app.add_option("--relative-to", relative_to,
+                 "directory the run paths of the '# runs:' header are written relative to (default: the current "
+                 "directory; reproduce/profile.py gives the profile's index folder)");
   app.add_flag("--overwrite", opt.overwrite_foreign, "replace .vti files written for another run");
   CLI11_PARSE(app, argc, argv);
   opt.fields.mapping = mapping == "centre" ? Mapping::centre : Mapping::divided;
@@ -46,7 +50,7 @@ int main(int argc, char** argv) {
     std::optional<std::filesystem::path> vti;
     if (!no_vti) vti = out_dir / "fields";
     const AnalysisResult r = analyze_runs(dirs, opt, vti);
-    write_tables(r, out_dir);
+    write_tables(r, out_dir, relative_to);
     fmt::print("cgcm-analyze: {} runs, {} snapshots, mesh {}x{}x{} (h = {:.4g} m = {:.3g} d), {} samples, "
                "{} cells skipped\n",
                r.runs.size(), r.n_snapshots, r.mesh_n[0], r.mesh_n[1], r.mesh_n[2], r.mesh_spacing[0],

@@ -14,6 +14,7 @@ FitInput read_index(const fs::path& index_json, double mesh_d) {
   const profile::Index idx = profile::load_index(index_json);
   FitInput in;
   in.index_file = idx.file;
+  in.profile = idx.profile;
   in.mesh_d = mesh_d;
   for (const profile::RunEntry& e : idx.runs) {
     RunInfo run;

@@ -23,7 +23,8 @@ struct RunInfo {
 };
 
 struct FitInput {
-  std::filesystem::path index_file;
+  std::filesystem::path index_file;  // absolute
+  std::string profile;               // index.json "profile"
   double mesh_d = 3.0;
   std::vector<RunInfo> runs;
 };

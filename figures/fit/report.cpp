@@ -34,10 +34,13 @@ namespace {
 
 std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : std::string("-"); }
 
+// The index by its file name and profile, not its path: a report must not change with where the
+// profile folder sits.
 std::string header_line(const FitReport& r) {
-  return fmt::format("index {}; mesh {:g} d; {} non-cohesive and {} cohesive runs; {:g} % confidence intervals "
-                     "(Student t with the fit's dof)",
-                     r.index_file.string(), r.mesh_d, r.runs_non_cohesive, r.runs_cohesive, 100.0 * r.level);
+  return fmt::format("index {} (profile {}); mesh {:g} d; {} non-cohesive and {} cohesive runs; {:g} % confidence "
+                     "intervals (Student t with the fit's dof)",
+                     r.index_file.filename().string(), r.profile, r.mesh_d, r.runs_non_cohesive, r.runs_cohesive,
+                     100.0 * r.level);
 }
 
 std::string csv_cell(const std::string& s) {
@@ -122,7 +125,8 @@ void write_report_csv(const FitReport& r, const std::vector<const CoefficientFit
 nlohmann::json report_json(const FitReport& r, const std::vector<const CoefficientFit*>& rows) {
   auto jnum = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json j;
-  j["index"] = r.index_file.string();
+  j["index"] = r.index_file.filename().string();
+  j["profile"] = r.profile;
   j["mesh_d"] = r.mesh_d;
   j["level"] = r.level;
   j["runs"] = {{"non_cohesive", r.runs_non_cohesive}, {"cohesive", r.runs_cohesive}};

@@ -681,6 +681,7 @@ std::vector<std::string> coefficient_names() {
 FitReport fit_table2(const FitInput& input, const FitOptions& options) {
   FitReport rep;
   rep.index_file = input.index_file;
+  rep.profile = input.profile;
   rep.mesh_d = input.mesh_d;
   rep.level = options.level;
   for (const auto& r : input.runs) {

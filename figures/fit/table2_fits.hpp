@@ -56,7 +56,8 @@ struct FitOptions {
 };
 
 struct FitReport {
-  std::filesystem::path index_file;
+  std::filesystem::path index_file;  // absolute; the reports print only its name and the profile
+  std::string profile;
   double mesh_d = 3.0;
   double level = 0.95;
   std::size_t runs_non_cohesive = 0, runs_cohesive = 0;

@@ -187,8 +187,10 @@ Summary run_figures(const fs::path& index_json, const fs::path& out_dir, const O
       if (p.render) {
         const fs::path png = out_dir / (p.id + ".png");
         std::ofstream note(out_dir / (p.id + ".txt"));
-        note << p.title << "\n" << p.render->what << "\nsource: " << p.render->fields_dir.string() << "\narray: "
-             << p.render->array << "\n";
+        // Paths in the note are relative (source: to the index's folder; PNG and log: beside
+        // the note), so that a copied output folder does not name the machine that made it.
+        note << p.title << "\n" << p.render->what << "\nsource: " << ctx.index().shown(p.render->fields_dir).string()
+             << "\narray: " << p.render->array << "\n";
         if (!have_render) {
           const std::string why = !opt.png ? "--no-png" : script.empty() || !fs::exists(script)
                                                               ? "figures/render_snapshot.py not found"
@@ -196,12 +198,17 @@ Summary run_figures(const fs::path& index_json, const fs::path& out_dir, const O
           note << "not rendered: " << why << "\n";
           sum.notes.push_back(fmt::format("{}: not rendered ({}); {}", p.id, why, p.render->what));
         } else {
-          const std::string cmd = fmt::format("xvfb-run -a /usr/bin/python3 '{}' '{}' '{}' {} --array '{}' > '{}' 2>&1",
-                                              script.string(), p.render->fields_dir.string(), png.string(),
-                                              p.render->fields ? "--fields" : "", p.render->array,
-                                              (out_dir / (p.id + ".log")).string());
+          const fs::path log = out_dir / (p.id + ".log");
+          const std::string cmd =
+              fmt::format("xvfb-run -a /usr/bin/python3 '{}' '{}' '{}' {} --array '{}' >> '{}' 2>&1", script.string(),
+                          p.render->fields_dir.string(), png.string(), p.render->fields ? "--fields" : "",
+                          p.render->array, log.string());
+          // the exact command, machine paths and all, heads the log (which is not exported)
+          std::ofstream(log) << "$ " << cmd << "\n";
           const int rc = std::system(cmd.c_str());
-          note << "command: " << cmd << "\nexit status: " << rc << "\n";
+          note << "rendered by: " << script.filename().string() << (p.render->fields ? " --fields" : "") << " --array '"
+               << p.render->array << "' under xvfb-run: " << png.filename().string() << ", log " << p.id
+               << ".log\nexit status: " << rc << "\n";
           if (rc != 0 || !fs::exists(png)) {
             sum.notes.push_back(fmt::format("{}: render_snapshot.py failed (exit {}), see {}.log", p.id, rc, p.id));
           } else {

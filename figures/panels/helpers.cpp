@@ -16,8 +16,8 @@ std::vector<double> col(const CsvTable& t, const std::string& name) { return t.v
 
 std::vector<std::string> source_meta(const RunEntry& r, double mesh_d, const std::string& file, const CsvTable& t) {
   std::vector<std::string> m;
-  m.push_back(fmt::format("source: run {} ({}), {}, mesh {:g} d, table {}", r.name, r.run_dir.string(), run_label(r),
-                          mesh_d, file));
+  m.push_back(fmt::format("source: run {} ({}), {}, mesh {:g} d, table {}", r.name, r.run_dir_shown.string(),
+                          run_label(r), mesh_d, file));
   for (const auto& line : t.meta) {
     if (line.starts_with("snapshots:") || line.starts_with("mesh") || line.starts_with("runs:")) {
       m.push_back("  " + r.name + " " + line);

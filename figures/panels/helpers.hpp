@@ -13,8 +13,8 @@ namespace cgcm::figures {
 // ---------------------------------------------------------------- tables
 // Column `name` of t (throws naming the table when absent).
 [[nodiscard]] std::vector<double> col(const CsvTable& t, const std::string& name);
-// Meta lines naming the source: run, run_dir, mesh, file, and the table's own "runs:",
-// "snapshots:" and "mesh" lines.
+// Meta lines naming the source: run, run_dir (relative to the index's folder), mesh, file,
+// and the table's own "runs:", "snapshots:" and "mesh" lines.
 [[nodiscard]] std::vector<std::string> source_meta(const RunEntry& r, double mesh_d, const std::string& file,
                                                    const CsvTable& t);
 // Legend text of a run: "Fr_p = 65, <phi> = 0.1" (+ ", Bo* = 960", ", beetstra") and the run

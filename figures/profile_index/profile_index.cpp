@@ -35,6 +35,11 @@ double RunEntry::F_coh_max() const {
   return closures::cohesive_force_max(params());
 }
 
+fs::path Index::shown(const fs::path& p) const {
+  const fs::path rel = fs::absolute(p).lexically_normal().lexically_relative(base);
+  return rel.empty() ? p : rel;
+}
+
 Index load_index(const fs::path& file) {
   std::ifstream is(file);
   if (!is) throw std::runtime_error("cannot read " + file.string());
@@ -47,7 +52,7 @@ Index load_index(const fs::path& file) {
   if (!j.is_object() || !j.contains("runs") || !j["runs"].is_array())
     throw std::runtime_error(file.string() + ": no 'runs' array (reproduce/profiles/README.md)");
   Index idx;
-  idx.file = fs::absolute(file);
+  idx.file = fs::absolute(file).lexically_normal();
   idx.base = idx.file.parent_path();
   idx.profile = j.value("profile", "");
   std::size_t k = 0;
@@ -81,7 +86,8 @@ Index load_index(const fs::path& file) {
     r.c.drag = c.value("drag", std::string("wen_yu"));
     r.c.cohesion = c.value("cohesion", std::string("off"));
     r.info = jr.value("info", nlohmann::json::object());
-    r.run_dir = idx.base / jr.value("run_dir", "");
+    r.run_dir = (idx.base / jr.value("run_dir", "")).lexically_normal();
+    r.run_dir_shown = idx.shown(r.run_dir);
     if (jr.contains("analysis")) {
       for (const auto& a : jr["analysis"]) {
         if (!a.contains("dir") || !a["dir"].is_string())

@@ -1,7 +1,9 @@
 #pragma once
 // The index.json of a reproduce profile (reproduce/profiles/README.md): its runs, their
 // physical case and where their cgcm-analyze tables are. One reader for everything that
-// consumes a profile's output (`cgcm figures`, `cgcm fit`).
+// consumes a profile's output (`cgcm figures`, `cgcm fit`). Paths in the file are relative to
+// the folder holding it, so that a copied or moved profile folder still reads (an absolute
+// path, as older indexes hold, is taken as it is); never the current working directory.
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -24,14 +26,17 @@ struct Case {  // the physical case of a run (index.json "case", SI)
 
 struct AnalysisDir {
   double mesh_d = 3.0;
-  fs::path dir;  // absolute
+  fs::path dir;  // absolute: Index::base / the entry's "dir"
 };
 
 struct RunEntry {
   std::string name;
   Case c;
   nlohmann::json info;  // the run's `cgcm info --json`
-  fs::path run_dir;     // absolute
+  fs::path run_dir;     // absolute: Index::base / "run_dir"
+  // run_dir relative to the index's folder: what outputs derived from the index print, so
+  // that they do not depend on where the profile folder sits.
+  fs::path run_dir_shown;
   std::vector<AnalysisDir> analysis;
   [[nodiscard]] const AnalysisDir* mesh(double mesh_d) const;  // nullptr: not analysed on that mesh
   // Closure parameters of this run (Table 1 material, Table 2 coefficients as defaults).
@@ -44,6 +49,8 @@ struct Index {
   fs::path file, base;  // absolute; paths in the file are relative to base
   std::string profile;
   std::vector<RunEntry> runs;
+  // p relative to base (lexically), for printing; p itself when no relative form exists.
+  [[nodiscard]] fs::path shown(const fs::path& p) const;
 };
 
 // Required per run: case.{d, rho_p, g, e_p, mu_p, Bo, Fr_p, phi_mean, v_t} as numbers (the

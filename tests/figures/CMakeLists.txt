@@ -21,4 +21,16 @@ if(EXISTS ${CGCM_QUICK_REFERENCE})
            COMMAND $<TARGET_FILE:cgcm> figures ${CGCM_QUICK_REFERENCE} --out ${CMAKE_CURRENT_BINARY_DIR}/reference_quick
                    --check --no-png --expect-deviations ${PROJECT_SOURCE_DIR}/figures/reference/quick/expected_deviations.csv)
   set_tests_properties(figures.reference_quick_check PROPERTIES LABELS figure TIMEOUT 600)
+  # The same tables copied elsewhere and read from an unrelated working directory: paths in
+  # index.json resolve against the index's folder, and the figure and fit outputs equal the
+  # committed ones byte for byte (they name no path of the machine that wrote them).
+  add_test(NAME figures.reference_quick_relocated
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_relocated_test.py relocated
+                   $<TARGET_FILE:cgcm> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reference_quick_relocated)
+  set_tests_properties(figures.reference_quick_relocated PROPERTIES LABELS figure TIMEOUT 600)
 endif()
+# No text file of the committed reference data holds an absolute path.
+add_test(NAME figures.reference_no_absolute_paths
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_relocated_test.py scan ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(figures.reference_no_absolute_paths PROPERTIES LABELS unit TIMEOUT 60)

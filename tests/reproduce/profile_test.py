@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """reproduce/profile.py end to end on a tiny profile (two gas-fluidized runs, seconds):
-index.json has the fields of the reproduce/profiles/README.md contract, a second call keeps
+index.json has the fields of the reproduce/profiles/README.md contract (every path in it and
+in the tables' "# runs:" headers relative to the index's folder), a second call keeps
 every run and analysis, a killed run (no summary, a checkpoint) is resumed, a changed scene
 is rerun, and a malformed profile is refused naming the file and key.
     profile_test.py BUILD_DIR WORK_DIR"""
 import json
+import os
+import re
 import shutil
 import subprocess
 import sys
@@ -50,6 +53,19 @@ for m in a["analysis"]:
 check(a["snapshots_analysed"] == 3 and index["runs"][1]["snapshots_analysed"] == 4, f"snapshots after the warm-up counted ({a['snapshots_analysed']})")
 check(a["wall_s"] > 0 and (out / a["run_dir"] / "summary.json").is_file(), "wall time and run directory recorded")
 check((out / "accuracy_cost.csv").is_file(), "accuracy-cost table written")
+# every path relative to the index's folder, pointing where it should
+paths = [index["profile_file"], a["run_dir"], a["info"]["scene"]["file"]] + [m["dir"] for m in a["analysis"]]
+check(not any(os.path.isabs(p) for p in paths), f"index.json paths are relative ({paths})")
+check((out / index["profile_file"]).resolve() == (here / "tiny_profile.toml").resolve(),
+      "profile_file resolves against the index's folder")
+check((out / a["info"]["scene"]["file"]).resolve() == (here / "tiny_fluidization.toml").resolve(),
+      "info.scene.file resolves against the index's folder")
+runs_lines = {(out / m["dir"] / "pressure.csv").read_text().splitlines()[1] for m in a["analysis"]}
+check(all(re.fullmatch(r"# runs: runs/a \(\d+ snapshots, mesh \d+x\d+x\d+\);", ln) for ln in runs_lines),
+      f"tables name their run relative to the index's folder ({sorted(runs_lines)})")
+sub_lines = [f.read_text().splitlines()[1] for f in sorted((out / "accuracy" / "a").rglob("pressure.csv"))]
+check(sub_lines and all(ln.startswith("# runs: runs/a/hdf5/snapshot_") for ln in sub_lines),
+      f"snapshot-subset tables name their snapshots relative to the index's folder ({sub_lines[:1]})")
 rows = [ln for ln in (out / "accuracy_cost.csv").read_text().splitlines() if not ln.startswith("#")]
 check(len(rows) >= 1 + 3 + 2, f"accuracy-cost rows: a mesh 2, a mesh 3, b mesh 2, and snapshot subsets ({len(rows) - 1})")
 
@@ -65,6 +81,13 @@ check(r.returncode == 0 and [x["name"] for x in exported["runs"]] == ["a", "b"],
 check(all((ref / m["dir"] / "pressure.csv").is_file() for x in exported["runs"] for m in x["analysis"]),
       "reference export: every analysis table, at the index's relative paths")
 check(not list(ref.rglob("*.h5")) and not list(ref.rglob("*.vti")), "reference export: no snapshots, no .vti")
+check((ref / exported["profile_file"]).resolve() == (here / "tiny_profile.toml").resolve()
+      and (ref / exported["runs"][0]["info"]["scene"]["file"]).resolve() == (here / "tiny_fluidization.toml").resolve()
+      and (ref / exported["exported_from"]).resolve() == out.resolve(),
+      "reference export: paths outside the copy rewritten relative to it")
+absolute = [str(f.relative_to(ref)) for f in ref.rglob("*")
+            if f.is_file() and f.suffix in (".csv", ".json", ".txt", ".gp") and re.search(r"""(?:^|[\s'"(=:,;\[{])/[A-Za-z0-9_.~+-]+/""", f.read_text(), re.M)]
+check(not absolute, f"reference export: no absolute path in any text file ({absolute[:3]})")
 
 (out / "runs" / "b" / "summary.json").unlink()  # as after a kill -9: only the checkpoint is left
 r = profile()
