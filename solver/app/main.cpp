@@ -1,5 +1,6 @@
 // cgcm: the command line of the cgcm research artifact.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <exception>
 #include <iostream>
 
@@ -10,6 +11,9 @@
 #include "solver/app/run_command.hpp"
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) would kill the process with SIGXFSZ mid-write; ignored, the
+  // write fails with EFBIG like a full disk, and `cgcm run` reports "failed" and keeps its files.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"cgcm: computationally generated constitutive models (Gu et al., J. Fluid Mech. 2019)"};
   app.require_subcommand(1);
   cgcm::app::register_closures_command(app);
@@ -23,7 +27,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const std::exception& e) {
     std::cerr << "cgcm: error: " << e.what() << "\n";
-    return 2;
+    return cgcm::app::kExitBadInput;
   }
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "solver/app/run_command.hpp"
 
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
@@ -36,11 +38,23 @@ void register_run_command(CLI::App& app) {
               << summary["snapshots"].get<std::size_t>() << " snapshots, " << summary["wall_s"].get<double>()
               << " s wall, " << summary["particle_steps_per_s"].get<double>() << " particle-steps/s\n"
               << "  ParaView: " << summary["outputs"]["paraview"].get<std::string>() << "\n";
+    const auto resume_point = [&] {
+      return summary.contains("checkpoint")
+                 ? fmt::format("; the last checkpoint ({}, t = {:g} s, step {}) resumes it with --resume",
+                               summary["outputs"]["checkpoint"].get<std::string>(),
+                               summary["checkpoint"]["time_s"].get<double>(),
+                               summary["checkpoint"]["step"].get<std::uint64_t>())
+                 : std::string("; no checkpoint was written");
+    };
     if (status == "diverged") {
-      std::cerr << "cgcm: error: the run diverged: " << summary["error"].get<std::string>() << "\n";
-      std::exit(3);
+      std::cerr << "cgcm: error: the run diverged: " << summary["error"].get<std::string>() << resume_point() << "\n";
+      std::exit(kExitDiverged);
     }
-    if (status == "interrupted") std::exit(130);
+    if (status == "failed") {
+      std::cerr << "cgcm: error: the run failed: " << summary["error"].get<std::string>() << resume_point() << "\n";
+      std::exit(kExitFailed);
+    }
+    if (status == "interrupted") std::exit(kExitInterrupted);
   });
 }
 

@@ -7,12 +7,14 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <iostream>
 #include <initializer_list>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 
 #include "solver/app/progress_line.hpp"
+#include "solver/dem/diverged.hpp"
 #include "solver/dem/observables.hpp"
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/checkpoint.hpp"
@@ -140,6 +142,7 @@ void remove_previous_run(const std::filesystem::path& dir) {
 struct Start {
   std::unique_ptr<scene::Simulation> simulation;
   io::RunInfo info;
+  std::vector<std::string> warnings;
 };
 
 Start open_run(const scene::Scene& scene, const RunOptions& options, const std::filesystem::path& dir) {
@@ -151,7 +154,7 @@ Start open_run(const scene::Scene& scene, const RunOptions& options, const std::
                       "--resume to continue it, --force to replace it or --out another "
                       "directory: nothing was written",
                       dir.string()));
-    return {std::make_unique<scene::Simulation>(scene), {io::make_run_id(), scene.text, hash}};
+    return {std::make_unique<scene::Simulation>(scene), {io::make_run_id(), scene.text, hash}, {}};
   }
   if (!std::filesystem::exists(io::checkpoint_path(dir)))
     throw std::runtime_error(fmt::format("--resume: {} holds no checkpoint.h5 to resume from", dir.string()));
@@ -164,33 +167,49 @@ Start open_run(const scene::Scene& scene, const RunOptions& options, const std::
                     scene.file.string(), dir.string()));
   auto sim = std::make_unique<scene::Simulation>(
       scene, dem::System::restore(scene::make_system_config(scene), io::system_state(ck)), gas_state(ck));
-  return {std::move(sim), {ck.run.run_id, scene.text, hash}};
+  return {std::move(sim), {ck.run.run_id, scene.text, hash}, {}};
 }
 
-}  // namespace
+// A particle file taken as given may hold overlaps whose stored energy launches particles
+// faster than the time step resolves: say so (on stderr and in the summary) before running.
+std::vector<std::string> start_warnings(const scene::Scene& scene, const scene::Simulation& sim) {
+  if (scene.initial.kind != scene::InitialKind::file || scene.initial.relax) return {};
+  const scene::OverlapReport r = scene::largest_overlap(sim.dem());
+  if (!r.heavy(scene.time_step.max_impact_speed)) return {};
+  return {scene.initial.file.string() + ": " + r.describe(scene) +
+          "; set [initial] relax = true to move the particles apart before the run"};
+}
 
-nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
-  const std::filesystem::path dir =
-      options.out_dir.empty() ? std::filesystem::path("runs") / scene.name : options.out_dir;
-  Start start = open_run(scene, options, dir);
-  if (options.force && !options.resume) remove_previous_run(dir);
-  scene::Simulation& sim = *start.simulation;
-  const io::RunInfo& info = start.info;
-  dem::System& sys = sim.dem();
+// DIR/scene.toml: the effective scene (runs the same simulation with `cgcm run`), with a
+// header saying where it came from; DIR/scene.original.toml: the file as given.
+void write_scene_files(const std::filesystem::path& dir, const scene::Scene& scene) {
+  std::string header = "# The scene of this run as it ran: " + scene.file.string();
+  if (!scene.overrides.empty()) {
+    header += " with";
+    for (const auto& o : scene.overrides) header += " --set " + o;
+  }
+  header += "\n# (that file as given: scene.original.toml). `cgcm run` on this file runs the same simulation.\n";
+  write_text(dir / "scene.toml", header + scene.text);
+  write_text(dir / "scene.original.toml", scene.original_text);
+}
 
-  std::filesystem::create_directories(dir / "hdf5");
-  write_text(dir / "scene.toml", scene.text + "\n");
-  // Snapshots are written atomically (tmp + rename) but not fsync'ed (that costs ~0.5 s
-  // each here); the checkpoint and the summary are also flushed to disk. A resumed run
-  // keeps its run id, so it may replace its own files.
-  const bool may_replace = options.force || options.resume;
-  io::VtkSeries vtk(dir, info.run_id, options.force, /*durable=*/false);
-  if (options.resume) vtk.drop_after(sys.time());
-  const io::WriteOptions snapshot_options{may_replace, false};
-  const io::WriteOptions checkpoint_options{may_replace, true};
+// The last checkpoint known to be complete on disk (a --resume point).
+struct LastCheckpoint {
+  bool exists = false;
+  double time = 0.0;
+  std::uint64_t step = 0;
+};
 
+nlohmann::json summary_start(const scene::Scene& scene, const scene::Simulation& sim, const io::RunInfo& info,
+                             const RunOptions& options) {
+  const dem::System& sys = sim.dem();
   nlohmann::json summary;
-  summary["scene"] = {{"name", scene.name}, {"file", scene.file.string()}, {"hash", info.scene_hash}};
+  summary["scene"] = {{"name", scene.name},
+                      {"file", scene.file.string()},
+                      {"hash", info.scene_hash},
+                      {"overrides", scene.overrides},
+                      {"effective", "scene.toml"},
+                      {"original", "scene.original.toml"}};
   summary["cgcm_version"] = io::cgcm_version();
   summary["run_id"] = info.run_id;
   summary["particles"] = sys.particles().n_owned;
@@ -199,12 +218,65 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
     summary["gas"] = {{"cells", sim.gas_output().n}, {"dem_steps_per_gas_step", scene.gas.coupling_interval}};
   summary["budget_initial"] = budget(sys.particles());
   if (options.resume) summary["resumed_at"] = {{"time_s", sys.time()}, {"step", sys.steps()}};
+  return summary;
+}
+
+void summary_finish(nlohmann::json& summary, const scene::Simulation& sim, const std::filesystem::path& dir,
+                    const LastCheckpoint& ck, double wall, std::uint64_t steps_run) {
+  const dem::System& sys = sim.dem();
+  const double n = static_cast<double>(sys.particles().n_owned);
+  summary["time_s"] = sys.time();
+  summary["steps"] = sys.steps();
+  summary["neighbour_rebuilds"] = sys.rebuilds();
+  summary["wall_s"] = wall;
+  summary["particle_steps_per_s"] = wall > 0.0 ? n * static_cast<double>(steps_run) / wall : 0.0;
+  summary["budget_final"] = budget(sys.particles());
+  if (const auto* drv = sim.gas_driver()) {
+    const auto& c = drv->cost();
+    const auto m = drv->total_momentum();
+    summary["gas"]["cost_s"] = {
+        {"dem", c.dem}, {"mapping", c.mapping}, {"gas", c.gas}, {"interpolation", c.interpolation}};
+    summary["gas"]["pressure_iterations_per_step"] =
+        c.gas_steps > 0 ? static_cast<double>(c.pressure_iterations) / static_cast<double>(c.gas_steps) : 0.0;
+    summary["gas"]["mixture_momentum_final_kg_m_s"] = {m[0], m[1], m[2]};
+  }
+  // The checkpoint to --resume from: the end state, or (diverged, failed) the last one written.
+  summary["outputs"] = {{"paraview", (dir / "particles.pvd").string()},
+                        {"hdf5", (dir / "hdf5").string()},
+                        {"checkpoint", ck.exists ? io::checkpoint_path(dir).string() : ""}};
+  if (ck.exists) summary["checkpoint"] = {{"time_s", ck.time}, {"step", ck.step}};
+}
+
+}  // namespace
+
+nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
+  const std::filesystem::path dir =
+      options.out_dir.empty() ? std::filesystem::path("runs") / scene.name : options.out_dir;
+  Start start = open_run(scene, options, dir);  // throws before anything is written
+  scene::Simulation& sim = *start.simulation;
+  const io::RunInfo& info = start.info;
+  dem::System& sys = sim.dem();
+  nlohmann::json summary = summary_start(scene, sim, info, options);
+  if (!options.resume) start.warnings = start_warnings(scene, sim);
+  for (const auto& w : start.warnings) std::cerr << "cgcm: warning: " << w << "\n";
+  if (!start.warnings.empty()) summary["warnings"] = start.warnings;
+  LastCheckpoint last;
+  if (options.resume) last = {true, sys.time(), sys.steps()};
+
+  // Snapshots are written atomically (tmp + rename) but not fsync'ed (that costs ~0.5 s
+  // each here); the checkpoint and the summary are also flushed to disk. A resumed run
+  // keeps its run id, so it may replace its own files.
+  const bool may_replace = options.force || options.resume;
+  const io::WriteOptions snapshot_options{may_replace, false};
+  const io::WriteOptions checkpoint_options{may_replace, true};
+  std::optional<io::VtkSeries> vtk;
 
   // DEM state, contact history and (with gas) the gas state, for a bit-exact --resume
   const auto checkpoint = [&](const io::WriteOptions& how) {
     io::Checkpoint ck = io::make_checkpoint(sys, info);
     if (const auto* g = sim.gas()) ck.gas = gas_checkpoint(g->save_state());
     io::write_checkpoint(io::checkpoint_path(dir), ck, how);
+    last = {true, sys.time(), sys.steps()};
   };
   std::vector<dem::PairForce> pairs;
   std::size_t snapshots = 0;
@@ -224,11 +296,11 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
       io::write_snapshot(io::snapshot_path(dir / "hdf5", sys.steps()), snap, snapshot_options);
     }
     if (scene.run.vtk) {
-      vtk.write_particles(p, io::coordination_numbers(pairs, p.n_owned), sys.time(), sys.steps());
+      vtk->write_particles(p, io::coordination_numbers(pairs, p.n_owned), sys.time(), sys.steps());
       if (gas) {
         std::vector<io::FieldView> views;
         for (const auto& f : gas->fields) views.push_back(f.view());
-        vtk.write_fields(gas->grid, views, sys.time(), sys.steps());
+        vtk->write_fields(gas->grid, views, sys.time(), sys.steps());
       }
     }
     // A checkpoint with every snapshot (atomic, not fsync'ed): a run killed outright (no
@@ -248,7 +320,15 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const std::uint64_t step_start = sys.steps();
   const double n = static_cast<double>(sys.particles().n_owned);
+  // diverged: the physics (state non-finite or exploding); failed: anything else (a write
+  // error, a bad path, no memory). Neither writes a checkpoint of a state that may be
+  // half-updated: the last one written stays the resume point.
   try {
+    if (options.force && !options.resume) remove_previous_run(dir);
+    std::filesystem::create_directories(dir / "hdf5");
+    write_scene_files(dir, scene);
+    vtk.emplace(dir, info.run_id, options.force, /*durable=*/false);
+    if (options.resume) vtk->drop_after(sys.time());
     while (sys.time() < t_end - 0.5 * dt && sys.steps() - step_start < options.max_steps) {
       if (g_interrupted.load()) {
         status = "interrupted";
@@ -263,38 +343,28 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
       }
       progress.update(sys.time(), t_end, n * static_cast<double>(sys.steps() - step_start));
     }
-  } catch (const std::exception& e) {
+    if (status == "finished" && sys.time() < t_end - 0.5 * dt) status = "stopped";
+    checkpoint(checkpoint_options);
+  } catch (const dem::DivergedError& e) {
     status = "diverged";
+    error = e.what();
+  } catch (const std::exception& e) {
+    status = "failed";
     error = e.what();
   }
   progress.finish();
-  if (status == "finished" && sys.time() < t_end - 0.5 * dt) status = "stopped";
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
-  if (status != "diverged") checkpoint(checkpoint_options);
-  const double steps = static_cast<double>(sys.steps() - step_start);
   summary["status"] = status;
   if (!error.empty()) summary["error"] = error;
-  summary["time_s"] = sys.time();
-  summary["steps"] = sys.steps();
-  summary["neighbour_rebuilds"] = sys.rebuilds();
   summary["snapshots"] = snapshots;
-  summary["wall_s"] = wall;
-  summary["particle_steps_per_s"] = wall > 0.0 ? n * steps / wall : 0.0;
-  summary["budget_final"] = budget(sys.particles());
-  if (const auto* drv = sim.gas_driver()) {
-    const auto& c = drv->cost();
-    const auto m = drv->total_momentum();
-    summary["gas"]["cost_s"] = {
-        {"dem", c.dem}, {"mapping", c.mapping}, {"gas", c.gas}, {"interpolation", c.interpolation}};
-    summary["gas"]["pressure_iterations_per_step"] =
-        c.gas_steps > 0 ? static_cast<double>(c.pressure_iterations) / static_cast<double>(c.gas_steps) : 0.0;
-    summary["gas"]["mixture_momentum_final_kg_m_s"] = {m[0], m[1], m[2]};
+  summary_finish(summary, sim, dir, last, wall, sys.steps() - step_start);
+  try {
+    write_text(dir / "summary.json", summary.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    summary["status"] = "failed";
+    summary["error"] = (error.empty() ? "" : error + "; then ") + "summary.json not written: " + e.what();
   }
-  summary["outputs"] = {{"paraview", (dir / "particles.pvd").string()},
-                        {"hdf5", (dir / "hdf5").string()},
-                        {"checkpoint", status == "diverged" ? "" : io::checkpoint_path(dir).string()}};
-  write_text(dir / "summary.json", summary.dump(2) + "\n");
   return summary;
 }
 

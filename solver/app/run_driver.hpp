@@ -4,7 +4,8 @@
 // (scene hash, version, steps, wall time, throughput, energy and momentum budgets).
 //
 // Output directory layout:
-//   scene.toml          the scene as run (overrides appended as comments)
+//   scene.toml          the effective scene: --set overrides applied; `cgcm run` on it runs the same simulation
+//   scene.original.toml the scene file as given
 //   particles.pvd       open this in ParaView (the series of vtk/particles_<step>.vtp)
 //   vtk/                VTK data files
 //   hdf5/               snapshot_<step>.h5 (layout: solver/io/README.md)
@@ -34,9 +35,17 @@ struct RunOptions {
 };
 
 // Runs the scene. Throws (before writing anything) for an out_dir holding another run
-// without `force`, and SceneError for an impossible scene. Returns the summary; the
-// summary's "status" is "finished", "stopped" (max_steps reached), "interrupted" (Ctrl-C: checkpoint written) or
-// "diverged" (a non-finite state: the error is in "error", earlier snapshots are kept).
+// without `force`, and SceneError for an impossible scene. Returns the summary (also
+// written as summary.json); its "status" is
+//   "finished"     the run reached its duration (checkpoint of the end state written),
+//   "stopped"      max_steps reached (checkpoint written),
+//   "interrupted"  Ctrl-C or SIGTERM (checkpoint written),
+//   "diverged"     the state became non-finite or exploded (dem::DivergedError),
+//   "failed"       any other error: a write error (disk full, file-size limit, HDF5 or VTK),
+//                  a bad path, no memory.
+// With "diverged" and "failed", "error" holds the message and no checkpoint of the state at
+// the error is written: every earlier snapshot and the checkpoint written with the last one
+// stay readable, and "outputs"/"checkpoint" name that checkpoint (time, step) to --resume from.
 nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options);
 
 }  // namespace cgcm::app

@@ -9,7 +9,9 @@
 #include "solver/dem/time_step.hpp"
 #include "solver/physics/characteristic_scales.hpp"
 #include "solver/physics/modified_cohesion.hpp"
+#include "solver/scene/initial_particles.hpp"
 #include "solver/scene/scene_reader.hpp"
+#include "solver/scene/scene_system.hpp"
 
 namespace cgcm::app {
 
@@ -32,9 +34,32 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
   j["domain"] = {{"size_m", s.domain.size},
                  {"size_d", {s.domain.size[0] / m.d, s.domain.size[1] / m.d, s.domain.size[2] / m.d}},
                  {"periodic", s.domain.periodic}};
-  const double n_particles =
-      s.initial.kind == scene::InitialKind::file ? std::nan("") : std::round(s.initial.phi * volume / vp);
-  j["particles"] = {{"count_estimate", n_particles}, {"phi", s.initial.phi}, {"d", m.d}, {"rho_p", m.rho_p}};
+  double n_particles = std::round(s.initial.phi * volume / vp);
+  double phi = s.initial.phi;
+  if (s.initial.kind == scene::InitialKind::file) {  // read and validated as `cgcm run` does
+    const dem::System sys(scene::make_system_config(s), scene::read_particle_file(s));
+    const auto& p = sys.particles();
+    n_particles = static_cast<double>(p.n_owned);
+    double v = 0.0;
+    for (std::size_t i = 0; i < p.n_owned; ++i) v += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
+    phi = v / volume;
+    const auto r = scene::largest_overlap(sys);
+    j["particles"]["file"] = s.initial.file.string();
+    j["particles"]["largest_overlap"] = {{"fraction_of_contact_distance", r.fraction},
+                                         {"launch_speed", r.launch_speed},
+                                         {"heavy", r.heavy(s.time_step.max_impact_speed)},
+                                         {"relaxed_before_run", s.initial.relax},
+                                         {"ids", {r.id_i, r.id_j}}};
+    if (r.heavy(s.time_step.max_impact_speed) && !s.initial.relax)
+      j["warnings"].push_back(s.initial.file.string() + ": " + r.describe(s) +
+                              "; set [initial] relax = true to move the particles apart before the run");
+  }
+  j["particles"]["count"] = n_particles;
+  j["particles"]["count_estimate"] = n_particles;  // the name before files were read; same value
+  j["particles"]["count_source"] = s.initial.kind == scene::InitialKind::file ? "file" : "phi V / V_p";
+  j["particles"]["phi"] = phi;
+  j["particles"]["d"] = m.d;
+  j["particles"]["rho_p"] = m.rho_p;
   j["effects"] = {{"gravity", s.effects.gravity},   {"friction", s.effects.friction},
                   {"rotation", s.effects.rotation}, {"cohesion", name_of(s.effects.cohesion)},
                   {"gas", s.effects.gas},           {"pressure_gradient_force", s.effects.pressure_gradient_force}};
@@ -99,8 +124,16 @@ std::string scene_info_text(const scene::Scene& s) {
   const auto& sd = j["domain"]["size_d"];
   t += fmt::format("  box            {:.6g} x {:.6g} x {:.6g} d  (periodic)\n", sd[0].get<double>(),
                    sd[1].get<double>(), sd[2].get<double>());
-  t += fmt::format("  particles      ~{:.4g}  (phi = {:g}, d = {:g} m, rho_p = {:g} kg/m^3)\n",
-                   j["particles"]["count_estimate"].get<double>(), s.initial.phi, s.material.d, s.material.rho_p);
+  const bool from_file = s.initial.kind == scene::InitialKind::file;
+  t += fmt::format("  particles      {}{:.{}g}  (phi = {:.4g}{}, d = {:g} m, rho_p = {:g} kg/m^3)\n", from_file ? "" : "~",
+                   j["particles"]["count"].get<double>(), from_file ? 12 : 4, j["particles"]["phi"].get<double>(),
+                   from_file ? ", read from " + s.initial.file.string() : "", s.material.d, s.material.rho_p);
+  if (from_file) {
+    const auto& o = j["particles"]["largest_overlap"];
+    t += fmt::format("  overlaps       largest {:.3g} % of the contact distance, launch speed {:.3g} m/s{}\n",
+                     100.0 * o["fraction_of_contact_distance"].get<double>(), o["launch_speed"].get<double>(),
+                     s.initial.relax ? " (relaxed before the run: [initial] relax = true)" : "");
+  }
   t += fmt::format("  effects        gravity {}, friction {}, rotation {}, cohesion {}, gas {}\n",
                    s.effects.gravity ? "on" : "off", s.effects.friction ? "on" : "off",
                    s.effects.rotation ? "on" : "off", j["effects"]["cohesion"].get<std::string>(),
@@ -135,6 +168,8 @@ std::string scene_info_text(const scene::Scene& s) {
   t += fmt::format("  cost estimate  {:.4g} particle-steps ~ {:.3g} core-hours at {:.2g} particle-steps/s{}\n",
                    r["particle_steps"].get<double>(), r["estimated_core_hours"].get<double>(),
                    kEstimatedParticleStepsPerSecond, s.effects.gas ? ", x 1.67 for the gas coupling" : "");
+  if (j.contains("warnings"))
+    for (const auto& w : j["warnings"]) t += "  warning        " + w.get<std::string>() + "\n";
   return t;
 }
 

@@ -30,6 +30,10 @@ struct HertzNormal {
     const double damping = c.damp_n * q * vn;
     return {elastic, elastic + damping, srd, q};
   }
+  // Energy stored in the spring, the integral of the elastic force: (8/15) Y* sqrt(r*) delta^{5/2}.
+  [[nodiscard]] static double elastic_energy(const PairConstants& c, double delta, double r_eff) noexcept {
+    return 8.0 / 15.0 * c.y_eff * std::sqrt(r_eff) * delta * delta * std::sqrt(delta);
+  }
 };
 
 // Which normal force the Coulomb cap of eq. (2.4) uses.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "solver/dem/diverged.hpp"
 #include "solver/dem/force_kernel.hpp"
 #include "solver/dem/pair_law.hpp"
 
@@ -70,6 +71,7 @@ System::System(SystemConfig config, Particles particles)
   if (config_.effects.cohesion == CohesionModel::modified) ModifiedVdw::validate(config_.modified_vdw);
 
   limits_ = time_step_limit(materials_, r_min, config_.max_impact_speed, config_.safety);
+  max_step_ = r_min;
   if (config_.dt > 0.0) {
     if (config_.dt > limits_.limit && !config_.i_know)
       throw std::invalid_argument("System: dt = " + num(config_.dt) + " s exceeds the stability limit " +
@@ -230,13 +232,27 @@ void System::advance(std::vector<PairForce>* rec) {
   time_ += dt_;
   ++steps_;
   if (config_.check_finite && !std::isfinite(sum)) check_finite();
+  // A particle crossing more than its radius in one step has skipped its contacts: the
+  // state explodes (an unresolved dt or a heavy overlap), well before it turns non-finite.
+  if (config_.check_finite && dt_ * dt_ * max_v2 > max_step_ * max_step_) report_exploding();
+}
+
+void System::report_exploding() const {
+  std::size_t worst = 0;
+  for (std::size_t i = 1; i < p_.n_owned; ++i)
+    if (norm2(p_.v[i]) > norm2(p_.v[worst])) worst = i;
+  const double speed = norm(p_.v[worst]);
+  throw DivergedError("DEM: particle id " + std::to_string(p_.id[worst]) + " (entry " + std::to_string(worst) +
+                      ") exploded: speed " + num(speed) + " m/s moves it " + num(speed * dt_ / p_.radius[worst]) +
+                      " radii in one step of dt = " + num(dt_) + " s at t = " + num(time_) + " s (step " +
+                      std::to_string(steps_) + "); lower dt or relax the initial overlaps");
 }
 
 void System::check_finite() const {
   for (std::size_t i = 0; i < p_.n_owned; ++i)
     if (!is_finite(p_.x[i]) || !is_finite(p_.v[i]) || !is_finite(p_.omega[i]) || !is_finite(p_.force[i]))
-      throw std::runtime_error("DEM: particle id " + std::to_string(p_.id[i]) + " (entry " + std::to_string(i) +
-                               ") has a non-finite position, velocity, angular velocity or force at t = " +
+      throw DivergedError("DEM: particle id " + std::to_string(p_.id[i]) + " (entry " + std::to_string(i) +
+                          ") has a non-finite position, velocity, angular velocity or force at t = " +
                                num(time_) + " s (step " + std::to_string(steps_) + ")");
 }
 

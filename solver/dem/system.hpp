@@ -40,7 +40,7 @@ struct SystemConfig {
   double safety = 0.5;            // recommended dt = safety * limit
   bool i_know = false;            // allow an explicit dt above the stability limit
   double skin_fraction = 0.3;     // Verlet skin = skin_fraction * largest diameter (0.3: see README)
-  bool check_finite = true;       // throw on a non-finite position, velocity or angular velocity
+  bool check_finite = true;       // throw DivergedError on a non-finite or exploding state
 };
 
 // Everything a System needs to continue a run bit for bit (checkpoint / restart): the
@@ -115,7 +115,8 @@ class System {
   void compute_forces(std::vector<PairForce>* rec);  // external + gravity + pairs
   void pair_forces(std::vector<PairForce>* rec);     // adds pair forces, folds ghosts
   void advance(std::vector<PairForce>* rec);
-  void check_finite() const;
+  void check_finite() const;       // throws DivergedError naming the first non-finite particle
+  void report_exploding() const;   // throws DivergedError naming the fastest particle
 
   SystemConfig config_;
   Particles p_;
@@ -130,6 +131,7 @@ class System {
   double ghost_cut_ = 0.0;
   double cell_ = 0.0;
   double dt_ = 0.0;
+  double max_step_ = 0.0;    // displacement per step beyond which the state explodes: r_min
   double history_dt_ = 0.0;  // increment of the tangential displacements per force evaluation
   double time_ = 0.0;
   std::uint64_t steps_ = 0, rebuilds_ = 0;

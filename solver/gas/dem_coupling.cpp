@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "solver/dem/diverged.hpp"
+
 namespace cgcm::gas {
 
 namespace {
@@ -51,8 +53,8 @@ GasStepStats DemGasCoupling::step(std::vector<dem::PairForce>* record_last) {
   const auto t2 = Clock::now();
   const double cfl = gas_->cfl(gas_dt()).convective;
   if (!(cfl <= max_cfl_))
-    throw std::runtime_error("DemGasCoupling: gas CFL " + std::to_string(cfl) + " exceeds " + std::to_string(max_cfl_) +
-                             " at t = " + std::to_string(gas_->time()) + " s; use fewer DEM steps per gas step");
+    throw dem::DivergedError("DemGasCoupling: gas CFL " + std::to_string(cfl) + " exceeds " + std::to_string(max_cfl_) +
+                             " at t = " + std::to_string(gas_->time()) + " s (the gas velocity is exploding); use fewer DEM steps per gas step");
   f_.resize(pv.size());
   coupling_->particle_forces(*gas_, f_);
   dem::Particles& p = dem_->particles();

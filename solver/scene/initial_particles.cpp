@@ -137,8 +137,10 @@ std::vector<Vec3> lattice(const Scene& s, const std::vector<double>& d, std::mt1
   return sites;
 }
 
-// CSV rows x,y,z,r[,vx,vy,vz] (SI); '#' comments and a header line are allowed.
-void read_particle_file(const Scene& s, dem::Particles& p) {
+}  // namespace
+
+dem::Particles read_particle_file(const Scene& s) {
+  dem::Particles p;
   std::ifstream in(s.initial.file);
   if (!in) throw SceneError(s.initial.file.string() + ": cannot open the particle list");
   std::string line;
@@ -160,14 +162,21 @@ void read_particle_file(const Scene& s, dem::Particles& p) {
     if (v.size() != 4 && v.size() != 7)
       throw SceneError(fmt::format("{}:{}: expected 4 or 7 columns (x,y,z,r[,vx,vy,vz]), got {}",
                                    s.initial.file.string(), lineno, v.size()));
-    if (!(v[3] > 0.0)) throw SceneError(fmt::format("{}:{}: radius must be > 0", s.initial.file.string(), lineno));
+    if (!(v[3] > 0.0))
+      throw SceneError(fmt::format("{}:{}: radius must be > 0 (got {:g} m)", s.initial.file.string(), lineno, v[3]));
+    for (std::size_t k = 0; k < 3; ++k)
+      if (!(v[k] >= 0.0 && v[k] < s.domain.size[k]))
+        throw SceneError(fmt::format(
+            "{}:{}: the centre {} = {:g} m is outside the box [0, {:g}) m of the scene's [domain] (size in m: "
+            "{:g} x {:g} x {:g}); shift or wrap the positions into the box",
+            s.initial.file.string(), lineno, "xyz"[k], v[k], s.domain.size[k], s.domain.size[0], s.domain.size[1],
+            s.domain.size[2]));
     const Vec3 vel = v.size() == 7 ? Vec3{v[4], v[5], v[6]} : Vec3{};
     p.add({v[0], v[1], v[2]}, vel, v[3], s.material.rho_p, 0, static_cast<std::uint32_t>(p.n_owned));
   }
   if (p.n_owned == 0) throw SceneError(s.initial.file.string() + ": the particle list is empty");
+  return p;
 }
-
-}  // namespace
 
 void draw_velocities(const Scene& s, dem::Particles& p, std::uint64_t seed) {
   if (s.initial.speed_rms <= 0.0 || p.n_owned == 0) return;
@@ -188,7 +197,7 @@ dem::Particles make_initial_particles(const Scene& s) {
   std::mt19937_64 rng(s.seed);
   dem::Particles p;
   if (s.initial.kind == InitialKind::file) {
-    read_particle_file(s, p);
+    p = read_particle_file(s);
   } else {
     const std::vector<double> d = draw_diameters(s, rng);
     std::vector<Vec3> x;

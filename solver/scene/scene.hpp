@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace cgcm::scene {
 
@@ -65,7 +66,8 @@ struct InitialSpec {
   InitialKind kind = InitialKind::random;
   double phi = 0.1;            // target solid fraction
   double speed_rms = 0.0;      // random initial velocities, rms per particle [m/s]
-  std::filesystem::path file;  // for InitialKind::file (relative to the scene file)
+  std::filesystem::path file;  // for InitialKind::file (absolute; given relative to the scene file)
+  bool relax = false;          // InitialKind::file: relax the file's overlaps before the run
   bool operator==(const InitialSpec&) const = default;
 };
 
@@ -80,7 +82,7 @@ struct TimeStepSpec {
 
 struct RunSpec {
   double duration = 0.0;           // [s]
-  double snapshot_interval = 0.0;  // [s]; 0 = only the final state
+  double snapshot_interval = 0.0;  // [s]; 0 (the key left out) = only the final state
   bool vtk = true;
   bool hdf5 = true;
   bool operator==(const RunSpec&) const = default;
@@ -89,8 +91,13 @@ struct RunSpec {
 struct Scene {
   std::string name;
   std::filesystem::path file;  // where it was read from
-  std::string text;            // the scene text after --set overrides (stored in outputs)
-  std::uint64_t hash = 0;      // FNV-1a of `text`
+  // The effective scene: canonical TOML with the --set overrides applied, the name and seed
+  // explicit and a particle file as an absolute path (scene_writer.hpp). It is what outputs
+  // record and what `cgcm run` writes as DIR/scene.toml; it runs the same simulation.
+  std::string text;
+  std::uint64_t hash = 0;              // FNV-1a of `text`: the same for every way to write this scene
+  std::string original_text;           // the file as given
+  std::vector<std::string> overrides;  // the --set assignments, in order
   std::uint64_t seed = 1;
   Domain domain;
   MaterialSpec material;

@@ -11,6 +11,7 @@
 #include "solver/dem/material.hpp"
 #include "solver/dem/time_step.hpp"
 #include "solver/scene/scene_error.hpp"
+#include "solver/scene/scene_writer.hpp"
 #include "solver/scene/table_reader.hpp"
 
 namespace cgcm::scene {
@@ -77,6 +78,18 @@ void read_material(TableReader& t, MaterialSpec& m) {
   t.finish();
 }
 
+// Scene::text and ::hash: the validated scene written back with every choice the reader
+// made from outside the file (the name from the file name, the seed's default, where the
+// particle file is) made explicit, so the text runs the same simulation from any folder.
+void record_effective_scene(toml::value& root, Scene& s) {
+  auto& top = root.as_table();
+  top["name"] = s.name;
+  top["seed"] = static_cast<toml::integer>(s.seed);
+  if (s.initial.kind == InitialKind::file) top["initial"].as_table()["file"] = s.initial.file.string();
+  s.text = canonical_scene_text(root);
+  s.hash = fnv1a(s.text);
+}
+
 }  // namespace
 
 std::uint64_t fnv1a(const std::string& text) noexcept {
@@ -104,9 +117,8 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
 
   Scene s;
   s.file = file_name;
-  s.text = text;
-  for (const auto& o : overrides) s.text += "\n# --set " + o;
-  s.hash = fnv1a(s.text);
+  s.original_text = text;
+  s.overrides = overrides;
 
   TableReader top(root, "");
   s.name = top.string("name", std::filesystem::path(file_name).stem().string());
@@ -170,6 +182,10 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
     if (s.effects.cohesion != Cohesion::off && !(s.material.A_real > 0.0))
       throw SceneError(ef->where("cohesion") +
                        " is on but [material] A_real is 0: give the Hamaker constant A_real [J]");
+    if (s.effects.gas && !s.effects.pressure_gradient_force)
+      throw SceneError(ef->where("pressure_gradient_force") +
+                       " = false is not supported by the gas coupling of this version (the force on a particle "
+                       "is -V_p grad p_g + f_d)");
     if (s.effects.gas && !top.has("gas"))
       throw SceneError(ef->where("gas") + " = true needs a [gas] table (rho_g, mu_g, cell_size, drag)");
     ef->finish();
@@ -192,11 +208,17 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
     } else {
       const std::string f = in->string("file", "");
       if (f.empty()) throw SceneError(in->where("file") + " is required for kind = \"file\" (CSV x,y,z,r[,vx,vy,vz])");
-      s.initial.file = std::filesystem::path(file_name).parent_path() / f;
+      // absolute, so that the effective scene names the same file from any folder
+      s.initial.file = std::filesystem::absolute(std::filesystem::path(file_name).parent_path() / f).lexically_normal();
       if (!std::filesystem::exists(s.initial.file))
         throw SceneError(in->where("file") + ": no such file " + s.initial.file.string());
     }
     s.initial.speed_rms = in->number("speed_rms", 0.0, Range::non_negative());
+    s.initial.relax = in->boolean("relax", false);
+    if (s.initial.relax && s.initial.kind != InitialKind::file)
+      throw SceneError(in->where("relax") +
+                       " is for kind = \"file\" (a random_dense start is always relaxed; random and lattice "
+                       "starts have no overlaps)");
     in->finish();
   } else {
     throw SceneError(file_name + ": a scene needs an [initial] table (kind, phi)");
@@ -232,7 +254,8 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
   if (!run) throw SceneError(file_name + ": a scene needs a [run] table (duration, unit = \"s\" | \"tau_st\")");
   const double unit = run->choice("unit", 0, {"s", "tau_st"}) == 0 ? 1.0 : tau;
   s.run.duration = run->required_number("duration", Range::positive()) * unit;
-  s.run.snapshot_interval = run->number("snapshot_interval", 0.0, Range::non_negative()) * unit;
+  // left out: one snapshot at the end; given, it must be > 0 (0 would mean a snapshot every step)
+  s.run.snapshot_interval = run->number("snapshot_interval", 0.0, Range::positive()) * unit;
   s.run.vtk = run->boolean("vtk", true);
   s.run.hdf5 = run->boolean("hdf5", true);
   run->finish();
@@ -247,6 +270,7 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
                                      cell_size_where, s.gas.cell_size / d, s.domain.size[k] / d, "xyz"[k]));
     }
   }
+  record_effective_scene(root, s);
   return s;
 }
 

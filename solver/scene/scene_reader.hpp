@@ -16,8 +16,9 @@ namespace cgcm::scene {
 [[nodiscard]] Scene parse_scene(const std::string& text, const std::string& file_name,
                                 const std::vector<std::string>& overrides = {});
 
-// A scene recorded in a run's outputs (Scene::text: the file followed by one
-// "# --set key=value" line per override), parsed again with those overrides applied.
+// A scene recorded in a run's outputs (Scene::text, the effective scene; outputs of older
+// versions hold the file followed by one "# --set key=value" line per override, which are
+// applied again).
 [[nodiscard]] Scene parse_recorded_scene(const std::string& recorded_text, const std::string& file_name);
 
 // FNV-1a 64-bit hash (scene identity in outputs).

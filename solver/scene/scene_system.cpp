@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "solver/dem/hertz_mindlin.hpp"
 #include "solver/physics/modified_cohesion.hpp"
 #include "solver/scene/initial_particles.hpp"
 #include "solver/scene/scene_error.hpp"
@@ -35,22 +36,92 @@ dem::SystemConfig make_system_config(const Scene& s) {
   return c;
 }
 
+dem::Particles relax_overlaps(const Scene& s, dem::Particles p, std::size_t max_steps, const std::string& what) {
+  dem::SystemConfig config = make_system_config(s);
+  config.gravity = {};
+  config.effects.cohesion = dem::CohesionModel::none;
+  config.effects.friction = false;  // frictional spheres jam near 0.55: pack frictionless
+  config.effects.rotation = false;
+  for (std::size_t i = 0; i < p.n_owned; ++i) p.v[i] = p.omega[i] = {};  // from rest
+  dem::System sys(config, std::move(p));
+  // FIRE (Bitzek et al., Phys. Rev. Lett. 97, 170201, 2006) at the DEM's fixed dt: the
+  // velocities are turned towards the forces while the power F.v is positive and zeroed when
+  // it turns negative. Near jamming it converges where viscous damping stalls (a velocity
+  // scaled by 0.8 every step stopped 0.3 % short of phi = 0.62 after 20 000 steps).
+  constexpr double kAlphaStart = 0.1, kAlphaShrink = 0.99;
+  constexpr int kStepsBeforeShrink = 5;
+  double alpha = kAlphaStart;
+  int positive = 0;
+  std::size_t k = 0;
+  for (; k < max_steps; ++k) {
+    if (k % 10 == 0 && sys.max_overlap_fraction() < kRelaxTolerance) break;
+    sys.step();
+    auto& q = sys.particles();
+    double power = 0.0, vv = 0.0, ff = 0.0;
+    for (std::size_t i = 0; i < q.n_owned; ++i) {
+      power += dem::dot(q.force[i], q.v[i]);
+      vv += dem::norm2(q.v[i]);
+      ff += dem::norm2(q.force[i]);
+    }
+    if (power > 0.0 && ff > 0.0) {
+      const double mix = alpha * std::sqrt(vv / ff);
+      for (std::size_t i = 0; i < q.n_owned; ++i) q.v[i] = (1.0 - alpha) * q.v[i] + mix * q.force[i];
+      if (++positive > kStepsBeforeShrink) alpha *= kAlphaShrink;
+    } else {
+      for (std::size_t i = 0; i < q.n_owned; ++i) q.v[i] = {};
+      alpha = kAlphaStart;
+      positive = 0;
+    }
+  }
+  if (k == max_steps)
+    throw SceneError(fmt::format("{}: overlaps still {:.3g} of the contact distance after {} relaxation steps", what,
+                                 sys.max_overlap_fraction(), k));
+  dem::Particles relaxed = sys.particles();
+  relaxed.clear_ghosts();
+  for (std::size_t i = 0; i < relaxed.n_owned; ++i) relaxed.v[i] = relaxed.omega[i] = {};
+  return relaxed;
+}
+
+OverlapReport largest_overlap(const dem::System& sys) {
+  OverlapReport r;
+  const auto& p = sys.particles();
+  const auto& first = sys.neighbours().first();
+  const auto& partner = sys.neighbours().partner();
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const double sum = p.radius[i] + p.radius[j];
+      const double delta = sum - dem::norm(p.x[i] - p.x[j]);
+      if (delta / sum <= r.fraction) continue;
+      const double r_eff = p.radius[i] * p.radius[j] / sum;
+      const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+      const double u = dem::HertzNormal::elastic_energy(sys.materials()(p.material[i], p.material[j]), delta, r_eff);
+      r = {delta / sum, std::sqrt(2.0 * u / m_eff), p.id[i], p.id[j]};
+    }
+  return r;
+}
+
+std::string OverlapReport::describe(const Scene& s) const {
+  return fmt::format(
+      "particles {} and {} overlap by {:.3g} % of their contact distance; the stored Hertz energy would launch them "
+      "apart at {:.3g} m/s ({:.3g} x [time_step] max_impact_speed = {:g} m/s, the speed dt resolves)",
+      id_i, id_j, 100.0 * fraction, launch_speed, launch_speed / s.time_step.max_impact_speed,
+      s.time_step.max_impact_speed);
+}
+
 dem::System build_system(const Scene& s) {
   dem::Particles p = make_initial_particles(s);
+  if (s.initial.kind == InitialKind::file && s.initial.relax) {
+    dem::Particles relaxed = relax_overlaps(s, p, 200000, s.initial.file.string() + ": [initial] relax = true");
+    for (std::size_t i = 0; i < relaxed.n_owned; ++i) relaxed.v[i] = p.v[relaxed.id[i]];  // the file's velocities
+    return dem::System(make_system_config(s), std::move(relaxed));
+  }
   if (s.initial.kind != InitialKind::random_dense) return dem::System(make_system_config(s), std::move(p));
 
   // Grow the particles from the kDenseStartPhi packing to full size in steps of 0.5 % of the
-  // diameter; after each step a damped DEM relaxation (velocities scaled by 0.8 every step,
-  // frictionless, no gravity, no cohesion) brings the overlaps below 0.5 % of the contact distance.
+  // diameter, relaxing the overlaps after each step.
   std::vector<double> target_radius(p.n_owned);
   for (std::size_t i = 0; i < p.n_owned; ++i) target_radius[p.id[i]] = p.radius[i];
-  dem::SystemConfig relax_config = make_system_config(s);
-  relax_config.gravity = {};
-  relax_config.effects.cohesion = dem::CohesionModel::none;
-  relax_config.effects.friction = false;  // frictional spheres jam near 0.55: pack frictionless
-  relax_config.effects.rotation = false;
-  const double tolerance = 0.005;
-  const std::size_t max_steps_per_stage = 20000;
   double lambda = std::cbrt(std::min(1.0, kDenseStartPhi / s.initial.phi));
   dem::Particles relaxed = std::move(p);
   while (lambda < 1.0) {
@@ -58,26 +129,11 @@ dem::System build_system(const Scene& s) {
     dem::Particles grown;
     for (std::size_t i = 0; i < relaxed.n_owned; ++i)
       grown.add(relaxed.x[i], {}, target_radius[relaxed.id[i]] * lambda, s.material.rho_p, 0, relaxed.id[i]);
-    dem::System sys(relax_config, std::move(grown));
-    std::size_t k = 0;
-    for (; k < max_steps_per_stage; ++k) {
-      if (k % 10 == 0 && sys.max_overlap_fraction() < tolerance) break;
-      sys.step();
-      auto& q = sys.particles();
-      for (std::size_t i = 0; i < q.n_owned; ++i) {
-        q.v[i] *= 0.8;
-        q.omega[i] *= 0.8;
-      }
-    }
-    if (k == max_steps_per_stage)
-      throw SceneError(
-          fmt::format("{}: [initial] kind = \"random_dense\" at phi = {:g}: overlaps still {:.3g} of the "
-                      "contact distance after {} relaxation steps at {:.1f} % of the final size",
-                      s.file.string(), s.initial.phi, sys.max_overlap_fraction(), k, 100.0 * lambda));
-    relaxed = sys.particles();
-    relaxed.clear_ghosts();
+    relaxed = relax_overlaps(s, std::move(grown), 20000,
+                             fmt::format("{}: [initial] kind = \"random_dense\" at phi = {:g}, at {:.1f} % of the "
+                                         "final size",
+                                         s.file.string(), s.initial.phi, 100.0 * lambda));
   }
-  for (std::size_t i = 0; i < relaxed.n_owned; ++i) relaxed.v[i] = relaxed.omega[i] = {};
   draw_velocities(s, relaxed, s.seed + 1);
   return dem::System(make_system_config(s), std::move(relaxed));
 }

@@ -23,19 +23,10 @@ Simulation::Simulation(const Scene& scene, dem::System restored, std::optional<g
 }
 
 void Simulation::couple_gas(const Scene& scene) {
+  // parse_scene checked that the cells tile the box and that the coupling supports the scene
   const double h = scene.gas.cell_size;
   std::array<int, 3> n{};
-  for (std::size_t k = 0; k < 3; ++k) {
-    n[k] = static_cast<int>(std::llround(scene.domain.size[k] / h));
-    if (n[k] < 1 || std::abs(n[k] * h - scene.domain.size[k]) > 1e-9 * scene.domain.size[k])
-      throw SceneError(fmt::format("{}: [gas] cell_size = {:g} d does not divide the box length {:g} d along {}",
-                                   scene.file.string(), h / scene.material.d, scene.domain.size[k] / scene.material.d,
-                                   "xyz"[k]));
-  }
-  if (!scene.effects.pressure_gradient_force)
-    throw SceneError(scene.file.string() +
-                     ": [effects] pressure_gradient_force = false is not supported by the gas coupling of this version "
-                     "(f_g->p = -V_p grad p_g + f_d always)");
+  for (std::size_t k = 0; k < 3; ++k) n[k] = static_cast<int>(std::llround(scene.domain.size[k] / h));
   const gas::Grid grid(n[0], n[1], n[2], h);
   gas::GasParams gp;
   gp.gas = {scene.gas.rho_g, scene.gas.mu_g};

@@ -260,8 +260,11 @@ TEST(Run, ForceLeavesNoSnapshotOfTheEarlierRun) {
 TEST(Run, ImpossibleSceneFailsBeforeWriting) {
   const auto dir = fresh_dir("impossible");
   std::string text = kScene;
-  text.replace(text.find("[effects]"), 9, "[effects]\ngas = true\npressure_gradient_force = false");
-  text += "[gas]\ncell_size = 4\n";  // a valid scene this version cannot simulate (found when the gas is built)
+  // a valid scene whose insertion is impossible (found when the particles are placed): a
+  // simple cubic lattice of 520 particles does not fit in 8.5 x 8 x 8 d
+  text.replace(text.find("size = [8, 8, 8]"), 16, "size = [8.5, 8, 8]");
+  text.replace(text.find("kind = \"random\""), 15, "kind = \"lattice\"");
+  text.replace(text.find("phi = 0.2"), 9, "phi = 0.5");
   const auto s = cgcm::scene::parse_scene(text, "tiny.toml");
   EXPECT_ANY_THROW((void)cgcm::app::run_scene(s, {dir, false, false}));
   EXPECT_FALSE(fs::exists(dir));

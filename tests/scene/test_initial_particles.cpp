@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <utility>
 
 #include "solver/scene/initial_particles.hpp"
 #include "solver/scene/scene_error.hpp"
@@ -105,6 +106,14 @@ TEST(InitialParticles, DenseStartRelaxesToSmallOverlaps) {
   EXPECT_NEAR(solid_fraction(sys.particles(), s), 0.58, 0.01);
 }
 
+// The documented limit of kind = "random_dense" is reached, not only accepted.
+TEST(InitialParticles, DenseStartReachesItsDocumentedLimit) {
+  const auto s = scene("random_dense", 0.62, 0.0);
+  auto sys = cs::build_system(s);
+  EXPECT_LT(sys.max_overlap_fraction(), cs::kRelaxTolerance + 1e-4);
+  EXPECT_NEAR(solid_fraction(sys.particles(), s), 0.62, 0.01);
+}
+
 TEST(InitialParticles, ParticleListFile) {
   const auto dir = std::filesystem::temp_directory_path() / "cgcm_scene_test";
   std::filesystem::create_directories(dir);
@@ -129,6 +138,70 @@ TEST(InitialParticles, ParticleListFile) {
   } catch (const cs::SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.csv:2: 'abc' is not a number"), std::string::npos) << e.what();
   }
+  std::filesystem::remove_all(dir);
+}
+
+// Each malformed row is an error naming the file and its line, before anything runs.
+TEST(InitialParticles, ParticleListErrorsNameFileAndLine) {
+  const auto dir = std::filesystem::temp_directory_path() / "cgcm_scene_test_errors";
+  std::filesystem::create_directories(dir);
+  const std::string good = "1e-4,1e-4,1e-4,5e-5\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"1e-4,nan,1e-4,5e-5", "'nan' is not a number"},
+      {"1e-4,1e-4,inf,5e-5", "'inf' is not a number"},
+      {"1e-4,1e-4,1e-4", "expected 4 or 7 columns"},
+      {"1e-4,1e-4,1e-4,5e-5,1", "expected 4 or 7 columns"},
+      {"1e-4,1e-4,1e-4,-5e-5", "radius must be > 0"},
+      {"1e-4,1e-4,1.3e-3,5e-5", "z = 0.0013 m is outside the box [0, 0.0012)"},
+      {"-1e-6,1e-4,1e-4,5e-5", "x = -1e-06 m is outside the box"},
+      {"1e-4,1.25e-3,1e-4,5e-5", "y = 0.00125 m is outside the box"},
+  };
+  for (const auto& [row, message] : cases) {
+    std::ofstream(dir / "list.csv") << "# x,y,z,r\n" << good << row << "\n";
+    const auto s = cs::parse_scene(
+        "[domain]\nsize=[12,12,12]\n[material]\nd=1e-4\n[initial]\nkind=\"file\"\nfile=\"list.csv\"\n"
+        "[run]\nduration=1e-3\n",
+        (dir / "s.toml").string());
+    try {
+      (void)cs::read_particle_file(s);
+      ADD_FAILURE() << "accepted: " << row;
+    } catch (const cs::SceneError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("list.csv:3: "), std::string::npos) << what;
+      EXPECT_NE(what.find(message), std::string::npos) << what;
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Heavy overlaps in a file: reported with the launch speed their Hertz energy implies
+// (checked against U = (8/15) Y* sqrt(r*) delta^{5/2} by hand), and relaxed on request.
+TEST(InitialParticles, HeavyOverlapsAreReportedAndRelaxedOnRequest) {
+  const auto dir = std::filesystem::temp_directory_path() / "cgcm_scene_test_overlap";
+  std::filesystem::create_directories(dir);
+  // two spheres of d = 100 um, centres 70 um apart: overlap 30 um = 30 % of d
+  std::ofstream(dir / "pair.csv") << "6e-4,6e-4,6e-4,5e-5,0.01,0,0\n6.7e-4,6e-4,6e-4,5e-5,-0.01,0,0\n";
+  const std::string text =
+      "[domain]\nsize=[12,12,12]\n[material]\nd=1e-4\nY_soft=1e7\nnu=0.3\nrho_p=2000\n"
+      "[initial]\nkind=\"file\"\nfile=\"pair.csv\"\n[run]\nduration=1e-3\n";
+  const auto s = cs::parse_scene(text, (dir / "s.toml").string());
+  const auto as_given = cs::build_system(s);
+  const auto r = cs::largest_overlap(as_given);
+  EXPECT_NEAR(r.fraction, 0.3, 1e-12);
+  const double y_eff = 1e7 / (2.0 * (1.0 - 0.09)), r_eff = 2.5e-5, delta = 3e-5;
+  const double m = 2000.0 * std::numbers::pi * 1e-12 / 6.0, m_eff = 0.5 * m;
+  const double u = 8.0 / 15.0 * y_eff * std::sqrt(r_eff) * std::pow(delta, 2.5);
+  EXPECT_NEAR(r.launch_speed, std::sqrt(2.0 * u / m_eff), 1e-9 * r.launch_speed);
+  EXPECT_TRUE(r.heavy(s.time_step.max_impact_speed));
+  EXPECT_NE(r.describe(s).find("overlap by 30 %"), std::string::npos) << r.describe(s);
+
+  std::string relaxed_text = text;
+  relaxed_text.replace(relaxed_text.find("[run]"), 5, "relax=true\n[run]");
+  const auto relaxed = cs::build_system(cs::parse_scene(relaxed_text, (dir / "s.toml").string()));
+  EXPECT_LT(cs::largest_overlap(relaxed).fraction, cs::kRelaxTolerance);
+  const auto& p = relaxed.particles();
+  for (std::size_t i = 0; i < p.n_owned; ++i)  // the file's velocities are kept
+    EXPECT_EQ(p.v[i].x, p.id[i] == 0 ? 0.01 : -0.01);
   std::filesystem::remove_all(dir);
 }
 

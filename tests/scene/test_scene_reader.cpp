@@ -117,7 +117,9 @@ TEST(SceneReader, OverridesApplyAndAreRecorded) {
   EXPECT_DOUBLE_EQ(s.material.e_p, 0.7);
   EXPECT_FALSE(s.effects.friction);
   EXPECT_NE(s.hash, base.hash);
-  EXPECT_NE(s.text.find("# --set material.e_p=0.7"), std::string::npos);
+  EXPECT_EQ(s.overrides, (std::vector<std::string>{"material.e_p=0.7", "effects.friction=false"}));
+  EXPECT_EQ(s.original_text, kMinimal);
+  EXPECT_NE(s.text.find("e_p = 0.7\n"), std::string::npos) << s.text;  // the effective scene has them applied
   EXPECT_NE(error_of(kMinimal, {"material.e_pp=0.7"}).find("did you mean 'e_p'"), std::string::npos);
   EXPECT_NE(error_of(kMinimal, {"material.e_p=0.7.1"}).find("not valid TOML"), std::string::npos);
   EXPECT_NE(error_of(kMinimal, {"noequals"}).find("table.key=value"), std::string::npos);
@@ -143,6 +145,55 @@ TEST(SceneReader, ShippedScenesAreValid) {
     ++n;
   }
   EXPECT_GE(n, 20u);
+}
+
+// The effective scene (Scene::text) is a scene that parses to the same simulation, and
+// writing it again gives the same text: its hash is the scene's identity.
+void expect_effective_scene_round_trips(const cs::Scene& s) {
+  const auto again = cs::parse_scene(s.text, "/elsewhere/scene.toml");
+  EXPECT_TRUE(cs::same_physics(s, again)) << s.file;
+  EXPECT_EQ(again.run, s.run) << s.file;
+  EXPECT_EQ(again.name, s.name) << s.file;
+  EXPECT_EQ(again.text, s.text) << s.file;
+  EXPECT_EQ(again.hash, s.hash) << s.file;
+}
+
+TEST(SceneReader, EffectiveSceneRunsTheSameScene) {
+  expect_effective_scene_round_trips(cs::parse_scene(kMinimal, "scene.toml"));
+  expect_effective_scene_round_trips(cs::parse_scene(
+      kMinimal, "dir/my_scene.toml",
+      {"material.e_p=0.7", "run.duration=0.1", "seed=12", "gravity.direction=[1, 0, -1]", "name=\"a \\\"q\\\"\""}));
+  std::size_t n = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(CGCM_SOURCE_DIR "/reproduce/scenes")) {
+    if (entry.path().extension() != ".toml") continue;
+    expect_effective_scene_round_trips(cs::read_scene(entry.path(), {"run.duration=0.5", "material.e_p=0.8"}));
+    ++n;
+  }
+  EXPECT_GE(n, 20u);
+  // the name the reader took from the file name is written out
+  const auto unnamed = cs::parse_scene(kMinimal.substr(kMinimal.find('\n') + 1), "dir/from_file.toml");
+  EXPECT_EQ(cs::parse_scene(unnamed.text, "other.toml").name, "from_file");
+}
+
+TEST(SceneReader, SnapshotIntervalZeroIsAnError) {
+  const std::string e = error_of(kMinimal + "snapshot_interval = 0\n");
+  EXPECT_NE(e.find("scene.toml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("snapshot_interval"), std::string::npos) << e;
+  EXPECT_EQ(error_of(kMinimal + "snapshot_interval = 0.5\n"), "");
+}
+
+TEST(SceneReader, RelaxIsForParticleFiles) {
+  const std::string e = error_of(with(kMinimal, "phi = 0.2\n", "relax = true\n"));
+  EXPECT_NE(e.find("[initial] relax"), std::string::npos) << e;
+  EXPECT_NE(e.find("kind = \"file\""), std::string::npos) << e;
+}
+
+// A scene this version's gas coupling cannot run is refused by the reader, so `cgcm info`
+// refuses it as `cgcm run` does.
+TEST(SceneReader, PressureGradientForceOffIsRefusedWithGas) {
+  const std::string e =
+      error_of(kMinimal + "\n[effects]\ngas = true\npressure_gradient_force = false\n[gas]\ncell_size = 2\n");
+  EXPECT_NE(e.find("pressure_gradient_force = false is not supported"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -1,0 +1,17 @@
+#pragma once
+// The error of a state that cannot be continued: a non-finite position, velocity, angular
+// velocity or force, or an exploding one (a particle that crosses more than its radius in
+// one step, or a gas CFL number past the stable limit). `cgcm run` reports it as status
+// "diverged"; every other exception of a run (a write error, a bad path, no memory) is
+// "failed". The message names the particle (or cell), the step and the quantity.
+
+#include <stdexcept>
+
+namespace cgcm::dem {
+
+class DivergedError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace cgcm::dem
