@@ -76,10 +76,18 @@ std::string shape_text(const std::vector<long long>& d) {
   return s + (d.size() == 1 ? ",)" : ")");
 }
 
+// H5Aexists / H5Lexists fail (< 0) when the metadata that would hold the name does not
+// verify, e.g. a checksum mismatch in dense attribute storage: that is a corrupt file,
+// not a missing attribute (nor a foreign file, which is what a missing "format" means).
+bool attr_exists(const Node& node, const std::string& n) {
+  const htri_t e = H5Aexists(node.id(), n.c_str());
+  if (e < 0) fail(node.file, node.path + " attribute '" + n + "'", "cannot look up attribute (corrupt file?)");
+  return e > 0;
+}
+
 Handle open_attr(const Node& node, std::string_view name) {
   const std::string n(name);
-  if (H5Aexists(node.id(), n.c_str()) <= 0)
-    throw IoError(node.file, node.path + " attribute '" + n + "'", "missing attribute");
+  if (!attr_exists(node, n)) throw IoError(node.file, node.path + " attribute '" + n + "'", "missing attribute");
   Handle a(H5Aopen(node.id(), n.c_str(), H5P_DEFAULT), H5Aclose);
   if (!a.valid()) fail(node.file, node.path + " attribute '" + n + "'", "cannot open attribute");
   return a;
@@ -131,9 +139,21 @@ Node create_file(const fs::path& file) {
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   // strong close: closing the file closes every object still open in it
   if (!fapl.valid() || H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0) fail(file, "", "cannot set up file access");
-  // HDF5 1.8 object format: checksummed metadata (corruption is detected, not parsed),
-  // readable by every HDF5 >= 1.8 (h5py, ParaView, MATLAB, ...)
+  // HDF5 1.10 object format (superblock v3, v2 object headers, v2 B-trees, fractal heaps,
+  // chunk indexes): every piece of metadata carries a Jenkins lookup3 checksum, so a
+  // damaged attribute, dataspace, datatype or chunk address is an error, never parsed.
+  // The library's default (earliest) format has no metadata checksums at all. Readable
+  // by HDF5 >= 1.10 (Debian 12 ships 1.10.8).
   if (H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110) < 0) fail(file, "", "cannot set up file access");
+  // Built in memory (the core driver) and written to disk by the flush in close_file. With
+  // HDF5 1.10's default sec2 driver, a write that fails (a full disk, a file-size limit)
+  // leaves a file that cannot be closed and crashes the process at exit (H5F__close_cb);
+  // the core driver reports the same failure as one error and exits cleanly. Costs one copy
+  // of the file in memory while it is written. (An image taken with H5Fget_file_image and
+  // written by hand would do too, but 1.10.8 gives the 1.10-format image a wrong superblock
+  // checksum.)
+  if (H5Pset_fapl_core(fapl.get(), std::size_t{1} << 20, /*backing_store=*/1) < 0)
+    fail(file, "", "cannot set up file access");
   const hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
   if (f < 0) fail(file, "", "cannot create HDF5 file");
   return make_node(f, H5Fclose, file, "/");
@@ -166,7 +186,9 @@ Node create_group(const Node& parent, std::string_view name) {
 
 bool has_link(const Node& parent, std::string_view name) {
   const std::string n(name);
-  return H5Lexists(parent.id(), n.c_str(), H5P_DEFAULT) > 0;
+  const htri_t e = H5Lexists(parent.id(), n.c_str(), H5P_DEFAULT);
+  if (e < 0) fail(parent.file, parent.child(name), "cannot look up link (corrupt file?)");
+  return e > 0;
 }
 
 Node open_group(const Node& parent, std::string_view name) {
@@ -327,10 +349,7 @@ void write_attr(const Node& node, std::string_view name, std::string_view value)
   if (H5Awrite(a.get(), type.get(), buf.data()) < 0) fail(node.file, obj, "cannot write attribute");
 }
 
-bool has_attr(const Node& node, std::string_view name) {
-  const std::string n(name);
-  return H5Aexists(node.id(), n.c_str()) > 0;
-}
+bool has_attr(const Node& node, std::string_view name) { return attr_exists(node, std::string(name)); }
 
 double read_attr_double(const Node& node, std::string_view name) { return read_scalar_attr<double>(node, name); }
 std::uint64_t read_attr_u64(const Node& node, std::string_view name) {

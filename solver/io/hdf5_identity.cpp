@@ -13,6 +13,10 @@ void write_identity(const h5::Node& root, std::string_view format, std::uint64_t
   h5::write_attr(root, "run_id", run.run_id);
   h5::write_attr(root, "scene_text", run.scene_text);
   h5::write_attr(root, "scene_hash", run.scene_hash);
+  // HDF5 stores an attribute value over 4 KiB (a long scene text) as a "huge" fractal-heap
+  // object, which, unlike the rest of the 1.10-format metadata, has no checksum: this one
+  // makes a damaged scene text an error instead of a silently different scene.
+  h5::write_attr(root, scene_text_checksum, hash_text(run.scene_text));
 }
 
 FileIdentity read_identity(const h5::Node& root, std::string_view expected_format, std::uint64_t max_format_version) {
@@ -31,6 +35,13 @@ FileIdentity read_identity(const h5::Node& root, std::string_view expected_forma
   id.run.run_id = h5::read_attr_string(root, "run_id");
   id.run.scene_text = h5::read_attr_string(root, "scene_text");
   id.run.scene_hash = h5::read_attr_string(root, "scene_hash");
+  // optional: files written before it existed have none
+  if (h5::has_attr(root, scene_text_checksum)) {
+    const std::string stored = h5::read_attr_string(root, scene_text_checksum);
+    if (stored != hash_text(id.run.scene_text))
+      throw IoError(root.file, "/ attribute 'scene_text'",
+                    "does not match its checksum '" + std::string(scene_text_checksum) + "' (corrupt file)");
+  }
   return id;
 }
 

@@ -20,8 +20,11 @@ struct FileIdentity {
   RunInfo run;
 };
 
+// FNV-1a 64 of scene_text (hash_text), checked by read_identity when present.
+inline constexpr const char* scene_text_checksum = "scene_text_fnv1a64";
+
 // Root attributes format, format_version, cgcm_version (this build), run_id, scene_text,
-// scene_hash.
+// scene_hash, scene_text_fnv1a64.
 void write_identity(const h5::Node& root, std::string_view format, std::uint64_t format_version, const RunInfo& run);
 // Reads them back; a file without them, of another format or of a newer format version
 // throws IoError ("not a cgcm snapshot file ...").

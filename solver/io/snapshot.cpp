@@ -243,7 +243,8 @@ Snapshot read_snapshot(const fs::path& file) {
         f.components = 1;
       }
       h5::Node dn{h5::Handle(H5Dopen2(g.id(), name.c_str(), H5P_DEFAULT), H5Dclose), file, g.child(name)};
-      if (dn.handle.valid() && h5::has_attr(dn, "units")) f.units = h5::read_attr_string(dn, "units");
+      if (!dn.handle.valid()) throw IoError(file, dn.path, "cannot open dataset (corrupt file?): " + h5::last_error());
+      if (h5::has_attr(dn, "units")) f.units = h5::read_attr_string(dn, "units");
       gas.fields.push_back(std::move(f));
     }
     s.gas = std::move(gas);
