@@ -77,12 +77,12 @@ struct Node {
   }
 };
 
-// Create (truncate) a file for writing.
+// A file to write (created or truncated), built in memory; close_file writes it to disk.
 [[nodiscard]] Node create_file(const std::filesystem::path& file);
 // Open an existing file read-only: a missing file, a file that is not HDF5, or a
 // truncated/corrupt one give distinct IoErrors.
 [[nodiscard]] Node open_file(const std::filesystem::path& file);
-// Flush and close, reporting errors (a destructor cannot).
+// Flush and close, reporting errors (a destructor cannot); for a created file, this writes it.
 void close_file(Node& file);
 
 [[nodiscard]] Node create_group(const Node& parent, std::string_view name);
