@@ -303,10 +303,10 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
         vtk->write_fields(gas->grid, views, sys.time(), sys.steps());
       }
     }
+    ++snapshots;
     // A checkpoint with every snapshot (atomic, not fsync'ed): a run killed outright (no
     // Ctrl-C, e.g. a cluster's wall-time limit) resumes from its last snapshot with --resume.
     checkpoint(snapshot_options);
-    ++snapshots;
   };
 
   InterruptGuard guard;

@@ -13,3 +13,9 @@ add_test(NAME cli.run_ctrl_c_writes_checkpoint
 set_tests_properties(cli.run_ctrl_c_writes_checkpoint PROPERTIES LABELS unit)
 add_dependencies(test_run cgcm)
 target_compile_definitions(test_run PRIVATE CGCM_EXE="$<TARGET_FILE:cgcm>")
+# Every way a run ends, with its exit status and summary (finished, bad input, failed writes
+# that keep earlier snapshots and the last checkpoint, diverged, interrupted).
+add_test(NAME cli.run_exit_statuses
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_test.sh $<TARGET_FILE:cgcm> $<TARGET_FILE:cgcm-analyze>
+                 ${_scene} ${CMAKE_CURRENT_BINARY_DIR}/exit_statuses)
+set_tests_properties(cli.run_exit_statuses PROPERTIES LABELS unit TIMEOUT 300)

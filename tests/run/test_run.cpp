@@ -6,6 +6,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "solver/app/run_driver.hpp"
 #include "solver/io/checkpoint.hpp"
@@ -164,6 +167,35 @@ TEST(Run, ResumeIsBitExact) {
   EXPECT_NEAR(third["time_s"].get<double>(), 3e-4, s.run.duration * 1e-2);
   fs::remove_all(straight_dir);
   fs::remove_all(split_dir);
+}
+
+// DIR/scene.toml is the scene that ran: overrides applied, a valid scene that runs the same
+// simulation bit for bit (and has the same hash); the file as given sits beside it.
+TEST(Run, EffectiveSceneFileRepeatsTheRun) {
+  const auto a_dir = fresh_dir("effective_a"), b_dir = fresh_dir("effective_b");
+  const std::vector<std::string> overrides = {"material.e_p=0.7", "run.duration=1.5e-4", "domain.size=[7, 8, 9]"};
+  const auto s = cgcm::scene::parse_scene(kScene, "tiny.toml", overrides);
+  const auto a = cgcm::app::run_scene(s, {a_dir, false, false});
+  ASSERT_EQ(a["status"], "finished");
+  EXPECT_EQ(a["scene"]["overrides"].get<std::vector<std::string>>(), overrides);
+  std::ifstream original(a_dir / "scene.original.toml");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(original), {}), kScene);
+  const auto again = cgcm::scene::read_scene(a_dir / "scene.toml");
+  EXPECT_EQ(again.hash, s.hash);
+  EXPECT_DOUBLE_EQ(again.material.e_p, 0.7);
+  const auto b = cgcm::app::run_scene(again, {b_dir, false, false});
+  EXPECT_EQ(b["steps"], a["steps"]);
+  EXPECT_EQ(b["scene"]["hash"], a["scene"]["hash"]);
+  const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(a_dir));
+  const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(b_dir));
+  ASSERT_EQ(ca.particles.n_owned, cb.particles.n_owned);
+  EXPECT_EQ(
+      0, std::memcmp(ca.particles.x.data(), cb.particles.x.data(), ca.particles.x.size() * sizeof(ca.particles.x[0])));
+  EXPECT_EQ(
+      0, std::memcmp(ca.particles.v.data(), cb.particles.v.data(), ca.particles.v.size() * sizeof(ca.particles.v[0])));
+  EXPECT_EQ(ca.run.scene_text, cb.run.scene_text);
+  fs::remove_all(a_dir);
+  fs::remove_all(b_dir);
 }
 
 // A run killed outright (SIGKILL: no checkpoint at the end, no summary) resumes from the
