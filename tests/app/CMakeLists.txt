@@ -17,3 +17,7 @@ set_tests_properties(cli.info_scene PROPERTIES LABELS unit PASS_REGULAR_EXPRESSI
 add_test(NAME cli.info_scene_bad_override_fails
          COMMAND $<TARGET_FILE:cgcm> info ${PROJECT_SOURCE_DIR}/reproduce/scenes/dem/granular_gas_phi0.3.toml --set material.e_pp=0.5)
 set_tests_properties(cli.info_scene_bad_override_fails PROPERTIES LABELS unit WILL_FAIL TRUE)
+# `cgcm info` refuses what `cgcm run` refuses, with the same message, and reads particle files.
+add_test(NAME cli.info_validates_as_run_does
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/info_validation_test.sh $<TARGET_FILE:cgcm> ${CMAKE_CURRENT_BINARY_DIR}/info_validation)
+set_tests_properties(cli.info_validates_as_run_does PROPERTIES LABELS unit)
