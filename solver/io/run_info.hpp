@@ -10,7 +10,7 @@ namespace cgcm::io {
 
 struct RunInfo {
   std::string run_id;      // unique per run (make_run_id()); kept across --resume
-  std::string scene_text;  // the scene file as given (with overrides applied), verbatim
+  std::string scene_text;  // the scene as run (cgcm run: the effective scene, overrides applied)
   std::string scene_hash;  // caller's hash of scene_text (hash_text() if it has none)
 };
 

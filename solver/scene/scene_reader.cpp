@@ -10,6 +10,7 @@
 
 #include "solver/dem/material.hpp"
 #include "solver/dem/time_step.hpp"
+#include "solver/physics/modified_cohesion.hpp"
 #include "solver/scene/scene_error.hpp"
 #include "solver/scene/scene_writer.hpp"
 #include "solver/scene/table_reader.hpp"
@@ -142,6 +143,11 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
   } else {
     s.gas.cell_size = 3.0 * d;
   }
+  // Table 1's v_t, Fr_p and St_p (cgcm info, also for gas-free scenes) need settling particles.
+  if (!(s.material.rho_p > s.gas.rho_g))
+    throw SceneError(mat->where("rho_p") + fmt::format(" = {:g} kg/m^3 is not above the gas density rho_g = {:g} "
+                                                       "kg/m^3: the particles must be denser than the gas",
+                                                       s.material.rho_p, s.gas.rho_g));
   const double tau = stokes_time(s);
 
   auto dom = top.table("domain");
@@ -152,6 +158,8 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
     throw SceneError(dom->where("size") + " is required: the box lengths, e.g. size = [40, 40, 160]");
   for (double& x : size) x *= in_d ? d : 1.0;
   for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(size[static_cast<std::size_t>(i)]))  // size in d times a huge d
+      throw SceneError(dom->where("size") + fmt::format(": the box length along {} overflows in metres", "xyz"[i]));
     if (size[static_cast<std::size_t>(i)] < 4.0 * d)
       throw SceneError(dom->where("size") + fmt::format(": every box length must be at least 4 d (got {:g} d along {})",
                                                         size[static_cast<std::size_t>(i)] / d, "xyz"[i]));
@@ -168,6 +176,7 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
     auto dir = gr->triple("direction", {0, 0, -1}, {});
     const double n = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
     if (!(n > 0.0)) throw SceneError(gr->where("direction") + " must be a non-zero vector");
+    if (!std::isfinite(n)) throw SceneError(gr->where("direction") + ": its length overflows; give a unit vector");
     for (std::size_t i = 0; i < 3; ++i) s.gravity[i] = g * dir[i] / n;
     gr->finish();
   }
@@ -188,6 +197,15 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
                        "is -V_p grad p_g + f_d)");
     if (s.effects.gas && !top.has("gas"))
       throw SceneError(ef->where("gas") + " = true needs a [gas] table (rho_g, mu_g, cell_size, drag)");
+    if (s.effects.cohesion == Cohesion::modified) {  // the soft-contact parameters the run will need
+      try {
+        (void)physics::solve_modified_cohesion(
+            {s.material.Y_real, s.material.Y_soft, s.material.s_min_real, 0.5 * d, 0.5 * d});
+      } catch (const std::exception& e) {
+        throw SceneError(ef->where("cohesion") + " = \"modified\" has no soft-contact parameters for this [material] (" +
+                         e.what() + ")");
+      }
+    }
     ef->finish();
   }
 
@@ -256,6 +274,12 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
   s.run.duration = run->required_number("duration", Range::positive()) * unit;
   // left out: one snapshot at the end; given, it must be > 0 (0 would mean a snapshot every step)
   s.run.snapshot_interval = run->number("snapshot_interval", 0.0, Range::positive()) * unit;
+  // in tau_st the product can leave the doubles (huge or vanishing tau_p^St)
+  for (const char* key : {"duration", "snapshot_interval"}) {
+    const double t = key[0] == 'd' ? s.run.duration : s.run.snapshot_interval;
+    if (run->has(key) && !(std::isfinite(t) && t > 0.0))
+      throw SceneError(run->where(key) + fmt::format(" is {:g} s in seconds: not a usable time", t));
+  }
   s.run.vtk = run->boolean("vtk", true);
   s.run.hdf5 = run->boolean("hdf5", true);
   run->finish();
@@ -269,13 +293,19 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
                                      "that is a multiple of the cell size)",
                                      cell_size_where, s.gas.cell_size / d, s.domain.size[k] / d, "xyz"[k]));
     }
+    // the limits of gas::Grid (int per axis, 32-bit cell index)
+    double cells = 1.0;
+    for (std::size_t k = 0; k < 3; ++k) cells *= std::round(s.domain.size[k] / s.gas.cell_size);
+    if (cells > 4294967295.0)
+      throw SceneError(fmt::format("{}: the gas grid would have {:.3g} cells, more than the 2^32 - 1 it can index",
+                                   cell_size_where, cells));
   }
   record_effective_scene(root, s);
   return s;
 }
 
 Scene parse_recorded_scene(const std::string& recorded_text, const std::string& file_name) {
-  // parse_scene appends "\n# --set <override>" per override; peel them off the end.
+  // outputs of older versions: the file followed by "\n# --set <override>" per override
   std::string text = recorded_text;
   std::vector<std::string> overrides;
   const std::string marker = "\n# --set ";
