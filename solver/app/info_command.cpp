@@ -8,6 +8,7 @@
 
 #include "solver/app/scene_info.hpp"
 #include "solver/physics/characteristic_scales.hpp"
+#include "solver/scene/scene_error.hpp"
 #include "solver/scene/scene_reader.hpp"
 
 namespace cgcm::app {
@@ -112,7 +113,20 @@ void register_info_command(CLI::App& app) {
       return;
     }
     const auto s = scene::read_scene(*scene_file, *overrides);
-    std::cout << (*json ? scene_info_json(s).dump(2) + "\n" : scene_info_text(s));
+    // The report solves for Table 1's v_t and (kind = "file") builds the DEM system; a scene
+    // valid key by key can still have no solution there, and the message must say which file.
+    std::string report;
+    try {
+      report = *json ? scene_info_json(s).dump(2) + "\n" : scene_info_text(s);
+    } catch (const scene::SceneError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw scene::SceneError(fmt::format("{}: {}{}", s.file.string(), e.what(),
+                                          s.initial.kind == scene::InitialKind::file
+                                              ? " (particle file " + s.initial.file.string() + ")"
+                                              : std::string()));
+    }
+    std::cout << report;
   });
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -145,6 +146,7 @@ dem::Particles read_particle_file(const Scene& s) {
   if (!in) throw SceneError(s.initial.file.string() + ": cannot open the particle list");
   std::string line;
   std::size_t lineno = 0;
+  std::vector<std::size_t> line_of;  // per particle, for the coincidence check
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty() || line[0] == '#' || (lineno == 1 && std::isalpha(static_cast<unsigned char>(line[0])))) continue;
@@ -173,8 +175,19 @@ dem::Particles read_particle_file(const Scene& s) {
             s.domain.size[2]));
     const Vec3 vel = v.size() == 7 ? Vec3{v[4], v[5], v[6]} : Vec3{};
     p.add({v[0], v[1], v[2]}, vel, v[3], s.material.rho_p, 0, static_cast<std::uint32_t>(p.n_owned));
+    line_of.push_back(lineno);
   }
   if (p.n_owned == 0) throw SceneError(s.initial.file.string() + ": the particle list is empty");
+  // Two particles at one centre have no contact normal (their first force would be NaN).
+  std::vector<std::size_t> order(p.n_owned);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto key = [&](std::size_t i) { return std::array<double, 3>{p.x[i][0], p.x[i][1], p.x[i][2]}; };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (key(order[k]) == key(order[k - 1]))
+      throw SceneError(fmt::format("{}:{}: the particle has the same centre as the one on line {}",
+                                   s.initial.file.string(), std::max(line_of[order[k]], line_of[order[k - 1]]),
+                                   std::min(line_of[order[k]], line_of[order[k - 1]])));
   return p;
 }
 

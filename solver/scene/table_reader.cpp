@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "solver/scene/did_you_mean.hpp"
 #include "solver/scene/scene_error.hpp"
@@ -34,6 +36,47 @@ std::string type_name(const toml::value& v) {
     default:
       return "a date/time";
   }
+}
+
+// The literal of a value as written in the scene ("" when toml11 has no source for it).
+std::string literal_of(const toml::value& v) {
+  const auto loc = v.location();
+  const std::string& line = loc.line_str();
+  if (loc.column() < 1 || loc.column() - 1 + loc.region() > line.size()) return {};
+  std::string lit = line.substr(loc.column() - 1, loc.region());
+  lit.erase(std::remove(lit.begin(), lit.end(), '_'), lit.end());
+  return lit;
+}
+
+// toml11 3.7 reads an integer beyond 64 bits as INT64_MAX/MIN (decimal, hex, octal) or
+// wrapped (binary), and a float beyond DBL_MAX as DBL_MAX, without an error; re-reading the
+// literal tells such a value from one that is really there.
+bool integer_literal_fits(const toml::value& v) {
+  std::string lit = literal_of(v);
+  if (lit.empty()) return true;
+  std::string sign;
+  if (lit[0] == '+' || lit[0] == '-') {
+    if (lit[0] == '-') sign = "-";
+    lit.erase(0, 1);
+  }
+  int base = 10;
+  if (lit.size() > 2 && lit[0] == '0' && (lit[1] == 'x' || lit[1] == 'o' || lit[1] == 'b')) {
+    base = lit[1] == 'x' ? 16 : lit[1] == 'o' ? 8 : 2;
+    lit.erase(0, 2);
+  }
+  const std::string digits = sign + lit;
+  long long x = 0;
+  const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), x, base);
+  return r.ec != std::errc::result_out_of_range;
+}
+
+bool float_literal_fits(const toml::value& v, double x) {
+  if (std::abs(x) != std::numeric_limits<double>::max()) return true;
+  const std::string lit = literal_of(v);
+  const char* first = lit.data() + (!lit.empty() && lit[0] == '+' ? 1 : 0);
+  double y = 0.0;
+  const auto r = std::from_chars(first, lit.data() + lit.size(), y);
+  return lit.empty() || r.ec != std::errc::result_out_of_range;
 }
 
 }  // namespace
@@ -70,16 +113,20 @@ double TableReader::number(std::string_view key, double fallback, Range range) {
   known_.emplace_back(key);
   if (!has(key)) return fallback;
   const toml::value& v = get(key);
-  double x = 0.0;
-  if (v.is_floating())
-    x = v.as_floating();
-  else if (v.is_integer())
-    x = static_cast<double>(v.as_integer());
-  else
-    fail(key, "must be a number, not " + type_name(v));
+  const double x = numeric(key, v, "must be a number, not " + type_name(v));
   if (!std::isfinite(x)) fail(key, "must be finite");
   if (!range.contains(x)) fail(key, fmt::format("= {:g} is outside the allowed range {}", x, range.describe()));
   return x;
+}
+
+double TableReader::numeric(std::string_view key, const toml::value& v, const std::string& not_a_number) const {
+  if (v.is_floating()) {
+    if (!float_literal_fits(v, v.as_floating())) fail(key, "= " + literal_of(v) + " is beyond the largest double");
+    return v.as_floating();
+  }
+  if (!v.is_integer()) fail(key, not_a_number);
+  if (!integer_literal_fits(v)) fail(key, "= " + literal_of(v) + " does not fit a 64-bit integer");
+  return static_cast<double>(v.as_integer());
 }
 
 double TableReader::required_number(std::string_view key, Range range) {
@@ -92,6 +139,7 @@ long long TableReader::integer(std::string_view key, long long fallback, long lo
   if (!has(key)) return fallback;
   const toml::value& v = get(key);
   if (!v.is_integer()) fail(key, "must be an integer, not " + type_name(v));
+  if (!integer_literal_fits(v)) fail(key, "= " + literal_of(v) + " does not fit a 64-bit integer");
   const long long x = v.as_integer();
   if (x < lo || x > hi) fail(key, fmt::format("= {} is outside the allowed range [{}, {}]", x, lo, hi));
   return x;
@@ -135,13 +183,7 @@ std::array<double, 3> TableReader::triple(std::string_view key, std::array<doubl
   if (!v.is_array() || v.as_array().size() != 3) fail(key, "must be an array of 3 numbers, e.g. [40, 40, 160]");
   std::array<double, 3> out{};
   for (std::size_t i = 0; i < 3; ++i) {
-    const toml::value& e = v.as_array()[i];
-    if (e.is_floating())
-      out[i] = e.as_floating();
-    else if (e.is_integer())
-      out[i] = static_cast<double>(e.as_integer());
-    else
-      fail(key, "must be an array of 3 numbers");
+    out[i] = numeric(key, v.as_array()[i], "must be an array of 3 numbers");
     if (!std::isfinite(out[i]) || !range.contains(out[i]))
       fail(key, fmt::format("component {} = {:g} is outside the allowed range {}", i, out[i], range.describe()));
   }

@@ -55,6 +55,9 @@ class TableReader {
  private:
   [[nodiscard]] const toml::value& get(std::string_view key) const;
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+  // A number (float or integer) as double; fails with `not_a_number` for any other type
+  // and for a literal beyond the range toml11 reads without noticing.
+  [[nodiscard]] double numeric(std::string_view key, const toml::value& v, const std::string& not_a_number) const;
 
   const toml::value* value_;
   std::string path_;

@@ -155,6 +155,8 @@ TEST(InitialParticles, ParticleListErrorsNameFileAndLine) {
       {"1e-4,1e-4,1.3e-3,5e-5", "z = 0.0013 m is outside the box [0, 0.0012)"},
       {"-1e-6,1e-4,1e-4,5e-5", "x = -1e-06 m is outside the box"},
       {"1e-4,1.25e-3,1e-4,5e-5", "y = 0.00125 m is outside the box"},
+      // two particles at one centre: no contact normal, the first force was NaN (scene fuzzer)
+      {"1e-4,1e-4,1e-4,5e-5", "the same centre as the one on line 2"},
   };
   for (const auto& [row, message] : cases) {
     std::ofstream(dir / "list.csv") << "# x,y,z,r\n" << good << row << "\n";

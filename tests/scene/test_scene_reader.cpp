@@ -208,3 +208,60 @@ TEST(SceneReader, GasCellSizeMustDivideTheBox) {
   EXPECT_EQ(error_of(kMinimal + gas, {"domain.size=[9,12,15]"}), "");
   EXPECT_EQ(error_of(kMinimal + "\n[gas]\ncell_size = 3\n"), "");  // no gas effect: no grid, nothing to tile
 }
+
+// Found by the scene fuzzer (tests/scene/fuzz_scene_reader.py): toml11 reads an integer
+// beyond 64 bits as INT64_MAX (decimal, hex, octal) or wrapped (binary), and a float beyond
+// DBL_MAX as DBL_MAX, without an error; the reader must not use such a silently different value.
+TEST(SceneReader, LiteralsBeyondTheirTypeAreErrors) {
+  const std::string e = error_of(with(kMinimal, "name = \"t\"\n", "seed = 99999999999999999999\n"));
+  EXPECT_NE(e.find("scene.toml:2: [top level] seed = 99999999999999999999 does not fit a 64-bit integer"),
+            std::string::npos)
+      << e;
+  const std::string bin(70, '1');
+  EXPECT_NE(error_of(with(kMinimal, "name = \"t\"\n", "seed = 0b" + bin + "\n")).find("does not fit a 64-bit integer"),
+            std::string::npos);
+  const std::string y = error_of(with(kMinimal, "Y_soft = 1e6\n", "Y_real = 18446744073709551616\n"));
+  EXPECT_NE(y.find("scene.toml:9: [material] Y_real = 18446744073709551616 does not fit a 64-bit integer"),
+            std::string::npos)
+      << y;
+  const std::string f = error_of(with(kMinimal, "Y_soft = 1e6\n", "Y_real = 1e309\n"));
+  EXPECT_NE(f.find("[material] Y_real = 1e309 is beyond the largest double"), std::string::npos) << f;
+  const std::string t = error_of(kMinimal, {"domain.size=[10, 12, 1_000_000_000_000_000_000_000]"});
+  EXPECT_NE(t.find("[domain] size = 1000000000000000000000 does not fit a 64-bit integer"), std::string::npos) << t;
+  // the largest values that are really there still read
+  EXPECT_EQ(error_of(with(kMinimal, "name = \"t\"\n", "seed = 0x3fff_ffff_ffff_ffff\n")), "");
+  EXPECT_EQ(cs::parse_scene(kMinimal, "scene.toml", {"seed=4611686018427387904"}).seed, 4611686018427387904ull);
+}
+
+// Each value in range, but a product of them is not a usable double or a possible grid.
+TEST(SceneReader, DerivedQuantitiesMustBeUsable) {
+  // size in d times a huge d overflows to inf (it reached `cgcm info` as an infinite box)
+  const std::string box = error_of(kMinimal, {"material.d=1e308"});
+  EXPECT_NE(box.find("[domain] size: the box length along x overflows in metres"), std::string::npos) << box;
+  // duration in tau_st times a huge tau_p^St
+  const std::string dur = error_of(kMinimal, {"material.rho_p=1e308", "run.duration=1e10"});
+  EXPECT_NE(dur.find("[run] duration is inf s in seconds: not a usable time"), std::string::npos) << dur;
+  // a direction whose length overflows normalised gravity to zero without a word
+  const std::string dir = error_of(kMinimal + "\n[gravity]\ndirection = [1e300, 1e300, 0]\n");
+  EXPECT_NE(dir.find("[gravity] direction: its length overflows"), std::string::npos) << dir;
+  // 2e4^3 cells: the cell count overflowed long long in `cgcm info` (signed overflow)
+  const std::string grid = kMinimal + "\n[effects]\ngas = true\n[gas]\ncell_size = 1\n";
+  const std::string g = error_of(grid, {"domain.size=[20000, 20000, 20000]"});
+  EXPECT_NE(g.find("[gas] cell_size: the gas grid would have 8e+12 cells"), std::string::npos) << g;
+  EXPECT_EQ(error_of(grid, {"domain.size=[1000, 1000, 1000]"}), "");  // 1e9 cells: can be indexed
+}
+
+// Failures that surfaced in `cgcm info` as messages from the physics without the file name.
+TEST(SceneReader, PhysicsWithoutSolutionIsASceneError) {
+  const std::string light = error_of(with(kMinimal, "Y_soft = 1e6\n", "rho_p = 1\n"));
+  EXPECT_NE(light.find("scene.toml:9: [material] rho_p = 1 kg/m^3 is not above the gas density rho_g = 1.3"),
+            std::string::npos)
+      << light;
+  const std::string coh = "\n[effects]\ncohesion = \"modified\"\n";
+  const std::string e = error_of(with(kMinimal, "Y_soft = 1e6\n", "A_real = 1e-18\ns_min_real = 1e-4\n") + coh);
+  EXPECT_NE(e.find("[effects] cohesion = \"modified\" has no soft-contact parameters for this [material] "
+                   "(solve_modified_cohesion: s_min^R >= s_max"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(error_of(with(kMinimal, "Y_soft = 1e6\n", "A_real = 1e-18\n") + coh), "");
+}
