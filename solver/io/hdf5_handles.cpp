@@ -12,6 +12,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// HDF5 1.10.8 leaks internal free-list blocks when it rejects a damaged object header;
+// the library's own clean-up at exit then gives up after 100 rounds and prints "HDF5:
+// infinite loop closing library" and a line of package codes after cgcm's error message.
+// Every file is closed explicitly (close_file, RAII handles), so that clean-up has nothing
+// left to flush: skip it. Must run before the first HDF5 call, hence at static
+// initialisation; it does not initialise the library.
+[[maybe_unused]] const bool no_atexit_cleanup = H5dont_atexit() >= 0;
+
 template <class T>
 struct Traits;
 template <>

@@ -5,10 +5,11 @@ usage: damaged_files_cli.py CGCM CGCM_ANALYZE SCENE WORK_DIR
 
 A tiny run of SCENE, then
   (a) one of its snapshots truncated or with a byte flipped, analysed by cgcm-analyze: a
-      non-zero exit status (no signal) and a message naming the damaged snapshot, or, for
-      a flip that lands in unused bytes, tables identical to those of the clean run;
+      non-zero exit status (no signal) and one line of output naming the damaged snapshot
+      (no HDF5 diagnostics), or, for a flip that lands in unused bytes, tables identical
+      to those of the clean run;
   (b) its checkpoint.h5 truncated or with a byte flipped, given to cgcm run --resume:
-      exit status 2, a message naming the checkpoint, and every other file of the run
+      exit status 2, one line naming the checkpoint, and every other file of the run
       directory unchanged (names and contents). A flip in unused bytes would resume; none
       of the flips chosen here is in unused bytes, and the test says so if one were.
 Finally the clean checkpoint is put back and --resume succeeds: the directory was intact.
@@ -31,6 +32,16 @@ def check(ok, what):
 def run(cmd):
     p = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=600)
     return p.returncode, p.stdout + p.stderr
+
+
+def one_clear_line(out, path):
+    """The whole output is one line that names the file (no HDF5 diagnostics after it)."""
+    lines = out.strip().splitlines()
+    return len(lines) == 1 and path in lines[0]
+
+
+def last(out):
+    return out.strip().splitlines()[-1][:160] if out.strip() else ""
 
 
 def tree(d, skip=()):
@@ -64,6 +75,9 @@ def damages(data):
     # file of thousands of particles is nearly all chunked, Fletcher-32 checked data.
     out.append(("superblock version byte ^ 0x01", flip(8, 0x01), True))
     out.append(("superblock checksum byte ^ 0xff", flip(47, 0xFF), True))
+    # the root group's object header, just after its prefix: HDF5 1.10.8 rejects it and
+    # leaks, which made it print diagnostics at exit after cgcm's message
+    out.append(("root object header byte ^ 0xff", flip(data.find(b"OHDR") + 6, 0xFF), True))
     at = data.find(b"max_impact_speed")
     if at < 0:
         failures.append("scene text not found in " + str(n) + " bytes")
@@ -113,7 +127,7 @@ def main():
         if rc < 0:
             check(False, f"{what}: killed by signal {-rc}")
         elif rc != 0:
-            check(victim in out, f"{what}: exit {rc}, names the file: {out.strip().splitlines()[-1][:160]}")
+            check(one_clear_line(out, victim), f"{what}: exit {rc}, one line naming the file: {last(out)}")
         else:
             check(not must_fail and tree(an) == clean_tables,
                   f"{what}: exit 0{'' if must_fail else ', tables identical to the clean run (unused byte)'}")
@@ -135,8 +149,7 @@ def main():
         if rc < 0:
             check(False, f"{what}: killed by signal {-rc}")
             continue
-        check(rc == 2 and ck in out,
-              f"{what}: exit {rc}, names the file: {out.strip().splitlines()[-1][:160] if out.strip() else ''}")
+        check(rc == 2 and one_clear_line(out, ck), f"{what}: exit {rc}, one line naming the file: {last(out)}")
         after = tree(rundir, skip={"checkpoint.h5"})
         check(after == before, f"{what}: every other file of the run unchanged")
         if after != before:
