@@ -45,6 +45,15 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
+// Positions and velocities of two checkpoints equal bit for bit.
+void expect_same_particles(const cgcm::io::Checkpoint& ca, const cgcm::io::Checkpoint& cb) {
+  ASSERT_EQ(ca.particles.n_owned, cb.particles.n_owned);
+  EXPECT_EQ(
+      0, std::memcmp(ca.particles.x.data(), cb.particles.x.data(), ca.particles.x.size() * sizeof(ca.particles.x[0])));
+  EXPECT_EQ(
+      0, std::memcmp(ca.particles.v.data(), cb.particles.v.data(), ca.particles.v.size() * sizeof(ca.particles.v[0])));
+}
+
 TEST(Run, WritesSnapshotsCheckpointAndSummary) {
   const auto dir = fresh_dir("outputs");
   const auto s = cgcm::scene::parse_scene(kScene, "tiny.toml");
@@ -142,11 +151,7 @@ TEST(Run, ResumeIsBitExact) {
   EXPECT_EQ(second["steps"], a["steps"]);
   const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(straight_dir));
   const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(split_dir));
-  ASSERT_EQ(ca.particles.n_owned, cb.particles.n_owned);
-  EXPECT_EQ(
-      0, std::memcmp(ca.particles.x.data(), cb.particles.x.data(), ca.particles.x.size() * sizeof(ca.particles.x[0])));
-  EXPECT_EQ(
-      0, std::memcmp(ca.particles.v.data(), cb.particles.v.data(), ca.particles.v.size() * sizeof(ca.particles.v[0])));
+  expect_same_particles(ca, cb);
   EXPECT_EQ(ca.history_values.size(), cb.history_values.size());
   EXPECT_EQ(0, std::memcmp(ca.history_values.data(), cb.history_values.data(),
                            ca.history_values.size() * sizeof(ca.history_values[0])));
@@ -188,11 +193,7 @@ TEST(Run, EffectiveSceneFileRepeatsTheRun) {
   EXPECT_EQ(b["scene"]["hash"], a["scene"]["hash"]);
   const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(a_dir));
   const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(b_dir));
-  ASSERT_EQ(ca.particles.n_owned, cb.particles.n_owned);
-  EXPECT_EQ(
-      0, std::memcmp(ca.particles.x.data(), cb.particles.x.data(), ca.particles.x.size() * sizeof(ca.particles.x[0])));
-  EXPECT_EQ(
-      0, std::memcmp(ca.particles.v.data(), cb.particles.v.data(), ca.particles.v.size() * sizeof(ca.particles.v[0])));
+  expect_same_particles(ca, cb);
   EXPECT_EQ(ca.run.scene_text, cb.run.scene_text);
   fs::remove_all(a_dir);
   fs::remove_all(b_dir);
@@ -232,11 +233,7 @@ TEST(Run, KilledRunResumesFromItsLastSnapshot) {
   EXPECT_GT(b["resumed_at"]["step"].get<std::uint64_t>(), 0u);
   const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(straight_dir));
   const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(killed_dir));
-  ASSERT_EQ(ca.particles.n_owned, cb.particles.n_owned);
-  EXPECT_EQ(
-      0, std::memcmp(ca.particles.x.data(), cb.particles.x.data(), ca.particles.x.size() * sizeof(ca.particles.x[0])));
-  EXPECT_EQ(
-      0, std::memcmp(ca.particles.v.data(), cb.particles.v.data(), ca.particles.v.size() * sizeof(ca.particles.v[0])));
+  expect_same_particles(ca, cb);
   EXPECT_EQ(ca.time, cb.time);
   fs::remove_all(straight_dir);
   fs::remove_all(killed_dir);
