@@ -32,6 +32,7 @@ void apply_override(toml::value& root, const std::string& assignment) {
   std::istringstream in("value = " + assignment.substr(eq + 1));
   toml::value parsed;
   try {
+    refuse_literals_toml11_misreads(in.str(), "--set " + path);
     parsed = toml::parse(in, "--set " + path);
   } catch (const std::exception& e) {
     throw SceneError("--set " + assignment + ": the value is not valid TOML (strings need quotes: key=\"plain\")\n" +
@@ -110,6 +111,7 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
   toml::value root;
   try {
     std::istringstream in(text);
+    refuse_literals_toml11_misreads(text, file_name);
     root = toml::parse(in, file_name);
   } catch (const toml::syntax_error& e) {
     throw SceneError(std::string("scene is not valid TOML:\n") + e.what());

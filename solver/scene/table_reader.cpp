@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -80,6 +81,22 @@ bool float_literal_fits(const toml::value& v, double x) {
 }
 
 }  // namespace
+
+void refuse_literals_toml11_misreads(const std::string& text, const std::string& file_name) {
+  std::size_t line = 1;
+  for (std::size_t i = 0; i + 1 < text.size(); ++i) {
+    if (text[i] == '\n') ++line;
+    if (text[i] != '0' || text[i + 1] != 'b' || (i > 0 && (std::isalnum(static_cast<unsigned char>(text[i - 1])) ||
+                                                          text[i - 1] == '_' || text[i - 1] == '.')))
+      continue;
+    std::size_t digits = 0, j = i + 2;
+    for (; j < text.size() && (text[j] == '0' || text[j] == '1' || text[j] == '_'); ++j) digits += text[j] != '_';
+    if (digits > 62)
+      throw SceneError(fmt::format("{}:{}: the binary integer {} has {} digits; at most 62 can be read",
+                                   file_name, line, text.substr(i, std::min<std::size_t>(j - i, 24)) + "...", digits));
+    i = j - 1;
+  }
+}
 
 std::string Range::describe() const {
   auto num = [](double x) {

@@ -25,6 +25,10 @@ struct Range {
   static Range non_negative() { return {0.0, 1e308, false, false}; }
 };
 
+// Throws SceneError (file:line) for a binary integer literal of more than 62 digits: toml11
+// 3.7 reads those with a signed overflow (undefined behaviour), so they must not reach it.
+void refuse_literals_toml11_misreads(const std::string& text, const std::string& file_name);
+
 class TableReader {
  public:
   // `value` must be a table; `path` is its dotted name ("" for the top level).

@@ -217,9 +217,13 @@ TEST(SceneReader, LiteralsBeyondTheirTypeAreErrors) {
   EXPECT_NE(e.find("scene.toml:2: [top level] seed = 99999999999999999999 does not fit a 64-bit integer"),
             std::string::npos)
       << e;
-  const std::string bin(70, '1');
-  EXPECT_NE(error_of(with(kMinimal, "name = \"t\"\n", "seed = 0b" + bin + "\n")).find("does not fit a 64-bit integer"),
-            std::string::npos);
+  // a binary literal toml11 would read with a signed overflow (UBSan) is refused before it
+  const std::string b = error_of(with(kMinimal, "name = \"t\"\n", "seed = 0b" + std::string(70, '1') + "\n"));
+  EXPECT_NE(b.find("scene.toml:2: the binary integer 0b1111111111111111111111... has 70 digits; at most 62"),
+            std::string::npos)
+      << b;
+  EXPECT_NE(error_of(kMinimal, {"seed=0b" + std::string(63, '1')}).find("has 63 digits"), std::string::npos);
+  EXPECT_EQ(cs::parse_scene(kMinimal, "scene.toml", {"seed=0b" + std::string(62, '1')}).seed, (1ull << 62) - 1);
   const std::string y = error_of(with(kMinimal, "Y_soft = 1e6\n", "Y_real = 18446744073709551616\n"));
   EXPECT_NE(y.find("scene.toml:9: [material] Y_real = 18446744073709551616 does not fit a 64-bit integer"),
             std::string::npos)
