@@ -156,7 +156,8 @@ dem::Particles read_particle_file(const Scene& s) {
     while (std::getline(ss, cell, ',')) {
       char* end = nullptr;
       const double x = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || !std::isfinite(x))
+      while (*end == ' ' || *end == '\t' || *end == '\r') ++end;  // "1e-4 " and CRLF line ends
+      if (end == cell.c_str() || *end != '\0' || !std::isfinite(x))  // "1.5e-5x" is not 1.5e-5
         throw SceneError(fmt::format("{}:{}: '{}' is not a number (columns x,y,z,r[,vx,vy,vz] in SI units)",
                                      s.initial.file.string(), lineno, cell));
       v.push_back(x);

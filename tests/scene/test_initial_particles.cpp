@@ -149,6 +149,7 @@ TEST(InitialParticles, ParticleListErrorsNameFileAndLine) {
   const std::pair<std::string, std::string> cases[] = {
       {"1e-4,nan,1e-4,5e-5", "'nan' is not a number"},
       {"1e-4,1e-4,inf,5e-5", "'inf' is not a number"},
+      {"1e-4,1.5e-4x,1e-4,5e-5", "'1.5e-4x' is not a number"},
       {"1e-4,1e-4,1e-4", "expected 4 or 7 columns"},
       {"1e-4,1e-4,1e-4,5e-5,1", "expected 4 or 7 columns"},
       {"1e-4,1e-4,1e-4,-5e-5", "radius must be > 0"},
@@ -173,6 +174,13 @@ TEST(InitialParticles, ParticleListErrorsNameFileAndLine) {
       EXPECT_NE(what.find(message), std::string::npos) << what;
     }
   }
+  // spaces around numbers and CRLF line ends are fine
+  std::ofstream(dir / "list.csv") << "1e-4, 1e-4 ,1e-4,5e-5\r\n3e-4,3e-4,3e-4,5e-5\r\n";
+  EXPECT_EQ(cs::read_particle_file(cs::parse_scene("[domain]\nsize=[12,12,12]\n[material]\nd=1e-4\n[initial]\nkind="
+                                                   "\"file\"\nfile=\"list.csv\"\n[run]\nduration=1e-3\n",
+                                                   (dir / "s.toml").string()))
+                .n_owned,
+            2u);
   std::filesystem::remove_all(dir);
 }
 
