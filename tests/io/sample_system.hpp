@@ -3,10 +3,12 @@
 // lattice slightly closer than a diameter in a periodic box, so contacts (also across
 // the periodic faces, through ghosts) and tangential history exist from the first steps.
 #include <cstdint>
+#include <numeric>
 #include <random>
 #include <vector>
 
 #include "solver/dem/system.hpp"
+#include "solver/io/snapshot.hpp"
 
 namespace cgcm::io::testing {
 
@@ -53,6 +55,21 @@ inline dem::System sample_system(std::vector<dem::PairForce>& pairs, std::size_t
   dem::System s(sample_config(), sample_particles());
   for (std::size_t k = 0; k < steps; ++k) s.step_and_record(pairs);
   return s;
+}
+
+// Gas fields on a small anisotropic grid with a non-zero origin (a scalar and a vector field).
+inline GasFields sample_gas() {
+  GasFields g;
+  g.grid.n = {3, 2, 4};
+  g.grid.origin = {0.0, -1e-4, 2e-4};
+  g.grid.spacing = {1e-4, 2e-4, 3e-4};
+  const std::size_t nc = g.grid.n_cells();
+  CellField phi{"phi", "1", 1, std::vector<double>(nc)};
+  CellField ug{"u_g", "m/s", 3, std::vector<double>(3 * nc)};
+  std::iota(phi.values.begin(), phi.values.end(), 0.25);
+  for (std::size_t k = 0; k < ug.values.size(); ++k) ug.values[k] = -0.1 * static_cast<double>(k) + 1e-17;
+  g.fields = {phi, ug};
+  return g;
 }
 
 }  // namespace cgcm::io::testing

@@ -22,25 +22,11 @@ using testing::bitwise_equal;
 
 RunInfo run_a() { return {"run-A", "[domain]\nphi = 0.3\n", "abc123"}; }
 
-GasFields sample_gas() {
-  GasFields g;
-  g.grid.n = {3, 2, 4};
-  g.grid.origin = {0.0, -1e-4, 2e-4};
-  g.grid.spacing = {1e-4, 2e-4, 3e-4};
-  const std::size_t nc = g.grid.n_cells();
-  CellField phi{"phi", "1", 1, std::vector<double>(nc)};
-  CellField ug{"u_g", "m/s", 3, std::vector<double>(3 * nc)};
-  std::iota(phi.values.begin(), phi.values.end(), 0.25);
-  for (std::size_t k = 0; k < ug.values.size(); ++k) ug.values[k] = -0.1 * static_cast<double>(k) + 1e-17;
-  g.fields = {phi, ug};
-  return g;
-}
-
 Snapshot sample_snapshot(bool with_gas = true) {
   std::vector<dem::PairForce> pairs;
   const dem::System s = testing::sample_system(pairs);
   Snapshot snap = make_snapshot(s, pairs, run_a());
-  if (with_gas) snap.gas = sample_gas();
+  if (with_gas) snap.gas = testing::sample_gas();
   return snap;
 }
 
