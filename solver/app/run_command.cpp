@@ -21,6 +21,7 @@ void register_run_command(CLI::App& app) {
     std::vector<std::string> overrides;
     bool force = false, quiet = false, resume = false;
     std::uint64_t max_steps = UINT64_MAX;
+    std::string start_from;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("scene", a->scene, "scene file (TOML)")->required();
@@ -30,9 +31,12 @@ void register_run_command(CLI::App& app) {
   cmd->add_flag("--resume", a->resume, "continue the run in the output directory from its checkpoint (bit for bit)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_option("--max-steps", a->max_steps, "stop after this many steps (checkpoint written)");
+  cmd->add_option("--start-from", a->start_from,
+                  "begin from another run's state (RUN_DIR or checkpoint): its particles, histories and gas, with "
+                  "this scene's physics (e.g. cohesion on after a warm-up); the changes are recorded");
   cmd->callback([a] {
     const auto s = scene::read_scene(a->scene, a->overrides);
-    const auto summary = run_scene(s, {a->out, a->force, !a->quiet, a->max_steps, a->resume});
+    const auto summary = run_scene(s, {a->out, a->force, !a->quiet, a->max_steps, a->resume, a->start_from});
     const std::string status = summary["status"];
     std::cout << "cgcm run: " << status << ": " << summary["steps"].get<std::uint64_t>() << " steps, "
               << summary["snapshots"].get<std::size_t>() << " snapshots, " << summary["wall_s"].get<double>()

@@ -24,6 +24,7 @@
 #include "solver/io/vtk_series.hpp"
 #include "solver/scene/scene_reader.hpp"
 #include "solver/scene/scene_system.hpp"
+#include "solver/scene/scene_writer.hpp"
 #include "solver/scene/simulation.hpp"
 
 namespace cgcm::app {
@@ -143,7 +144,48 @@ struct Start {
   std::unique_ptr<scene::Simulation> simulation;
   io::RunInfo info;
   std::vector<std::string> warnings;
+  nlohmann::json started_from;  // --start-from: the run, state and physics changes
 };
+
+// --start-from: the particles (positions, velocities, spins), their tangential histories
+// and, when both runs couple the same gas grid, the gas state of another run's checkpoint,
+// stepped on with this scene's physics from t = 0. The particles themselves (box, sizes,
+// density) must be the same; every other difference is listed in the summary.
+Start start_from(const scene::Scene& scene, const std::filesystem::path& from, std::string hash) {
+  const std::filesystem::path file =
+      std::filesystem::is_directory(from) ? io::checkpoint_path(from) : std::filesystem::path(from);
+  if (!std::filesystem::exists(file)) throw std::runtime_error("--start-from: no checkpoint " + file.string());
+  const io::Checkpoint ck = io::read_checkpoint(file);
+  const scene::Scene other = scene::parse_recorded_scene(ck.run.scene_text, file.string());
+  const auto& a = other.material;
+  const auto& b = scene.material;
+  if (other.domain.size != scene.domain.size || a.d != b.d || a.d_min != b.d_min || a.d_max != b.d_max ||
+      a.rho_p != b.rho_p)
+    throw std::runtime_error(fmt::format(
+        "--start-from {}: {} has other particles or another box ([domain] size, [material] d, d_min, d_max and "
+        "rho_p must be those of the run started from); nothing was written",
+        file.string(), scene.file.string()));
+  dem::Particles p = io::system_state(ck).particles;
+  p.clear_ghosts();
+  for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = {};
+  dem::System sys(scene::make_system_config(scene), std::move(p));
+  sys.seed_history(ck.history_id_a, ck.history_id_b, ck.history_displacement);
+  std::optional<gas::GasState> gas;
+  if (scene.effects.gas && other.effects.gas && other.gas.cell_size == scene.gas.cell_size) {
+    gas = gas_state(ck);
+    gas->time = 0.0;  // the new run's clock starts at 0 (sys.time() too)
+    gas->steps = 0;
+  }
+  nlohmann::json record = {{"checkpoint", file.string()},
+                           {"run_id", ck.run.run_id},
+                           {"scene_hash", ck.run.scene_hash},
+                           {"time_s", ck.time},
+                           {"step", ck.step},
+                           {"gas_state", gas.has_value() ? "carried" : (scene.effects.gas ? "fresh" : "none")},
+                           {"changes", scene::scene_differences(ck.run.scene_text, scene.text, {"name", "run."})}};
+  auto sim = std::make_unique<scene::Simulation>(scene, std::move(sys), std::move(gas));
+  return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash)}, {}, std::move(record)};
+}
 
 Start open_run(const scene::Scene& scene, const RunOptions& options, const std::filesystem::path& dir) {
   const std::string hash = fmt::format("{:016x}", scene.hash);
@@ -154,8 +196,11 @@ Start open_run(const scene::Scene& scene, const RunOptions& options, const std::
                       "--resume to continue it, --force to replace it or --out another "
                       "directory: nothing was written",
                       dir.string()));
-    return {std::make_unique<scene::Simulation>(scene), {io::make_run_id(), scene.text, hash}, {}};
+    if (!options.start_from.empty()) return start_from(scene, options.start_from, hash);
+    return {std::make_unique<scene::Simulation>(scene), {io::make_run_id(), scene.text, hash}, {}, {}};
   }
+  if (!options.start_from.empty())
+    throw std::runtime_error("--resume continues the run in --out; --start-from begins a new one: give one of them");
   if (!std::filesystem::exists(io::checkpoint_path(dir)))
     throw std::runtime_error(fmt::format("--resume: {} holds no checkpoint.h5 to resume from", dir.string()));
   const io::Checkpoint ck = io::read_checkpoint(io::checkpoint_path(dir));
@@ -165,9 +210,12 @@ Start open_run(const scene::Scene& scene, const RunOptions& options, const std::
         fmt::format("--resume: {} does not simulate the same physics as the run in {} (only the name, [run] duration, "
                     "snapshot_interval and outputs may change); start a new run with --out",
                     scene.file.string(), dir.string()));
+  if (scene.effects.gas && !ck.gas)
+    throw std::runtime_error("--resume: " + io::checkpoint_path(dir).string() +
+                             " holds no gas state for this gas-coupled scene");
   auto sim = std::make_unique<scene::Simulation>(
       scene, dem::System::restore(scene::make_system_config(scene), io::system_state(ck)), gas_state(ck));
-  return {std::move(sim), {ck.run.run_id, scene.text, hash}, {}};
+  return {std::move(sim), {ck.run.run_id, scene.text, hash}, {}, {}};
 }
 
 // A particle file taken as given may hold overlaps whose stored energy launches particles
@@ -260,6 +308,7 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   if (!options.resume) start.warnings = start_warnings(scene, sim);
   for (const auto& w : start.warnings) std::cerr << "cgcm: warning: " << w << "\n";
   if (!start.warnings.empty()) summary["warnings"] = start.warnings;
+  if (!start.started_from.is_null()) summary["started_from"] = start.started_from;
   LastCheckpoint last;
   if (options.resume) last = {true, sys.time(), sys.steps()};
 

@@ -32,6 +32,12 @@ struct RunOptions {
   // scene must simulate the same physics (scene::same_physics: only the name, the run length
   // and the output cadence may differ). Snapshots after the checkpoint time are replaced.
   bool resume = false;
+  // Begin a new run from another run's state (a run directory or a checkpoint file): its
+  // particles, velocities, spins, tangential histories and (same gas grid) gas state,
+  // stepped on with this scene's physics, e.g. cohesion switched on after a non-cohesive
+  // warm-up. The box and the particles' sizes and density must match; the clock starts at
+  // 0; summary.json "started_from" names the run, its time and step, and every changed key.
+  std::filesystem::path start_from{};
 };
 
 // Runs the scene. Throws (before writing anything) for an out_dir holding another run

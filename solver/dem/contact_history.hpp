@@ -3,6 +3,7 @@
 // stored displacement is oriented from the smaller to the larger id, so it survives
 // neighbour-list rebuilds, re-ordering and periodic wraps (ghosts carry their owner's id).
 #include <cstdint>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -51,6 +52,15 @@ class ContactHistory {
           active[k] = 1;
         }
       }
+  }
+  // Histories given by id pairs (displacement oriented from id_a to id_b), e.g. from
+  // another run's checkpoint, put into the current list; pairs not listed start at zero.
+  void seed(const Particles& p, const NeighbourList& nl, std::span<const std::uint32_t> id_a,
+            std::span<const std::uint32_t> id_b, std::span<const Vec3> displacement) {
+    store_.clear();
+    for (std::size_t k = 0; k < id_a.size(); ++k)
+      store_.emplace(pair_key(id_a[k], id_b[k]), id_a[k] < id_b[k] ? displacement[k] : -displacement[k]);
+    restore(p, nl);
   }
   // Contacts with a non-zero history (for diagnostics and tests).
   [[nodiscard]] std::size_t n_active() const noexcept {

@@ -173,6 +173,18 @@ void System::pair_forces(std::vector<PairForce>* rec) {
   p_.fold_ghost_forces();
 }
 
+void System::seed_history(std::span<const std::uint32_t> id_a, std::span<const std::uint32_t> id_b,
+                          std::span<const Vec3> displacement) {
+  if (id_a.size() != id_b.size() || id_a.size() != displacement.size())
+    throw std::invalid_argument("System::seed_history: id and displacement arrays of different lengths");
+  if (!config_.effects.friction) return;
+  history_.seed(p_, nl_, id_a, id_b, displacement);
+  refresh_forces();
+  // The force evaluation re-caps sliding contacts with this step's velocities (the other
+  // run capped them with its half-step ones); keep the histories exactly as given.
+  history_.seed(p_, nl_, id_a, id_b, displacement);
+}
+
 void System::refresh_forces() {
   // forces at the current state without advancing the tangential displacements
   p_.refresh_ghosts();

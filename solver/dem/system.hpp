@@ -4,6 +4,7 @@
 // force kernel instantiated for exactly that set.
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "solver/dem/cohesion.hpp"
@@ -98,6 +99,12 @@ class System {
   [[nodiscard]] double displacement_bound() const noexcept { return displacement_bound_; }
   // Largest overlap / (r_i + r_j) over the listed pairs.
   [[nodiscard]] double max_overlap_fraction() const;
+
+  // Start with the tangential histories of another run (id pairs, displacement from id_a
+  // to id_b, as io::Checkpoint stores them): pairs in the current list get theirs, the
+  // rest start at zero; forces are recomputed. Nothing happens without friction.
+  void seed_history(std::span<const std::uint32_t> id_a, std::span<const std::uint32_t> id_b,
+                    std::span<const Vec3> displacement);
 
   // Recompute forces at the current state (e.g. after editing velocities or
   // external_force outside step()); step() keeps them up to date otherwise. Does not

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
+#include <sstream>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -85,7 +88,42 @@ void write_table(std::string& out, const toml::table& t, const std::string& path
     }
 }
 
+void flatten(const toml::table& t, const std::string& prefix, std::map<std::string, std::string>& out) {
+  for (const auto& [k, v] : t) {
+    const std::string key = prefix + k;
+    if (v.is_table()) flatten(v.as_table(), key + ".", out);
+    else out[key] = value_text(v, key);
+  }
+}
+
+std::map<std::string, std::string> flat(const std::string& text) {
+  std::istringstream in(text);
+  const toml::value root = toml::parse(in, "scene");
+  std::map<std::string, std::string> out;
+  flatten(root.as_table(), "", out);
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::string> scene_differences(const std::string& a, const std::string& b,
+                                           const std::vector<std::string>& ignore) {
+  const auto fa = flat(a), fb = flat(b);
+  std::map<std::string, std::pair<std::string, std::string>> both;
+  for (const auto& [k, v] : fa) both[k] = {v, "(default)"};
+  for (const auto& [k, v] : fb) {
+    auto it = both.find(k);
+    if (it == both.end()) both[k] = {"(default)", v};
+    else it->second.second = v;
+  }
+  std::vector<std::string> out;
+  for (const auto& [k, ab] : both) {
+    if (ab.first == ab.second) continue;
+    if (std::any_of(ignore.begin(), ignore.end(), [&](const std::string& p) { return k.starts_with(p); })) continue;
+    out.push_back(k + ": " + ab.first + " -> " + ab.second);
+  }
+  return out;
+}
 
 std::string canonical_scene_text(const toml::value& root) {
   const toml::table& top = root.as_table();

@@ -7,10 +7,17 @@
 // shortest form that reads back exactly, no comments.
 
 #include <string>
+#include <vector>
 #include <toml.hpp>
 
 namespace cgcm::scene {
 
 [[nodiscard]] std::string canonical_scene_text(const toml::value& root);
+
+// What differs between two scene texts, one line per key that is added, removed or has
+// another value: "effects.cohesion: \"off\" -> \"modified\"" (a key absent on one side is
+// "(default)" there). Keys starting with one of `ignore` ("name", "run.") are left out.
+[[nodiscard]] std::vector<std::string> scene_differences(const std::string& a, const std::string& b,
+                                                         const std::vector<std::string>& ignore = {});
 
 }  // namespace cgcm::scene

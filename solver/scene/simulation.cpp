@@ -16,10 +16,8 @@ Simulation::Simulation(const Scene& scene) : dem_(std::make_unique<dem::System>(
 Simulation::Simulation(const Scene& scene, dem::System restored, std::optional<gas::GasState> gas_state)
     : dem_(std::make_unique<dem::System>(std::move(restored))) {
   if (!scene.effects.gas) return;
-  if (!gas_state)
-    throw SceneError(scene.file.string() + ": the checkpoint holds no gas state for this gas-coupled scene");
-  couple_gas(scene);                     // maps the particles into a fresh gas ...
-  gas_->restore(std::move(*gas_state));  // ... then puts the saved gas back, bit for bit
+  couple_gas(scene);  // maps the particles into a fresh gas ...
+  if (gas_state) gas_->restore(std::move(*gas_state));  // ... then puts the saved gas back, bit for bit
 }
 
 void Simulation::couple_gas(const Scene& scene) {

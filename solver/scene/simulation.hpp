@@ -20,9 +20,10 @@ class Simulation {
   // Throws SceneError for a scene that cannot be built (impossible insertion, a box that
   // is not a whole number of gas cells, ...), before anything is written anywhere.
   explicit Simulation(const Scene& scene);
-  // Continue from a checkpoint: the DEM system restored with dem::System::restore and, for
-  // a gas-coupled scene, the saved gas state (SceneError when it is missing).
-  Simulation(const Scene& scene, dem::System restored, std::optional<gas::GasState> gas_state);
+  // From a given DEM system (restored from a checkpoint, or built from another run's
+  // particles) and, for a gas-coupled scene, a saved gas state put back bit for bit, or
+  // (nullopt) a fresh gas mapped from the particles.
+  Simulation(const Scene& scene, dem::System dem, std::optional<gas::GasState> gas_state);
 
   // One unit of time advance(); with `record`, its last DEM step records the pair forces.
   void advance(std::vector<dem::PairForce>* record = nullptr);

@@ -2,11 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
+#include <utility>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -184,7 +187,9 @@ TEST(Run, EffectiveSceneFileRepeatsTheRun) {
   ASSERT_EQ(a["status"], "finished");
   EXPECT_EQ(a["scene"]["overrides"].get<std::vector<std::string>>(), overrides);
   std::ifstream original(a_dir / "scene.original.toml");
-  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(original), {}), kScene);
+  std::ostringstream original_text;
+  original_text << original.rdbuf();
+  EXPECT_EQ(original_text.str(), kScene);
   const auto again = cgcm::scene::read_scene(a_dir / "scene.toml");
   EXPECT_EQ(again.hash, s.hash);
   EXPECT_DOUBLE_EQ(again.material.e_p, 0.7);
@@ -197,6 +202,70 @@ TEST(Run, EffectiveSceneFileRepeatsTheRun) {
   EXPECT_EQ(ca.run.scene_text, cb.run.scene_text);
   fs::remove_all(a_dir);
   fs::remove_all(b_dir);
+}
+
+// A history map keyed by the id pair (id_a < id_b), for comparing checkpoints whose lists differ.
+std::map<std::pair<std::uint32_t, std::uint32_t>, std::array<double, 3>> histories(const cgcm::io::Checkpoint& c) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::array<double, 3>> h;
+  for (std::size_t k = 0; k < c.history_id_a.size(); ++k) {
+    const auto& d = c.history_displacement[k];
+    h[{c.history_id_a[k], c.history_id_b[k]}] = {d.x, d.y, d.z};
+  }
+  return h;
+}
+
+// Positions and velocities by particle id (a rebuild may store the particles in another order).
+std::map<std::uint32_t, std::array<double, 6>> states_by_id(const cgcm::io::Checkpoint& c) {
+  std::map<std::uint32_t, std::array<double, 6>> m;
+  const auto& p = c.particles;
+  for (std::size_t i = 0; i < p.n_owned; ++i) m[p.id[i]] = {p.x[i].x, p.x[i].y, p.x[i].z, p.v[i].x, p.v[i].y, p.v[i].z};
+  return m;
+}
+
+// --start-from: a new run with other physics begins from another run's particles,
+// velocities and tangential histories, bit for bit, at t = 0, and records where it started
+// and what changed; another box is refused before anything is written.
+TEST(Run, StartFromAnotherRunsStateWithOtherPhysics) {
+  const auto a_dir = fresh_dir("start_a"), b_dir = fresh_dir("start_b"), c_dir = fresh_dir("start_c");
+  const auto a = cgcm::app::run_scene(cgcm::scene::parse_scene(kScene, "tiny.toml"), {a_dir, false, false});
+  ASSERT_EQ(a["status"], "finished");
+  const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(a_dir));
+
+  // gravity switched on (it does not enter the pair forces): the start state is A's end state
+  cgcm::app::RunOptions at_start{b_dir, false, false, 0};
+  at_start.start_from = a_dir;
+  const auto b = cgcm::app::run_scene(cgcm::scene::parse_scene(kScene, "tiny.toml", {"effects.gravity=true"}), at_start);
+  ASSERT_EQ(b["status"], "stopped");
+  EXPECT_EQ(b["started_from"]["changes"].get<std::vector<std::string>>(),
+            (std::vector<std::string>{"effects.gravity: (default) -> true"}));
+  EXPECT_EQ(b["started_from"]["step"].get<std::uint64_t>(), ca.step);
+  EXPECT_EQ(b["time_s"].get<double>(), 0.0);
+  const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(b_dir));
+  EXPECT_EQ(states_by_id(ca), states_by_id(cb));
+  ASSERT_FALSE(histories(ca).empty());
+  EXPECT_EQ(histories(ca), histories(cb));
+
+  // cohesion switched on after the warm-up, run to its end
+  fs::remove_all(b_dir);
+  cgcm::app::RunOptions cohesive{b_dir, false, false};
+  cohesive.start_from = a_dir / "checkpoint.h5";
+  const auto bc = cgcm::app::run_scene(
+      cgcm::scene::parse_scene(kScene, "tiny.toml", {"effects.cohesion=\"modified\"", "material.A_real=1e-19"}),
+      cohesive);
+  EXPECT_EQ(bc["status"], "finished");
+  EXPECT_EQ(bc["started_from"]["changes"].get<std::vector<std::string>>(),
+            (std::vector<std::string>{"effects.cohesion: (default) -> \"modified\"", "material.A_real: (default) -> 1e-19"}));
+  for (const char* e : {"kinetic_translational_J", "kinetic_rotational_J"}) {  // summed in another order
+    const double ea = a["budget_final"][e].get<double>();
+    EXPECT_NEAR(bc["budget_initial"][e].get<double>(), ea, 1e-12 * ea) << e;
+  }
+
+  const auto other_box = cgcm::scene::parse_scene(kScene, "tiny.toml", {"domain.size=[9, 8, 8]"});
+  cgcm::app::RunOptions refused{c_dir, false, false};
+  refused.start_from = a_dir;
+  EXPECT_THROW((void)cgcm::app::run_scene(other_box, refused), std::runtime_error);
+  EXPECT_FALSE(fs::exists(c_dir));
+  for (const auto& d : {a_dir, b_dir}) fs::remove_all(d);
 }
 
 // A run killed outright (SIGKILL: no checkpoint at the end, no summary) resumes from the
