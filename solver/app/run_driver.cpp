@@ -184,7 +184,8 @@ Start start_from(const scene::Scene& scene, const std::filesystem::path& from, s
                            {"gas_state", gas.has_value() ? "carried" : (scene.effects.gas ? "fresh" : "none")},
                            {"changes", scene::scene_differences(ck.run.scene_text, scene.text, {"name", "run."})}};
   auto sim = std::make_unique<scene::Simulation>(scene, std::move(sys), std::move(gas));
-  return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash)}, {}, std::move(record)};
+  io::RunInfo info{io::make_run_id(), scene.text, std::move(hash), record.dump()};
+  return {std::move(sim), std::move(info), {}, std::move(record)};
 }
 
 Start open_run(const scene::Scene& scene, const RunOptions& options, const std::filesystem::path& dir) {
@@ -215,7 +216,7 @@ Start open_run(const scene::Scene& scene, const RunOptions& options, const std::
                              " holds no gas state for this gas-coupled scene");
   auto sim = std::make_unique<scene::Simulation>(
       scene, dem::System::restore(scene::make_system_config(scene), io::system_state(ck)), gas_state(ck));
-  return {std::move(sim), {ck.run.run_id, scene.text, hash}, {}, {}};
+  return {std::move(sim), {ck.run.run_id, scene.text, hash, ck.run.started_from}, {}, {}};
 }
 
 // A particle file taken as given may hold overlaps whose stored energy launches particles

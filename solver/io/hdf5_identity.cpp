@@ -17,6 +17,7 @@ void write_identity(const h5::Node& root, std::string_view format, std::uint64_t
   // object, which, unlike the rest of the 1.10-format metadata, has no checksum: this one
   // makes a damaged scene text an error instead of a silently different scene.
   h5::write_attr(root, scene_text_checksum, hash_text(run.scene_text));
+  if (!run.started_from.empty()) h5::write_attr(root, "started_from", run.started_from);
 }
 
 FileIdentity read_identity(const h5::Node& root, std::string_view expected_format, std::uint64_t max_format_version) {
@@ -35,6 +36,7 @@ FileIdentity read_identity(const h5::Node& root, std::string_view expected_forma
   id.run.run_id = h5::read_attr_string(root, "run_id");
   id.run.scene_text = h5::read_attr_string(root, "scene_text");
   id.run.scene_hash = h5::read_attr_string(root, "scene_hash");
+  if (h5::has_attr(root, "started_from")) id.run.started_from = h5::read_attr_string(root, "started_from");
   // optional: files written before it existed have none
   if (h5::has_attr(root, scene_text_checksum)) {
     const std::string stored = h5::read_attr_string(root, scene_text_checksum);

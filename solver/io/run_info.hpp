@@ -12,6 +12,9 @@ struct RunInfo {
   std::string run_id;      // unique per run (make_run_id()); kept across --resume
   std::string scene_text;  // the scene as run (cgcm run: the effective scene, overrides applied)
   std::string scene_hash;  // caller's hash of scene_text (hash_text() if it has none)
+  // cgcm run --start-from: the run this one began from, its time and step and the changed
+  // scene keys, as JSON (summary.json "started_from"); empty for a run from its own start
+  std::string started_from{};
 };
 
 // cgcm's version (CMake project version), e.g. "0.1.0".

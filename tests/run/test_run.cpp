@@ -244,6 +244,7 @@ TEST(Run, StartFromAnotherRunsStateWithOtherPhysics) {
   EXPECT_EQ(states_by_id(ca), states_by_id(cb));
   ASSERT_FALSE(histories(ca).empty());
   EXPECT_EQ(histories(ca), histories(cb));
+  EXPECT_EQ(nlohmann::json::parse(cb.run.started_from)["run_id"], ca.run.run_id);  // in the files too
 
   // cohesion switched on after the warm-up, run to its end
   fs::remove_all(b_dir);
@@ -255,6 +256,11 @@ TEST(Run, StartFromAnotherRunsStateWithOtherPhysics) {
   EXPECT_EQ(bc["status"], "finished");
   EXPECT_EQ(bc["started_from"]["changes"].get<std::vector<std::string>>(),
             (std::vector<std::string>{"effects.cohesion: (default) -> \"modified\"", "material.A_real: (default) -> 1e-19"}));
+  std::vector<fs::path> snaps;
+  for (const auto& e : fs::directory_iterator(b_dir / "hdf5")) snaps.push_back(e.path());
+  ASSERT_FALSE(snaps.empty());
+  for (const auto& f : snaps)  // every snapshot says where the run began and what changed
+    EXPECT_EQ(nlohmann::json::parse(cgcm::io::read_snapshot(f).run.started_from)["changes"], bc["started_from"]["changes"]);
   for (const char* e : {"kinetic_translational_J", "kinetic_rotational_J"}) {  // summed in another order
     const double ea = a["budget_final"][e].get<double>();
     EXPECT_NEAR(bc["budget_initial"][e].get<double>(), ea, 1e-12 * ea) << e;
