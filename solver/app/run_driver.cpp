@@ -143,8 +143,6 @@ void remove_previous_run(const std::filesystem::path& dir) {
 struct Start {
   std::unique_ptr<scene::Simulation> simulation;
   io::RunInfo info;
-  std::vector<std::string> warnings;
-  nlohmann::json started_from;  // --start-from: the run, state and physics changes
 };
 
 // --start-from: the particles (positions, velocities, spins), their tangential histories
@@ -176,7 +174,7 @@ Start start_from(const scene::Scene& scene, const std::filesystem::path& from, s
     gas->time = 0.0;  // the new run's clock starts at 0 (sys.time() too)
     gas->steps = 0;
   }
-  nlohmann::json record = {{"checkpoint", file.string()},
+  const nlohmann::json record = {{"checkpoint", file.string()},
                            {"run_id", ck.run.run_id},
                            {"scene_hash", ck.run.scene_hash},
                            {"time_s", ck.time},
@@ -184,8 +182,7 @@ Start start_from(const scene::Scene& scene, const std::filesystem::path& from, s
                            {"gas_state", gas.has_value() ? "carried" : (scene.effects.gas ? "fresh" : "none")},
                            {"changes", scene::scene_differences(ck.run.scene_text, scene.text, {"name", "run."})}};
   auto sim = std::make_unique<scene::Simulation>(scene, std::move(sys), std::move(gas));
-  io::RunInfo info{io::make_run_id(), scene.text, std::move(hash), record.dump()};
-  return {std::move(sim), std::move(info), {}, std::move(record)};
+  return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash), record.dump()}};
 }
 
 Start open_run(const scene::Scene& scene, const RunOptions& options, const std::filesystem::path& dir) {
@@ -198,7 +195,7 @@ Start open_run(const scene::Scene& scene, const RunOptions& options, const std::
                       "directory: nothing was written",
                       dir.string()));
     if (!options.start_from.empty()) return start_from(scene, options.start_from, hash);
-    return {std::make_unique<scene::Simulation>(scene), {io::make_run_id(), scene.text, hash}, {}, {}};
+    return {std::make_unique<scene::Simulation>(scene), {io::make_run_id(), scene.text, hash}};
   }
   if (!options.start_from.empty())
     throw std::runtime_error("--resume continues the run in --out; --start-from begins a new one: give one of them");
@@ -216,17 +213,7 @@ Start open_run(const scene::Scene& scene, const RunOptions& options, const std::
                              " holds no gas state for this gas-coupled scene");
   auto sim = std::make_unique<scene::Simulation>(
       scene, dem::System::restore(scene::make_system_config(scene), io::system_state(ck)), gas_state(ck));
-  return {std::move(sim), {ck.run.run_id, scene.text, hash, ck.run.started_from}, {}, {}};
-}
-
-// A particle file taken as given may hold overlaps whose stored energy launches particles
-// faster than the time step resolves: say so (on stderr and in the summary) before running.
-std::vector<std::string> start_warnings(const scene::Scene& scene, const scene::Simulation& sim) {
-  if (scene.initial.kind != scene::InitialKind::file || scene.initial.relax) return {};
-  const scene::OverlapReport r = scene::largest_overlap(sim.dem());
-  if (!r.heavy(scene.time_step.max_impact_speed)) return {};
-  return {scene.initial.file.string() + ": " + r.describe(scene) +
-          "; set [initial] relax = true to move the particles apart before the run"};
+  return {std::move(sim), {ck.run.run_id, scene.text, hash, ck.run.started_from}};
 }
 
 // DIR/scene.toml: the effective scene (runs the same simulation with `cgcm run`), with a
@@ -306,10 +293,13 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   const io::RunInfo& info = start.info;
   dem::System& sys = sim.dem();
   nlohmann::json summary = summary_start(scene, sim, info, options);
-  if (!options.resume) start.warnings = start_warnings(scene, sim);
-  for (const auto& w : start.warnings) std::cerr << "cgcm: warning: " << w << "\n";
-  if (!start.warnings.empty()) summary["warnings"] = start.warnings;
-  if (!start.started_from.is_null()) summary["started_from"] = start.started_from;
+  // a particle file taken as given may hold overlaps whose stored energy launches particles
+  // faster than the time step resolves: say so before running
+  if (const std::string w = options.resume ? "" : scene::overlap_warning(scene, sim.dem()); !w.empty()) {
+    std::cerr << "cgcm: warning: " << w << "\n";
+    summary["warnings"] = {w};
+  }
+  if (!info.started_from.empty()) summary["started_from"] = nlohmann::json::parse(info.started_from);
   LastCheckpoint last;
   if (options.resume) last = {true, sys.time(), sys.steps()};
 

@@ -50,9 +50,7 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
                                          {"heavy", r.heavy(s.time_step.max_impact_speed)},
                                          {"relaxed_before_run", s.initial.relax},
                                          {"ids", {r.id_i, r.id_j}}};
-    if (r.heavy(s.time_step.max_impact_speed) && !s.initial.relax)
-      j["warnings"].push_back(s.initial.file.string() + ": " + r.describe(s) +
-                              "; set [initial] relax = true to move the particles apart before the run");
+    if (const std::string w = scene::overlap_warning(s, sys); !w.empty()) j["warnings"].push_back(w);
   }
   j["particles"]["count"] = n_particles;
   j["particles"]["count_estimate"] = n_particles;  // the name before files were read; same value

@@ -109,6 +109,14 @@ std::string OverlapReport::describe(const Scene& s) const {
       s.time_step.max_impact_speed);
 }
 
+std::string overlap_warning(const Scene& s, const dem::System& sys) {
+  if (s.initial.kind != InitialKind::file || s.initial.relax) return {};
+  const OverlapReport r = largest_overlap(sys);
+  if (!r.heavy(s.time_step.max_impact_speed)) return {};
+  return s.initial.file.string() + ": " + r.describe(s) +
+         "; set [initial] relax = true to move the particles apart before the run";
+}
+
 dem::System build_system(const Scene& s) {
   dem::Particles p = make_initial_particles(s);
   if (s.initial.kind == InitialKind::file && s.initial.relax) {

@@ -32,6 +32,9 @@ struct OverlapReport {
   [[nodiscard]] std::string describe(const Scene& s) const;
 };
 [[nodiscard]] OverlapReport largest_overlap(const dem::System& sys);
+// The warning for a particle file taken as given (no [initial] relax) whose largest overlap
+// is heavy; empty otherwise. `cgcm run` and `cgcm info` print it.
+[[nodiscard]] std::string overlap_warning(const Scene& s, const dem::System& sys);
 
 // Frictionless DEM steps (no gravity, cohesion or rotation) damped by FIRE until the largest
 // overlap is below kRelaxTolerance of the contact distance.
