@@ -33,7 +33,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 PROFILES = ROOT / "reproduce" / "profiles"
 ANALYSIS_KEYS = {"min_count", "T_bins_per_decade", "div_bins", "phi_bins", "div_max"}
-RUN_KEYS = {"name", "scene", "set", "warmup_tau_st", "mesh_d"}
+RUN_KEYS = {"name", "scene", "set", "warmup_tau_st", "mesh_d", "start_from"}
 
 
 class ProfileError(Exception):
@@ -73,7 +73,28 @@ def load_profile(arg: str) -> tuple[Path, dict]:
             raise ProfileError(f"{path}: run '{run['name']}': warmup_tau_st must be >= 0")
     if not prof.get("run"):
         raise ProfileError(f"{path}: no [[run]]")
+    check_start_from(path, prof["run"])
     return path, prof
+
+
+def check_start_from(path: Path, runs: list[dict]) -> None:
+    """start_from names another run of the profile, whose final checkpoint the run starts from
+    (cgcm run --start-from): e.g. a cohesive run from the non-cohesive run of its case at its
+    statistical steady state. The chain must end in a run that starts from its scene."""
+    by_name = {r["name"]: r for r in runs}
+    for run in runs:
+        if "start_from" not in run:
+            continue
+        parent = run["start_from"]
+        if not isinstance(parent, str) or parent not in by_name or parent == run["name"]:
+            raise ProfileError(f"{path}: run '{run['name']}': start_from = {parent!r} must name another run of "
+                               f"this profile (one of {', '.join(sorted(set(by_name) - {run['name']}))})")
+        seen = {run["name"]}
+        while parent is not None:
+            if parent in seen:
+                raise ProfileError(f"{path}: run '{run['name']}': start_from forms a cycle through '{parent}'")
+            seen.add(parent)
+            parent = by_name[parent].get("start_from")
 
 
 def set_args(run: dict) -> list[str]:
@@ -120,8 +141,33 @@ def read_json(path: Path):
         return None
 
 
-def run_state(run_dir: Path, info: dict) -> str:
-    """'done', 'resume', 'new' or 'replace' (the directory holds a run of another scene)."""
+def start_record(run_dir: Path) -> dict | None:
+    """The state a run of this driver must start from: the parent run's id and the time of its
+    checkpoint (None when run_dir holds no finished run to start from)."""
+    summary = read_json(run_dir / "summary.json")
+    if summary is None or summary.get("status") != "finished" or "checkpoint" not in summary:
+        return None
+    return {"run_id": summary.get("run_id"), "time_s": summary["checkpoint"]["time_s"]}
+
+
+def started_from_stale(run_dir: Path, parent_dir: Path | None) -> bool:
+    """True when the run in run_dir began from another state than the parent's current final
+    one (the parent was rerun or extended since), so it must be run again."""
+    if parent_dir is None:
+        return False
+    summary = read_json(run_dir / "summary.json")
+    if summary is None:
+        return False  # a killed run: its checkpoint carries started_from, --resume keeps it
+    was = summary.get("started_from") or {}
+    now = start_record(parent_dir)
+    return now is None or was.get("run_id") != now["run_id"] or was.get("time_s") != now["time_s"]
+
+
+def run_state(run_dir: Path, info: dict, parent_dir: Path | None = None) -> str:
+    """'done', 'resume', 'new' or 'replace' (the directory holds a run of another scene, or one
+    started from another state of its parent run)."""
+    if started_from_stale(run_dir, parent_dir) and run_dir.exists() and any(run_dir.iterdir()):
+        return "replace"
     summary = read_json(run_dir / "summary.json")
     if summary is not None:
         same = summary.get("scene", {}).get("hash") == info["scene"]["hash"]
@@ -141,8 +187,8 @@ def log_line(log: Path, text: str) -> None:
         f.write(text + "\n")
 
 
-def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict) -> dict:
-    state = run_state(run_dir, info)
+def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict, parent_dir: Path | None = None) -> dict:
+    state = run_state(run_dir, info, parent_dir)
     book = run_dir.parent / f"{run['name']}.wall.json"  # wall time of every invocation
     walls = read_json(book) or {"invocations": []}
     if state == "done":
@@ -155,7 +201,13 @@ def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict) -> dict:
     run_dir.parent.mkdir(parents=True, exist_ok=True)
     log = run_dir.parent / f"{run['name']}.log"
     base = [str(cgcm), "run", str(run["scene_path"]), *set_args(run), "--out", str(run_dir), "--quiet"]
-    attempts = [base + ["--resume"], base + ["--force"]] if state == "resume" else [base + ["--force"]]
+    fresh = base + ["--force"]
+    if parent_dir is not None:
+        if start_record(parent_dir) is None:
+            raise ProfileError(f"run '{run['name']}' starts from run '{run['start_from']}', which has not finished "
+                               f"({parent_dir}/summary.json)")
+        fresh += ["--start-from", str(parent_dir / "checkpoint.h5")]
+    attempts = [base + ["--resume"], fresh] if state == "resume" else [fresh]
     for k, cmd in enumerate(attempts):
         t0 = time.monotonic()
         with open(log, "a") as out:
@@ -163,7 +215,8 @@ def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict) -> dict:
             out.flush()
             r = subprocess.run(cmd, stdout=out, stderr=subprocess.STDOUT)
         wall = time.monotonic() - t0
-        walls["invocations"].append({"cmd": cmd[-1], "wall_s": wall, "rc": r.returncode})
+        walls["invocations"].append({"cmd": "--resume" if "--resume" in cmd else "--force", "wall_s": wall,
+                                     "rc": r.returncode})
         book.write_text(json.dumps(walls, indent=1))
         if r.returncode == 0:
             return {"state": "resumed" if "--resume" in cmd else "ran",
@@ -171,6 +224,60 @@ def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict) -> dict:
         if k + 1 < len(attempts):
             log_line(log, "resume refused (see above): starting the run again with --force")
     raise ProfileError(f"run '{run['name']}' failed (exit {r.returncode}); log: {log}")
+
+
+def out_parent(run: dict, out: Path) -> Path | None:
+    """The run directory a run starts from (start_from), None for a run from its scene."""
+    return out / "runs" / run["start_from"] if "start_from" in run else None
+
+
+def run_all(cgcm: Path, runs: list[dict], infos: dict, parents: dict, out: Path, jobs: int) -> dict:
+    """Every run, `jobs` at a time, each started once the run it starts from has finished (runs
+    whose parent failed are not started; the failure is raised after the others finish)."""
+    results, failed = {}, {}
+    # runs that others start from first (stable otherwise): they are on the critical path
+    starts = {r.get("start_from") for r in runs}
+    waiting = sorted(runs, key=lambda r: r["name"] not in starts)
+    with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
+        running = {}
+        while waiting or running:
+            busy = {running[f]["name"] for f in running}
+            for r in list(waiting):
+                parent = r.get("start_from")
+                if parent in failed:
+                    failed[r["name"]] = ProfileError(f"run '{r['name']}' not started: run '{parent}' failed")
+                    waiting.remove(r)
+                elif parent is None or parent in results or (parent not in busy and parent not in
+                                                             {w["name"] for w in waiting}):
+                    running[ex.submit(execute_run, cgcm, r, out / "runs" / r["name"], infos[r["name"]],
+                                      parents[r["name"]])] = r
+                    waiting.remove(r)
+            if not running:
+                break
+            done, _ = cf.wait(running, return_when=cf.FIRST_COMPLETED)
+            for fut in done:
+                r = running.pop(fut)
+                try:
+                    res = fut.result()
+                except ProfileError as e:
+                    failed[r["name"]] = e
+                    print(f"  run {r['name']:<22} failed: {e}", flush=True)
+                    continue
+                results[r["name"]] = res
+                print(f"  run {r['name']:<22} {res['state']:<8} {res['wall_s']:8.1f} s of wall time", flush=True)
+    if failed:
+        raise next(iter(failed.values()))
+    return results
+
+
+def start_entry(run: dict, run_dir: Path, out: Path) -> dict:
+    """index.json's start_from of a staged run: the run it started from, that run's id and the
+    time of its state, and every key this run changed (summary.json started_from)."""
+    if "start_from" not in run:
+        return {}
+    rec = (read_json(run_dir / "summary.json") or {}).get("started_from", {})
+    return {"start_from": {"run": run["start_from"], "run_id": rec.get("run_id"), "time_s": rec.get("time_s"),
+                           "step": rec.get("step"), "changes": rec.get("changes", [])}}
 
 
 def meshes_of(run: dict, meta: dict) -> list:
@@ -445,6 +552,12 @@ def main() -> int:
             if unknown:
                 raise ProfileError(f"--only: no run named {', '.join(sorted(unknown))} in {path}")
             runs = [r for r in runs if r["name"] in wanted]
+        parents = {r["name"]: out_parent(r, out) for r in runs}
+        for r in runs:  # a parent left out by --only must have finished already
+            if "start_from" in r and r["start_from"] not in {x["name"] for x in runs} \
+                    and start_record(parents[r["name"]]) is None:
+                raise ProfileError(f"--only: run '{r['name']}' starts from run '{r['start_from']}', which has not "
+                                   f"finished: add it to --only")
 
         # 1. the plan and its cost, before anything runs
         infos = {r["name"]: scene_info(cgcm, r) for r in runs}
@@ -453,7 +566,9 @@ def main() -> int:
         total = 0.0
         for r in runs:
             i = infos[r["name"]]
-            state = run_state(out / "runs" / r["name"], i)
+            state = run_state(out / "runs" / r["name"], i, parents[r["name"]])
+            if "start_from" in r:
+                state += f", from {r['start_from']}"
             ch = i["characteristic"]
             hours = i["run"]["estimated_core_hours"]
             total += 0.0 if state == "done" else hours
@@ -471,14 +586,7 @@ def main() -> int:
 
         # 2. the runs
         (out / "runs").mkdir(parents=True, exist_ok=True)
-        results = {}
-        with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
-            futs = {ex.submit(execute_run, cgcm, r, out / "runs" / r["name"], infos[r["name"]]): r for r in runs}
-            for fut in cf.as_completed(futs):
-                r = futs[fut]
-                res = fut.result()
-                results[r["name"]] = res
-                print(f"  run {r['name']:<22} {res['state']:<8} {res['wall_s']:8.1f} s of wall time", flush=True)
+        results = run_all(cgcm, runs, infos, parents, out, jobs)
 
         # 3. analysis of the snapshots after the warm-up, every mesh
         tasks = []
@@ -509,6 +617,7 @@ def main() -> int:
                 "name": r["name"], "case": case_of(i, scene_text), "info": i,
                 "run_dir": relative_to(run_dir, out), "warmup_tau_st": float(r.get("warmup_tau_st", 0.0)),
                 "snapshots_analysed": n_after, "wall_s": results[r["name"]]["wall_s"],
+                **start_entry(r, run_dir, out),
                 "analysis": [{"mesh_d": float(m), "dir": relative_to(out / "analysis" / r["name"] / f"mesh{m:g}", out),
                               "analysis_wall_s": done[(r["name"], m)].get("analysis_wall_s", 0.0)}
                              for m in meshes_of(r, meta)],

@@ -40,7 +40,7 @@ check(r.returncode == 0, "first call succeeds")
 check("estimated cost of what is left" in r.stdout and r.stdout.index("estimated cost") < r.stdout.index("run a"),
       "the cost is printed before the runs start")
 index = json.loads((out / "index.json").read_text())
-check(index["profile"] == "tiny" and [x["name"] for x in index["runs"]] == ["a", "b"], "index lists both runs")
+check(index["profile"] == "tiny" and [x["name"] for x in index["runs"]] == ["a", "b", "c"], "index lists the three runs")
 a = index["runs"][0]
 for key in ("Fr_p", "phi_mean", "Bo", "drag", "cohesion", "d", "rho_p", "g", "v_t", "tau_st", "A_real", "e_p", "mu_p",
             "mu_g", "rho_g"):
@@ -53,6 +53,19 @@ for m in a["analysis"]:
 check(a["snapshots_analysed"] == 3 and index["runs"][1]["snapshots_analysed"] == 4, f"snapshots after the warm-up counted ({a['snapshots_analysed']})")
 check(a["wall_s"] > 0 and (out / a["run_dir"] / "summary.json").is_file(), "wall time and run directory recorded")
 check((out / "accuracy_cost.csv").is_file(), "accuracy-cost table written")
+# the staged run c: cgcm run --start-from a's final checkpoint, once a has finished
+c = index["runs"][2]
+summary_a = json.loads((out / "runs" / "a" / "summary.json").read_text())
+summary_c = json.loads((out / "runs" / "c" / "summary.json").read_text())
+started = summary_c.get("started_from", {})
+check(started.get("run_id") == summary_a["run_id"] and started.get("time_s") == summary_a["checkpoint"]["time_s"],
+      f"run c started from run a's final state ({started.get('run_id')}, {started.get('time_s')})")
+check(any(ch.startswith("effects.cohesion") for ch in started.get("changes", [])), "run c records the cohesion switch")
+check(c.get("start_from", {}).get("run") == "a" and c["start_from"].get("run_id") == summary_a["run_id"]
+      and "run_id" not in index["runs"][0].get("start_from", {}), "index.json records c's start_from")
+check("--start-from" in (out / "runs" / "c.log").read_text(), "run c's log shows --start-from")
+check(r.stdout.index("run a ") < r.stdout.index("run c "), "run c runs after run a")
+check("[new, from a]" in r.stdout, "the plan names c's start")
 # every path relative to the index's folder, pointing where it should
 paths = [index["profile_file"], a["run_dir"], a["info"]["scene"]["file"]] + [m["dir"] for m in a["analysis"]]
 check(not any(os.path.isabs(p) for p in paths), f"index.json paths are relative ({paths})")
@@ -70,14 +83,14 @@ rows = [ln for ln in (out / "accuracy_cost.csv").read_text().splitlines() if not
 check(len(rows) >= 1 + 3 + 2, f"accuracy-cost rows: a mesh 2, a mesh 3, b mesh 2, and snapshot subsets ({len(rows) - 1})")
 
 r = profile()
-check(r.returncode == 0 and "run a                      kept" in r.stdout and "run b                      kept" in r.stdout,
-      "second call keeps both runs")
-check(r.stdout.count(" kept") >= 2 + 3, "second call keeps every analysis")
+check(r.returncode == 0 and all(f"run {n}                      kept" in r.stdout for n in "abc"),
+      "second call keeps every run")
+check(r.stdout.count(" kept") >= 3 + 4, "second call keeps every analysis")
 
 ref = work / "reference"
 r = profile("--export-reference", str(ref))
 exported = json.loads((ref / "index.json").read_text())
-check(r.returncode == 0 and [x["name"] for x in exported["runs"]] == ["a", "b"], "reference export: index.json")
+check(r.returncode == 0 and [x["name"] for x in exported["runs"]] == ["a", "b", "c"], "reference export: index.json")
 check(all((ref / m["dir"] / "pressure.csv").is_file() for x in exported["runs"] for m in x["analysis"]),
       "reference export: every analysis table, at the index's relative paths")
 check(not list(ref.rglob("*.h5")) and not list(ref.rglob("*.vti")), "reference export: no snapshots, no .vti")
@@ -104,6 +117,21 @@ bad = work / "bad.toml"
 bad.write_text(changed.read_text().replace("warmup_tau_st = 0.02\nmesh_d", "warmup_tau = 0.02\nmesh_d"))
 r = profile("--dry-run", profile_file=bad)
 check(r.returncode == 2 and "bad.toml" in r.stderr and "warmup_tau" in r.stderr, "unknown key refused naming file and key")
+
+bad.write_text(changed.read_text().replace('start_from = "a"', 'start_from = "zzz"'))
+r = profile("--dry-run", profile_file=bad)
+check(r.returncode == 2 and "bad.toml" in r.stderr and "start_from" in r.stderr and "'zzz'" in r.stderr,
+      "start_from naming no run refused naming file and key")
+
+shutil.rmtree(out / "runs" / "a")  # run a again: c began from a state that is gone
+r = profile("--only", "c", "--dry-run")
+check(r.returncode == 2 and "add it to --only" in r.stderr, "--only c refused while its parent a has not finished")
+r = profile()
+check(r.returncode == 0 and "run a                      ran" in r.stdout and "run c                      ran" in r.stdout
+      and "[replace, from a]" in r.stdout, "rerunning a reruns c, which started from it")
+summary_c = json.loads((out / "runs" / "c" / "summary.json").read_text())
+check(summary_c["started_from"]["run_id"] == json.loads((out / "runs" / "a" / "summary.json").read_text())["run_id"],
+      "c started from the new run a")
 
 print(f"{len(failures)} failures")
 sys.exit(1 if failures else 0)
