@@ -231,24 +231,38 @@ def out_parent(run: dict, out: Path) -> Path | None:
     return out / "runs" / run["start_from"] if "start_from" in run else None
 
 
+def critical_path(runs: list[dict], infos: dict) -> dict:
+    """Estimated core-hours of each run plus the longest chain of runs that start from it."""
+    children = {}
+    for r in runs:
+        children.setdefault(r.get("start_from"), []).append(r["name"])
+    memo = {}
+
+    def length(name: str) -> float:
+        if name not in memo:
+            memo[name] = infos[name]["run"]["estimated_core_hours"] + max(
+                (length(c) for c in children.get(name, [])), default=0.0)
+        return memo[name]
+    return {r["name"]: length(r["name"]) for r in runs}
+
+
 def run_all(cgcm: Path, runs: list[dict], infos: dict, parents: dict, out: Path, jobs: int) -> dict:
-    """Every run, `jobs` at a time, each started once the run it starts from has finished (runs
-    whose parent failed are not started; the failure is raised after the others finish)."""
+    """Every run, `jobs` at a time, each started once the run it starts from has finished; of
+    the runs that may start, the one heading the longest chain first (runs whose parent failed
+    are not started; the failure is raised after the others finish)."""
     results, failed = {}, {}
-    # runs that others start from first (stable otherwise): they are on the critical path
-    starts = {r.get("start_from") for r in runs}
-    waiting = sorted(runs, key=lambda r: r["name"] not in starts)
+    path = critical_path(runs, infos)
+    waiting = sorted(runs, key=lambda r: -path[r["name"]])  # stable: profile order among equals
+    in_list = {r["name"] for r in runs}
     with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
         running = {}
         while waiting or running:
-            busy = {running[f]["name"] for f in running}
             for r in list(waiting):
                 parent = r.get("start_from")
                 if parent in failed:
                     failed[r["name"]] = ProfileError(f"run '{r['name']}' not started: run '{parent}' failed")
                     waiting.remove(r)
-                elif parent is None or parent in results or (parent not in busy and parent not in
-                                                             {w["name"] for w in waiting}):
+                elif len(running) < jobs and (parent is None or parent in results or parent not in in_list):
                     running[ex.submit(execute_run, cgcm, r, out / "runs" / r["name"], infos[r["name"]],
                                       parents[r["name"]])] = r
                     waiting.remove(r)
