@@ -4,6 +4,12 @@
 // halo copies later), refreshed from their owners every step. A ghost carries its
 // owner's id, radius, mass and material; ghost_owner[g - n_owned] is the owner's index
 // and ghost_shift[g - n_owned] the image offset (x_ghost = x_owner + shift).
+//
+// Lees-Edwards (sliding periodic) boundary, flow along x, gradient along z: the periodic
+// images above the box (shift.z = +L_z) slide by +offset in x and stream at +velocity =
+// gamma_dot L_z in x, those below by -offset and -velocity (`shear`). A ghost whose shift
+// has a z part is such an image: x_ghost = x_owner + shift +- offset e_x and
+// v_ghost = v_owner +- velocity e_x. With shear inactive nothing of this runs.
 #include <algorithm>
 #include <cstdint>
 #include <numbers>
@@ -13,6 +19,16 @@
 #include "solver/dem/vec3.hpp"
 
 namespace cgcm::dem {
+
+struct ShearImages {
+  double offset = 0.0;    // delta = accumulated gamma_dot L_z t (kept in [0, L_x) at rebuilds) [m]
+  double velocity = 0.0;  // gamma_dot L_z [m/s]
+  [[nodiscard]] bool active() const noexcept { return offset != 0.0 || velocity != 0.0; }
+  // +1 for an image above the box, -1 below, 0 for one in the same z layer
+  [[nodiscard]] static double layer(const Vec3& shift) noexcept {
+    return shift.z > 0.0 ? 1.0 : (shift.z < 0.0 ? -1.0 : 0.0);
+  }
+};
 
 struct Particles {
   // per entry (owned and ghost)
@@ -36,6 +52,7 @@ struct Particles {
   std::vector<Vec3> ghost_shift;
 
   std::size_t n_owned = 0;
+  ShearImages shear;  // Lees-Edwards images (inactive: plain periodic)
 
   [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
   [[nodiscard]] std::size_t n_ghost() const noexcept { return x.size() - n_owned; }
@@ -76,8 +93,14 @@ struct Particles {
   void add_ghost(std::size_t src, const Vec3& shift) {
     const std::uint32_t owner = src < n_owned ? static_cast<std::uint32_t>(src) : ghost_owner[src - n_owned];
     const Vec3 total = src < n_owned ? shift : ghost_shift[src - n_owned] + shift;
-    x.push_back(x[owner] + total);
-    v.push_back(v[owner]);
+    if (shear.active()) {
+      const double s = ShearImages::layer(total);
+      x.push_back(x[owner] + total + Vec3{s * shear.offset, 0.0, 0.0});
+      v.push_back(v[owner] + Vec3{s * shear.velocity, 0.0, 0.0});
+    } else {
+      x.push_back(x[owner] + total);
+      v.push_back(v[owner]);
+    }
     omega.push_back(omega[owner]);
     force.push_back({});
     torque.push_back({});
@@ -93,6 +116,7 @@ struct Particles {
 
   // Copy owner state into the ghosts (forward communication).
   void refresh_ghosts() noexcept {
+    if (shear.active()) return refresh_sheared_ghosts();
     const std::size_t ng = n_ghost();
     for (std::size_t g = 0; g < ng; ++g) {
       const std::uint32_t o = ghost_owner[g];
@@ -123,6 +147,18 @@ struct Particles {
   }
 
  private:
+  // refresh_ghosts across a sliding boundary: the image offset and streaming velocity of
+  // the ghost's z layer are added (a separate loop, so that the plain one keeps its cost)
+  void refresh_sheared_ghosts() noexcept {
+    const std::size_t ng = n_ghost();
+    for (std::size_t g = 0; g < ng; ++g) {
+      const std::uint32_t o = ghost_owner[g];
+      const double s = ShearImages::layer(ghost_shift[g]);
+      x[n_owned + g] = x[o] + ghost_shift[g] + Vec3{s * shear.offset, 0.0, 0.0};
+      v[n_owned + g] = v[o] + Vec3{s * shear.velocity, 0.0, 0.0};
+      omega[n_owned + g] = omega[o];
+    }
+  }
   // gather through a scratch copy so that `a` keeps its capacity (ghosts follow)
   template <class T>
   static void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order) {

@@ -85,6 +85,10 @@ System::System(SystemConfig config, Particles particles)
     throw std::invalid_argument("System: dt = " + num(config_.dt) + " s is negative");
   }
 
+  if (!std::isfinite(config_.box.shear_rate))
+    throw std::invalid_argument("System: shear rate " + num(config_.box.shear_rate) + " 1/s is not finite");
+  p_.shear.velocity = config_.box.shear_rate * config_.box.length.z;  // the offset comes with the particles
+
   range_factor_ = config_.effects.cohesion == CohesionModel::none ? NoCohesion::range_factor : PlainVdw::range_factor;
   skin_ = config_.skin_fraction * 2.0 * r_max;
   ghost_cut_ = range_factor_ * 2.0 * r_max + skin_;
@@ -129,6 +133,10 @@ System System::restore(SystemConfig config, SystemState state) {
     throw std::invalid_argument("System::restore: neighbour list or history does not match the saved particles");
   for (std::uint32_t j : state.nl_partner)
     if (j >= state.particles.size()) throw std::invalid_argument("System::restore: neighbour index out of range");
+  if (state.particles.shear.velocity != s.p_.shear.velocity)
+    throw std::invalid_argument("System::restore: the saved state slides its images at " +
+                                num(state.particles.shear.velocity) + " m/s; this configuration at " +
+                                num(s.p_.shear.velocity) + " m/s (another shear rate)");
   s.p_ = std::move(state.particles);
   s.nl_.assign(std::move(state.nl_first), std::move(state.nl_partner));
   s.history_.values = std::move(state.history_values);
@@ -143,7 +151,11 @@ System System::restore(SystemConfig config, SystemState state) {
 void System::rebuild() {
   if (config_.effects.friction && rebuilds_ > 0) history_.stash(p_, nl_);
   p_.clear_ghosts();
-  for (std::size_t i = 0; i < p_.n_owned; ++i) p_.x[i] = config_.box.wrap(p_.x[i]);
+  if (p_.shear.active()) {  // delta grows between rebuilds (no jump of the images), is wrapped here
+    const double lx = config_.box.length.x;
+    p_.shear.offset -= lx * std::floor(p_.shear.offset / lx);
+  }
+  config_.box.wrap_owned(p_);
   const CellGrid grid = neighbour_grid(config_.box, ghost_cut_, cell_);
   p_.permute_owned(cell_sort_order(p_, grid));
   config_.box.make_ghosts(p_, ghost_cut_);
@@ -209,11 +221,23 @@ void System::advance(std::vector<PairForce>* rec) {
   const Vec3* ext = p_.external_force.data();
   const double* mass = p_.mass.data();
   const Vec3 g = config_.gravity;
-  for (std::size_t i = 0; i < n; ++i) {  // half kick + drift; then start the new force sum
-    v[i] += (h * inv_m[i]) * f[i];
-    x[i] += dt_ * v[i];
-    max_v2 = std::max(max_v2, norm2(v[i]));
-    fw[i] = ext[i] + mass[i] * g;
+  const double rate = config_.box.shear_rate;
+  if (rate == 0.0) {
+    for (std::size_t i = 0; i < n; ++i) {  // half kick + drift; then start the new force sum
+      v[i] += (h * inv_m[i]) * f[i];
+      x[i] += dt_ * v[i];
+      max_v2 = std::max(max_v2, norm2(v[i]));
+      fw[i] = ext[i] + mass[i] * g;
+    }
+  } else {  // the same, with the speed relative to the streaming profile (rebuild bound below)
+    const double z0 = 0.5 * config_.box.length.z;
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] += (h * inv_m[i]) * f[i];
+      x[i] += dt_ * v[i];
+      max_v2 = std::max(max_v2, norm2(v[i] - Vec3{rate * (x[i].z - z0), 0.0, 0.0}));
+      fw[i] = ext[i] + mass[i] * g;
+    }
+    p_.shear.offset += dt_ * p_.shear.velocity;
   }
   if (config_.effects.rotation)
     for (std::size_t i = 0; i < n; ++i) {
@@ -222,7 +246,11 @@ void System::advance(std::vector<PairForce>* rec) {
     }
   // Rebuild once some particle may have moved more than skin/2 since the last build: the
   // sum over steps of dt max|v| bounds every particle's displacement.
-  displacement_bound_ += dt_ * std::sqrt(max_v2);
+  // Under shear max|v| is the largest peculiar speed |c| and two particles closer than
+  // ghost_cut in z drift apart in x by at most |gamma_dot| (ghost_cut + 2 B_c) per unit
+  // time (B_c: sum of dt max|c|), half of it counted per particle; see README (Lees-Edwards).
+  displacement_bound_ += rate == 0.0 ? dt_ * std::sqrt(max_v2)
+                                     : dt_ * (std::sqrt(max_v2) + std::abs(rate) * (0.5 * ghost_cut_ + displacement_bound_));
   if (displacement_bound_ > 0.5 * skin_) rebuild();
   else p_.refresh_ghosts();
   pair_forces(rec);
@@ -250,10 +278,12 @@ void System::advance(std::vector<PairForce>* rec) {
 }
 
 void System::report_exploding() const {
+  // speeds relative to the streaming profile (the lab speed without shear)
+  const auto c2 = [&](std::size_t i) { return norm2(p_.v[i] - config_.box.streaming_velocity(p_.x[i].z)); };
   std::size_t worst = 0;
   for (std::size_t i = 1; i < p_.n_owned; ++i)
-    if (norm2(p_.v[i]) > norm2(p_.v[worst])) worst = i;
-  const double speed = norm(p_.v[worst]);
+    if (c2(i) > c2(worst)) worst = i;
+  const double speed = std::sqrt(c2(worst));
   throw DivergedError("DEM: particle id " + std::to_string(p_.id[worst]) + " (entry " + std::to_string(worst) +
                       ") exploded: speed " + num(speed) + " m/s moves it " + num(speed * dt_ / p_.radius[worst]) +
                       " radii in one step of dt = " + num(dt_) + " s at t = " + num(time_) + " s (step " +

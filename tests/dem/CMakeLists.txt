@@ -12,3 +12,6 @@ cgcm_add_gtest(dem_contact_law_test LABELS unit SOURCES contact_law_test.cpp LIB
 cgcm_add_gtest(dem_frozen_forces_test LABELS unit SOURCES frozen_forces_test.cpp LIBS cgcm_dem nlohmann_json::nlohmann_json)
 target_compile_definitions(dem_frozen_forces_test PRIVATE CGCM_FROZEN_FORCES_JSON="${CMAKE_CURRENT_SOURCE_DIR}/frozen_forces.json")
 cgcm_add_gtest(dem_energy_conservation_test LABELS unit SOURCES energy_conservation_test.cpp LIBS cgcm_dem)
+# Lees-Edwards sliding boundary (issue 16 §4): sheared images, contacts across the face,
+# peculiar momentum, restart, viscous heating
+cgcm_add_gtest(dem_lees_edwards_test LABELS physics SOURCES lees_edwards_test.cpp LIBS cgcm_dem)
