@@ -131,6 +131,7 @@ AnalysisResult analyze_runs(const std::vector<fs::path>& run_dirs, const Analysi
       res.pairs_dropped += f.pairs_dropped;
       res.interpolation_fallbacks += f.particles_interpolation_fallback;
       append_samples(f, res.n_snapshots, samples, &res.cells_skipped);
+      res.analysed_series.push_back(res.series.size() - 1);
       ++res.n_snapshots;
       if (vti_dir) {
         if (!series) series.emplace(*vti_dir / run_label(r, res.runs[r].dir), snap.run.run_id, options.overwrite_foreign);
@@ -315,6 +316,35 @@ void write_tables(const AnalysisResult& r, const fs::path& out, const fs::path& 
                           g.p_over_rho_phi_T.se});
     }
     csv.write(out / "pressure.csv");
+  }
+  {
+    // The snapshot means behind every pressure.csv row, one line per (row, snapshot): two
+    // analyses of the same snapshots (mapping meshes, Fig. 20 / appendix C) differ snapshot by
+    // snapshot far less than their snapshot-to-snapshot spread, so their difference needs the
+    // pairs, not the two se. Only what pressure.csv's p and p/(rho_s T) are made of (small:
+    // committed reference data carry it); the rest of a bin's snapshot means stays here.
+    CsvTable csv;
+    csv.title = "cgcm-analyze: pressure per snapshot, the snapshot means behind each pressure.csv row (i_phi, i_T)";
+    csv.meta = base;
+    csv.meta.push_back("per row of pressure.csv: count = sum of count, n_snapshots = number of lines, p = mean of p, "
+                       "p_over_rho_s_T = mean of p / rho_s_T (the snapshot-to-snapshot mean and se of binning); "
+                       "snapshot = realisation index (pooled over runs), run and time as in snapshot_series.csv");
+    csv.columns = {{"snapshot", "1"}, {"run", "1"},   {"time", "s"}, {"i_phi", "1"},
+                   {"i_T", "1"},      {"count", "1"}, {"p", "Pa"},   {"rho_s_T", "Pa"}};
+    for (const DivGroup& g : r.div_groups) {
+      if (!g.has_p) continue;
+      for (const SnapshotPressure& s : g.p_snapshots) {
+        double run = nan, time = nan;
+        if (s.snapshot < r.analysed_series.size() && r.analysed_series[s.snapshot] < r.series.size()) {
+          const SnapshotStats& st = r.series[r.analysed_series[s.snapshot]];
+          run = static_cast<double>(st.run);
+          time = st.time;
+        }
+        csv.rows.push_back({static_cast<double>(s.snapshot), run, time, static_cast<double>(g.i_phi),
+                            static_cast<double>(g.i_T), static_cast<double>(s.count), s.p, s.rho_s_T});
+      }
+    }
+    csv.write(out / "pressure_per_snapshot.csv");
   }
   auto fit_cols = [](const std::string& n, const std::string& u_i, const std::string& u_s) {
     return std::vector<CsvColumn>{{n + "_intercept", u_i}, {n + "_intercept_se", u_i}, {n + "_slope", u_s},

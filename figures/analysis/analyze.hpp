@@ -71,6 +71,10 @@ struct AnalysisResult {
   std::size_t n_snapshots = 0;
   std::size_t n_snapshots_skipped = 0;  // time < options.t_min
   std::vector<SnapshotStats> series;     // every snapshot read, in order
+  // For realisation s (Sample::snapshot, 0 .. n_snapshots - 1): its entry in `series` (run,
+  // time). May be empty for a hand-built result: time and run are then NaN in
+  // pressure_per_snapshot.csv.
+  std::vector<std::size_t> analysed_series;
   double diameter = 0.0;
   std::array<std::size_t, 3> mesh_n{};  // of the last snapshot read (per run: RunSource)
   std::array<double, 3> mesh_spacing{};
@@ -93,7 +97,7 @@ struct AnalysisResult {
 [[nodiscard]] std::vector<Vec3> gas_velocity(const io::Snapshot& snapshot, const MappingMesh& mesh);
 
 // snapshot_series.csv, bins_phi_T.csv, bins_phi_T_div.csv, bins_phi_T_uslip.csv, dropped_bins.csv, pressure.csv,
-// bulk_viscosity.csv, pte_balance.csv, shear_viscosity.csv in out_dir. The "# runs:" header line
+// pressure_per_snapshot.csv, bulk_viscosity.csv, pte_balance.csv, shear_viscosity.csv in out_dir. The "# runs:" header line
 // names each run directory (or snapshot file) relative to paths_relative_to (empty: the
 // current directory), so that tables copied elsewhere do not carry this machine's paths.
 void write_tables(const AnalysisResult& result, const std::filesystem::path& out_dir,

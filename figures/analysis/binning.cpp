@@ -146,7 +146,7 @@ BinTable bin_samples(std::span<const Sample> samples, std::span<const Axis> axes
     bin.index = index;
     bin.n_snapshots = per_snapshot.size();
     for (const auto& [snap, a] : per_snapshot) {
-      (void)snap;
+      bin.snapshot_ids.push_back(snap);
       bin.count += a.n;
       std::array<double, n_quantities> m{};
       for (std::size_t k = 0; k < n_quantities; ++k) m[k] = a.sum[k] / static_cast<double>(a.n);

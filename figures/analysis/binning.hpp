@@ -80,6 +80,12 @@ struct Bin {
   // same snapshot-to-snapshot error, e.g. the ratio estimate of mu_s).
   std::vector<std::array<double, n_quantities>> snapshot_means;
   std::vector<std::size_t> snapshot_counts;
+  // The realisation index (Sample::snapshot) of each entry above, ascending. A bin built by
+  // hand may leave it empty: its entries are then snapshots 0, 1, 2, ... (snapshot_id).
+  std::vector<std::size_t> snapshot_ids;
+  [[nodiscard]] std::size_t snapshot_id(std::size_t k) const noexcept {
+    return snapshot_ids.size() == snapshot_means.size() ? snapshot_ids[k] : k;
+  }
   [[nodiscard]] const Stat& operator[](Q k) const noexcept { return stat[static_cast<std::size_t>(k)]; }
 };
 

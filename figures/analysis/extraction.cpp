@@ -56,6 +56,11 @@ std::vector<DivGroup> extract_div_groups(const BinTable& table) {
         g.rho_phi_T = from_stat(*b, Q::rho_phi_T);
         g.p_over_rho_T = derived(*b, [](const auto& m) { return m[qi(Q::p)] / (m[qi(Q::rho_s)] * m[qi(Q::T)]); });
         g.p_over_rho_phi_T = derived(*b, [](const auto& m) { return m[qi(Q::p)] / m[qi(Q::rho_phi_T)]; });
+        for (std::size_t k = 0; k < b->snapshot_means.size(); ++k) {
+          const auto& m = b->snapshot_means[k];
+          const std::size_t n = k < b->snapshot_counts.size() ? b->snapshot_counts[k] : 0;
+          g.p_snapshots.push_back({b->snapshot_id(k), n, m[qi(Q::p)], m[qi(Q::rho_s)] * m[qi(Q::T)]});
+        }
       } else if (hi <= 0.0) {  // compaction
         xc.push_back(-dm);
         yc.push_back((*b)[Q::p].mean);

@@ -32,12 +32,25 @@ struct Estimate {
 // snapshots), e.g. p / (rho_s T).
 [[nodiscard]] Estimate derived(const Bin& bin, const std::function<double(const std::array<double, n_quantities>&)>& g);
 
+// One snapshot's means in the bin that gives p (the div u_s bin holding 0): the values behind
+// DivGroup::p and p_over_rho_T, kept so that two analyses of the same snapshots (mapping
+// meshes, Fig. 20) can be compared snapshot by snapshot (pressure_per_snapshot.csv).
+struct SnapshotPressure {
+  std::size_t snapshot = 0;  // realisation index (Sample::snapshot)
+  std::size_t count = 0;     // cells of this snapshot in the bin
+  double p = 0.0;            // mean of (1/3) tr sigma [Pa]
+  double rho_s_T = 0.0;      // (mean rho_s) (mean T) [Pa]: p / rho_s_T is the per-snapshot p/(rho_s T)
+};
+
 struct DivGroup {  // one (phi, T) pair of the triple binning
   std::size_t i_phi = 0, i_T = 0;
   std::size_t div_bins = 0, compaction_bins = 0, dilation_bins = 0;
   bool has_p = false;           // the bin holding div u_s = 0 passed min_count
   double phi = 0.0, T = 0.0, rho_s = 0.0;  // means in that bin (NaN without it)
   Estimate p, p_kin, rho_phi_T, p_over_rho_T, p_over_rho_phi_T;
+  // Per contributing snapshot of the p bin, in snapshot order (empty without has_p):
+  // p.value = mean of .p, p_over_rho_T.value = mean of .p / .rho_s_T, p.count = sum of .count.
+  std::vector<SnapshotPressure> p_snapshots;
   LinearFit mu_b_compaction, mu_b_dilation;  // slope = mu_b [Pa s]
   LinearFit J;                               // intercept = J_0 [W/m^3], slope = J_u [Pa]
 };
