@@ -1,5 +1,6 @@
 // Figure 20 (appendix C): p/(rho_s T) vs phi for the mapping meshes of one run (Fr_p = 65,
-// <phi> = 0.1; 3, 4, 5 d), Lun et al. (1984) dashed. Source: pressure.csv of each mesh.
+// <phi> = 0.1; 3, 4, 5 d), Lun et al. (1984) dashed. Source: pressure.csv of each mesh (the
+// panel) and pressure_per_snapshot.csv (the check: paired differences, mesh_pairs.hpp).
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -8,6 +9,7 @@
 #include "closures/lun1984.hpp"
 #include "figures/panels/figures.hpp"
 #include "figures/panels/helpers.hpp"
+#include "figures/panels/mesh_pairs.hpp"
 
 namespace cgcm::figures {
 
@@ -26,71 +28,92 @@ FigureResult figure_20(const Context& ctx) {
                        "p / (rho_s T)", false, true);
   std::vector<AnalysisDir> meshes = r.analysis;
   std::sort(meshes.begin(), meshes.end(), [](const auto& a, const auto& b) { return a.mesh_d < b.mesh_d; });
-  // Per mesh and phi bin (i_phi: the same phi axis on every mesh): the T-weighted mean of
-  // r = p/(rho_s T H_Lun). Only phi >= kPhiMin enters the check: below, a 3 d cell holds fewer
-  // than ~5 particles (51.6 phi), where T carries its O(1/N) low bias (appendix C asks ~10).
+  // Only phi >= kPhiMin enters the check: below, a 3 d cell holds fewer than ~5 particles
+  // (51.6 phi), where T carries its O(1/N) low bias (appendix C asks ~10).
   constexpr double kPhiMin = 0.1;
-  std::vector<std::pair<double, std::map<long, Mean>>> dev;  // mesh -> i_phi -> mean r
+  const auto H = [&](double phi) { return closures::lun1984::pressure(phi, 1.0, pr) / pr.rho_s; };
+  std::vector<MeshSnapshots> dev;  // per mesh with a pressure.csv: r per phi bin and snapshot
+  std::vector<std::string> lacking;  // meshes without pressure_per_snapshot.csv
+  std::size_t n_meshes = 0;
   for (std::size_t k = 0; k < meshes.size(); ++k) {
     const CsvTable* t = ctx.table(r, meshes[k].mesh_d, "pressure.csv");
     if (!t) continue;
+    ++n_meshes;
     for (const auto& m : source_meta(r, meshes[k].mesh_d, "pressure.csv", *t)) p.data.meta.push_back(m);
-    std::map<long, std::pair<std::vector<double>, std::vector<double>>> by_phi;
     for (std::size_t i = 0; i < t->rows.size(); ++i) {
-      const double phi = at(*t, i, "phi");
-      p.data.rows.push_back({static_cast<double>(k), meshes[k].mesh_d, phi, at(*t, i, "p_over_rho_s_T"),
+      p.data.rows.push_back({static_cast<double>(k), meshes[k].mesh_d, at(*t, i, "phi"), at(*t, i, "p_over_rho_s_T"),
                              at(*t, i, "p_over_rho_s_T_se")});
-      if (!(phi >= kPhiMin)) continue;
-      const double H = closures::lun1984::pressure(phi, 1.0, pr) / pr.rho_s;
-      auto& [v, se] = by_phi[std::lround(at(*t, i, "i_phi"))];
-      v.push_back(at(*t, i, "p_over_rho_s_T") / H), se.push_back(at(*t, i, "p_over_rho_s_T_se") / H);
     }
-    std::map<long, Mean> means;
-    for (const auto& [i_phi, vs] : by_phi) means[i_phi] = weighted_mean(vs.first, vs.second);
-    dev.push_back({meshes[k].mesh_d, std::move(means)});
     p.series.push_back({false, "phi", "p_over_rho_s_T", "p_over_rho_s_T_se", static_cast<double>(k),
                         fmt::format("mesh {:g} d", meshes[k].mesh_d), "points", static_cast<int>(k) + 1});
+    if (const CsvTable* ps = ctx.table(r, meshes[k].mesh_d, "pressure_per_snapshot.csv")) {
+      dev.push_back(mesh_snapshots(*t, *ps, H, kPhiMin, meshes[k].mesh_d));
+    } else {
+      lacking.push_back(fmt::format("{:g} d", meshes[k].mesh_d));
+    }
   }
   p.curves = curve_table("Fig. 20 dashed: Lun et al. (1984) p/(rho_s T)", {"phi", "1"}, {"p_over_rho_s_T", "1"});
-  add_curve(*p.curves, 0, grid(0.01, 0.6, 120, false),
-            [&](double f) { return closures::lun1984::pressure(f, 1.0, pr) / pr.rho_s; });
+  add_curve(*p.curves, 0, grid(0.01, 0.6, 120, false), H);
   p.series.push_back({true, "phi", "p_over_rho_s_T", "", 0, "Lun et al. (1984)", "dashed", 0});
   const std::string claim = "the discrepancy from Lun et al. (1984) grows with the mapping mesh size: a larger cell "
                             "counts more mesoscale velocity variation as T, so p/(rho_s T) falls (appendix C)";
+  // The meshes bin the same snapshots: paired per-snapshot differences (mesh_pairs.hpp), not
+  // the two bin se as if independent (measured between-mesh correlation 0.16-0.75, issue 16).
   const std::string tol = fmt::format(
-      "over the phi bins (phi >= {:g}) present on both meshes, the weighted mean of r_small - r_large, r = "
-      "p/(rho_s T H_Lun) T-averaged per phi bin, exceeds 3 se from the smallest to the largest mesh and is not "
-      "below -2 se between neighbouring meshes (matched phi bins: the meshes sample different phi ranges)",
+      "paired per-snapshot differences (pressure_per_snapshot.csv; the meshes analyse the same snapshots): per "
+      "snapshot and phi bin (phi >= {:g}), r = p/(rho_s T H_Lun) averaged over the T bins weighted by their cell "
+      "counts; d = r(smaller mesh) - r(larger mesh) of the same snapshot; per phi bin the mean of d over the "
+      "snapshots both meshes hold, combined over the phi bins with weights = cell count (the smaller of the two "
+      "meshes'), se from the per-snapshot residuals of that weighted mean (the covariance between phi bins of a "
+      "snapshot kept), times sqrt((1 + rho1)/(1 - rho1)) when their lag-1 autocorrelation rho1 exceeds 2/sqrt(n); "
+      "pass: smallest - largest mesh > 3 se and no neighbouring pair below -2 se",
       kPhiMin);
-  // weighted mean over the phi bins both meshes hold of r_a - r_b
-  const auto drop = [](const std::map<long, Mean>& a, const std::map<long, Mean>& b) {
-    std::vector<double> d, se;
-    for (const auto& [i_phi, ma] : a) {
-      const auto it = b.find(i_phi);
-      if (it == b.end() || !std::isfinite(ma.se) || !std::isfinite(it->second.se)) continue;
-      d.push_back(ma.value - it->second.value);
-      se.push_back(std::hypot(ma.se, it->second.se));
+  const auto describe = [](const PairedDifference& m, double da, double db) {
+    double cmin = nan, cmax = nan;
+    for (const PhiPair& b : m.bins) {
+      if (!std::isfinite(b.corr)) continue;
+      cmin = std::isfinite(cmin) ? std::min(cmin, b.corr) : b.corr;
+      cmax = std::isfinite(cmax) ? std::max(cmax, b.corr) : b.corr;
     }
-    return weighted_mean(d, se);
+    return fmt::format("r({:g} d) - r({:g} d) = {:.4f} +- {:.4f} (paired; unpaired se {:.4f}) over {} phi bins and {} "
+                       "snapshots, between-mesh correlation {:.2f} to {:.2f}, lag-1 autocorrelation {:.2f} (se x {:.2f})",
+                       da, db, m.value, m.se, m.se_unpaired, m.bins.size(), m.n_snapshots, cmin, cmax, m.lag1,
+                       m.se_factor);
   };
-  if (dev.size() < 2) {
+  if (n_meshes < 2) {
     res.checks.push_back(not_enough("fig20", "trend_with_mesh", claim, tol,
-                                    fmt::format("{} mapping mesh(es) analysed (needs >= 2)", dev.size())));
+                                    fmt::format("{} mapping mesh(es) analysed (needs >= 2)", n_meshes)));
+  } else if (!lacking.empty()) {
+    // Older tables: the paired statistic cannot be formed, and the unpaired one is not a
+    // substitute (it overstates the se of the difference).
+    std::string names;
+    for (const auto& l : lacking) names += (names.empty() ? "" : ", ") + l;
+    // (by hand, not not_enough(): the missing piece is a table of these runs, not a profile)
+    Check c{"fig20", "trend_with_mesh", claim, tol};
+    c.status = Status::not_enough_data;
+    c.detail = fmt::format("pressure_per_snapshot.csv is needed on every mesh for the paired per-snapshot "
+                           "differences and is missing on mesh {} (tables of an older cgcm-analyze: analyse again)",
+                           names);
+    res.checks.push_back(c);
   } else {
     Check c{"fig20", "trend_with_mesh", claim, tol};
     bool mono = true;
-    std::string det;
+    std::string det, problem;
     for (std::size_t k = 1; k < dev.size(); ++k) {
-      const Mean m = drop(dev[k - 1].second, dev[k].second);
-      det += fmt::format("r({:g} d) - r({:g} d) = {:.3f} +- {:.3f} over {} phi bins; ", dev[k - 1].first, dev[k].first,
-                         m.value, m.se, m.n);
-      if (m.n > 0 && m.value < -2 * m.se) mono = false;
+      const PairedDifference m = paired_difference(dev[k - 1], dev[k]);
+      if (!m.problem.empty()) problem = m.problem;
+      det += describe(m, dev[k - 1].mesh_d, dev[k].mesh_d) + "; ";
+      if (!m.bins.empty() && m.value < -2 * m.se) mono = false;
     }
-    const Mean all = drop(dev.front().second, dev.back().second);
-    det += fmt::format("smallest - largest: {:.3f} +- {:.3f} over {} phi bins", all.value, all.se, all.n);
+    const PairedDifference all = paired_difference(dev.front(), dev.back());
+    if (!all.problem.empty()) problem = all.problem;
+    det += "smallest - largest: " + describe(all, dev.front().mesh_d, dev.back().mesh_d);
     c.statistic = all.value;
     c.threshold = 3 * all.se;
-    if (all.n == 0 || !std::isfinite(all.se)) {
+    if (!problem.empty()) {
+      c.status = Status::not_enough_data;
+      det = problem;
+    } else if (all.bins.empty() || !std::isfinite(all.se)) {
       c.status = Status::not_enough_data;
     } else {
       c.status = mono && all.value > 3 * all.se ? Status::pass : Status::fail;
