@@ -1,7 +1,7 @@
 # cgcm figures: one definition per figure of Gu et al. (2019) (figNN.cpp), the registry,
 # the shared helpers and the driver that writes CSV + gnuplot PNG + checks. README.md here.
 add_library(cgcm_figures STATIC
-  framework.cpp helpers.cpp registry.cpp
+  framework.cpp helpers.cpp registry.cpp deviations.cpp
   fig02.cpp fig03.cpp fig04.cpp fig05.cpp fig06.cpp fig07.cpp fig08.cpp fig09.cpp fig10.cpp
   fig11.cpp fig12.cpp fig13.cpp fig14.cpp fig15.cpp fig16.cpp fig17.cpp fig18.cpp fig19.cpp
   fig20.cpp fig21.cpp mesh_pairs.cpp)

@@ -107,7 +107,7 @@ FigureResult figure_02(const Context& ctx) {
     c.detail = fmt::format("compaction chi2 {:.2f} (dof {}, q99.9 {:.2f}), slope {:.3g} +- {:.2g}; dilation chi2 {:.2f} "
                            "(dof {}, q99.9 {:.2f}), slope {:.3g} +- {:.2g}",
                            fc.chi2, fc.dof, qc, fc.slope, fc.se_slope, fd.chi2, fd.dof, qd, fd.slope, fd.se_slope);
-    res.checks.push_back(c);
+    res.checks.push_back(with_domain(c, Domain{}));
   }
   res.panels.push_back(std::move(p));
   return res;

@@ -85,7 +85,7 @@ FigureResult figure_03(const Context& ctx) {
     const auto pr = r->params();
     for (const auto& m : source_meta(*r, 3, "pressure.csv", *t)) p.data.meta.push_back(m);
     for (const auto& [g, rows] : group_rows(*t, "i_phi")) {
-      RatioGroup rg{fmt::format("{} phi {:.3f}", r->name, at(*t, rows.front(), "phi")), {}, {}};
+      RatioGroup rg{fmt::format("{} phi {:.3f}", r->name, at(*t, rows.front(), "phi")), {}, {}, 0.0};
       for (std::size_t i : rows) {
         const double phi = at(*t, i, "phi"), H = closures::pressure_factor(phi, pr);
         const double y = at(*t, i, "p_over_rho_s_T"), s = at(*t, i, "p_over_rho_s_T_se");
@@ -93,6 +93,7 @@ FigureResult figure_03(const Context& ctx) {
                                at(*t, i, "count")});
         rg.r.push_back(y / H);
         rg.se.push_back(s / H);
+        rg.phi += phi / static_cast<double>(rows.size());  // the bin's mean phi: the domain test
       }
       groups.push_back(std::move(rg));
     }

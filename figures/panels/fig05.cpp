@@ -86,8 +86,10 @@ FigureResult figure_05(const Context& ctx) {
     for (const auto& m : source_meta(*r, 3, "bulk_viscosity.csv", *t)) p.data.meta.push_back(m);
     for (const auto& [g, rows] : group_rows(*t, "i_phi")) {
       RatioGroup rg[2];
+      rg[0].phi = rg[1].phi = 0.0;
       for (std::size_t i : rows) {
         const double phi = at(*t, i, "phi"), T = at(*t, i, "T"), rho = at(*t, i, "rho_s");
+        rg[0].phi += phi / static_cast<double>(rows.size()), rg[1].phi = rg[0].phi;
         const double sc = rho * r->c.d * std::sqrt(T);
         double v[2], sv[2];
         for (int b = 0; b < 2; ++b) {
@@ -101,7 +103,7 @@ FigureResult figure_05(const Context& ctx) {
           rg[b].r.push_back(v[b] / model);
           rg[b].se.push_back(sv[b] / model);
         }
-        if (std::isfinite(v[0]) && std::isfinite(v[1])) {
+        if (std::isfinite(v[0]) && std::isfinite(v[1]) && Domain{}.contains_phi(phi)) {
           diff.push_back(v[0] - v[1]);
           diff_se.push_back(std::hypot(sv[0], sv[1]));
         }

@@ -22,6 +22,9 @@ void panel(const Context& ctx, double bo, const std::string& id, FigureResult& r
   const RunEntry& r = *src;
   const auto pr = r.params();
   const double vt2 = r.c.v_t * r.c.v_t;
+  // The checks need a fluidized run (a static clump has no T dependence to test).
+  Domain dom_high = cohesive_domain("T > 10 T_c(phi)"), dom_low = cohesive_domain("T < T_c(phi)/10");
+  dom_high.admit(ctx, r), dom_low.admit(ctx, r);
   Panel p = make_panel(id, fmt::format("Fig. 12({}): dimensionless pressure vs dimensionless T, Bo* = {:g}",
                                        bo > 500 ? "a" : "b", bo),
                        {{"phi", "1"}, {"T_over_vt2", "1"}, {"p_over_rho_s_vt2", "1"}, {"p_over_rho_s_vt2_se", "1"},
@@ -37,7 +40,7 @@ void panel(const Context& ctx, double bo, const std::string& id, FigureResult& r
     if (g < 0) continue;
     std::vector<double> xs, lx, ly, ls;
     double phibar = phis[k];
-    RatioGroup rg{fmt::format("phi {:g}", phis[k]), {}, {}};
+    RatioGroup rg{fmt::format("phi {:g}", phis[k]), {}, {}, phis[k]};
     for (std::size_t i : rows_where(*t, "i_phi", g)) {
       const double phi = at(*t, i, "phi"), T = at(*t, i, "T"), rho = at(*t, i, "rho_s");
       const double v = at(*t, i, "p"), se = at(*t, i, "p_se");
@@ -68,21 +71,21 @@ void panel(const Context& ctx, double bo, const std::string& id, FigureResult& r
                                       "at high T cohesion has little effect: p = rho_s H(phi) T (Bagnold/inertial regime)",
                                       high, 0.15, "as fig03b; bins with T > 10 T_c(phi), T_c where rho_s H T equals the "
                                                   "cohesive correction of eq. (3.28)",
-                                      2));
+                                      2, dom_high));
   const Mean m = weighted_mean(slopes, slopes_se);
   const std::string claim = "at low T the pressure is rate (T) independent (cohesive regime)";
   const std::string tol = "weighted mean over phi bins of d(p/|p_coh(T=0)|)/d log10 T within 0.1 + 3 se of 0 (a change "
                           "under 10 % of the cohesive pressure per decade), bins with T < T_c/10";
   if (m.n < 2 || !std::isfinite(m.se)) {
     res.checks.push_back(not_enough(id, "low_T_rate_independent", claim, tol,
-                                    fmt::format("{} phi bins with >= 3 low-T bins (needs 2)", m.n)));
+                                    fmt::format("{} phi bins with >= 3 low-T bins (needs 2)", m.n), dom_low));
   } else {
     Check c{id, "low_T_rate_independent", claim, tol};
     c.statistic = m.value;
     c.threshold = 0.1 + 3 * m.se;
     c.status = std::abs(m.value) <= c.threshold ? Status::pass : Status::fail;
     c.detail = fmt::format("slope {:.4f} +- {:.4f} per decade over {} phi bins", m.value, m.se, m.n);
-    res.checks.push_back(c);
+    res.checks.push_back(with_domain(c, dom_low));
   }
   res.panels.push_back(std::move(p));
 }

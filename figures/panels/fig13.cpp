@@ -17,6 +17,9 @@ FigureResult figure_13(const Context& ctx) {
   }
   const RunEntry& r = *src;
   const double vt2 = r.c.v_t * r.c.v_t;
+  // A fluidized run only: a static clump's Z does not respond to T (helpers.hpp fluidization).
+  Domain dom = cohesive_domain("phi bins 0.105-0.525, >= 3 T bins each"), dom_low = cohesive_domain("two lowest T bins, phi < 0.45");
+  dom.admit(ctx, r), dom_low.admit(ctx, r);
   Panel p = make_panel("fig13", "Fig. 13: average coordination number vs dimensionless granular temperature, Bo* = 960",
                        {{"phi", "1"}, {"T_over_vt2", "1"}, {"Z", "1"}, {"Z_se", "1"}}, "T / v_t^2", "Z", true, false);
   p.data.meta = source_meta(r, 3, "bins_phi_T.csv", *t);
@@ -39,7 +42,7 @@ FigureResult figure_13(const Context& ctx) {
   Mean m = weighted_mean(sl, sls);
   if (m.n < 2) m.n = 0;
   res.checks.push_back(sign_check("fig13", "Z_falls_with_T", "at a given phi, increasing T lowers Z", m, -1,
-                                  "weighted mean over phi bins of dZ/dlog10 T (straight-line fits, >= 3 T bins each)"));
+                                  "weighted mean over phi bins of dZ/dlog10 T (straight-line fits, >= 3 T bins each)", dom));
   // Z rises with phi at low T: the two lowest T bins, phi < 0.45.
   std::map<long, std::vector<std::size_t>> byT = group_rows(*t, "i_T");
   std::vector<double> ps, pss;
@@ -48,7 +51,7 @@ FigureResult figure_13(const Context& ctx) {
     if (used == 2) break;
     std::vector<double> x, y, se;
     for (std::size_t i : rows) {
-      if (at(*t, i, "phi") >= 0.45) continue;
+      if (at(*t, i, "phi") >= 0.45 || !dom_low.contains_phi(at(*t, i, "phi"))) continue;
       x.push_back(at(*t, i, "phi")), y.push_back(at(*t, i, "Z")), se.push_back(at(*t, i, "Z_se"));
     }
     const SlopeFit f = lin_slope(x, y, se);
@@ -58,7 +61,8 @@ FigureResult figure_13(const Context& ctx) {
   }
   Mean mp = weighted_mean(ps, pss);
   res.checks.push_back(sign_check("fig13", "Z_rises_with_phi_at_low_T", "at low T, Z increases with phi", mp, +1,
-                                  "weighted mean of dZ/dphi (phi < 0.45) in the two lowest T bins with >= 3 phi bins"));
+                                  "weighted mean of dZ/dphi (phi < 0.45) in the two lowest T bins with >= 3 phi bins",
+                                  dom_low));
   res.panels.push_back(std::move(p));
   return res;
 }

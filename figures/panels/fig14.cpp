@@ -22,12 +22,19 @@ FigureResult figure_14(const Context& ctx) {
   int k = 0;
   std::optional<closures::Parameters> pr0;
   double phi0 = nan;
+  // Fluidized runs only (helpers.hpp fluidization): a static clump's bins are drawn but not
+  // tested; bins outside 0.1 <= phi <= 0.6 neither (at phi ~ 0.61 the model is capped at phi_c).
+  Domain dom = cohesive_domain("T < T_c(phi)/10");
+  Domain dom_lo = dom, dom_hi = dom;
+  dom_lo.rows += ", phi <= phi_a", dom_hi.rows += ", phi >= 0.42";
   for (double bo : {960.0, 96.0}) {
     const Selector s = cohesive(bo);
     const auto runs = ctx.select(s);
     const CsvTable* t = runs.empty() ? nullptr : ctx.table(*runs.front(), 3, "pressure.csv");
     if (!t) continue;
     const RunEntry& r = *runs.front();
+    const bool tested = dom.admit(ctx, r);
+    dom_lo.admit(ctx, r), dom_hi.admit(ctx, r);
     const auto pr = r.params();
     if (!pr0) pr0 = pr;
     const double sc = r.F_coh_max() / (r.c.d * r.c.d);
@@ -48,9 +55,11 @@ FigureResult figure_14(const Context& ctx) {
         const double model = (closures::cohesive_pressure(phi, T, pr) - closures::pressure(phi, T, pr)) /
                              (closures::cohesive_force_max(pr) / (pr.d * pr.d));
         p.data.rows.push_back({static_cast<double>(k), phi, T / (r.c.v_t * r.c.v_t), v, se, model});
-        if (phi <= pr.phi_a) lo.push_back(v), los.push_back(se);
-        if (phi >= 0.42) hi.push_back(v), his.push_back(se);
+        if (!tested) continue;
+        if (phi <= pr.phi_a && dom.contains_phi(phi)) lo.push_back(v), los.push_back(se);
+        if (phi >= 0.42 && dom.contains_phi(phi)) hi.push_back(v), his.push_back(se);
         rg.label = fmt::format("{} phi {:.3f}", r.name, phi);
+        rg.phi = phi;  // one phi bin
         if (!(std::abs(phi - phi0) < 0.05)) rg.r.push_back(v / model), rg.se.push_back(se / std::abs(model));
       }
       if (!rg.r.empty()) groups.push_back(rg);
@@ -73,14 +82,15 @@ FigureResult figure_14(const Context& ctx) {
   p.series.push_back({true, "phi", "excess_scaled", "", 1, "eq. (3.27)", "dashed", 0});
   res.checks.push_back(sign_check("fig14", "negative_below_phi_a",
                                   "for phi < phi_a = 0.2 the cohesive correction is negative (attraction lowers p)",
-                                  weighted_mean(lo, los), -1, "weighted mean of the low-T bins with phi <= phi_a"));
+                                  weighted_mean(lo, los), -1, "weighted mean of the low-T bins with phi <= phi_a", dom_lo));
   res.checks.push_back(sign_check("fig14", "positive_at_high_phi",
                                   "above phi_a the correction rises again and changes sign (force chains raise p)",
-                                  weighted_mean(hi, his), +1, "weighted mean of the low-T bins with phi >= 0.42"));
+                                  weighted_mean(hi, his), +1, "weighted mean of the low-T bins with phi >= 0.42", dom_hi));
   res.checks.push_back(collapse_check("fig14", "eq3.26_3.27",
                                       "the low-T correction follows eqs. (3.26)-(3.27) for both Bond numbers", groups, 0.5,
                                       "alpha_coh1, alpha_coh2 and phi_a are one- or two-figure fits; bins within 0.05 of "
-                                      "the model's zero (phi ~ 0.37), where a ratio means nothing, are left out"));
+                                      "the model's zero (phi ~ 0.37), where a ratio means nothing, are left out",
+                                      3, dom));
   res.panels.push_back(std::move(p));
   return res;
 }

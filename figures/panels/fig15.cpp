@@ -21,6 +21,10 @@ void panel(const Context& ctx, double bo, const std::string& id, FigureResult& r
   const RunEntry& r = *src;
   const auto pr = r.params();
   const double vt2 = r.c.v_t * r.c.v_t;
+  // Cohesive panels need a fluidized run (helpers.hpp fluidization); the non-cohesive one the phi range.
+  Domain dom = bo == 0 ? Domain{} : cohesive_domain(), dom_plateau = cohesive_domain(
+      "phi = 0.465, x = alpha_w rho_s T/tau_y < 0.1 and tau_y W(x)/x > 10 mu_s^* gammadot");
+  dom.admit(ctx, r), dom_plateau.admit(ctx, r);
   Panel p = make_panel(id, fmt::format("Fig. 15: dimensionless shear stress vs dimensionless T, {}",
                                        bo == 0 ? std::string("non-cohesive") : fmt::format("Bo* = {:g}", bo)),
                        {{"phi", "1"}, {"T_over_vt2", "1"}, {"tau_over_rho_s_vt2", "1"}, {"tau_over_rho_s_vt2_se", "1"},
@@ -35,7 +39,7 @@ void panel(const Context& ctx, double bo, const std::string& id, FigureResult& r
   for (std::size_t k = 0; k < phis.size(); ++k) {
     const long g = phi_group_near(*t, phis[k]);
     if (g < 0) continue;
-    RatioGroup rg{fmt::format("phi {:g}", phis[k]), {}, {}};
+    RatioGroup rg{fmt::format("phi {:g}", phis[k]), {}, {}, phis[k]};
     for (std::size_t i : rows_where(*t, "i_phi", g)) {
       const double phi = at(*t, i, "phi"), T = at(*t, i, "T"), gd = at(*t, i, "gamma_dot"), rho = at(*t, i, "rho_s");
       const double v = at(*t, i, "mu_s") * gd, se = at(*t, i, "mu_s_se") * gd;
@@ -59,11 +63,12 @@ void panel(const Context& ctx, double bo, const std::string& id, FigureResult& r
                                       bo == 0 ? "the non-cohesive shear stress follows mu_s^* gammadot (Table 2)"
                                               : "the cohesive shear stress follows eq. (3.29)",
                                       groups, 0.3, "the viscosity coefficients and f_phi are fits of one to three figures",
-                                      2));
+                                      2, dom));
   if (bo > 0) {
     res.checks.push_back(slope_check(id, "low_T_plateau", "at low T the shear stress becomes T independent (phi = 0.465)",
                                      lx, ly, ls, 0.0, 0.1,
-                                     "bins with x = alpha_w rho_s T/tau_y < 0.1 and tau_y W(x)/x > 10 mu_s^* gammadot"));
+                                     "bins with x = alpha_w rho_s T/tau_y < 0.1 and tau_y W(x)/x > 10 mu_s^* gammadot",
+                                     dom_plateau));
   }
   res.panels.push_back(std::move(p));
 }

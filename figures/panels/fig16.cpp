@@ -23,6 +23,10 @@ FigureResult figure_16(const Context& ctx) {
   const RunEntry& r = *src;
   const auto pr = r.params();
   const double F = r.F_coh_max() / (r.c.d * r.c.d), vt2 = r.c.v_t * r.c.v_t;
+  // The yield stress is measured in a fluidized run (helpers.hpp fluidization): in a static
+  // clump the shear stress stays below tau_y (section 3.2.3), so there is no excess to test.
+  Domain dom = cohesive_domain();
+  dom.admit(ctx, r);
   Panel a = make_panel("fig16a", "Fig. 16(a): scaled excess shear stress vs phi at different T, Bo* = 960",
                        {{"phi", "1"}, {"T_over_vt2", "1"}, {"excess_scaled", "1"}, {"excess_scaled_se", "1"}}, "phi",
                        "(d^2/F_coh^max)(mu_s - mu_s^*) gammadot", false, true);
@@ -35,6 +39,7 @@ FigureResult figure_16(const Context& ctx) {
   std::map<long, RatioGroup> groups;
   std::map<long, std::pair<std::vector<double>, std::vector<double>>> sl;  // i_phi -> (log10 T, excess)
   std::map<long, std::vector<double>> sls;
+  std::map<long, std::pair<double, int>> phi_sum;  // i_phi -> (sum of phi, bins): the group's mean phi
   for (const auto& [iT, rows] : group_rows(*t, "i_T")) {
     double Tb = nan;
     for (std::size_t i : rows) {
@@ -49,6 +54,7 @@ FigureResult figure_16(const Context& ctx) {
       const long ip = std::lround(at(*t, i, "i_phi"));
       auto& g = groups[ip];
       g.label = fmt::format("phi {:.3f}", phi);
+      phi_sum[ip].first += phi, ++phi_sum[ip].second;
       g.r.push_back(ex * xw * F / ty), g.se.push_back(se * xw * F / ty);
       sl[ip].first.push_back(std::log10(T)), sl[ip].second.push_back(ex), sls[ip].push_back(se);
     }
@@ -63,12 +69,16 @@ FigureResult figure_16(const Context& ctx) {
             [&](double f) { return closures::yield_stress(f, pr) / (closures::cohesive_force_max(pr) / (pr.d * pr.d)); });
   b.series.push_back({true, "phi", "rescaled", "", 0, "eq. (3.31)", "lines", 0});
   std::vector<RatioGroup> gv;
-  for (auto& [k, g] : groups) gv.push_back(g);
+  for (auto& [k, g] : groups) {
+    g.phi = phi_sum[k].first / phi_sum[k].second;
+    gv.push_back(g);
+  }
   res.checks.push_back(collapse_check("fig16b", "tau_y_eq3.31",
                                       "rescaled by x/W(x) the excess shear stress of all T collapses onto tau_y, eq. (3.31)",
-                                      gv, 0.3, "f_phi is a cubic fit and alpha_w = 14 a two-figure fit"));
+                                      gv, 0.3, "f_phi is a cubic fit and alpha_w = 14 a two-figure fit", 3, dom));
   std::vector<double> slopes, ses;
   for (auto& [k, v] : sl) {
+    if (!dom.contains_phi(phi_sum[k].first / phi_sum[k].second)) continue;
     const SlopeFit f = lin_slope(v.first, v.second, sls[k]);
     if (f.n >= 3 && f.ok && std::isfinite(f.se) && std::abs(closures::yield_stress(at(*t, 0, "phi"), pr)) > 0) {
       slopes.push_back(f.slope), ses.push_back(f.se);
@@ -78,7 +88,7 @@ FigureResult figure_16(const Context& ctx) {
   if (m.n < 2) m.n = 0;
   res.checks.push_back(sign_check("fig16a", "weakened_by_agitation",
                                   "the yield-stress excess is weakened by agitation: it falls as T rises at fixed phi", m,
-                                  -1, "weighted mean over phi bins of d(excess)/dlog10 T"));
+                                  -1, "weighted mean over phi bins of d(excess)/dlog10 T", dom));
   res.panels.push_back(std::move(a));
   res.panels.push_back(std::move(b));
   return res;

@@ -23,6 +23,10 @@ FigureResult figure_17(const Context& ctx) {
   auto pr334 = pr;
   pr334.cohesive_pte_form = closures::CohesivePteForm::eq334;
   const double vt = r.c.v_t, d = r.c.d, sc = pr.rho_s * vt * vt * vt / d;
+  // A fluidized run only (helpers.hpp fluidization): a static clump has no PTE balance to test.
+  Domain dom = cohesive_domain("the div u_s bin holding 0"),
+         dom_high = cohesive_domain("the div u_s bin holding 0, where the models differ by < 5 %");
+  dom.admit(ctx, r), dom_high.admit(ctx, r);
   Panel p = make_panel("fig17", "Fig. 17: dimensionless PTE production vs dimensionless T at div u_s = 0, Bo* = 960",
                        {{"phi", "1"}, {"T_over_vt2", "1"}, {"production_scaled", "1"}, {"production_scaled_se", "1"},
                         {"model_table2", "1"}, {"model_eq3.34", "1"}, {"model_non_cohesive", "1"}},
@@ -34,7 +38,7 @@ FigureResult figure_17(const Context& ctx) {
   for (std::size_t k = 0; k < phis.size(); ++k) {
     const long g = phi_group_near(*t, phis[k]);
     if (g < 0) continue;
-    RatioGroup ra{fmt::format("phi {:g}", phis[k]), {}, {}}, rh = ra;
+    RatioGroup ra{fmt::format("phi {:g}", phis[k]), {}, {}, phis[k]}, rh = ra;
     for (std::size_t i : rows_where(*t, "i_phi", g)) {
       if (!(at(*t, i, "div_u_s_lo") <= 0.0 && at(*t, i, "div_u_s_hi") > 0.0)) continue;
       const double phi = at(*t, i, "phi"), T = at(*t, i, "T"), div = at(*t, i, "div_u_s"), gd = at(*t, i, "gamma_dot");
@@ -57,9 +61,11 @@ FigureResult figure_17(const Context& ctx) {
   }
   res.checks.push_back(collapse_check("fig17", "cohesive_pte_table2",
                                       "the cohesive PTE balance (Table 2 form; eqs. 3.24, 3.21, 3.34) captures all regimes",
-                                      all, 0.3, "e_coh (alpha_e) and alpha_coh3 are one-figure fits; the balance is local", 2));
+                                      all, 0.3, "e_coh (alpha_e) and alpha_coh3 are one-figure fits; the balance is local", 2,
+                                      dom));
   res.checks.push_back(collapse_check("fig17", "high_T_non_cohesive", "at high T cohesion has little effect on the production",
-                                      high, 0.3, "bins where the cohesive and non-cohesive models differ by < 5 %", 2));
+                                      high, 0.3, "bins where the cohesive and non-cohesive models differ by < 5 %", 2,
+                                      dom_high));
   res.panels.push_back(std::move(p));
   return res;
 }

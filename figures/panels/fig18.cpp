@@ -20,6 +20,7 @@ FigureResult figure_18(const Context& ctx) {
   const char* comp[] = {"sigma_xx", "sigma_yy", "sigma_zz"};
   std::vector<RatioGroup> xy, high;
   std::vector<double> zphi, zval, zse;
+  const Domain dom;  // the paper's phi range: the zz slope is fitted to the phi bins inside it
   int k = 0;
   for (const RunEntry* r : ctx.select(s)) {
     const CsvTable* t = ctx.table(*r, 3, "bins_phi_T.csv");
@@ -40,12 +41,12 @@ FigureResult figure_18(const Context& ctx) {
         sxy.push_back(ratio_se(at(*t, i, "sigma_xx"), at(*t, i, "sigma_xx_se"), at(*t, i, "sigma_yy"),
                                at(*t, i, "sigma_yy_se")));
       }
-      xy.push_back({fmt::format("{} phi {:.3f}", r->name, phi), rxy, sxy});
+      xy.push_back({fmt::format("{} phi {:.3f}", r->name, phi), rxy, sxy, phi});
       for (int c = 0; c < 3; ++c) {
         const Mean m = weighted_mean(v[c], se[c]);
         p.data.rows.push_back({3.0 * k + c, static_cast<double>(c), phi, m.value, m.se, static_cast<double>(m.n)});
-        if (phi >= 0.3) high.push_back({fmt::format("{} phi {:.3f} {}", r->name, phi, comp[c]), {m.value}, {m.se}});
-        if (c == 2) zphi.push_back(phi), zval.push_back(m.value), zse.push_back(m.se);
+        if (phi >= 0.3) high.push_back({fmt::format("{} phi {:.3f} {}", r->name, phi, comp[c]), {m.value}, {m.se}, phi});
+        if (c == 2 && dom.contains_phi(phi)) zphi.push_back(phi), zval.push_back(m.value), zse.push_back(m.se);
       }
     }
     for (int c = 0; c < 3; ++c) {
@@ -70,7 +71,7 @@ FigureResult figure_18(const Context& ctx) {
   if (f.n < 3) m.n = 0;
   res.checks.push_back(sign_check("fig18", "anisotropy_grows_as_phi_falls",
                                   "the anisotropy increases as phi decreases: sigma_zz/((1/3)tr sigma) falls with phi",
-                                  m, -1, "weighted straight-line slope of the zz ratio against phi over all runs"));
+                                  m, -1, "weighted straight-line slope of the zz ratio against phi over all runs", dom));
   res.panels.push_back(std::move(p));
   return res;
 }

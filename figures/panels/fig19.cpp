@@ -27,6 +27,7 @@ FigureResult figure_19(const Context& ctx) {
                        {{"phi", "1"}, {"p_over_rho_s_T", "1"}, {"p_over_rho_s_T_se", "1"}}, "phi", "p / (rho_s T)", false,
                        true);
   std::map<long, Mean> pm[2];
+  std::map<long, double> phi_a;  // i_phi -> the bin's mean phi (Wen & Yu run): the domain test
   for (int k = 0; k < 2; ++k) {
     const CsvTable* t = ctx.table(*runs[k], 3, "pressure.csv");
     if (!t) continue;
@@ -39,6 +40,7 @@ FigureResult figure_19(const Context& ctx) {
                                at(*t, i, "p_over_rho_s_T_se")});
         const double H = closures::pressure_factor(at(*t, i, "phi"), pr);
         v.push_back(at(*t, i, "p_over_rho_s_T") / H), se.push_back(at(*t, i, "p_over_rho_s_T_se") / H);
+        if (k == 0) phi_a[g] += at(*t, i, "phi") / static_cast<double>(rows.size());
       }
       pm[k][g] = weighted_mean(v, se);
     }
@@ -53,7 +55,8 @@ FigureResult figure_19(const Context& ctx) {
   for (const auto& [g, m0] : pm[0]) {
     if (!pm[1].count(g)) continue;
     const Mean& m1 = pm[1][g];
-    gp.push_back({fmt::format("phi bin {}", g), {m0.value / m1.value}, {ratio_se(m0.value, m0.se, m1.value, m1.se)}});
+    gp.push_back({fmt::format("phi bin {}", g), {m0.value / m1.value}, {ratio_se(m0.value, m0.se, m1.value, m1.se)},
+                  phi_a[g]});
   }
   res.checks.push_back(collapse_check("fig19a", "pressure_drag_independent",
                                       "p/(rho_s T) is the same for the two drag laws (ratio W-Y/B per phi bin)", gp, 0.1,
@@ -65,6 +68,7 @@ FigureResult figure_19(const Context& ctx) {
                        "T / v_t^2", "mu_s / (rho_s d v_t)", true, true);
   const std::vector<double> phis{0.105, 0.195, 0.315};
   std::map<long, Mean> mm[2];
+  std::map<long, double> phi_b;
   for (int k = 0; k < 2; ++k) {
     const CsvTable* t = ctx.table(*runs[k], 3, "shear_viscosity.csv");
     if (!t) continue;
@@ -76,6 +80,7 @@ FigureResult figure_19(const Context& ctx) {
       for (std::size_t i : rows) {
         const double model = closures::shear_viscosity(at(*t, i, "phi"), at(*t, i, "T"), pr);
         v.push_back(at(*t, i, "mu_s") / model), se.push_back(at(*t, i, "mu_s_se") / model);
+        if (k == 0) phi_b[g] += at(*t, i, "phi") / static_cast<double>(rows.size());
       }
       mm[k][g] = weighted_mean(v, se);
     }
@@ -96,7 +101,8 @@ FigureResult figure_19(const Context& ctx) {
   for (const auto& [g, m0] : mm[0]) {
     if (!mm[1].count(g)) continue;
     const Mean& m1 = mm[1][g];
-    gm.push_back({fmt::format("phi bin {}", g), {m0.value / m1.value}, {ratio_se(m0.value, m0.se, m1.value, m1.se)}});
+    gm.push_back({fmt::format("phi bin {}", g), {m0.value / m1.value}, {ratio_se(m0.value, m0.se, m1.value, m1.se)},
+                  phi_b[g]});
   }
   res.checks.push_back(collapse_check("fig19b", "mu_s_drag_independent",
                                       "mu_s vs T is the same for the two drag laws: per phi bin, the ratio of the runs' "

@@ -59,7 +59,10 @@ FigureResult figure_21(const Context& ctx) {
   c.status = min_kept >= 100 ? Status::pass : Status::fail;
   c.detail = fmt::format("{} kept bins, min count {:g}; {:.1f} % of the binned samples in kept bins", t->rows.size(),
                          min_kept, 100.0 * n_kept / (n_kept + n_drop));
-  res.checks.push_back(c);
+  Domain every_bin;  // appendix D is about every bin an analysis uses, at any phi
+  every_bin.phi_min = 0.0, every_bin.phi_max = 1.0;
+  every_bin.rows = "every kept (phi, T) bin of bins_phi_T.csv";
+  res.checks.push_back(with_domain(c, every_bin));
   res.panels.push_back(std::move(p));
   return res;
 }

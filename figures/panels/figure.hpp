@@ -47,8 +47,22 @@ struct Selector {
 };
 
 // ---------------------------------------------------------------- checks
-enum class Status { pass, fail, not_enough_data };
+// not_applicable: the data lie outside the check's domain (the paper's regime, e.g. phi
+// outside 0.1-0.6, or a cohesive run that is a static clump; Domain in helpers.hpp), so the
+// claim is not tested here; the detail says why, with numbers. Never counts as a pass.
+enum class Status { pass, fail, not_enough_data, not_applicable };
 [[nodiscard]] const char* status_name(Status s);
+
+// One group of a collapse check (a run's phi bin, a slip bin, ...): what the rule found for
+// it. A documented deviation may name groups (expected_deviations.csv, column group), so
+// that the groups it does not name stay guarded.
+struct GroupResult {
+  enum class Outcome { pass, fail, uninformative, outside_domain };
+  std::string label;  // as the check's detail prints it: "Fr65_phi0.3 phi 0.593"
+  double value = nan, se = nan;
+  Outcome outcome = Outcome::uninformative;
+};
+[[nodiscard]] const char* outcome_name(GroupResult::Outcome o);
 
 struct Check {
   Check() = default;
@@ -62,6 +76,10 @@ struct Check {
   double statistic = nan;  // the measured number the rule is applied to
   double threshold = nan;  // its limit
   std::string detail;      // what was measured
+  // The domain the claim is tested in, machine-readable (Domain::spec in helpers.hpp):
+  // "phi=0.1:0.6;rows=T > 2 T_J(phi);runs=fluidized"; checks.csv column domain.
+  std::string domain;
+  std::vector<GroupResult> groups;  // collapse checks: every group, in order
 };
 
 // ---------------------------------------------------------------- panels
@@ -138,7 +156,7 @@ struct Options {
 struct Summary {
   std::vector<Check> checks;
   std::vector<std::string> written, skipped, notes;
-  std::size_t n_pass = 0, n_fail = 0, n_not_enough = 0;
+  std::size_t n_pass = 0, n_fail = 0, n_not_enough = 0, n_not_applicable = 0;
 };
 // Builds every selected figure, writes DIR/figNN<p>.csv (+ _curves.csv, .gp, .png) and,
 // with check, DIR/checks.csv. Throws std::runtime_error for an unreadable index.

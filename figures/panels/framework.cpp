@@ -147,12 +147,13 @@ void write_checks_csv(const std::vector<Check>& checks, const fs::path& file) {
     for (char ch : v) o += ch == '"' ? std::string("\"\"") : std::string(1, ch);
     return o + "\"";
   };
-  os << "# cgcm figures --check: the figure-tolerance checks (status pass / fail / not enough data)\n";
-  os << "figure,name,status,statistic,threshold,claim,tolerance,detail\n";
+  os << "# cgcm figures --check: the figure-tolerance checks (status pass / fail / not enough data / not applicable; "
+        "domain: where the claim is tested, helpers.hpp Domain::spec)\n";
+  os << "figure,name,status,statistic,threshold,claim,tolerance,detail,domain\n";
   for (const Check& c : checks) {
     os << c.figure << ',' << c.name << ',' << status_name(c.status) << ',' << fmt::format("{:.6g}", c.statistic) << ','
        << fmt::format("{:.6g}", c.threshold) << ',' << q(c.claim) << ',' << q(c.tolerance) << ',' << q(c.detail)
-       << '\n';
+       << ',' << q(c.domain) << '\n';
   }
   if (!os) throw std::runtime_error("cannot write " + file.string());
 }
@@ -246,6 +247,7 @@ Summary run_figures(const fs::path& index_json, const fs::path& out_dir, const O
     if (c.status == Status::pass) ++sum.n_pass;
     if (c.status == Status::fail) ++sum.n_fail;
     if (c.status == Status::not_enough_data) ++sum.n_not_enough;
+    if (c.status == Status::not_applicable) ++sum.n_not_applicable;
   }
   if (opt.check) write_checks_csv(sum.checks, out_dir / "checks.csv");
   return sum;

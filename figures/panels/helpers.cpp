@@ -187,34 +187,169 @@ const char* status_name(Status s) {
     case Status::pass: return "pass";
     case Status::fail: return "fail";
     case Status::not_enough_data: return "not enough data";
+    case Status::not_applicable: return "not applicable";
   }
   return "?";
 }
 
+const char* outcome_name(GroupResult::Outcome o) {
+  switch (o) {
+    case GroupResult::Outcome::pass: return "pass";
+    case GroupResult::Outcome::fail: return "fail";
+    case GroupResult::Outcome::uninformative: return "uninformative";
+    case GroupResult::Outcome::outside_domain: return "outside the domain";
+  }
+  return "?";
+}
+
+// ---------------------------------------------------------------- domains
+std::string Domain::text() const {
+  std::string s = fmt::format("domain: {:g} <= phi <= {:g} (the paper's range, appendix C)", phi_min, phi_max);
+  if (!rows.empty()) s += "; rows: " + rows;
+  if (fluidized_runs)
+    s += fmt::format("; fluidized runs only (sqrt(<T>) tau_st / d >= {:g}; a static clump is not applicable)",
+                     fluidized_lambda_min);
+  return s;
+}
+
+std::string Domain::spec() const {
+  std::string s = fmt::format("phi={:g}:{:g}", phi_min, phi_max);
+  if (!rows.empty()) s += ";rows=" + rows;
+  if (fluidized_runs) s += fmt::format(";runs=fluidized(sqrt(T)tau_st/d>={:g})", fluidized_lambda_min);
+  return s;
+}
+
+bool Domain::admit(const Context& ctx, const RunEntry& r) {
+  ++n_runs;
+  if (!fluidized_runs) return true;
+  const Fluidization f = fluidization(ctx, r);
+  if (f.fluidized) return true;
+  ++n_static;
+  excluded += (excluded.empty() ? "" : "; ") + f.text;
+  return false;
+}
+
+std::string Domain::outside() const {
+  if (fluidized_runs && n_runs > 0 && n_static == n_runs)
+    return fmt::format("every run of the check is a static clump, not a fluidized suspension: {}", excluded);
+  return "";
+}
+
+Domain cohesive_domain(std::string rows) {
+  Domain d;
+  d.rows = std::move(rows);
+  d.fluidized_runs = true;
+  return d;
+}
+
+Fluidization fluidization(const Context& ctx, const RunEntry& r, double mesh_d) {
+  Fluidization f;
+  std::string source;
+  if (const CsvTable* t = ctx.table(r, mesh_d, "snapshot_series.csv"); t && t->has_column("T_mean")) {
+    double sT = 0.0, sZ = 0.0;
+    std::size_t n = 0, nz = 0;
+    const bool has_a = t->has_column("analysed"), has_z = t->has_column("Z_mean");
+    for (std::size_t i = 0; i < t->rows.size(); ++i) {
+      if (has_a && !(at(*t, i, "analysed") > 0.5)) continue;  // warm-up snapshots
+      const double T = at(*t, i, "T_mean");
+      if (!std::isfinite(T)) continue;
+      sT += T, ++n;
+      if (has_z && std::isfinite(at(*t, i, "Z_mean"))) sZ += at(*t, i, "Z_mean"), ++nz;
+    }
+    if (n > 0) {
+      f.T_mean = sT / static_cast<double>(n);
+      f.Z_mean = nz ? sZ / static_cast<double>(nz) : nan;
+      source = fmt::format("snapshot_series.csv, {} analysed snapshots", n);
+    }
+  }
+  if (!std::isfinite(f.T_mean)) {
+    if (const CsvTable* t = ctx.table(r, mesh_d, "bins_phi_T.csv"); t && t->has_column("count")) {
+      double sw = 0.0, sT = 0.0, sZ = 0.0;
+      const bool has_z = t->has_column("Z");
+      for (std::size_t i = 0; i < t->rows.size(); ++i) {
+        const double w = at(*t, i, "count"), T = at(*t, i, "T");
+        if (!(w > 0) || !std::isfinite(T)) continue;
+        sw += w, sT += w * T;
+        if (has_z) sZ += w * at(*t, i, "Z");
+      }
+      if (sw > 0) {
+        f.T_mean = sT / sw;
+        f.Z_mean = has_z ? sZ / sw : nan;
+        source = "bins_phi_T.csv, count-weighted";
+      }
+    }
+  }
+  if (!std::isfinite(f.T_mean) || !(r.c.tau_st > 0) || !(r.c.d > 0)) {
+    f.text = r.name + ": no snapshot_series.csv or bins_phi_T.csv to judge fluidization from (counted as fluidized)";
+    return f;
+  }
+  f.known = true;
+  f.lambda = std::sqrt(std::max(f.T_mean, 0.0)) * r.c.tau_st / r.c.d;
+  f.fluidized = f.lambda >= fluidized_lambda_min;
+  f.text = fmt::format("{}: sqrt(<T>) tau_st / d = {:.3g} ({} {:g}), <T> = {:.3g} m^2/s^2 = {:.3g} v_t^2, Z = {:.3g} ({})",
+                       r.name, f.lambda, f.fluidized ? ">=" : "<", fluidized_lambda_min, f.T_mean,
+                       f.T_mean / (r.c.v_t * r.c.v_t), f.Z_mean, source);
+  return f;
+}
+
+namespace {
+std::string with_domain_text(const std::string& tolerance, const Domain& dom) {
+  return tolerance.empty() ? dom.text() : tolerance + "; " + dom.text();
+}
+}  // namespace
+
 Check not_enough(const std::string& fig, const std::string& name, const std::string& claim,
-                 const std::string& tolerance, const std::string& reason) {
-  Check c{fig, name, claim, tolerance};
+                 const std::string& tolerance, const std::string& reason, const Domain& dom) {
+  Check c{fig, name, claim, with_domain_text(tolerance, dom)};
+  c.domain = dom.spec();
+  if (const std::string o = dom.outside(); !o.empty()) {
+    c.status = Status::not_applicable;
+    c.detail = o;
+    return c;
+  }
   c.status = Status::not_enough_data;
   c.detail = reason + " (needs the workstation profile)";
   return c;
 }
 
+Check not_applicable(const std::string& fig, const std::string& name, const std::string& claim,
+                     const std::string& tolerance, const std::string& reason, const Domain& dom) {
+  Check c{fig, name, claim, with_domain_text(tolerance, dom)};
+  c.domain = dom.spec();
+  c.status = Status::not_applicable;
+  c.detail = reason;
+  return c;
+}
+
+Check with_domain(Check c, const Domain& dom) {
+  c.tolerance = with_domain_text(c.tolerance, dom);
+  c.domain = dom.spec();
+  if (const std::string o = dom.outside(); !o.empty()) {
+    c.status = Status::not_applicable;
+    c.statistic = c.threshold = nan;
+    c.detail = o;
+  }
+  return c;
+}
+
 Check slope_check(const std::string& fig, const std::string& name, const std::string& claim,
                   const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& se,
-                  double expected, double allowance, const std::string& why) {
+                  double expected, double allowance, const std::string& why, const Domain& dom) {
   const std::string tol =
       fmt::format("|slope - {:g}| <= 3 se + {:g} (weighted log-log fit, se of the bins; {:g}: {})", expected, allowance,
                   allowance, why);
+  if (const std::string o = dom.outside(); !o.empty()) return not_applicable(fig, name, claim, tol, o, dom);
   const SlopeFit f = log_slope(x, y, se);
   if (f.n < 3 || f.decades < 0.6) {
     return not_enough(fig, name, claim, tol,
-                      fmt::format("{} bins over {:.2f} decades (needs >= 3 over >= 0.6)", f.n, f.decades));
+                      fmt::format("{} bins over {:.2f} decades (needs >= 3 over >= 0.6)", f.n, f.decades), dom);
   }
   if (!f.ok || !std::isfinite(f.se) || f.se > allowance) {
     return not_enough(fig, name, claim, tol,
-                      fmt::format("slope {:.3f} +- {:.3f}: se above the allowance {:g}", f.slope, f.se, allowance));
+                      fmt::format("slope {:.3f} +- {:.3f}: se above the allowance {:g}", f.slope, f.se, allowance), dom);
   }
-  Check c{fig, name, claim, tol};
+  Check c{fig, name, claim, with_domain_text(tol, dom)};
+  c.domain = dom.spec();
   c.statistic = f.slope;
   c.threshold = 3.0 * f.se + allowance;
   c.status = std::abs(f.slope - expected) <= c.threshold ? Status::pass : Status::fail;
@@ -223,49 +358,87 @@ Check slope_check(const std::string& fig, const std::string& name, const std::st
 }
 
 Check collapse_check(const std::string& fig, const std::string& name, const std::string& claim,
-                     const std::vector<RatioGroup>& groups, double tol, const std::string& why, std::size_t min_groups) {
+                     const std::vector<RatioGroup>& groups, double tol, const std::string& why, std::size_t min_groups,
+                     const Domain& dom) {
   const std::string rule = fmt::format(
       "every group (run, phi bin; weighted mean over T) within {:g} + 2 se of 1; groups with se > {:g} left out; "
       ">= {} groups ({})",
       tol, tol, min_groups, why);
-  std::size_t used = 0;
+  if (const std::string o = dom.outside(); !o.empty()) return not_applicable(fig, name, claim, rule, o, dom);
+  std::size_t used = 0, n_outside = 0;
   double worst = -HUGE_VAL;
-  std::string worst_label, failing;
+  std::string worst_label, failing, outside;
   std::size_t n_fail = 0;
+  std::vector<GroupResult> results;
   for (const RatioGroup& g : groups) {
     const Mean m = weighted_mean(g.r, g.se);
-    if (m.n == 0 || !std::isfinite(m.se) || m.se > tol) continue;
+    GroupResult gr{g.label, m.value, m.se, GroupResult::Outcome::uninformative};
+    if (!dom.contains_phi(g.phi)) {
+      gr.outcome = GroupResult::Outcome::outside_domain;
+      ++n_outside;
+      if (outside.size() < 200) outside += fmt::format("{} {}", outside.empty() ? "" : ";", g.label);
+      results.push_back(gr);
+      continue;
+    }
+    if (m.n == 0 || !std::isfinite(m.se) || m.se > tol) {
+      results.push_back(gr);
+      continue;
+    }
     ++used;
     const double excess = std::abs(m.value - 1.0) - 2.0 * m.se;
     if (excess > worst) {
       worst = excess;
       worst_label = fmt::format("{}: {:.3f} +- {:.3f}", g.label, m.value, m.se);
     }
+    gr.outcome = excess > tol ? GroupResult::Outcome::fail : GroupResult::Outcome::pass;
     if (excess > tol) {
       ++n_fail;
-      if (failing.size() < 300) failing += fmt::format(" {} ({:.3f} +- {:.3f});", g.label, m.value, m.se);
+      if (failing.size() < 300)
+        failing += fmt::format("{} {} ({:.3f} +- {:.3f})", failing.empty() ? "" : ";", g.label, m.value, m.se);
     }
+    results.push_back(gr);
+  }
+  const std::string out_note =
+      n_outside ? fmt::format("; {} groups outside {:g} <= phi <= {:g} left out:{}", n_outside, dom.phi_min, dom.phi_max,
+                              outside)
+                : "";
+  if (n_outside > 0 && n_outside == groups.size()) {
+    Check c = not_applicable(fig, name, claim, rule,
+                             fmt::format("all {} groups lie outside {:g} <= phi <= {:g}:{}", n_outside, dom.phi_min,
+                                         dom.phi_max, outside),
+                             dom);
+    c.groups = std::move(results);
+    return c;
   }
   if (used < min_groups) {
-    return not_enough(fig, name, claim, rule,
-                      fmt::format("{} informative groups of {} (needs {})", used, groups.size(), min_groups));
+    Check c = not_enough(fig, name, claim, rule,
+                         fmt::format("{} informative groups of {} (needs {}){}", used, groups.size() - n_outside,
+                                     min_groups, out_note),
+                         dom);
+    c.groups = std::move(results);
+    return c;
   }
-  Check c{fig, name, claim, rule};
+  Check c{fig, name, claim, with_domain_text(rule, dom)};
+  c.domain = dom.spec();
   c.statistic = worst;
   c.threshold = tol;
   c.status = n_fail == 0 ? Status::pass : Status::fail;
   c.detail = fmt::format("{} groups, max(|r - 1| - 2 se) = {:.3f} at {}", used, worst, worst_label);
-  if (n_fail) c.detail += fmt::format("; {} outside:{}", n_fail, failing);
+  if (n_fail) c.detail += fmt::format("; {} beyond the tolerance:{}", n_fail, failing);
+  c.detail += out_note;
+  c.groups = std::move(results);
   return c;
 }
 
 Check sign_check(const std::string& fig, const std::string& name, const std::string& claim, const Mean& m, int sign,
-                 const std::string& why, double k) {
+                 const std::string& why, const Domain& dom, double k) {
   const std::string rule = fmt::format("{} {:g} se ({})", sign > 0 ? "value >" : "value < -", k, why);
+  if (const std::string o = dom.outside(); !o.empty()) return not_applicable(fig, name, claim, rule, o, dom);
   if (m.n == 0 || !std::isfinite(m.value) || !std::isfinite(m.se)) {
-    return not_enough(fig, name, claim, rule, fmt::format("{} values", m.n));
+    return not_enough(fig, name, claim, rule, fmt::format("{} values", m.n), dom);
   }
-  Check c{fig, name, claim, rule};
+  Check c{fig, name, claim, with_domain_text(rule, dom)};
+  c.domain = dom.spec();
   c.statistic = m.value;
   c.threshold = k * m.se;
   c.status = static_cast<double>(sign) * m.value > k * m.se ? Status::pass : Status::fail;
@@ -325,6 +498,7 @@ void vs_phi_panel(const Context& ctx, const Selector& sel, const VsPhiSpec& spec
     for (const auto& m : source_meta(*r, sel.mesh_d, spec.file, *t)) p.data.meta.push_back(m);
     for (const auto& [g, rows] : group_rows(*t, "i_phi")) {
       RatioGroup rg;
+      double sphi = 0.0;
       for (std::size_t i : rows) {
         const double phi = at(*t, i, "phi"), T = at(*t, i, "T");
         if (!spec.keep(phi, T, pr)) continue;
@@ -335,7 +509,9 @@ void vs_phi_panel(const Context& ctx, const Selector& sel, const VsPhiSpec& spec
         rg.label = fmt::format("{} phi {:.3f}", r->name, phi);
         rg.r.push_back(v / sc / m);
         rg.se.push_back(se / sc / std::abs(m));
+        sphi += phi;
       }
+      rg.phi = sphi / static_cast<double>(rg.r.size());  // the bin's mean phi: the domain test
       if (!rg.r.empty()) groups.push_back(std::move(rg));
     }
     p.series.push_back({false, "phi", spec.yname, spec.yname + "_se", static_cast<double>(k), run_label(*r), "points", -1});
@@ -348,7 +524,9 @@ void vs_phi_panel(const Context& ctx, const Selector& sel, const VsPhiSpec& spec
   p.curves = curve_table(spec.title + ": " + spec.model_label, {"phi", "1"}, {spec.yname, "1"});
   add_curve(*p.curves, 0, grid(0.02, 0.6, 120, false), [&](double f) { return spec.model(f, *pr0); });
   p.series.push_back({true, "phi", spec.yname, "", 0, spec.model_label, spec.model_style, 0});
-  res.checks.push_back(collapse_check(spec.id, spec.check_name, spec.claim, groups, spec.tol, spec.why));
+  Domain dom;
+  dom.rows = spec.keep_text;
+  res.checks.push_back(collapse_check(spec.id, spec.check_name, spec.claim, groups, spec.tol, spec.why, 3, dom));
   res.panels.push_back(std::move(p));
 }
 

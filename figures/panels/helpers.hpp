@@ -72,33 +72,91 @@ struct SlopeFit {
 // data cross over smoothly while min() is sharp.
 inline constexpr double regime_margin = 2.0;
 
+// ---------------------------------------------------------------- domains
+// Where a check tests the paper's claim (issue 16 section 2). The paper studies
+// 0.1 < phi < 0.6 (appendix C: ~10 particles per 3 d cell at phi = 0.2, so statistics are
+// particle-number independent, Capecelatro et al. 2015; below phi = 0.1 a 3 d cell holds
+// 1-5 particles) and the closures are capped at phi_c = 0.61 (g0 of eq. 3.6), so a bin at
+// phi > 0.6 tests the cap, not the model. The rules below take a Domain: groups whose phi
+// lies outside are left out (GroupResult::Outcome::outside_domain), and the check is
+// Status::not_applicable when nothing is left or when no run of the check is in it (a
+// cohesive run that is a static clump, fluidization()). The figure's own row filter
+// (regime: T > 2 T_J, T < T_c/10, ...) is stated in `rows` so that checks.csv carries it.
+struct Domain {
+  double phi_min = 0.1, phi_max = 0.6;
+  std::string rows;             // the figure's row filter, applied by the figure; "" = all (phi, T) bins
+  bool fluidized_runs = false;  // cohesive checks: only runs that are not a static clump
+  std::size_t n_runs = 0, n_static = 0;  // runs offered to admit() / found static
+  std::string excluded;         // the static runs left out, with their numbers
+  [[nodiscard]] bool contains_phi(double phi) const { return !(phi < phi_min) && !(phi > phi_max); }  // NaN: in
+  // With fluidized_runs: whether run r counts (not a static clump); a static one is recorded.
+  bool admit(const Context& ctx, const RunEntry& r);
+  // Non-empty when the check's data lie outside the domain as a whole (every run static).
+  [[nodiscard]] std::string outside() const;
+  [[nodiscard]] std::string text() const;  // human-readable, appended to the tolerance
+  [[nodiscard]] std::string spec() const;  // machine-readable: "phi=0.1:0.6;rows=...;runs=fluidized"
+};
+// A cohesive check's domain: the paper's phi range, fluidized runs only, rows as stated.
+[[nodiscard]] Domain cohesive_domain(std::string rows = "");
+
+// A run is a static clump, not a fluidized suspension, when its agitation cannot move a
+// particle by a tenth of its diameter within the Stokes relaxation time over which drag
+// damps it: lambda = sqrt(<T>) tau_st / d < 0.1, <T> the mean granular temperature of the
+// analysed snapshots (snapshot_series.csv T_mean; else the count-weighted T of the
+// bins_phi_T bins). Such a run sits in the paper's "static state" (section 3.2.3: the shear
+// stress does not overcome tau_y), not in the regimes of figs. 12-17. Quick profile: the
+// Bo* = 960 slug has lambda ~ 0.01 (Z ~ 4.3, enduring contacts), the fluidized runs
+// lambda ~ 2-6 (non-cohesive <phi> = 0.3: 2.4, Bo* = 96: ~2).
+inline constexpr double fluidized_lambda_min = 0.1;
+struct Fluidization {
+  bool known = false;      // a table to judge from was found (unknown: counted as fluidized)
+  bool fluidized = true;
+  double T_mean = nan, Z_mean = nan, lambda = nan;
+  std::string text;  // "Fr65_phi0.3_Bo960: sqrt(<T>) tau_st / d = 0.011 (< 0.1), <T> = ..., Z = 4.3 (snapshot_series.csv)"
+};
+[[nodiscard]] Fluidization fluidization(const Context& ctx, const RunEntry& r, double mesh_d = 3.0);
+
 // ---------------------------------------------------------------- checks
+// Every rule takes the check's Domain (default: the paper's phi range), appends its text to
+// the tolerance, stores its spec in Check::domain, and returns not applicable when the data
+// lie outside it.
 // Slope of log y vs log x equals `expected`: pass when |s - expected| <= 3 se + allowance.
 // Not enough data when fewer than 3 points, less than 0.6 decades of x, or se > allowance
 // (the fit could not tell the expected slope from one `allowance` away).
 [[nodiscard]] Check slope_check(const std::string& fig, const std::string& name, const std::string& claim,
                                 const std::vector<double>& x, const std::vector<double>& y,
                                 const std::vector<double>& se, double expected, double allowance,
-                                const std::string& why);
+                                const std::string& why, const Domain& dom = {});
 
 // Collapse onto a model: groups (e.g. a run's phi bin) of ratios data/model with se; each
 // group's weighted mean must lie within tol + 2 se of 1. Groups whose se exceeds tol are
 // uninformative and left out; fewer than min_groups informative groups: not enough data.
+// Groups whose phi (the mean phi of its bins; NaN: not a phi group) is outside the domain
+// are left out; if every group is outside: not applicable.
 struct RatioGroup {
   std::string label;
   std::vector<double> r, se;
+  double phi = nan;
 };
 [[nodiscard]] Check collapse_check(const std::string& fig, const std::string& name, const std::string& claim,
                                    const std::vector<RatioGroup>& groups, double tol, const std::string& why,
-                                   std::size_t min_groups = 3);
+                                   std::size_t min_groups = 3, const Domain& dom = {});
 
 // A signed quantity is significantly of the given sign: sign * value > k se (k = 3).
+// The values must be those inside dom (the figure filters them with dom.contains_phi).
 [[nodiscard]] Check sign_check(const std::string& fig, const std::string& name, const std::string& claim,
-                               const Mean& m, int sign, const std::string& why, double k = 3.0);
+                               const Mean& m, int sign, const std::string& why, const Domain& dom = {},
+                               double k = 3.0);
 
 // A check that cannot be done: the reason says what data is missing.
 [[nodiscard]] Check not_enough(const std::string& fig, const std::string& name, const std::string& claim,
-                               const std::string& tolerance, const std::string& reason);
+                               const std::string& tolerance, const std::string& reason, const Domain& dom = {});
+// A check whose data lie outside its domain: the reason says where, with numbers.
+[[nodiscard]] Check not_applicable(const std::string& fig, const std::string& name, const std::string& claim,
+                                   const std::string& tolerance, const std::string& reason, const Domain& dom = {});
+// A check built by hand: its domain stated (text appended to the tolerance, spec stored), and
+// not applicable (keeping the claim) when dom.outside() is non-empty.
+[[nodiscard]] Check with_domain(Check c, const Domain& dom);
 
 [[nodiscard]] std::string fmt_g(double v);
 

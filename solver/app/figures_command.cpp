@@ -11,56 +11,12 @@
 
 namespace cgcm::app {
 
-std::string figures_summary_text(const figures::Summary& s, bool check) {
-  std::ostringstream os;
-  os << fmt::format("cgcm figures: {} files written\n", s.written.size());
-  for (const auto& k : s.skipped) os << "  " << k << "\n";
-  for (const auto& n : s.notes) os << "  note: " << n << "\n";
-  if (check) {
-    os << "checks:\n";
-    for (const auto& c : s.checks) {
-      os << fmt::format("  {:<16} {:<7} {:<34} {}\n", figures::status_name(c.status), c.figure, c.name, c.detail);
-    }
-    os << fmt::format("checks: {} pass, {} fail, {} not enough data\n", s.n_pass, s.n_fail, s.n_not_enough);
-  }
-  return os.str();
-}
+std::string figures_summary_text(const figures::Summary& s, bool check) { return figures::summary_text(s, check); }
 
-std::map<std::string, std::string> read_expected_deviations(const std::string& file) {
-  std::ifstream is(file);
-  if (!is) throw std::runtime_error("--expect-deviations: cannot read " + file);
-  std::map<std::string, std::string> out;
-  std::string line;
-  std::size_t n = 0;
-  while (std::getline(is, line)) {
-    ++n;
-    if (line.empty() || line[0] == '#' || line.rfind("figure,name,", 0) == 0) continue;
-    const auto a = line.find(','), b = a == std::string::npos ? a : line.find(',', a + 1);
-    if (b == std::string::npos)
-      throw std::runtime_error(fmt::format("{}:{}: expected 'figure,name,reason', got '{}'", file, n, line));
-    out[line.substr(0, a) + "/" + line.substr(a + 1, b - a - 1)] = line.substr(b + 1);
-  }
-  return out;
-}
+std::vector<figures::Deviation> read_expected_deviations(const std::string& file) { return figures::read_deviations(file); }
 
-DeviationVerdict judge_deviations(const figures::Summary& s, const std::map<std::string, std::string>& expected) {
-  DeviationVerdict v;
-  std::map<std::string, bool> seen;
-  for (const auto& c : s.checks) {
-    const std::string key = c.figure + "/" + c.name;
-    const auto it = expected.find(key);
-    if (it == expected.end()) {
-      if (c.status == figures::Status::fail) v.unexpected_fail.push_back(key + ": " + c.detail);
-      continue;
-    }
-    seen[key] = true;
-    if (c.status == figures::Status::fail) v.expected_fail.push_back(key + ": " + c.detail + "  [" + it->second + "]");
-    else if (c.status == figures::Status::pass) v.unexpected_pass.push_back(key + ": " + c.detail);
-    else v.untestable.push_back(key + ": " + c.detail);
-  }
-  for (const auto& [key, reason] : expected)
-    if (!seen.count(key)) v.unknown.push_back(key);
-  return v;
+DeviationVerdict judge_deviations(const figures::Summary& s, const std::vector<figures::Deviation>& expected) {
+  return figures::judge_deviations(s, expected);
 }
 
 void register_figures_command(CLI::App& app) {
@@ -79,8 +35,9 @@ void register_figures_command(CLI::App& app) {
   cmd->add_option("--only", a->only, "figure numbers, e.g. 3,5,7")->delimiter(',')->check(CLI::Range(2, 21));
   cmd->add_flag("--check", a->check, "run the figure-tolerance checks, write checks.csv, exit 1 on a failure");
   cmd->add_option("--expect-deviations", a->expected,
-                  "CSV figure,name,reason: checks known to fail on this data (a finding, documented); with --check "
-                  "they do not fail the run, but a listed check that passes (or is unknown) does")
+                  "CSV figure,name,group,reason: checks (or, with group, single groups of a check) known to fail on "
+                  "this data (a finding, documented); with --check they do not fail the run, but a listed check or "
+                  "group that passes (or is unknown) does, and so does an unlisted group of a listed check")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--no-png", a->no_png, "CSV only: no gnuplot scripts, PNGs or renderings");
   cmd->callback([a] {
@@ -95,14 +52,14 @@ void register_figures_command(CLI::App& app) {
       if (s.n_fail > 0) throw CLI::RuntimeError(1);
       return;
     }
-    const DeviationVerdict v = judge_deviations(s, read_expected_deviations(a->expected));
+    const DeviationVerdict v = app::judge_deviations(s, app::read_expected_deviations(a->expected));
     const auto list = [](const char* head, const std::vector<std::string>& items) {
       if (items.empty()) return;
       std::cout << head << "\n";
       for (const auto& i : items) std::cout << "    " << i << "\n";
     };
     list("  expected deviations (fail, documented in the --expect-deviations file):", v.expected_fail);
-    list("  expected deviations without enough data here:", v.untestable);
+    list("  expected deviations not testable here (not enough data, not applicable, uninformative):", v.untestable);
     list("  UNEXPECTED FAIL:", v.unexpected_fail);
     list("  UNEXPECTED PASS (remove it from the --expect-deviations file):", v.unexpected_pass);
     list("  UNKNOWN CHECK in the --expect-deviations file:", v.unknown);

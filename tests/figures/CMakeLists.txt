@@ -28,6 +28,14 @@ if(EXISTS ${CGCM_QUICK_REFERENCE})
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_relocated_test.py relocated
                    $<TARGET_FILE:cgcm> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reference_quick_relocated)
   set_tests_properties(figures.reference_quick_relocated PROPERTIES LABELS figure TIMEOUT 600)
+  # The same tables with one Table 2 quantity (p, mu_s, mu_b, J, T, sigma_zz) multiplied by 1.5
+  # or 0.67 in every table: --check with the committed deviation list must fail for each (a
+  # deviation names only the groups that deviate); mu_b is asserted not detectable with the
+  # quick data, with the reason (perturbation_test.py).
+  add_test(NAME figures.reference_quick_perturbed
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/perturbation_test.py $<TARGET_FILE:cgcm>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reference_quick_perturbed)
+  set_tests_properties(figures.reference_quick_perturbed PROPERTIES LABELS figure TIMEOUT 600)
 endif()
 # No text file of the committed reference data holds an absolute path.
 add_test(NAME figures.reference_no_absolute_paths

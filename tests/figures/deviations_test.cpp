@@ -26,9 +26,12 @@ TEST(ExpectedDeviations, StrictVerdicts) {
     os << "# known deviations\nfigure,name,reason\nfig20,trend_with_mesh,small box: see README\n"
        << "fig09a,J_MKT_eq3.15,\"production above eq. (3.15), with a comma\"\n";
   }
-  const auto expected = app::read_expected_deviations(f.string());
+  const auto expected = app::read_expected_deviations(f.string());  // the older format, no group column
   ASSERT_EQ(expected.size(), 2u);
-  EXPECT_EQ(expected.at("fig20/trend_with_mesh"), "small box: see README");
+  EXPECT_EQ(expected[0].key(), "fig20/trend_with_mesh");
+  EXPECT_EQ(expected[0].reason, "small box: see README");
+  EXPECT_EQ(expected[1].reason, "production above eq. (3.15), with a comma");
+  EXPECT_TRUE(expected[1].group.empty());
 
   figures::Summary s;
   s.checks = {check("fig20", "trend_with_mesh", figures::Status::fail),
@@ -54,6 +57,11 @@ TEST(ExpectedDeviations, StrictVerdicts) {
   EXPECT_TRUE(v.ok());
   EXPECT_EQ(v.untestable.size(), 1u);
 
+  s.checks[0].status = figures::Status::not_applicable;  // outside the check's domain: cannot say either
+  v = app::judge_deviations(s, expected);
+  EXPECT_TRUE(v.ok());
+  EXPECT_EQ(v.untestable.size(), 1u);
+
   s.checks.erase(s.checks.begin());  // listed but no such check
   v = app::judge_deviations(s, expected);
   EXPECT_FALSE(v.ok());
@@ -64,4 +72,91 @@ TEST(ExpectedDeviations, StrictVerdicts) {
     os << "fig20 trend_with_mesh\n";
   }
   EXPECT_THROW((void)app::read_expected_deviations(f.string()), std::runtime_error);
+}
+
+// A deviation that names groups covers only those: an unlisted group that fails fails the
+// run, a listed group that passes too (stale), and a listed group the check lacks is unknown.
+TEST(ExpectedDeviations, NarrowedToGroups) {
+  const auto f = std::filesystem::path(CGCM_TEST_OUT) / "deviations_groups.csv";
+  {
+    std::ofstream os(f);
+    os << "# by group\nfigure,name,group,reason\n"
+       << "fig03b,H_eq3.5,run1 phi 0.593,\"slug cell, enduring contacts\"\n"
+       << "fig03b,H_eq3.5,\"run1 phi 0.563\",second slug cell\n"
+       << "fig21,used_bins_have_100_samples,,by construction\n";
+  }
+  const auto expected = app::read_expected_deviations(f.string());
+  ASSERT_EQ(expected.size(), 3u);
+  EXPECT_EQ(expected[0].group, "run1 phi 0.593");
+  EXPECT_EQ(expected[0].reason, "slug cell, enduring contacts");
+  EXPECT_EQ(expected[1].group, "run1 phi 0.563");
+  EXPECT_EQ(expected[1].key(), "fig03b/H_eq3.5 [run1 phi 0.563]");
+  EXPECT_TRUE(expected[2].group.empty());
+
+  using O = figures::GroupResult::Outcome;
+  auto collapse = [](std::vector<std::pair<std::string, O>> gs) {
+    figures::Check c = check("fig03b", "H_eq3.5", figures::Status::pass);
+    for (auto& [l, o] : gs) {
+      c.groups.push_back({l, 1.0, 0.1, o});
+      if (o == O::fail) c.status = figures::Status::fail;
+    }
+    return c;
+  };
+  figures::Summary s;
+  s.checks = {collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::fail}, {"run1 phi 0.593", O::fail}}),
+              check("fig21", "used_bins_have_100_samples", figures::Status::fail)};
+  auto v = app::judge_deviations(s, expected);
+  EXPECT_TRUE(v.ok());
+  EXPECT_EQ(v.expected_fail.size(), 3u);
+
+  s.checks[0] = collapse({{"run1 phi 0.105", O::fail}, {"run1 phi 0.563", O::fail}, {"run1 phi 0.593", O::fail}});
+  v = app::judge_deviations(s, expected);  // e.g. p wrong by a constant factor: the bins off the slug fail too
+  EXPECT_FALSE(v.ok());
+  ASSERT_EQ(v.unexpected_fail.size(), 1u);
+  EXPECT_NE(v.unexpected_fail[0].find("run1 phi 0.105"), std::string::npos);
+
+  s.checks[0] = collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::pass}, {"run1 phi 0.593", O::fail}});
+  v = app::judge_deviations(s, expected);  // one listed group agrees with the paper now: the list is stale
+  EXPECT_FALSE(v.ok());
+  EXPECT_EQ(v.unexpected_pass.size(), 1u);
+
+  s.checks[0] = collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::uninformative},
+                          {"run1 phi 0.593", O::outside_domain}});
+  v = app::judge_deviations(s, expected);  // cannot say here: neither passes nor fails
+  EXPECT_TRUE(v.ok());
+  EXPECT_EQ(v.untestable.size(), 2u);
+
+  s.checks[0] = collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::fail}});
+  v = app::judge_deviations(s, expected);  // a listed group the check does not have
+  EXPECT_FALSE(v.ok());
+  EXPECT_EQ(v.unknown.size(), 1u);
+
+  s.checks[0] = check("fig03b", "H_eq3.5", figures::Status::not_enough_data);  // no groups at all here
+  v = app::judge_deviations(s, expected);
+  EXPECT_TRUE(v.ok());
+  EXPECT_EQ(v.untestable.size(), 2u);
+
+  s.checks[0] = check("fig03b", "H_eq3.5", figures::Status::fail);  // fails, but not in a group: not covered
+  v = app::judge_deviations(s, expected);
+  EXPECT_FALSE(v.ok());
+
+  {
+    std::ofstream os(f);
+    os << "figure,name,group,reason\nfig03b,H_eq3.5,,whole\nfig03b,H_eq3.5,run1 phi 0.593,and a group\n";
+  }
+  EXPECT_THROW((void)app::read_expected_deviations(f.string()), std::runtime_error);  // whole and by group
+  {
+    std::ofstream os(f);
+    os << "figure,name,group,reason\nfig03b,H_eq3.5,g,a\nfig03b,H_eq3.5,g,b\n";
+  }
+  EXPECT_THROW((void)app::read_expected_deviations(f.string()), std::runtime_error);  // listed twice
+}
+
+TEST(ExpectedDeviations, SummaryCountsNotApplicable) {
+  figures::Summary s;
+  s.checks = {check("fig14", "eq3.26_3.27", figures::Status::not_applicable)};
+  s.n_not_applicable = 1;
+  const std::string t = app::figures_summary_text(s, true);
+  EXPECT_NE(t.find("  not applicable   fig14"), std::string::npos) << t;
+  EXPECT_NE(t.find("0 not enough data, 1 not applicable"), std::string::npos);
 }

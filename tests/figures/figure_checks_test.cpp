@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 
+#include "figures/analysis/csv_table.hpp"
 #include "figures/panels/figure.hpp"
 #include "synthetic.hpp"
 
@@ -62,6 +63,65 @@ TEST(FigureChecks, CorrectClosuresPassEveryDecidableCheck) {
     EXPECT_EQ(m.at(k), Status::pass) << k;
   }
   EXPECT_GE(pass, 42u);
+}
+
+// Outside a check's domain the claim is not tested: "not applicable", with the reason. (a) The
+// Bo* = 960 run made a static clump (snapshot_series.csv with <T> = 1e-9 v_t^2, Z = 4.3, as
+// the quick profile's slug): its checks (figs. 12a, 13, 15b, 16, 17) are not applicable and
+// say why with numbers, fig. 14 is still decided on the fluidized Bo* = 96 run. (b) Every bin
+// of the non-cohesive pressure tables moved below phi = 0.1 (1-5 particles per 3 d cell):
+// fig. 3(b) is not applicable, not a pass or a failure, whatever the values.
+TEST(FigureChecks, OutsideTheDomainIsNotApplicable) {
+  namespace an = cgcm::analysis;
+  const fs::path d = scratch("not_applicable");
+  const fs::path idx = cgcm::test::write_synthetic_index(d / "in", cgcm::test::paper_runs(), {});
+  const cgcm::figures::Index index = cgcm::figures::load_index(idx);
+  for (const auto& r : index.runs) {
+    const fs::path dir = r.mesh(3.0)->dir;
+    if (r.c.Bo > 500) {
+      an::CsvTable t;
+      t.title = "domain statistics per snapshot (a static clump)";
+      t.columns = {{"run", "1"}, {"time", "s"}, {"analysed", "1"}, {"phi_mean", "1"}, {"T_mean", "m^2/s^2"}, {"Z_mean", "1"}};
+      for (int i = 0; i < 10; ++i) t.rows.push_back({0, 0.01 * i, i >= 2 ? 1.0 : 0.0, 0.3, 1e-9 * r.c.v_t * r.c.v_t, 4.3});
+      t.write(dir / "snapshot_series.csv");
+    }
+    if (r.c.Bo < 1 && fs::exists(dir / "pressure.csv")) {
+      an::CsvTable t = an::read_csv_table(dir / "pressure.csv");
+      for (auto& row : t.rows) row[t.column("phi")] /= 10.0;  // every bin moved to phi 0.01-0.06
+      t.write(dir / "pressure.csv");
+    }
+  }
+  cgcm::figures::Options opt;
+  opt.check = true;
+  opt.png = false;
+  opt.only = {3, 12, 13, 14, 15, 16, 17};
+  const auto s = cgcm::figures::run_figures(idx, d / "out", opt);
+  std::map<std::string, const cgcm::figures::Check*> m;
+  for (const auto& c : s.checks) m[c.figure + "/" + c.name] = &c;
+  for (const char* k : {"fig12a/high_T_kinetic", "fig12a/low_T_rate_independent", "fig13/Z_falls_with_T",
+                        "fig13/Z_rises_with_phi_at_low_T", "fig15b/eq3.29", "fig15b/low_T_plateau",
+                        "fig16b/tau_y_eq3.31", "fig16a/weakened_by_agitation", "fig17/cohesive_pte_table2",
+                        "fig17/high_T_non_cohesive"}) {
+    ASSERT_TRUE(m.count(k)) << k;
+    EXPECT_EQ(m.at(k)->status, Status::not_applicable) << k << ": " << m.at(k)->detail;
+    EXPECT_NE(m.at(k)->detail.find("static clump"), std::string::npos) << k;
+    EXPECT_NE(m.at(k)->detail.find("sqrt(<T>) tau_st / d = 0.00"), std::string::npos) << m.at(k)->detail;
+    EXPECT_NE(m.at(k)->domain.find("runs=fluidized"), std::string::npos) << k;
+  }
+  for (const char* k : {"fig12b/high_T_kinetic", "fig14/negative_below_phi_a", "fig14/positive_at_high_phi",
+                        "fig14/eq3.26_3.27", "fig15c/eq3.29"}) {  // Bo* = 96 is fluidized
+    ASSERT_TRUE(m.count(k)) << k;
+    EXPECT_EQ(m.at(k)->status, Status::pass) << k << ": " << m.at(k)->detail;
+  }
+  ASSERT_TRUE(m.count("fig03b/H_eq3.5"));
+  const auto& h = *m.at("fig03b/H_eq3.5");
+  EXPECT_EQ(h.status, Status::not_applicable) << h.detail;
+  EXPECT_NE(h.detail.find("outside 0.1 <= phi <= 0.6"), std::string::npos) << h.detail;
+  EXPECT_EQ(h.domain, "phi=0.1:0.6");
+  ASSERT_FALSE(h.groups.empty());
+  for (const auto& g : h.groups) EXPECT_EQ(g.outcome, cgcm::figures::GroupResult::Outcome::outside_domain) << g.label;
+  EXPECT_GE(s.n_not_applicable, 11u);
+  EXPECT_EQ(s.n_fail, 0u);
 }
 
 struct WrongCase {
