@@ -8,8 +8,10 @@ viscosity mu_s, bulk viscosity mu_b, PTE production J, granular temperature T, t
 normal stress sigma_zz alone) and each factor (1.5, 0.67), copies figures/reference/quick to
 WORK_DIR, multiplies that quantity's columns (values and standard errors) in every analysis
 table of the copy, and runs `cgcm figures INDEX --check --expect-deviations
-expected_deviations.csv`: it must fail (exit 1). A wrong closure that is off by a constant
-factor everywhere must not hide behind the documented deviations (issue 16 section 2).
+expected_deviations.csv`: it must fail (exit 1) with an UNEXPECTED FAIL, a check or group
+the deviation list does not cover (a listed group that merely starts to pass is not enough).
+A wrong closure that is off by a constant factor everywhere must not hide behind the
+documented deviations (issue 16 section 2).
 
 Only mu_b is not detectable with the quick data, and the test asserts why rather than
 loosening anything: the quick runs give mu_b only through fig05b, where no (run, phi) group
@@ -18,6 +20,10 @@ fig05a needs the Fr_p = 799 run, which the quick profile does not have; the rema
 claim, compaction above dilation, is a sign and unchanged by a common factor. If the data
 ever decide a mu_b collapse check, the assertion fails and the perturbation must be moved to
 the detectable list.
+
+Not perturbed: the coordination number Z (fig13) has no Table 2 closure and the paper's
+claims on it are signs (Z falls with T, rises with phi), which a common factor leaves
+unchanged whatever the data; counts and bin coordinates (phi) are not model quantities.
 
 Python standard library only."""
 import csv
@@ -108,8 +114,10 @@ def main(cgcm: Path, source: Path, work: Path) -> None:
                 check(not any(f == "fig05a" for f, _ in rows), f"{name}: no fig05a checks (no Fr_p = 799 run)")
             else:
                 unexpected = "\n".join(r.stdout.split("UNEXPECTED", 1)[1:])[:600] if "UNEXPECTED" in r.stdout else ""
-                check(r.returncode == 1, f"{name}: cgcm figures --check --expect-deviations fails (exit {r.returncode})"
-                                         + (f"; caught by: UNEXPECTED{unexpected}" if unexpected else ""))
+                # caught by a guarded check or group that fails, not only by a listed one going stale
+                check(r.returncode == 1 and "UNEXPECTED FAIL" in r.stdout,
+                      f"{name}: cgcm figures --check --expect-deviations fails (exit {r.returncode}) with an unlisted "
+                      "failure" + (f"; caught by: UNEXPECTED{unexpected}" if unexpected else ""))
 
 
 if __name__ == "__main__":
