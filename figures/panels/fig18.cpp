@@ -21,6 +21,8 @@ FigureResult figure_18(const Context& ctx) {
   std::vector<RatioGroup> xy, high;
   std::vector<double> zphi, zval, zse;
   const Domain dom;  // the paper's phi range: the zz slope is fitted to the phi bins inside it
+  Domain high_dom;
+  high_dom.rows = "phi >= 0.3, each component's T-weighted ratio per (run, phi bin)";
   int k = 0;
   for (const RunEntry* r : ctx.select(s)) {
     const CsvTable* t = ctx.table(*r, 3, "bins_phi_T.csv");
@@ -64,7 +66,7 @@ FigureResult figure_18(const Context& ctx) {
   res.checks.push_back(collapse_check("fig18", "high_phi_within_20pct",
                                       "at higher volume fractions (phi >= 0.3) every component is within +-20 % of the "
                                       "mean normal stress",
-                                      high, 0.2, "the paper's +-20 %", 3));
+                                      high, 0.2, "the paper's +-20 %", 3, high_dom));
   const SlopeFit f = lin_slope(zphi, zval, zse);
   Mean m;
   m.value = f.slope, m.se = f.se, m.n = f.n;
