@@ -16,6 +16,7 @@
 #include "solver/app/progress_line.hpp"
 #include "solver/dem/diverged.hpp"
 #include "solver/dem/observables.hpp"
+#include "solver/dem/shear.hpp"
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/checkpoint.hpp"
 #include "solver/io/coordination.hpp"
@@ -163,10 +164,16 @@ Start start_from(const scene::Scene& scene, const std::filesystem::path& from, s
         "--start-from {}: {} has other particles or another box ([domain] size, [material] d, d_min, d_max and "
         "rho_p must be those of the run started from); nothing was written",
         file.string(), scene.file.string()));
-  dem::Particles p = io::system_state(ck).particles;
+  dem::Particles p = io::system_state(ck).particles;  // with the other run's image offset
   p.clear_ghosts();
   for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = {};
-  dem::System sys(scene::make_system_config(scene), std::move(p));
+  dem::SystemConfig config = scene::make_system_config(scene);
+  if (other.shear.rate != scene.shear.rate) {  // keep the peculiar velocities, change the streaming profile
+    dem::PeriodicBox change = config.box;
+    change.shear_rate = scene.shear.rate - other.shear.rate;
+    dem::add_streaming_profile(p, change, scene.effects.rotation);
+  }
+  dem::System sys(std::move(config), std::move(p));
   sys.seed_history(ck.history_id_a, ck.history_id_b, ck.history_displacement);
   std::optional<gas::GasState> gas;
   if (scene.effects.gas && other.effects.gas && other.gas.cell_size == scene.gas.cell_size) {
@@ -253,6 +260,9 @@ nlohmann::json summary_start(const scene::Scene& scene, const scene::Simulation&
   if (sim.has_gas())
     summary["gas"] = {{"cells", sim.gas_output().n}, {"dem_steps_per_gas_step", scene.gas.coupling_interval}};
   summary["budget_initial"] = budget(sys.particles());
+  if (scene.shear.rate != 0.0)
+    summary["shear"] = {{"rate_1_s", scene.shear.rate}, {"gradient", "z"}, {"flow", "x"},
+                        {"offset_initial_m", sys.particles().shear.offset}, {"series", nlohmann::json::array()}};
   if (options.resume) summary["resumed_at"] = {{"time_s", sys.time()}, {"step", sys.steps()}};
   return summary;
 }
@@ -267,6 +277,7 @@ void summary_finish(nlohmann::json& summary, const scene::Simulation& sim, const
   summary["wall_s"] = wall;
   summary["particle_steps_per_s"] = wall > 0.0 ? n * static_cast<double>(steps_run) / wall : 0.0;
   summary["budget_final"] = budget(sys.particles());
+  if (summary.contains("shear")) summary["shear"]["offset_final_m"] = sys.particles().shear.offset;
   if (const auto* drv = sim.gas_driver()) {
     const auto& c = drv->cost();
     const auto m = drv->total_momentum();
@@ -329,6 +340,17 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
       f.grid = {g.n, {0.0, 0.0, 0.0}, {g.h, g.h, g.h}};
       f.fields = {{"phi", "1", 1, g.phi}, {"u_g", "m/s", 3, g.u_g}, {"p_g", "Pa", 1, g.p_g}};
       gas = std::move(f);
+    }
+    if (scene.shear.rate != 0.0) {  // the whole-box T and stress of eqs. (2.15)-(2.16) at every snapshot
+      const io::ShearRecord r = io::make_shear_record(sys, pairs);
+      summary["shear"]["series"].push_back({{"time_s", sys.time()},
+                                            {"step", sys.steps()},
+                                            {"offset_m", r.offset},
+                                            {"temperature", r.temperature},
+                                            {"pressure_Pa", r.pressure},
+                                            {"shear_stress_Pa", r.shear_stress},
+                                            {"stress_contact_Pa", r.stress_contact},
+                                            {"stress_kinetic_Pa", r.stress_kinetic}});
     }
     if (scene.run.hdf5) {
       io::Snapshot snap = io::make_snapshot(sys, pairs, info);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "closures/kinetic_theory.hpp"
 #include "solver/dem/material.hpp"
 #include "solver/dem/time_step.hpp"
 #include "solver/physics/characteristic_scales.hpp"
@@ -19,6 +20,32 @@ namespace {
 
 const char* name_of(scene::Cohesion c) {
   return c == scene::Cohesion::off ? "off" : c == scene::Cohesion::plain ? "plain (eq. 2.8)" : "modified (eq. 2.10)";
+}
+
+// A sheared scene: the rate in the scales of the scene, and at the initial agitation
+// (T0 = speed_rms^2 / 3) the dimensionless shear rate gamma_dot d / sqrt(T0) and the
+// inertial number I = gamma_dot d / sqrt(p / rho_s) with p = rho_s H(phi) T0 of eq. (3.5).
+// The sheared steady state sets its own T; these say where the start lies.
+nlohmann::json shear_info(const scene::Scene& s, double phi, double g) {
+  const double rate = s.shear.rate, d = s.material.d;
+  nlohmann::json j = {{"rate_1_s", rate},
+                      {"rate_tau_st", rate * scene::stokes_time(s)},
+                      {"rate_sqrt_d_over_g", rate * std::sqrt(d / g)},
+                      {"neighbour_speed_m_s", std::abs(rate) * d},
+                      {"face_speed_m_s", 0.5 * std::abs(rate) * s.domain.size[2]},
+                      {"strain", std::abs(rate) * s.run.duration}};
+  const double t0 = s.initial.speed_rms * s.initial.speed_rms / 3.0;
+  if (t0 > 0.0) {
+    closures::Parameters cp;
+    cp.d = d;
+    cp.rho_s = s.material.rho_p;
+    cp.e_p = s.material.e_p;
+    cp.mu_p = s.material.mu_p;
+    j["initial_T"] = t0;
+    j["rate_d_over_sqrt_T0"] = std::abs(rate) * d / std::sqrt(t0);
+    j["inertial_number_T0"] = std::abs(rate) * d / std::sqrt(closures::pressure_factor(phi, cp) * t0);
+  }
+  return j;
 }
 
 }  // namespace
@@ -90,6 +117,8 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
     j["modified_cohesion"] = {{"theta", mc.theta}, {"s_min_S", mc.s_min_soft}, {"s_o", mc.s_o}};
   }
 
+  if (s.shear.rate != 0.0) j["shear"] = shear_info(s, phi, in.g);
+
   const dem::MaterialTable mats({dem::Material{m.Y_soft, m.nu, m.e_p, m.mu_p, m.rho_p}});
   const double r_min = 0.5 * (m.d_min > 0.0 ? m.d_min : m.d);
   const auto lim = dem::time_step_limit(mats, r_min, s.time_step.max_impact_speed, s.time_step.safety);
@@ -153,6 +182,20 @@ std::string scene_info_text(const scene::Scene& s) {
     t += fmt::format("  modified vdW   theta = {:.5g}, s_min^S = {:.5g} m, s_o = {:.5g} m\n",
                      j["modified_cohesion"]["theta"].get<double>(), j["modified_cohesion"]["s_min_S"].get<double>(),
                      j["modified_cohesion"]["s_o"].get<double>());
+  if (j.contains("shear")) {
+    const auto& sh = j["shear"];
+    t += fmt::format("  shear          gamma_dot = {:.4g} 1/s (u_x = gamma_dot (z - L_z/2), Lees-Edwards faces at "
+                     "z = 0, L_z move at -+{:.4g} m/s): {:.4g} / tau_p^St, {:.4g} sqrt(g/d), gamma_dot d = {:.4g} m/s, "
+                     "strain {:.4g} over the run\n",
+                     sh["rate_1_s"].get<double>(), sh["face_speed_m_s"].get<double>(), sh["rate_tau_st"].get<double>(),
+                     sh["rate_sqrt_d_over_g"].get<double>(), sh["neighbour_speed_m_s"].get<double>(),
+                     sh["strain"].get<double>());
+    if (sh.contains("initial_T"))
+      t += fmt::format("                 at the initial T = {:.4g} m^2/s^2: gamma_dot d / sqrt(T) = {:.4g}, inertial "
+                       "number I = gamma_dot d / sqrt(p/rho_s) = {:.4g} (p of eq. 3.5)\n",
+                       sh["initial_T"].get<double>(), sh["rate_d_over_sqrt_T0"].get<double>(),
+                       sh["inertial_number_T0"].get<double>());
+  }
   const auto& ts = j["time_step"];
   t += fmt::format(
       "  time step      dt = {:.4g} s ({}); limit {:.4g} s = min(t_c/10, 0.2 t_R), t_c = {:.4g} s at {:g} m/s, "

@@ -83,18 +83,21 @@ struct PeriodicBox {
   // u_x by -+gamma_dot L_z (the particle re-enters as the image of the layer it moved into).
   void wrap_owned(Particles& p) const noexcept {
     if (p.shear.active())
-      for (std::size_t i = 0; i < p.n_owned; ++i) {
-        double layers = std::floor(p.x[i].z / length.z);
-        if (layers == 0.0) continue;
-        p.x[i].z -= layers * length.z;
-        if (p.x[i].z >= length.z) {  // round-off at exactly L_z: one layer more (wrap() would map it to 0)
-          p.x[i].z -= length.z;
-          layers += 1.0;
-        }
-        p.x[i].x -= layers * p.shear.offset;
-        p.v[i].x -= layers * p.shear.velocity;
-      }
+      for (std::size_t i = 0; i < p.n_owned; ++i) wrap_sheared_z(p.x[i], p.v[i], p.shear);
     for (std::size_t i = 0; i < p.n_owned; ++i) p.x[i] = wrap(p.x[i]);
+  }
+
+  // The z part of the sliding wrap of one particle (x and y are then wrapped by wrap()).
+  void wrap_sheared_z(Vec3& x, Vec3& v, const ShearImages& shear) const noexcept {
+    double layers = std::floor(x.z / length.z);
+    if (layers == 0.0) return;
+    x.z -= layers * length.z;
+    if (x.z >= length.z) {  // round-off at exactly L_z: one layer more (wrap() would map it to 0)
+      x.z -= length.z;
+      layers += 1.0;
+    }
+    x.x -= layers * shear.offset;
+    v.x -= layers * shear.velocity;
   }
 
  private:

@@ -40,6 +40,7 @@ Checkpoint make_checkpoint(const dem::System& system, RunInfo run) {
   q.inv_mass = head(p.inv_mass, n); q.inv_inertia = head(p.inv_inertia, n); q.id = head(p.id, n);
   q.material = head(p.material, n); q.external_force = head(p.external_force, n);
   q.n_owned = n;
+  q.shear = p.shear;
   c.ghost_owner = p.ghost_owner;
   c.ghost_shift = p.ghost_shift;
   c.nl_first = system.neighbours().first();
@@ -119,6 +120,10 @@ void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOpti
     h5::write_attr(root, "step", c.step);
     h5::write_attr(root, "rebuilds", c.rebuilds);
     if (c.displacement_bound) h5::write_attr(root, "displacement_bound", *c.displacement_bound);
+    if (p.shear.active()) {  // Lees-Edwards images: offset delta and streaming speed gamma_dot L_z
+      h5::write_attr(root, "shear_offset", p.shear.offset);
+      h5::write_attr(root, "shear_velocity", p.shear.velocity);
+    }
     const double box[3] = {c.box_length.x, c.box_length.y, c.box_length.z};
     h5::write_attr(root, "box_length", std::span<const double>(box));
     {
@@ -212,6 +217,10 @@ Checkpoint read_checkpoint(const fs::path& file) {
     p.torque = h5::read_vec3(g, "torque", n);
     p.external_force = h5::read_vec3(g, "external_force", n);
     p.n_owned = static_cast<std::size_t>(n);
+    if (h5::has_attr(root, "shear_offset")) {
+      p.shear.offset = h5::read_attr_double(root, "shear_offset");
+      p.shear.velocity = h5::read_attr_double(root, "shear_velocity");
+    }
   }
   long long ng = 0;
   {

@@ -25,7 +25,9 @@ struct Checkpoint {
   dem::Vec3 box_length{};
   // owned entries [0, n_owned) in storage order with every per-entry array (x, v, omega,
   // force, torque, radius, mass, inv_mass, inv_inertia, id, material, external_force);
-  // positions as stored (not re-wrapped). No ghost entries.
+  // positions as stored (not re-wrapped). No ghost entries. particles.shear: the
+  // Lees-Edwards image offset and speed (root attributes shear_offset, shear_velocity;
+  // absent, i.e. zero, in unsheared runs).
   dem::Particles particles;
   // ghost images made at the last neighbour-list rebuild (entry n_owned + g)
   std::vector<std::uint32_t> ghost_owner;

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "solver/dem/shear.hpp"
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/error.hpp"
 #include "solver/io/hdf5_handles.hpp"
@@ -38,6 +39,23 @@ ContactList make_contact_list(const dem::Particles& p, std::span<const dem::Pair
   return c;
 }
 
+ShearRecord make_shear_record(const dem::System& system, std::span<const dem::PairForce> pairs) {
+  const dem::Particles& p = system.particles();
+  ShearRecord r;
+  r.rate = system.box().shear_rate;
+  r.offset = p.shear.offset;
+  r.temperature = dem::peculiar_temperature(p, system.box());
+  const dem::StressTensor st = dem::stress_tensor(p, pairs, system.box());
+  for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t b = 0; b < 3; ++b) {
+      r.stress_contact[3 * a + b] = st.contact[a][b];
+      r.stress_kinetic[3 * a + b] = st.kinetic[a][b];
+    }
+  r.pressure = st.pressure();
+  r.shear_stress = st.shear_stress();
+  return r;
+}
+
 Snapshot make_snapshot(const dem::System& system, std::span<const dem::PairForce> pairs, RunInfo run) {
   const dem::Particles& p = system.particles();
   Snapshot s;
@@ -58,12 +76,15 @@ Snapshot make_snapshot(const dem::System& system, std::span<const dem::PairForce
     s.material.push_back(p.material[k]);
     s.radius.push_back(p.radius[k]);
     s.mass.push_back(p.mass[k]);
-    s.position.push_back(system.box().wrap(p.x[k]));
-    s.velocity.push_back(p.v[k]);
+    dem::Vec3 x = p.x[k], v = p.v[k];
+    if (p.shear.active()) system.box().wrap_sheared_z(x, v, p.shear);  // across a sliding face: x, u_x too
+    s.position.push_back(system.box().wrap(x));
+    s.velocity.push_back(v);
     s.angular_velocity.push_back(p.omega[k]);
     s.force.push_back(p.force[k]);
   }
   s.contacts = make_contact_list(p, pairs);
+  if (system.box().shear_rate != 0.0 || p.shear.active()) s.shear = make_shear_record(system, pairs);
   return s;
 }
 
@@ -155,6 +176,17 @@ void write_snapshot(const fs::path& file, const Snapshot& s, const WriteOptions&
       h5::write_attr(g, "spacing", std::span<const double>(grid.spacing));
       for (const CellField& f : s.gas->fields)
         h5::write_dataset<double>(g, f.name, f.values, field_dims(grid, f.components), f.units);
+    }
+    if (s.shear) {
+      const ShearRecord& r = *s.shear;
+      h5::Node g = h5::create_group(root, "shear");
+      h5::write_attr(g, "rate", r.rate);
+      h5::write_attr(g, "offset", r.offset);
+      h5::write_attr(g, "temperature", r.temperature);
+      h5::write_attr(g, "stress_contact", std::span<const double>(r.stress_contact));
+      h5::write_attr(g, "stress_kinetic", std::span<const double>(r.stress_kinetic));
+      h5::write_attr(g, "pressure", r.pressure);
+      h5::write_attr(g, "shear_stress", r.shear_stress);
     }
     h5::close_file(root);
   }, options.durable);
@@ -248,6 +280,20 @@ Snapshot read_snapshot(const fs::path& file) {
       gas.fields.push_back(std::move(f));
     }
     s.gas = std::move(gas);
+  }
+  if (h5::has_link(root, "shear")) {
+    h5::Node g = h5::open_group(root, "shear");
+    ShearRecord r;
+    r.rate = h5::read_attr_double(g, "rate");
+    r.offset = h5::read_attr_double(g, "offset");
+    r.temperature = h5::read_attr_double(g, "temperature");
+    const auto sc = h5::read_attr_doubles(g, "stress_contact", 9);
+    const auto sk = h5::read_attr_doubles(g, "stress_kinetic", 9);
+    std::copy(sc.begin(), sc.end(), r.stress_contact.begin());
+    std::copy(sk.begin(), sk.end(), r.stress_kinetic.begin());
+    r.pressure = h5::read_attr_double(g, "pressure");
+    r.shear_stress = h5::read_attr_double(g, "shear_stress");
+    s.shear = r;
   }
   return s;
 }

@@ -3,6 +3,7 @@
 // solver/io/README.md). Particles are stored sorted by id (so files of one run compare
 // row by row), positions wrapped into the box; the contact list holds every recorded pair
 // interaction with its normal/tangential force split.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -35,6 +36,17 @@ struct GasFields {
   std::vector<CellField> fields;  // x-fastest order (cell_fields.hpp)
 };
 
+// A sheared scene (Lees-Edwards boundary, solver/dem/shear.hpp): the imposed rate, the
+// image offset delta at this step, and the whole-box temperature and stress of eqs. (2.15)
+// and (2.16) relative to the streaming profile (the contact part from this step's pairs).
+struct ShearRecord {
+  double rate = 0.0;    // gamma_dot [1/s]
+  double offset = 0.0;  // delta [m]
+  double temperature = 0.0;                            // T [m^2/s^2]
+  std::array<double, 9> stress_contact{}, stress_kinetic{};  // row-major [Pa], compression positive
+  double pressure = 0.0, shear_stress = 0.0;           // tr(sigma)/3, -sigma_xz (symmetrised) [Pa]
+};
+
 struct Snapshot {
   RunInfo run;
   std::string cgcm_version;  // filled by read_snapshot (the writer stamps its own)
@@ -48,6 +60,7 @@ struct Snapshot {
   std::vector<dem::Vec3> position, velocity, angular_velocity, force;  // [m], [m/s], [1/s], [N]
   ContactList contacts;
   std::optional<GasFields> gas;
+  std::optional<ShearRecord> shear;  // only in sheared runs (group /shear)
   [[nodiscard]] std::size_t n_particles() const noexcept { return id.size(); }
 };
 
@@ -59,6 +72,9 @@ struct WriteOptions {
 // The contact list of pairs recorded by System::step_and_record (pairs index the current
 // entries of `particles`). Orientation as recorded (force on i from j).
 [[nodiscard]] ContactList make_contact_list(const dem::Particles& particles, std::span<const dem::PairForce> pairs);
+
+// The shear record of the system after step_and_record(pairs).
+[[nodiscard]] ShearRecord make_shear_record(const dem::System& system, std::span<const dem::PairForce> pairs);
 
 // A snapshot of the system after step_and_record(pairs).
 [[nodiscard]] Snapshot make_snapshot(const dem::System& system, std::span<const dem::PairForce> pairs, RunInfo run);

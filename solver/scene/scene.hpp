@@ -80,6 +80,13 @@ struct TimeStepSpec {
   bool operator==(const TimeStepSpec&) const = default;
 };
 
+// Homogeneous simple shear through the Lees-Edwards boundary (solver/dem/periodic_box.hpp):
+// u_x = rate (z - L_z/2), gradient along z. 0 = no shear (the key left out).
+struct ShearSpec {
+  double rate = 0.0;  // gamma_dot [1/s]
+  bool operator==(const ShearSpec&) const = default;
+};
+
 struct RunSpec {
   double duration = 0.0;           // [s]
   double snapshot_interval = 0.0;  // [s]; 0 (the key left out) = only the final state
@@ -106,6 +113,7 @@ struct Scene {
   Effects effects;
   InitialSpec initial;
   TimeStepSpec time_step;
+  ShearSpec shear;
   RunSpec run;
 };
 
@@ -114,7 +122,8 @@ struct Scene {
 // scene that differs only in those.
 [[nodiscard]] inline bool same_physics(const Scene& a, const Scene& b) {
   return a.seed == b.seed && a.domain == b.domain && a.material == b.material && a.gas == b.gas &&
-         a.gravity == b.gravity && a.effects == b.effects && a.initial == b.initial && a.time_step == b.time_step;
+         a.gravity == b.gravity && a.effects == b.effects && a.initial == b.initial && a.time_step == b.time_step &&
+         a.shear == b.shear;
 }
 
 // Random close packing: the largest target phi a scene may ask for.

@@ -92,6 +92,31 @@ void record_effective_scene(toml::value& root, Scene& s) {
   s.hash = fnv1a(s.text);
 }
 
+// [shear] rate = gamma_dot (unit "1/s" or "1/tau_st"): homogeneous simple shear through the
+// Lees-Edwards boundary. Neighbours then approach at ~ gamma_dot d, which the time step must
+// resolve (max_impact_speed); the gas coupling and gravity have no sliding boundary.
+void read_shear(TableReader& top, Scene& s, double tau) {
+  auto sh = top.table("shear");
+  if (!sh) return;
+  const double unit = sh->choice("unit", 0, {"1/s", "1/tau_st"}) == 0 ? 1.0 : 1.0 / tau;
+  s.shear.rate = sh->required_number("rate", {}) * unit;
+  const double neighbour_speed = std::abs(s.shear.rate) * s.material.d;
+  if (!std::isfinite(s.shear.rate) || neighbour_speed > s.time_step.max_impact_speed)
+    throw SceneError(sh->where("rate") +
+                     fmt::format(" = {:g} 1/s moves neighbours past each other at gamma_dot d = {:g} m/s, above "
+                                 "[time_step] max_impact_speed = {:g} m/s that the time step resolves (allowed: "
+                                 "|rate| <= {:g} 1/s, or raise max_impact_speed)",
+                                 s.shear.rate, neighbour_speed, s.time_step.max_impact_speed,
+                                 s.time_step.max_impact_speed / s.material.d));
+  if (s.shear.rate != 0.0 && s.effects.gas)
+    throw SceneError(sh->where("rate") + " with [effects] gas = true is not supported (the gas grid has no "
+                                         "sliding boundary): a sheared scene is gas-free");
+  if (s.shear.rate != 0.0 && s.effects.gravity)
+    throw SceneError(sh->where("rate") + " with [effects] gravity = true is not supported (a gas-free periodic box "
+                                         "would fall as a whole): a sheared scene has no gravity");
+  sh->finish();
+}
+
 }  // namespace
 
 std::uint64_t fnv1a(const std::string& text) noexcept {
@@ -269,6 +294,8 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
     }
     ts->finish();
   }
+
+  read_shear(top, s, tau);
 
   auto run = top.table("run");
   if (!run) throw SceneError(file_name + ": a scene needs a [run] table (duration, unit = \"s\" | \"tau_st\")");

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "solver/dem/hertz_mindlin.hpp"
+#include "solver/dem/shear.hpp"
 #include "solver/physics/modified_cohesion.hpp"
 #include "solver/scene/initial_particles.hpp"
 #include "solver/scene/scene_error.hpp"
@@ -15,6 +16,7 @@ dem::SystemConfig make_system_config(const Scene& s) {
   const auto& m = s.material;
   dem::SystemConfig c;
   c.box.length = {s.domain.size[0], s.domain.size[1], s.domain.size[2]};
+  c.box.shear_rate = s.shear.rate;
   c.materials = {dem::Material{m.Y_soft, m.nu, m.e_p, m.mu_p, m.rho_p}};
   c.effects.friction = s.effects.friction;
   c.effects.rotation = s.effects.rotation;
@@ -42,6 +44,7 @@ dem::Particles relax_overlaps(const Scene& s, dem::Particles p, std::size_t max_
   config.effects.cohesion = dem::CohesionModel::none;
   config.effects.friction = false;  // frictional spheres jam near 0.55: pack frictionless
   config.effects.rotation = false;
+  config.box.shear_rate = 0.0;  // packed at rest; a sheared scene gets its profile afterwards
   for (std::size_t i = 0; i < p.n_owned; ++i) p.v[i] = p.omega[i] = {};  // from rest
   dem::System sys(config, std::move(p));
   // FIRE (Bitzek et al., Phys. Rev. Lett. 97, 170201, 2006) at the DEM's fixed dt: the
@@ -117,14 +120,24 @@ std::string overlap_warning(const Scene& s, const dem::System& sys) {
          "; set [initial] relax = true to move the particles apart before the run";
 }
 
+namespace {
+// A sheared scene starts with the streaming profile (and its mean spin) on top of the drawn
+// velocities: the images across the sliding faces then move with their neighbours.
+dem::System sheared_start(const Scene& s, dem::Particles p) {
+  dem::SystemConfig c = make_system_config(s);
+  if (s.shear.rate != 0.0) dem::add_streaming_profile(p, c.box, s.effects.rotation);
+  return dem::System(std::move(c), std::move(p));
+}
+}  // namespace
+
 dem::System build_system(const Scene& s) {
   dem::Particles p = make_initial_particles(s);
   if (s.initial.kind == InitialKind::file && s.initial.relax) {
     dem::Particles relaxed = relax_overlaps(s, p, 200000, s.initial.file.string() + ": [initial] relax = true");
     for (std::size_t i = 0; i < relaxed.n_owned; ++i) relaxed.v[i] = p.v[relaxed.id[i]];  // the file's velocities
-    return dem::System(make_system_config(s), std::move(relaxed));
+    return sheared_start(s, std::move(relaxed));
   }
-  if (s.initial.kind != InitialKind::random_dense) return dem::System(make_system_config(s), std::move(p));
+  if (s.initial.kind != InitialKind::random_dense) return sheared_start(s, std::move(p));
 
   // Grow the particles from the kDenseStartPhi packing to full size in steps of 0.5 % of the
   // diameter, relaxing the overlaps after each step.
@@ -143,7 +156,7 @@ dem::System build_system(const Scene& s) {
                                          s.file.string(), s.initial.phi, 100.0 * lambda));
   }
   draw_velocities(s, relaxed, s.seed + 1);
-  return dem::System(make_system_config(s), std::move(relaxed));
+  return sheared_start(s, std::move(relaxed));
 }
 
 }  // namespace cgcm::scene

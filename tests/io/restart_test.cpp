@@ -4,6 +4,7 @@
 // cohesion. The plain constructor (a fresh rebuild) is shown NOT to be bit-exact.
 #include <gtest/gtest.h>
 
+#include "solver/dem/shear.hpp"
 #include "solver/io/checkpoint.hpp"
 #include "tests/io/sample_system.hpp"
 #include "tests/io/test_helpers.hpp"
@@ -51,6 +52,40 @@ TEST(Restart, BitExactThroughTheCheckpointFile) {
     naive.run(m_steps);
     EXPECT_FALSE(bitwise_equal(straight.particles().x, naive.particles().x));
   }
+}
+
+// The same through a sheared box (Lees-Edwards): the checkpoint carries the image offset
+// delta, which keeps growing after the restart and is wrapped at the next rebuilds.
+TEST(Restart, BitExactWithShearThroughTheCheckpointFile) {
+  const auto dir = testing::scratch_dir();
+  dem::SystemConfig cfg = testing::sample_config();
+  cfg.gravity = {};
+  cfg.box.shear_rate = 3000.0;  // gamma_dot L_z = 0.9 m/s
+  dem::Particles p = testing::sample_particles();
+  dem::add_streaming_profile(p, cfg.box, true);
+  const std::size_t n_steps = 400, m_steps = 3000;
+  dem::System straight(cfg, std::move(p));
+  straight.run(n_steps);
+  write_checkpoint(dir / "sheared.h5", make_checkpoint(straight, {"run", "", ""}), {true, false});
+  const double offset_at_n = straight.particles().shear.offset;
+  const std::uint64_t rebuilds_at_n = straight.rebuilds();
+  straight.run(m_steps);
+  ASSERT_GT(straight.rebuilds(), rebuilds_at_n + 1);
+  ASSERT_GT(straight.history().n_active(), 0u);
+
+  const Checkpoint c = read_checkpoint(dir / "sheared.h5");
+  EXPECT_EQ(c.particles.shear.offset, offset_at_n);
+  EXPECT_GT(offset_at_n, 0.0);
+  dem::System restarted = dem::System::restore(cfg, system_state(c));
+  restarted.run(m_steps);
+  expect_same_state(straight, restarted);
+  EXPECT_EQ(straight.particles().shear.offset, restarted.particles().shear.offset);
+  // without the offset the images sit elsewhere: not the same run
+  Checkpoint lost = c;
+  lost.particles.shear.offset = 0.0;
+  dem::System wrong = dem::System::restore(cfg, system_state(lost));
+  wrong.run(m_steps);
+  EXPECT_FALSE(bitwise_equal(straight.particles().x, wrong.particles().x));
 }
 
 TEST(Restart, AnotherConfigurationIsRefused) {

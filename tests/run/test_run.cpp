@@ -177,6 +177,48 @@ TEST(Run, ResumeIsBitExact) {
   fs::remove_all(split_dir);
 }
 
+// A sheared scene ([shear] rate, Lees-Edwards boundary): --resume continues bit for bit
+// (the checkpoint carries the image offset), and the summary records the rate, the offset
+// and at every snapshot the whole-box T, pressure and shear stress (> 0: it resists the shear).
+TEST(Run, ShearedResumeIsBitExact) {
+  const auto straight_dir = fresh_dir("sheared_straight"), split_dir = fresh_dir("sheared_split");
+  const auto s = cgcm::scene::parse_scene(kScene, "tiny.toml", {"shear.rate=3000.0"});
+  ASSERT_EQ(s.shear.rate, 3000.0);
+  const auto a = cgcm::app::run_scene(s, {straight_dir, false, false});
+  ASSERT_EQ(a["status"], "finished");
+  const auto first = cgcm::app::run_scene(s, {split_dir, false, false, 77});
+  ASSERT_EQ(first["status"], "stopped");
+  const auto second = cgcm::app::run_scene(s, {split_dir, false, false, UINT64_MAX, true});
+  ASSERT_EQ(second["status"], "finished");
+  const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(straight_dir));
+  const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(split_dir));
+  expect_same_particles(ca, cb);
+  EXPECT_GT(ca.particles.shear.offset, 0.0);
+  EXPECT_EQ(ca.particles.shear.offset, cb.particles.shear.offset);
+  EXPECT_EQ(a["shear"]["rate_1_s"].get<double>(), 3000.0);
+  EXPECT_EQ(a["shear"]["offset_final_m"].get<double>(), ca.particles.shear.offset);
+  const auto& series = a["shear"]["series"];
+  ASSERT_EQ(series.size(), 2u);
+  for (const auto& e : series) {
+    EXPECT_GT(e["temperature"].get<double>(), 0.0);
+    EXPECT_GT(e["pressure_Pa"].get<double>(), 0.0);
+  }
+  EXPECT_GT(series[1]["shear_stress_Pa"].get<double>(), 0.0);
+  // the snapshot holds the same record, and the run's other physics is refused on resume
+  std::vector<fs::path> snaps;
+  for (const auto& e : fs::directory_iterator(straight_dir / "hdf5")) snaps.push_back(e.path());
+  std::sort(snaps.begin(), snaps.end());
+  const auto snap = cgcm::io::read_snapshot(snaps.back());
+  ASSERT_TRUE(snap.shear.has_value());
+  EXPECT_EQ(snap.shear->shear_stress, series[1]["shear_stress_Pa"].get<double>());
+  EXPECT_EQ(snap.shear->rate, 3000.0);
+  for (const auto& x : snap.position) EXPECT_TRUE(x.z >= 0.0 && x.z < snap.box_length.z);
+  const auto faster = cgcm::scene::parse_scene(kScene, "tiny.toml", {"shear.rate=4000.0"});
+  EXPECT_THROW((void)cgcm::app::run_scene(faster, {split_dir, false, false, UINT64_MAX, true}), std::runtime_error);
+  fs::remove_all(straight_dir);
+  fs::remove_all(split_dir);
+}
+
 // DIR/scene.toml is the scene that ran: overrides applied, a valid scene that runs the same
 // simulation bit for bit (and has the same hash); the file as given sits beside it.
 TEST(Run, EffectiveSceneFileRepeatsTheRun) {

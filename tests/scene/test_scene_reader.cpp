@@ -104,6 +104,28 @@ TEST(SceneReader, TimeStepAboveStabilityLimit) {
   EXPECT_EQ(error_of(kMinimal + "\n[time_step]\nrule = \"explicit\"\ndt = 1e-8\n"), "");
 }
 
+TEST(SceneReader, ShearRateUnitsAndLimits) {
+  const auto s = cs::parse_scene(kMinimal + "\n[shear]\nrate = 500.0\n", "scene.toml");
+  EXPECT_EQ(s.shear.rate, 500.0);
+  EXPECT_EQ(cs::parse_scene(kMinimal, "scene.toml").shear.rate, 0.0);  // left out: no shear
+  EXPECT_FALSE(cs::same_physics(s, cs::parse_scene(kMinimal, "scene.toml")));
+  // in units of 1/tau_p^St (tau = rho_p d^2 / (18 mu_g))
+  const auto t = cs::parse_scene(kMinimal + "\n[shear]\nrate = 2.0\nunit = \"1/tau_st\"\n", "scene.toml");
+  EXPECT_DOUBLE_EQ(t.shear.rate, 2.0 / cs::stokes_time(t));
+  // neighbours at gamma_dot d = 2 m/s: beyond the 1 m/s the time step resolves
+  const std::string e = error_of(kMinimal + "\n[shear]\nrate = 2e4\n");
+  EXPECT_NE(e.find("scene.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("[shear] rate = 20000 1/s"), std::string::npos) << e;
+  EXPECT_NE(e.find("|rate| <= 10000 1/s"), std::string::npos) << e;
+  EXPECT_EQ(error_of(kMinimal + "\n[shear]\nrate = 2e4\n[time_step]\nmax_impact_speed = 3.0\n"), "");
+  EXPECT_NE(error_of(kMinimal + "\n[shear]\n").find("rate"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "\n[shear]\nrate = 100.0\nunit = \"Hz\"\n").find("\"1/s\", \"1/tau_st\""),
+            std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "\n[shear]\nrate = 100.0\n[effects]\ngravity = true\n").find("no gravity"),
+            std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "\n[shear]\nrate = 100.0\nspeed = 1.0\n").find("speed"), std::string::npos);
+}
+
 TEST(SceneReader, CohesionNeedsAHamakerConstant) {
   const std::string e = error_of(kMinimal + "\n[effects]\ncohesion = \"plain\"\n");
   EXPECT_NE(e.find("A_real is 0"), std::string::npos) << e;
