@@ -15,3 +15,6 @@ cgcm_add_gtest(dem_energy_conservation_test LABELS unit SOURCES energy_conservat
 # Lees-Edwards sliding boundary (issue 16 §4): sheared images, contacts across the face,
 # peculiar momentum, restart, viscous heating
 cgcm_add_gtest(dem_lees_edwards_test LABELS physics SOURCES lees_edwards_test.cpp LIBS cgcm_dem)
+# Homogeneous shear against Table 2 (eqs. 3.5, 3.10): a short run in the default set, the long one slow
+cgcm_add_gtest(dem_sheared_gas_test LABELS physics SOURCES sheared_gas_test.cpp LIBS cgcm_dem cgcm_closures)
+cgcm_add_gtest(dem_sheared_gas_slow_test LABELS slow SOURCES sheared_gas_slow_test.cpp LIBS cgcm_dem cgcm_closures TIMEOUT 1800)
