@@ -9,39 +9,72 @@ namespace cgcm::gas {
 
 namespace {
 constexpr std::size_t u(int d) { return static_cast<std::size_t>(d); }
+
+// The sweeps' per-location operations with the location L a compile-time constant, so that
+// ParticleStencil::w's lattice choice folds away (f: the padded lattice of location L).
+template <int N, int L>
+void scatter_at(double* f, const ParticleStencil& s, std::size_t sy, std::size_t sz, double q) {
+  scatter1<N>(f + s.base[L], sy, sz, s.w(L, 0), s.w(L, 1), s.w(L, 2), q);
+}
+template <int N, int L>
+double gather_at(const double* f, const ParticleStencil& s, std::size_t sy, std::size_t sz) {
+  return gather1<N>(f + s.base[L], sy, sz, s.w(L, 0), s.w(L, 1), s.w(L, 2));
+}
+template <int N, int L>
+void scatter_pair_at(double* f, const ParticleStencil& s, std::size_t sy, std::size_t sz, double qa, double qb) {
+  scatter_pair<N>(f + 2 * std::size_t{s.base[L]}, sy, sz, s.w(L, 0), s.w(L, 1), s.w(L, 2), qa, qb);
+}
+template <int N, int L>
+std::array<double, 2> gather_pair_at(const double* f, const ParticleStencil& s, std::size_t sy, std::size_t sz) {
+  return gather_pair<N>(f + 2 * std::size_t{s.base[L]}, sy, sz, s.w(L, 0), s.w(L, 1), s.w(L, 2));
+}
 }  // namespace
 
-TwoWayCoupling::TwoWayCoupling(const Grid& grid, CouplingParams params) : grid_(grid), params_(params) {
+TwoWayCoupling::TwoWayCoupling(const Grid& grid, CouplingParams params) : grid_(grid), params_(params), pad_(grid_) {
   const std::size_t n = grid_.cells();
   fields_.eps_cell.assign(n, 1.0);
   fields_.eps_face = make_face_field(grid_, 1.0);
   fields_.drag_coefficient = make_face_field(grid_);
   fields_.drag_source = make_face_field(grid_);
   phi_c_.assign(n, 0.0);
+  phi_f_ = make_face_field(grid_);
 }
 
+// Three sweeps over the particles per coupling step, all with the weights the first one
+// evaluates (particle_stencil, once per particle per gas step): map_solid (phi), map_drag (eps
+// and u^n at the particle, the drag law once per particle, K and S) and particle_forces
+// (u^{n+1} and grad p_g at the particle). phi must be complete before eps can be read back,
+// hence two mapping sweeps. All three work on padded lattices (kernel.hpp).
 void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
   const Grid& g = grid_;
   if (gas.grid().dims() != g.dims() || gas.grid().h() != g.h()) throw std::invalid_argument("TwoWayCoupling::map: grid mismatch");
   const std::size_t np = p.size();
   if (p.v.size() != np || p.radius.size() != np || p.mass.size() != np)
     throw std::invalid_argument("TwoWayCoupling::map: particle arrays of different lengths");
-  const std::size_t n = g.cells();
-  const double inv_vc = 1.0 / g.cell_volume();
-  const MappingKernel kern = params_.kernel;
-  const auto& ug = gas.velocity();
-  const double rho_g = gas.params().gas.rho, mu_g = gas.params().gas.mu;
-
-  x_.assign(p.x.begin(), p.x.end());
   v_.assign(p.v.begin(), p.v.end());
   vol_.resize(np);
   gamma_.resize(np);
   eps_p_.resize(np);
   u_old_.resize(np);
+  st_.resize(np);
+  if (params_.kernel == MappingKernel::tsc) {
+    map_solid<3>(p, gas);
+    map_drag<3>(p, gas);
+  } else {
+    map_solid<2>(p, gas);
+    map_drag<2>(p, gas);
+  }
+}
 
-  // phi on the cell centres and on each face family, eq. (2.13)'s 1 - eps
-  std::fill(phi_c_.begin(), phi_c_.end(), 0.0);
-  FaceField phi_f = make_face_field(g);
+// phi on the cell centres and on each face family (eq. 2.13's 1 - eps), V_p, rho_bar (§2.2),
+// and every particle's kernel weights for the two later sweeps.
+template <int N>
+void TwoWayCoupling::map_solid(const ParticleView& p, const GasSolver& gas) {
+  const Grid& g = grid_;
+  const std::size_t np = p.size(), n = g.cells(), sy = pad_.sy(), sz = pad_.sz();
+  const double inv_vc = 1.0 / g.cell_volume();
+  for (auto& f : pad_one_) f.assign(pad_.size(), 0.0);
+  const std::array<double*, 4> f{pad_one_[0].data(), pad_one_[1].data(), pad_one_[2].data(), pad_one_[3].data()};
   double vsum = 0.0, msum = 0.0;
   for (std::size_t i = 0; i < np; ++i) {
     const double r = p.radius[i];
@@ -49,55 +82,65 @@ void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
     vsum += vol_[i];
     msum += p.mass[i];
     const double q = vol_[i] * inv_vc;
-    const std::array<Stencil3D, 4> st = stencils_all(g, x_[i], kern);
-    st[kCellCentre].scatter(phi_c_, q);
-    for (int d = 0; d < 3; ++d) st[u(d)].scatter(phi_f[u(d)], q);
+    ParticleStencil& s = st_[i];
+    particle_stencil(s, g, pad_, p.x[i], params_.kernel);
+    scatter_at<N, kFaceX>(f[kFaceX], s, sy, sz, q);
+    scatter_at<N, kFaceY>(f[kFaceY], s, sy, sz, q);
+    scatter_at<N, kFaceZ>(f[kFaceZ], s, sy, sz, q);
+    scatter_at<N, kCellCentre>(f[kCellCentre], s, sy, sz, q);
   }
+  pad_.fold<1>(pad_one_[kCellCentre], {phi_c_.data()});
+  for (int d = 0; d < 3; ++d) pad_.fold<1>(pad_one_[u(d)], {phi_f_[u(d)].data()});
   particle_volume_ = vsum;
   for (std::size_t c = 0; c < n; ++c) fields_.eps_cell[c] = 1.0 - phi_c_[c];
   for (int d = 0; d < 3; ++d)
-    for (std::size_t c = 0; c < n; ++c) fields_.eps_face[u(d)][c] = 1.0 - phi_f[u(d)][c];
+    for (std::size_t c = 0; c < n; ++c) fields_.eps_face[u(d)][c] = 1.0 - phi_f_[u(d)][c];
+  const double rho_g = gas.params().gas.rho;
   fields_.mixture_density = rho_g * (1.0 - vsum / g.volume()) + msum / g.volume();
+}
 
-  // drag coefficients at the particles and their mapped sums
-  auto& K = fields_.drag_coefficient;
-  auto& S = fields_.drag_source;
-  for (int d = 0; d < 3; ++d) {
-    std::fill(K[u(d)].begin(), K[u(d)].end(), 0.0);
-    std::fill(S[u(d)].begin(), S[u(d)].end(), 0.0);
-  }
+// eps and u^n at each particle, gamma_i = DragLaw::coefficient (once per particle per gas
+// step), and K = sum W gamma / V_c, S = sum W gamma (v - u^n(x_i)) / V_c + K u^n (coupling.hpp).
+template <int N>
+void TwoWayCoupling::map_drag(const ParticleView& p, const GasSolver& gas) {
+  const Grid& g = grid_;
+  const std::size_t np = p.size(), n = g.cells(), sy = pad_.sy(), sz = pad_.sz();
+  const double inv_vc = 1.0 / g.cell_volume();
+  const auto& ug = gas.velocity();
+  const double rho_g = gas.params().gas.rho, mu_g = gas.params().gas.mu;
+  for (int d = 0; d < 3; ++d) pad_.fill<1>({ug[u(d)].data()}, pad_one_[u(d)]);  // u^n on faces d
+  pad_.fill<1>({phi_c_.data()}, pad_one_[kCellCentre]);
+  for (auto& f : pad_pair_) f.assign(2 * pad_.size(), 0.0);  // (K, S) interleaved per node
   for (std::size_t i = 0; i < np; ++i) {
-    const std::array<Stencil3D, 4> sf = stencils_all(g, x_[i], kern);
-    const double eps = 1.0 - sf[kCellCentre].gather(phi_c_);
-    Vec3d uo{};
+    const ParticleStencil& s = st_[i];
+    const Vec3d uo{gather_at<N, kFaceX>(pad_one_[kFaceX].data(), s, sy, sz), gather_at<N, kFaceY>(pad_one_[kFaceY].data(), s, sy, sz),
+                   gather_at<N, kFaceZ>(pad_one_[kFaceZ].data(), s, sy, sz)};
     double slip2 = 0.0;
     for (int d = 0; d < 3; ++d) {
-      uo[u(d)] = sf[u(d)].gather(ug[u(d)]);
       const double w = uo[u(d)] - v_[i][u(d)];
       slip2 += w * w;
     }
-    physics::DragState s;
-    s.d = 2.0 * p.radius[i];
-    s.eps = eps;
-    s.slip = std::sqrt(slip2);
-    s.rho_g = rho_g;
-    s.mu_g = mu_g;
-    const double gam = params_.drag.coefficient(s);  // clamps eps to the law's floor itself
+    physics::DragState ds;
+    ds.d = 2.0 * p.radius[i];
+    ds.eps = 1.0 - gather_at<N, kCellCentre>(pad_one_[kCellCentre].data(), s, sy, sz);
+    ds.slip = std::sqrt(slip2);
+    ds.rho_g = rho_g;
+    ds.mu_g = mu_g;
+    const double gam = params_.drag.coefficient(ds);  // clamps eps to the law's floor itself
     gamma_[i] = gam;
-    eps_p_[i] = eps;
+    eps_p_[i] = ds.eps;
     u_old_[i] = uo;
-    for (int d = 0; d < 3; ++d) {
-      const double k = gam * inv_vc, sd = gam * (v_[i][u(d)] - uo[u(d)]) * inv_vc;
-      auto& kd = K[u(d)];
-      auto& s_d = S[u(d)];
-      sf[u(d)].for_each([&](std::size_t c, double w) {
-        kd[c] += w * k;
-        s_d[c] += w * sd;
-      });
-    }
+    const double k = gam * inv_vc;
+    scatter_pair_at<N, kFaceX>(pad_pair_[kFaceX].data(), s, sy, sz, k, gam * (v_[i][0] - uo[0]) * inv_vc);
+    scatter_pair_at<N, kFaceY>(pad_pair_[kFaceY].data(), s, sy, sz, k, gam * (v_[i][1] - uo[1]) * inv_vc);
+    scatter_pair_at<N, kFaceZ>(pad_pair_[kFaceZ].data(), s, sy, sz, k, gam * (v_[i][2] - uo[2]) * inv_vc);
   }
-  for (int d = 0; d < 3; ++d)
+  auto& K = fields_.drag_coefficient;
+  auto& S = fields_.drag_source;
+  for (int d = 0; d < 3; ++d) {
+    pad_.fold<2>(pad_pair_[u(d)], {K[u(d)].data(), S[u(d)].data()});
     for (std::size_t c = 0; c < n; ++c) S[u(d)][c] += K[u(d)][c] * ug[u(d)][c];
+  }
 }
 
 void TwoWayCoupling::initialize(const ParticleView& p, GasSolver& gas) {
@@ -106,24 +149,33 @@ void TwoWayCoupling::initialize(const ParticleView& p, GasSolver& gas) {
 }
 
 void TwoWayCoupling::particle_forces(const GasSolver& gas, std::span<Vec3d> force) const {
-  const Grid& g = grid_;
-  const std::size_t np = x_.size();
-  if (force.size() != np) throw std::invalid_argument("TwoWayCoupling::particle_forces: force span has the wrong length");
-  const std::size_t n = g.cells();
-  FaceField gp = make_face_field(g);
-  for (int d = 0; d < 3; ++d)
-    for (std::size_t c = 0; c < n; ++c) gp[u(d)][c] = gas.pressure_gradient(d, c);
+  if (force.size() != st_.size()) throw std::invalid_argument("TwoWayCoupling::particle_forces: force span has the wrong length");
+  const std::size_t n = grid_.cells();
   const auto& ug = gas.velocity();
+  std::vector<double> gp(n);
+  for (int d = 0; d < 3; ++d) {  // (grad p_g'', u_g) interleaved per padded node
+    for (std::size_t c = 0; c < n; ++c) gp[c] = gas.pressure_gradient(d, c);
+    pad_.fill<2>({gp.data(), ug[u(d)].data()}, pad_pair_[u(d)]);
+  }
+  if (params_.kernel == MappingKernel::tsc) forces<3>(gas, force);
+  else forces<2>(gas, force);
+}
+
+// f_{g->p,i} = -V_p grad p_g(x_i) + gamma_i (u_g^{n+1}(x_i) - v_i), grad p_g = grad p_g'' + rho_bar g (§2.2).
+template <int N>
+void TwoWayCoupling::forces(const GasSolver& gas, std::span<Vec3d> force) const {
   const Vec3d& gv = gas.params().gravity;
   const double rho_bar = gas.mixture_density();
-  for (std::size_t i = 0; i < np; ++i) {
+  const std::size_t sy = pad_.sy(), sz = pad_.sz();
+  for (std::size_t i = 0; i < st_.size(); ++i) {
+    const ParticleStencil& s = st_[i];
+    const std::array<std::array<double, 2>, 3> at{gather_pair_at<N, kFaceX>(pad_pair_[kFaceX].data(), s, sy, sz),
+                                                  gather_pair_at<N, kFaceY>(pad_pair_[kFaceY].data(), s, sy, sz),
+                                                  gather_pair_at<N, kFaceZ>(pad_pair_[kFaceZ].data(), s, sy, sz)};
     Vec3d f{};
-    const std::array<Stencil3D, 4> st = stencils_all(g, x_[i], params_.kernel);
-    for (int d = 0; d < 3; ++d) {
-      const Stencil3D& s = st[u(d)];
-      const double grad_p = s.gather(gp[u(d)]) + rho_bar * gv[u(d)];  // grad p_g, §2.2
-      const double ugi = s.gather(ug[u(d)]);
-      f[u(d)] = -vol_[i] * grad_p + gamma_[i] * (ugi - v_[i][u(d)]);   // f_{g->p} = -V_p grad p_g + f_d
+    for (std::size_t d = 0; d < 3; ++d) {
+      const auto [gp, ugi] = at[d];  // (grad p_g'', u_g) at x_i
+      f[d] = -vol_[i] * (gp + rho_bar * gv[d]) + gamma_[i] * (ugi - v_[i][d]);
     }
     force[i] = f;
   }

@@ -78,11 +78,23 @@ class TwoWayCoupling {
   [[nodiscard]] const Grid& grid() const noexcept { return grid_; }
 
  private:
+  template <int N> void map_solid(const ParticleView& p, const GasSolver& gas);
+  template <int N> void map_drag(const ParticleView& p, const GasSolver& gas);
+  template <int N> void forces(const GasSolver& gas, std::span<Vec3d> force) const;
+
   Grid grid_;
   CouplingParams params_;
   PhaseCoupling fields_;
   ScalarField phi_c_;
-  std::vector<Vec3d> x_, v_, u_old_;
+  FaceField phi_f_;
+  PaddedLayout pad_;
+  // padded scratch lattices (kernel.hpp), per MAC location: phi (map_solid), u^n and phi_c
+  // (map_drag); per face family, two fields interleaved: (K, S) (map_drag), (grad p_g'', u_g)
+  // (particle_forces)
+  std::array<std::vector<double>, 4> pad_one_;
+  mutable std::array<std::vector<double>, 3> pad_pair_;
+  std::vector<ParticleStencil> st_;  // kernel weights of the last map(), one evaluation per particle
+  std::vector<Vec3d> v_, u_old_;
   std::vector<double> gamma_, eps_p_, vol_;
   double particle_volume_ = 0.0;
 };

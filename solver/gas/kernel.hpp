@@ -13,11 +13,14 @@
 //        the particle position (smooth in space and time); the default.
 // Node indices are wrapped periodically, so a particle near or beyond a periodic face
 // (any position, not only [0, L)) deposits onto the nodes across it.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "solver/gas/grid.hpp"
 
@@ -126,6 +129,213 @@ struct Stencil3D {
   }
   return {Stencil3D(g, {face[0], centre[1], centre[2]}), Stencil3D(g, {centre[0], face[1], centre[2]}),
           Stencil3D(g, {centre[0], centre[1], face[2]}), Stencil3D(g, centre)};
+}
+
+// ---- one weight evaluation per particle, shared by mapping and interpolation (issue 14) ----
+//
+// The coupling sweeps work on PADDED copies of the node lattice of each MAC location: one ghost
+// layer on each side, (nx + 2)(ny + 2)(nz + 2) nodes, padded node p = 0..n+1 standing for the
+// periodic node (p - 1) mod n. A particle's N nodes per direction (N = 3 tsc, 2 cic) are then
+// consecutive, p0 .. p0 + N - 1, with no wrap: the whole N^3 stencil is one base index plus
+// compile-time row offsets. Scattered fields are folded back onto the periodic lattice
+// (PaddedLayout::fold: interior + ghost partial sums, a different summation order than a
+// direct periodic scatter, so equal to round-off), gathered fields are copied out with their
+// ghosts first (PaddedLayout::fill).
+class PaddedLayout {
+ public:
+  explicit PaddedLayout(const Grid& g)
+      : n_(g.dims()), px_(static_cast<std::size_t>(n_[0]) + 2), sy_(px_), sz_(px_ * (static_cast<std::size_t>(n_[1]) + 2)),
+        size_(sz_ * (static_cast<std::size_t>(n_[2]) + 2)) {
+    for (std::size_t d = 0; d < 3; ++d) {
+      const int n = n_[d];
+      wrap_[d].resize(static_cast<std::size_t>(n) + 2);
+      for (int p = 0; p < n + 2; ++p) wrap_[d][static_cast<std::size_t>(p)] = static_cast<std::size_t>((p - 1 + n) % n);
+    }
+  }
+  [[nodiscard]] std::size_t size() const noexcept { return size_; }
+  [[nodiscard]] std::size_t sy() const noexcept { return sy_; }
+  [[nodiscard]] std::size_t sz() const noexcept { return sz_; }
+  [[nodiscard]] std::array<std::size_t, 3> strides() const noexcept { return {1, sy_, sz_}; }
+
+  // out[c] = sum of the padded values of every padded node standing for c; `stride` fields
+  // interleaved per node (padded[stride p + k] -> out[k][c]).
+  template <std::size_t K>
+  void fold(const std::vector<double>& padded, const std::array<double*, K>& out) const {
+    const std::size_t nc = static_cast<std::size_t>(n_[0]) * static_cast<std::size_t>(n_[1]) * static_cast<std::size_t>(n_[2]);
+    for (double* o : out) std::fill(o, o + nc, 0.0);
+    for_each_node([&](std::size_t p, std::size_t c) {
+      for (std::size_t k = 0; k < K; ++k) out[k][c] += padded[K * p + k];
+    });
+  }
+  // padded[K p + k] = in[k][c] for every padded node p standing for c (ghosts included).
+  template <std::size_t K>
+  void fill(const std::array<const double*, K>& in, std::vector<double>& padded) const {
+    padded.resize(K * size_);
+    for_each_node([&](std::size_t p, std::size_t c) {
+      for (std::size_t k = 0; k < K; ++k) padded[K * p + k] = in[k][c];
+    });
+  }
+
+ private:
+  template <class F>
+  void for_each_node(F&& f) const {
+    const std::size_t nx = static_cast<std::size_t>(n_[0]), nxy = nx * static_cast<std::size_t>(n_[1]);
+    std::size_t p = 0;
+    for (std::size_t k = 0; k < wrap_[2].size(); ++k)
+      for (std::size_t j = 0; j < wrap_[1].size(); ++j) {
+        const std::size_t row = nxy * wrap_[2][k] + nx * wrap_[1][j];
+        for (std::size_t i = 0; i < px_; ++i, ++p) f(p, row + wrap_[0][i]);
+      }
+  }
+
+  std::array<int, 3> n_;
+  std::size_t px_, sy_, sz_, size_;
+  std::array<std::vector<std::size_t>, 3> wrap_;
+};
+
+// A particle's weights: the 1-D weights on both node lattices of each direction (offset 0, the
+// d-faces; offset 1/2, the cell centres), bit for bit stencil_1d's (same floor, same formulas),
+// and for each MAC location l (faces x, y, z, cell centre; l uses the face lattice along l, the
+// centre lattice along the other two, as stencils_all) the padded index of its first node.
+struct ParticleStencil {
+  std::array<std::array<double, 3>, 3> face, centre;  // [d][node]
+  std::array<std::uint32_t, 4> base;                 // padded index of node (0, 0, 0), per location
+  [[nodiscard]] const std::array<double, 3>& w(int location, int d) const noexcept {
+    const auto k = static_cast<std::size_t>(d);
+    return location == d ? face[k] : centre[k];
+  }
+};
+
+namespace detail {
+// floor(y) for |y| < 2^63, equal to std::floor (no libm call without SSE4.1).
+[[nodiscard]] inline long floor_long(double y) noexcept {
+  const auto i = static_cast<long>(y);
+  return static_cast<double>(i) > y ? i - 1 : i;
+}
+[[nodiscard]] inline std::size_t wrap(long i, long n) noexcept {
+  if (i >= 0 && i < n) return static_cast<std::size_t>(i);
+  const long r = i % n;
+  return static_cast<std::size_t>(r < 0 ? r + n : r);
+}
+// stencil_1d(x, h, offset, n, kernel)'s weights for xi = x / h - offset; returns the padded
+// index of the first node (tsc: node i0 - 1 -> padded i0; cic: node i0 -> padded i0 + 1).
+inline std::size_t fill_axis(std::array<double, 3>& w, double xi, long n, MappingKernel kernel) noexcept {
+  if (kernel == MappingKernel::tsc) {
+    const long f = floor_long(xi + 0.5);
+    const double t = xi - static_cast<double>(f);  // [-1/2, 1/2)
+    w = {0.5 * (0.5 - t) * (0.5 - t), 0.75 - t * t, 0.5 * (0.5 + t) * (0.5 + t)};
+    return wrap(f, n);
+  }
+  const long f = floor_long(xi);
+  const double t = xi - static_cast<double>(f);  // [0, 1)
+  w = {1.0 - t, t, 0.0};
+  return wrap(f, n) + 1;
+}
+}  // namespace detail
+
+inline void particle_stencil(ParticleStencil& p, const Grid& g, const PaddedLayout& pad, const Vec3d& x,
+                             MappingKernel kernel) noexcept {
+  const std::array<std::size_t, 3> stride = pad.strides();
+  std::array<std::size_t, 3> face{}, centre{};
+  for (std::size_t d = 0; d < 3; ++d) {
+    const long n = g.n(static_cast<int>(d));
+    const double xi = x[d] / g.h();
+    face[d] = stride[d] * detail::fill_axis(p.face[d], xi, n, kernel);
+    centre[d] = stride[d] * detail::fill_axis(p.centre[d], xi - 0.5, n, kernel);
+  }
+  p.base = {static_cast<std::uint32_t>(face[0] + centre[1] + centre[2]), static_cast<std::uint32_t>(centre[0] + face[1] + centre[2]),
+            static_cast<std::uint32_t>(centre[0] + centre[1] + face[2]), static_cast<std::uint32_t>(centre[0] + centre[1] + centre[2])};
+}
+
+// Scatter and gather on the N^3 padded nodes from f (the stencil's first node), rows sy, sz
+// apart (N = 3 tsc, 2 cic), in the factored form
+//   scatter: f[node] += w_x (w_y (w_z q)),   gather: sum_x w_x sum_(y,z) (w_y w_z) f[node]
+// (the tensor product of kernel.hpp with one multiplication per node instead of two; summed
+// in a different order than Stencil3D, so equal to it to round-off). Two lanes at a time
+// (V2, SSE2 on x86-64): a row's first two nodes together, or, in the *_pair forms, two fields
+// interleaved per node (f[2 node], f[2 node + 1]) with the same weights. The weights are
+// copied into locals: stores into double fields could otherwise alias them.
+using W3 = std::array<double, 3>;
+using V2 = double __attribute__((vector_size(16)));  // GCC / Clang vector extension
+
+namespace detail {
+[[nodiscard]] inline V2 load2(const double* p) noexcept {
+  V2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store2(double* p, V2 v) noexcept { std::memcpy(p, &v, sizeof v); }
+}  // namespace detail
+
+template <int N>
+inline void scatter1(double* __restrict f, std::size_t sy, std::size_t sz, const W3& wx_, const W3& wy_, const W3& wz_, double q) noexcept {
+  const W3 wy = wy_, wz = wz_;
+  const V2 w01{wx_[0], wx_[1]};
+  const double w2 = wx_[2];
+#pragma GCC unroll 3
+  for (std::size_t c = 0; c < N; ++c) {
+    const double qc = q * wz[c];
+#pragma GCC unroll 3
+    for (std::size_t b = 0; b < N; ++b) {
+      const double qbc = qc * wy[b];
+      double* row = f + c * sz + b * sy;
+      detail::store2(row, detail::load2(row) + w01 * qbc);
+      if constexpr (N == 3) row[2] += w2 * qbc;
+    }
+  }
+}
+
+template <int N>
+inline void scatter_pair(double* __restrict f, std::size_t sy, std::size_t sz, const W3& wx_, const W3& wy_, const W3& wz_, double qa,
+                         double qb) noexcept {
+  const W3 wx = wx_, wy = wy_, wz = wz_;
+  const V2 q{qa, qb};
+#pragma GCC unroll 3
+  for (std::size_t c = 0; c < N; ++c) {
+#pragma GCC unroll 3
+    for (std::size_t b = 0; b < N; ++b) {
+      const V2 qbc = q * (wy[b] * wz[c]);
+      double* row = f + 2 * (c * sz + b * sy);
+#pragma GCC unroll 3
+      for (std::size_t a = 0; a < N; ++a) detail::store2(row + 2 * a, detail::load2(row + 2 * a) + qbc * wx[a]);
+    }
+  }
+}
+
+template <int N>
+inline double gather1(const double* f, std::size_t sy, std::size_t sz, const W3& wx, const W3& wy, const W3& wz) noexcept {
+  V2 s01{0.0, 0.0};
+  double s2 = 0.0;
+#pragma GCC unroll 3
+  for (std::size_t c = 0; c < N; ++c) {
+#pragma GCC unroll 3
+    for (std::size_t b = 0; b < N; ++b) {
+      const double wbc = wy[b] * wz[c];
+      const double* row = f + c * sz + b * sy;
+      s01 += detail::load2(row) * wbc;
+      if constexpr (N == 3) s2 += row[2] * wbc;
+    }
+  }
+  return wx[0] * s01[0] + wx[1] * s01[1] + wx[2] * s2;
+}
+
+template <int N>
+inline std::array<double, 2> gather_pair(const double* f, std::size_t sy, std::size_t sz, const W3& wx, const W3& wy, const W3& wz) noexcept {
+  std::array<V2, N> s{};
+#pragma GCC unroll 3
+  for (std::size_t c = 0; c < N; ++c) {
+#pragma GCC unroll 3
+    for (std::size_t b = 0; b < N; ++b) {
+      const double wbc = wy[b] * wz[c];
+      const double* row = f + 2 * (c * sz + b * sy);
+#pragma GCC unroll 3
+      for (std::size_t a = 0; a < N; ++a) s[a] += detail::load2(row + 2 * a) * wbc;
+    }
+  }
+  V2 r = s[0] * wx[0];
+#pragma GCC unroll 3
+  for (std::size_t a = 1; a < N; ++a) r += s[a] * wx[a];
+  return {r[0], r[1]};
 }
 
 }  // namespace cgcm::gas

@@ -2,7 +2,9 @@
 // hand-derived weights, the transpose property behind momentum conservation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "solver/gas/coupling.hpp"
@@ -155,6 +157,113 @@ TEST_P(GasMapping, ContinuousAcrossCellAndPeriodicBoundaries) {
     double diff = 0.0;
     for (std::size_t i = 0; i < g.cells(); ++i) diff = std::max(diff, std::abs(a.solid_fraction()[i] - b.solid_fraction()[i]));
     EXPECT_LT(diff, 1e-8) << "x0 = " << x0;
+  }
+}
+
+// The coupling's sweeps (one weight evaluation per particle, padded lattices, factored sums;
+// issue 14) against the direct per-location form of coupling.hpp, written out here with
+// Stencil3D (the code before issue 14): phi, eps, K, S, gamma_i, eps_i and f_{g->p,i} agree to
+// round-off (different summation order), on grids with 1, 2 and more cells per direction
+// (stencils wrapping onto themselves) and for particles on and beyond the periodic faces.
+struct Reference {
+  std::vector<double> phi_c, gamma, eps;
+  FaceField phi_f, K, S;
+  std::vector<Vec3d> force;
+};
+
+Reference reference_coupling(const Grid& g, const Cloud& c, const FaceField& u_before, const GasSolver& after, MappingKernel k) {
+  const std::size_t n = g.cells();
+  const double inv_vc = 1.0 / g.cell_volume();
+  Reference r{std::vector<double>(n, 0.0), {}, {}, make_face_field(g), make_face_field(g), make_face_field(g), {}};
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const auto st = stencils_all(g, c.x[i], k);
+    const double q = 4.0 / 3.0 * std::numbers::pi * c.r[i] * c.r[i] * c.r[i] * inv_vc;
+    st[kCellCentre].scatter(r.phi_c, q);
+    for (std::size_t d = 0; d < 3; ++d) st[d].scatter(r.phi_f[d], q);
+  }
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const auto st = stencils_all(g, c.x[i], k);
+    Vec3d uo{};
+    double slip2 = 0.0;
+    for (std::size_t d = 0; d < 3; ++d) {
+      uo[d] = st[d].gather(u_before[d]);
+      slip2 += (uo[d] - c.v[i][d]) * (uo[d] - c.v[i][d]);
+    }
+    const double eps = 1.0 - st[kCellCentre].gather(r.phi_c);
+    const double gam = physics::DragLaw{}.coefficient({2.0 * c.r[i], eps, std::sqrt(slip2), test::kRhoG, test::kMuG});
+    r.gamma.push_back(gam);
+    r.eps.push_back(eps);
+    for (std::size_t d = 0; d < 3; ++d) {
+      st[d].scatter(r.K[d], gam * inv_vc);
+      st[d].scatter(r.S[d], gam * (c.v[i][d] - uo[d]) * inv_vc);
+    }
+  }
+  for (std::size_t d = 0; d < 3; ++d)
+    for (std::size_t cell = 0; cell < n; ++cell) r.S[d][cell] += r.K[d][cell] * u_before[d][cell];
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const auto st = stencils_all(g, c.x[i], k);
+    Vec3d f{};
+    for (std::size_t d = 0; d < 3; ++d) {
+      double gp = 0.0;
+      st[d].for_each([&](std::size_t cell, double w) { gp += w * after.pressure_gradient(static_cast<int>(d), cell); });
+      gp += after.mixture_density() * after.params().gravity[d];
+      const double vol = 4.0 / 3.0 * std::numbers::pi * c.r[i] * c.r[i] * c.r[i];
+      f[d] = -vol * gp + r.gamma[i] * (st[d].gather(after.velocity()[d]) - c.v[i][d]);
+    }
+    r.force.push_back(f);
+  }
+  return r;
+}
+
+// max |a - b| / max |b|
+double relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double diff = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    diff = std::max(diff, std::abs(a[i] - b[i]));
+    scale = std::max(scale, std::abs(b[i]));
+  }
+  return scale > 0.0 ? diff / scale : diff;
+}
+
+TEST_P(GasMapping, SweepsMatchDirectStencilForm) {
+  for (const std::array<int, 3> dims : {std::array<int, 3>{7, 5, 6}, std::array<int, 3>{1, 2, 8}, std::array<int, 3>{3, 3, 3}}) {
+    const Grid g(dims[0], dims[1], dims[2], 3 * test::kD);
+    const Vec3d box{g.length(0), g.length(1), g.length(2)};
+    Cloud c = test::random_cloud(60 * g.cells(), box, 0.2, 11);
+    c.add({0.0, 0.0, 0.0}, {0.1, 0.0, 0.0});
+    c.add({box[0], 0.5 * box[1], 1e-20}, {});
+    c.add({-0.3 * box[0], 2.7 * box[1], -5.1 * box[2]}, {0.0, 0.0, -0.2});
+    GasParams gp;
+    gp.gravity = {0.0, 0.0, -9.81};
+    GasSolver gas(g, gp);
+    TwoWayCoupling cp(g, CouplingParams{{}, GetParam()});
+    cp.initialize(c.view(), gas);
+    for (int s = 0; s < 3; ++s) {  // a gas state with u_g and p_g'' nonzero
+      cp.step(c.view(), gas, 2e-5, c.f);
+      c.advance(2e-5, gp.gravity);
+    }
+    const FaceField u_before = gas.velocity();
+    cp.step(c.view(), gas, 2e-5, c.f);
+    const Reference r = reference_coupling(g, c, u_before, gas, GetParam());
+    std::vector<double> f_new, f_ref;
+    for (std::size_t i = 0; i < c.size(); ++i)
+      for (std::size_t d = 0; d < 3; ++d) {
+        f_new.push_back(c.f[i][d]);
+        f_ref.push_back(r.force[i][d]);
+      }
+    double worst = relative_difference(cp.solid_fraction(), r.phi_c);
+    for (std::size_t d = 0; d < 3; ++d) {
+      std::vector<double> phi(g.cells());
+      for (std::size_t cell = 0; cell < g.cells(); ++cell) phi[cell] = 1.0 - cp.fields().eps_face[d][cell];
+      worst = std::max({worst, relative_difference(phi, r.phi_f[d]), relative_difference(cp.fields().drag_coefficient[d], r.K[d]),
+                        relative_difference(cp.fields().drag_source[d], r.S[d])});
+    }
+    const std::vector<double> gam(cp.drag_coefficients().begin(), cp.drag_coefficients().end());
+    const std::vector<double> eps(cp.particle_void_fractions().begin(), cp.particle_void_fractions().end());
+    worst = std::max({worst, relative_difference(gam, r.gamma), relative_difference(eps, r.eps), relative_difference(f_new, f_ref)});
+    EXPECT_LT(worst, 1e-13) << dims[0] << "x" << dims[1] << "x" << dims[2];
+    std::printf("%s %dx%dx%d: max relative difference to the direct form %.2e\n", std::string(to_string(GetParam())).c_str(), dims[0],
+                dims[1], dims[2], worst);
   }
 }
 
