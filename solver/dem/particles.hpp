@@ -116,7 +116,10 @@ struct Particles {
 
   // Copy owner state into the ghosts (forward communication).
   void refresh_ghosts() noexcept {
-    if (shear.active()) return refresh_sheared_ghosts();
+    if (shear.active()) [[unlikely]] {
+      refresh_sheared_ghosts();
+      return;
+    }
     const std::size_t ng = n_ghost();
     for (std::size_t g = 0; g < ng; ++g) {
       const std::uint32_t o = ghost_owner[g];
@@ -148,8 +151,9 @@ struct Particles {
 
  private:
   // refresh_ghosts across a sliding boundary: the image offset and streaming velocity of
-  // the ghost's z layer are added (a separate loop, so that the plain one keeps its cost)
-  void refresh_sheared_ghosts() noexcept {
+  // the ghost's z layer are added (a separate loop, kept out of line, so that the plain
+  // one keeps its cost and stays inlined where it is called)
+  [[gnu::noinline]] void refresh_sheared_ghosts() noexcept {
     const std::size_t ng = n_ghost();
     for (std::size_t g = 0; g < ng; ++g) {
       const std::uint32_t o = ghost_owner[g];
