@@ -316,6 +316,39 @@ TEST(Run, StartFromAnotherRunsStateWithOtherPhysics) {
   for (const auto& d : {a_dir, b_dir}) fs::remove_all(d);
 }
 
+// --start-from a run at rest in its frame into a sheared scene: the streaming profile of the
+// new rate is added, so every peculiar velocity v - gamma_dot (z - L_z/2) e_x of the new
+// start is the old velocity (a particle outside the box is wrapped through the sliding
+// face with x and u_x: c is unchanged by that), and the spins gain the mean spin gamma_dot/2 e_y.
+TEST(Run, StartFromIntoAShearedSceneAddsTheStreamingProfile) {
+  const auto a_dir = fresh_dir("shear_from_a"), b_dir = fresh_dir("shear_from_b");
+  const auto a = cgcm::app::run_scene(cgcm::scene::parse_scene(kScene, "tiny.toml"), {a_dir, false, false});
+  ASSERT_EQ(a["status"], "finished");
+  const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(a_dir));
+  cgcm::app::RunOptions at_start{b_dir, false, false, 0};
+  at_start.start_from = a_dir;
+  const double rate = 3000.0;
+  const auto b = cgcm::app::run_scene(cgcm::scene::parse_scene(kScene, "tiny.toml", {"shear.rate=3000.0"}), at_start);
+  ASSERT_EQ(b["status"], "stopped");
+  const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(b_dir));
+  const double lz = cb.box_length.z;
+  std::map<std::uint32_t, std::size_t> old_index;
+  for (std::size_t i = 0; i < ca.particles.n_owned; ++i) old_index[ca.particles.id[i]] = i;
+  ASSERT_EQ(cb.particles.n_owned, ca.particles.n_owned);
+  for (std::size_t i = 0; i < cb.particles.n_owned; ++i) {
+    const std::size_t k = old_index.at(cb.particles.id[i]);
+    const auto& v = cb.particles.v[i];
+    const double c_x = v.x - rate * (cb.particles.x[i].z - 0.5 * lz);
+    EXPECT_NEAR(c_x, ca.particles.v[k].x, 1e-12) << "id " << cb.particles.id[i];
+    EXPECT_EQ(v.y, ca.particles.v[k].y);
+    EXPECT_EQ(v.z, ca.particles.v[k].z);
+    EXPECT_NEAR(cb.particles.omega[i].y - ca.particles.omega[k].y, 0.5 * rate, 1e-9);
+  }
+  EXPECT_EQ(b["shear"]["rate_1_s"].get<double>(), rate);
+  fs::remove_all(a_dir);
+  fs::remove_all(b_dir);
+}
+
 // A run killed outright (SIGKILL: no checkpoint at the end, no summary) resumes from the
 // checkpoint written with its last snapshot, and ends bit for bit where a straight run ends.
 TEST(Run, KilledRunResumesFromItsLastSnapshot) {
