@@ -9,8 +9,8 @@
 #   bench/coupled_step.sh [BUILD]                        # BUILD/cgcm alone
 #   CGCM_BEFORE=/tmp/cgcm-before bench/coupled_step.sh   # old vs new, alternated A B A B
 #
-# Environment: REPS (2) repetitions of the alternation, WARMUP (0.5) and DURATION_PHI01 (2.0),
-# DURATION_PHI03 (0.7) in tau_p^St, OUT (BUILD/bench-results/coupled_step). The machines are
+# Environment: REPS (2) repetitions of the alternation, WARMUP (0.5) and DURATION_PHI01 (1.5),
+# DURATION_PHI03 (0.5) in tau_p^St, OUT (BUILD/bench-results/coupled_step). The machines are
 # shared and noisy: compare runs of one invocation only (each repetition is reported).
 set -euo pipefail
 build=${1:-build}
@@ -21,7 +21,7 @@ warmup=${WARMUP:-0.5}
 out=${OUT:-$build/bench-results/coupled_step}
 here=$(cd "$(dirname "$0")/.." && pwd)
 scenes=("$here/reproduce/scenes/workstation/d75_g9.81_phi0.1.toml" "$here/reproduce/scenes/workstation/d75_g9.81_phi0.3.toml")
-durations=("${DURATION_PHI01:-2.0}" "${DURATION_PHI03:-0.7}")
+durations=("${DURATION_PHI01:-1.5}" "${DURATION_PHI03:-0.5}")
 mkdir -p "$out"
 table="$out/results.tsv"
 printf 'scene\tbinary\trep\twall_s\tdem_s\tmapping_s\tgas_s\tinterpolation_s\toutside\n' > "$table"

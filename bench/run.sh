@@ -11,4 +11,10 @@ for exe in "$build"/bench/bin/*; do
   echo "== $name"
   "$exe" --benchmark_out="$out/$name.json" --benchmark_out_format=json --benchmark_min_time=0.2
 done
+# The coupled CFD-DEM step through `cgcm run` (issue 14; ~10 min, set SKIP_COUPLED_STEP=1 to skip;
+# CGCM_BEFORE=<old cgcm binary> compares two binaries, see bench/coupled_step.sh).
+if [ -z "${SKIP_COUPLED_STEP:-}" ]; then
+  echo "== coupled_step"
+  OUT="$out/coupled_step" "$(dirname "$0")/coupled_step.sh" "$build"
+fi
 echo "results: $out"

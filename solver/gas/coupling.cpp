@@ -69,11 +69,11 @@ void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
 // phi on the cell centres and on each face family (eq. 2.13's 1 - eps), V_p, rho_bar (§2.2),
 // and every particle's kernel weights for the two later sweeps.
 template <int N>
-void TwoWayCoupling::map_solid(const ParticleView& p, const GasSolver& gas) {
+CGCM_SIMD_CLONES void TwoWayCoupling::map_solid(const ParticleView& p, const GasSolver& gas) {
   const Grid& g = grid_;
   const std::size_t np = p.size(), n = g.cells(), sy = pad_.sy(), sz = pad_.sz();
   const double inv_vc = 1.0 / g.cell_volume();
-  for (auto& f : pad_one_) f.assign(pad_.size(), 0.0);
+  for (auto& f : pad_one_) f.assign(pad_.size() + kPaddedTail, 0.0);
   const std::array<double*, 4> f{pad_one_[0].data(), pad_one_[1].data(), pad_one_[2].data(), pad_one_[3].data()};
   double vsum = 0.0, msum = 0.0;
   for (std::size_t i = 0; i < np; ++i) {
@@ -102,7 +102,7 @@ void TwoWayCoupling::map_solid(const ParticleView& p, const GasSolver& gas) {
 // eps and u^n at each particle, gamma_i = DragLaw::coefficient (once per particle per gas
 // step), and K = sum W gamma / V_c, S = sum W gamma (v - u^n(x_i)) / V_c + K u^n (coupling.hpp).
 template <int N>
-void TwoWayCoupling::map_drag(const ParticleView& p, const GasSolver& gas) {
+CGCM_SIMD_CLONES void TwoWayCoupling::map_drag(const ParticleView& p, const GasSolver& gas) {
   const Grid& g = grid_;
   const std::size_t np = p.size(), n = g.cells(), sy = pad_.sy(), sz = pad_.sz();
   const double inv_vc = 1.0 / g.cell_volume();
@@ -110,7 +110,7 @@ void TwoWayCoupling::map_drag(const ParticleView& p, const GasSolver& gas) {
   const double rho_g = gas.params().gas.rho, mu_g = gas.params().gas.mu;
   for (int d = 0; d < 3; ++d) pad_.fill<1>({ug[u(d)].data()}, pad_one_[u(d)]);  // u^n on faces d
   pad_.fill<1>({phi_c_.data()}, pad_one_[kCellCentre]);
-  for (auto& f : pad_pair_) f.assign(2 * pad_.size(), 0.0);  // (K, S) interleaved per node
+  for (auto& f : pad_pair_) f.assign(2 * pad_.size() + kPaddedTail, 0.0);  // (K, S) interleaved per node
   for (std::size_t i = 0; i < np; ++i) {
     const ParticleStencil& s = st_[i];
     const Vec3d uo{gather_at<N, kFaceX>(pad_one_[kFaceX].data(), s, sy, sz), gather_at<N, kFaceY>(pad_one_[kFaceY].data(), s, sy, sz),
@@ -163,7 +163,7 @@ void TwoWayCoupling::particle_forces(const GasSolver& gas, std::span<Vec3d> forc
 
 // f_{g->p,i} = -V_p grad p_g(x_i) + gamma_i (u_g^{n+1}(x_i) - v_i), grad p_g = grad p_g'' + rho_bar g (§2.2).
 template <int N>
-void TwoWayCoupling::forces(const GasSolver& gas, std::span<Vec3d> force) const {
+CGCM_SIMD_CLONES void TwoWayCoupling::forces(const GasSolver& gas, std::span<Vec3d> force) const {
   const Vec3d& gv = gas.params().gravity;
   const double rho_bar = gas.mixture_density();
   const std::size_t sy = pad_.sy(), sz = pad_.sz();

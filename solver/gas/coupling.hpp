@@ -78,9 +78,10 @@ class TwoWayCoupling {
   [[nodiscard]] const Grid& grid() const noexcept { return grid_; }
 
  private:
-  template <int N> void map_solid(const ParticleView& p, const GasSolver& gas);
-  template <int N> void map_drag(const ParticleView& p, const GasSolver& gas);
-  template <int N> void forces(const GasSolver& gas, std::span<Vec3d> force) const;
+  // the three sweeps (coupling.cpp), N = nodes per direction; compiled per instruction set
+  template <int N> CGCM_SIMD_CLONES void map_solid(const ParticleView& p, const GasSolver& gas);
+  template <int N> CGCM_SIMD_CLONES void map_drag(const ParticleView& p, const GasSolver& gas);
+  template <int N> CGCM_SIMD_CLONES void forces(const GasSolver& gas, std::span<Vec3d> force) const;
 
   Grid grid_;
   CouplingParams params_;

@@ -141,6 +141,8 @@ struct Stencil3D {
 // (PaddedLayout::fold: interior + ghost partial sums, a different summation order than a
 // direct periodic scatter, so equal to round-off), gathered fields are copied out with their
 // ghosts first (PaddedLayout::fill).
+inline constexpr std::size_t kPaddedTail = 4;  // doubles after a padded lattice that a row of 4 lanes may touch
+
 class PaddedLayout {
  public:
   explicit PaddedLayout(const Grid& g)
@@ -170,10 +172,11 @@ class PaddedLayout {
   // padded[K p + k] = in[k][c] for every padded node p standing for c (ghosts included).
   template <std::size_t K>
   void fill(const std::array<const double*, K>& in, std::vector<double>& padded) const {
-    padded.resize(K * size_);
+    padded.resize(K * size_ + kPaddedTail);
     for_each_node([&](std::size_t p, std::size_t c) {
       for (std::size_t k = 0; k < K; ++k) padded[K * p + k] = in[k][c];
     });
+    std::fill(padded.end() - kPaddedTail, padded.end(), 0.0);
   }
 
  private:
@@ -251,27 +254,46 @@ inline void particle_stencil(ParticleStencil& p, const Grid& g, const PaddedLayo
 // apart (N = 3 tsc, 2 cic), in the factored form
 //   scatter: f[node] += w_x (w_y (w_z q)),   gather: sum_x w_x sum_(y,z) (w_y w_z) f[node]
 // (the tensor product of kernel.hpp with one multiplication per node instead of two; summed
-// in a different order than Stencil3D, so equal to it to round-off). Two lanes at a time
-// (V2, SSE2 on x86-64): a row's first two nodes together, or, in the *_pair forms, two fields
-// interleaved per node (f[2 node], f[2 node + 1]) with the same weights. The weights are
-// copied into locals: stores into double fields could otherwise alias them.
+// in a different order than Stencil3D, so equal to it to round-off). Lane-wise on a whole row
+// (V4: tsc's three nodes and a fourth of weight 0, which adds +0.0 to the next node and is
+// left out of every gather; V2 for cic), or, in the *_pair forms, on two fields interleaved per
+// node (f[2 node], f[2 node + 1]) with the same weights. Lane-wise vector arithmetic is the
+// scalar arithmetic per lane (no contraction in ISO C++ mode), so the results do not depend on
+// the instruction set the sweeps are compiled for (CGCM_SIMD_CLONES). The weights are copied
+// into locals: stores into double fields could otherwise alias them.
 using W3 = std::array<double, 3>;
-using V2 = double __attribute__((vector_size(16)));  // GCC / Clang vector extension
+using V2 = double __attribute__((vector_size(16)));  // GCC / Clang vector extensions
+using V4 = double __attribute__((vector_size(32)));
 
+// The sweeps are compiled twice on x86-64, for AVX (four lanes per instruction) and for the
+// SSE2 baseline, and the loader picks one per machine (GCC/Clang function multi-versioning).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define CGCM_SIMD_CLONES __attribute__((target_clones("avx", "default")))
+#else
+#define CGCM_SIMD_CLONES
+#endif
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // V4 by value between inline functions only
 namespace detail {
-[[nodiscard]] inline V2 load2(const double* p) noexcept {
-  V2 v;
+template <class V>
+[[nodiscard]] inline V load(const double* p) noexcept {
+  V v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void store2(double* p, V2 v) noexcept { std::memcpy(p, &v, sizeof v); }
+template <class V>
+inline void store(double* p, const V& v) noexcept {
+  std::memcpy(p, &v, sizeof v);
+}
 }  // namespace detail
 
 template <int N>
-inline void scatter1(double* __restrict f, std::size_t sy, std::size_t sz, const W3& wx_, const W3& wy_, const W3& wz_, double q) noexcept {
+inline void scatter1(double* __restrict f, std::size_t sy, std::size_t sz, const W3& wx, const W3& wy_, const W3& wz_, double q) noexcept {
+  using detail::load, detail::store;
   const W3 wy = wy_, wz = wz_;
-  const V2 w01{wx_[0], wx_[1]};
-  const double w2 = wx_[2];
+  const V4 w4{wx[0], wx[1], wx[2], 0.0};
+  const V2 w2{wx[0], wx[1]};
 #pragma GCC unroll 3
   for (std::size_t c = 0; c < N; ++c) {
     const double qc = q * wz[c];
@@ -279,63 +301,75 @@ inline void scatter1(double* __restrict f, std::size_t sy, std::size_t sz, const
     for (std::size_t b = 0; b < N; ++b) {
       const double qbc = qc * wy[b];
       double* row = f + c * sz + b * sy;
-      detail::store2(row, detail::load2(row) + w01 * qbc);
-      if constexpr (N == 3) row[2] += w2 * qbc;
+      if constexpr (N == 3) store(row, load<V4>(row) + w4 * qbc);
+      else store(row, load<V2>(row) + w2 * qbc);
     }
   }
 }
 
 template <int N>
-inline void scatter_pair(double* __restrict f, std::size_t sy, std::size_t sz, const W3& wx_, const W3& wy_, const W3& wz_, double qa,
+inline void scatter_pair(double* __restrict f, std::size_t sy, std::size_t sz, const W3& wx, const W3& wy_, const W3& wz_, double qa,
                          double qb) noexcept {
-  const W3 wx = wx_, wy = wy_, wz = wz_;
-  const V2 q{qa, qb};
+  using detail::load, detail::store;
+  const W3 wy = wy_, wz = wz_;
+  const V4 w01{wx[0], wx[0], wx[1], wx[1]};
+  const V2 w2{wx[N - 1], wx[N - 1]};
+  const V4 q4{qa, qb, qa, qb};
+  const V2 q2{qa, qb};
 #pragma GCC unroll 3
   for (std::size_t c = 0; c < N; ++c) {
 #pragma GCC unroll 3
     for (std::size_t b = 0; b < N; ++b) {
-      const V2 qbc = q * (wy[b] * wz[c]);
+      const double wbc = wy[b] * wz[c];
       double* row = f + 2 * (c * sz + b * sy);
-#pragma GCC unroll 3
-      for (std::size_t a = 0; a < N; ++a) detail::store2(row + 2 * a, detail::load2(row + 2 * a) + qbc * wx[a]);
+      if constexpr (N == 3) {
+        store(row, load<V4>(row) + (q4 * wbc) * w01);
+        store(row + 4, load<V2>(row + 4) + (q2 * wbc) * w2);
+      } else {
+        store(row, load<V4>(row) + (q4 * wbc) * w01);
+      }
     }
   }
 }
 
 template <int N>
 inline double gather1(const double* f, std::size_t sy, std::size_t sz, const W3& wx, const W3& wy, const W3& wz) noexcept {
-  V2 s01{0.0, 0.0};
-  double s2 = 0.0;
+  using detail::load;
+  V4 s4{0.0, 0.0, 0.0, 0.0};
+  V2 s2{0.0, 0.0};
 #pragma GCC unroll 3
   for (std::size_t c = 0; c < N; ++c) {
 #pragma GCC unroll 3
     for (std::size_t b = 0; b < N; ++b) {
       const double wbc = wy[b] * wz[c];
       const double* row = f + c * sz + b * sy;
-      s01 += detail::load2(row) * wbc;
-      if constexpr (N == 3) s2 += row[2] * wbc;
+      if constexpr (N == 3) s4 += load<V4>(row) * wbc;
+      else s2 += load<V2>(row) * wbc;
     }
   }
-  return wx[0] * s01[0] + wx[1] * s01[1] + wx[2] * s2;
+  if constexpr (N == 3) return wx[0] * s4[0] + wx[1] * s4[1] + wx[2] * s4[2];
+  else return wx[0] * s2[0] + wx[1] * s2[1];
 }
 
 template <int N>
 inline std::array<double, 2> gather_pair(const double* f, std::size_t sy, std::size_t sz, const W3& wx, const W3& wy, const W3& wz) noexcept {
-  std::array<V2, N> s{};
+  using detail::load;
+  V4 s01{0.0, 0.0, 0.0, 0.0};  // nodes 0 and 1, both fields
+  V2 s2{0.0, 0.0};             // node 2
 #pragma GCC unroll 3
   for (std::size_t c = 0; c < N; ++c) {
 #pragma GCC unroll 3
     for (std::size_t b = 0; b < N; ++b) {
       const double wbc = wy[b] * wz[c];
       const double* row = f + 2 * (c * sz + b * sy);
-#pragma GCC unroll 3
-      for (std::size_t a = 0; a < N; ++a) s[a] += detail::load2(row + 2 * a) * wbc;
+      s01 += load<V4>(row) * wbc;
+      if constexpr (N == 3) s2 += load<V2>(row + 4) * wbc;
     }
   }
-  V2 r = s[0] * wx[0];
-#pragma GCC unroll 3
-  for (std::size_t a = 1; a < N; ++a) r += s[a] * wx[a];
+  V2 r = V2{s01[0], s01[1]} * wx[0] + V2{s01[2], s01[3]} * wx[1];
+  if constexpr (N == 3) r += s2 * wx[2];
   return {r[0], r[1]};
 }
+#pragma GCC diagnostic pop
 
 }  // namespace cgcm::gas
