@@ -350,7 +350,9 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
                                             {"pressure_Pa", r.pressure},
                                             {"shear_stress_Pa", r.shear_stress},
                                             {"stress_contact_Pa", r.stress_contact},
-                                            {"stress_kinetic_Pa", r.stress_kinetic}});
+                                            {"stress_kinetic_Pa", r.stress_kinetic},
+                                            {"layer_mean_cx_m_s", r.layer_mean_cx},
+                                            {"temperature_local", r.temperature_local}});
     }
     if (scene.run.hdf5) {
       io::Snapshot snap = io::make_snapshot(sys, pairs, info);

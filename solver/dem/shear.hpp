@@ -3,8 +3,11 @@
 // streaming profile u_s = gamma_dot (z - L_z/2) e_x, and what is measured relative to it:
 // the granular temperature of eq. (2.16) and the stress tensor of eq. (2.15) over the box.
 // Without shear (gamma_dot = 0) u_s = 0 and these are the plain whole-box quantities.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <span>
+#include <vector>
 
 #include "solver/dem/pair_force.hpp"
 #include "solver/dem/particles.hpp"
@@ -42,6 +45,35 @@ inline void add_streaming_profile(Particles& p, const PeriodicBox& box, bool rot
   double s = 0.0;
   for (std::size_t i = 0; i < p.n_owned; ++i) s += norm2(peculiar_velocity(p, box, i) - mean);
   return s / (3.0 * static_cast<double>(p.n_owned));
+}
+
+// Whether the flow is the imposed one: the mean peculiar velocity of n equal z layers
+// (zero for homogeneous shear; a shear band or a plug shows as a layered mean c_x), and the
+// temperature relative to those layer means, which is eq. (2.16) with the local u_s when
+// the profile is not linear. Layers by the wrapped z (c does not change in the wrap).
+struct LayerProfile {
+  std::vector<Vec3> mean_c;  // per layer, bottom to top [m/s]
+  double temperature_local = 0.0;  // [m^2/s^2]
+};
+
+[[nodiscard]] inline LayerProfile layer_profile(const Particles& p, const PeriodicBox& box, std::size_t n_layers) {
+  LayerProfile r;
+  r.mean_c.assign(n_layers, Vec3{});
+  std::vector<double> count(n_layers, 0.0);
+  std::vector<std::size_t> layer(p.n_owned);
+  const double lz = box.length.z;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const double z = p.x[i].z - lz * std::floor(p.x[i].z / lz);
+    layer[i] = std::min(n_layers - 1, static_cast<std::size_t>(z / lz * static_cast<double>(n_layers)));
+    r.mean_c[layer[i]] += peculiar_velocity(p, box, i);
+    count[layer[i]] += 1.0;
+  }
+  for (std::size_t k = 0; k < n_layers; ++k)
+    if (count[k] > 0.0) r.mean_c[k] *= 1.0 / count[k];
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    r.temperature_local += norm2(peculiar_velocity(p, box, i) - r.mean_c[layer[i]]);
+  r.temperature_local /= 3.0 * static_cast<double>(p.n_owned);
+  return r;
 }
 
 // Stress tensor of the whole box, eq. (2.15), compression positive, row-major [a][b]:

@@ -53,6 +53,12 @@ ShearRecord make_shear_record(const dem::System& system, std::span<const dem::Pa
     }
   r.pressure = st.pressure();
   r.shear_stress = st.shear_stress();
+  double d_max = 0.0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) d_max = std::max(d_max, 2.0 * p.radius[i]);
+  const auto layers = static_cast<std::size_t>(std::max(1.0, std::floor(system.box().length.z / (2.0 * d_max))));
+  const dem::LayerProfile lp = dem::layer_profile(p, system.box(), layers);
+  for (const dem::Vec3& c : lp.mean_c) r.layer_mean_cx.push_back(c.x);
+  r.temperature_local = lp.temperature_local;
   return r;
 }
 
@@ -187,6 +193,9 @@ void write_snapshot(const fs::path& file, const Snapshot& s, const WriteOptions&
       h5::write_attr(g, "stress_kinetic", std::span<const double>(r.stress_kinetic));
       h5::write_attr(g, "pressure", r.pressure);
       h5::write_attr(g, "shear_stress", r.shear_stress);
+      h5::write_attr(g, "layers", std::uint64_t{r.layer_mean_cx.size()});
+      h5::write_attr(g, "layer_mean_cx", std::span<const double>(r.layer_mean_cx));
+      h5::write_attr(g, "temperature_local", r.temperature_local);
     }
     h5::close_file(root);
   }, options.durable);
@@ -293,6 +302,8 @@ Snapshot read_snapshot(const fs::path& file) {
     std::copy(sk.begin(), sk.end(), r.stress_kinetic.begin());
     r.pressure = h5::read_attr_double(g, "pressure");
     r.shear_stress = h5::read_attr_double(g, "shear_stress");
+    r.layer_mean_cx = h5::read_attr_doubles(g, "layer_mean_cx", h5::read_attr_u64(g, "layers"));
+    r.temperature_local = h5::read_attr_double(g, "temperature_local");
     s.shear = r;
   }
   return s;

@@ -45,6 +45,10 @@ struct ShearRecord {
   double temperature = 0.0;                            // T [m^2/s^2]
   std::array<double, 9> stress_contact{}, stress_kinetic{};  // row-major [Pa], compression positive
   double pressure = 0.0, shear_stress = 0.0;           // tr(sigma)/3, -sigma_xz (symmetrised) [Pa]
+  // homogeneity check (dem::layer_profile): mean peculiar u_x of z layers about 2 d thick,
+  // bottom to top, and T relative to the layer means
+  std::vector<double> layer_mean_cx;  // [m/s]
+  double temperature_local = 0.0;     // [m^2/s^2]
 };
 
 struct Snapshot {

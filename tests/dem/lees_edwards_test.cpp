@@ -262,6 +262,26 @@ TEST(LeesEdwards, RestartIsBitExactWithShear) {
   EXPECT_THROW((void)System::restore(other, a.save_state()), std::invalid_argument);
 }
 
+TEST(LeesEdwards, LayerProfileTellsTheImposedFlowFromABand) {
+  PeriodicBox box;
+  Particles p = testing::granular_gas(8, d, 0.2, rho, 0.0, 2, box);
+  box.shear_rate = 1000.0;
+  add_streaming_profile(p, box, false);  // exactly the imposed flow
+  const LayerProfile flowing = layer_profile(p, box, 4);
+  for (const Vec3& c : flowing.mean_c) EXPECT_LT(norm(c), 1e-15);
+  EXPECT_LT(flowing.temperature_local, 1e-30);
+  // a plug at rest: each layer lags the imposed profile by u_s at its mean height
+  for (std::size_t i = 0; i < p.n_owned; ++i) p.v[i] = {};
+  const LayerProfile plug = layer_profile(p, box, 4);
+  for (std::size_t k = 0; k < 4; ++k) {
+    double z = 0.0, n = 0.0;
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      if (static_cast<std::size_t>(p.x[i].z / box.length.z * 4.0) == k) z += p.x[i].z, n += 1.0;
+    EXPECT_NEAR(plug.mean_c[k].x, -box.streaming_velocity(z / n).x, 1e-12);
+  }
+  EXPECT_LT(plug.temperature_local, 0.2 * peculiar_temperature(p, box));  // within a layer the lag is small
+}
+
 // Elastic (e = 1), frictionless gas: no dissipation, so the peculiar energy grows by the
 // work of the sliding boundary, dE/dt = -gamma_dot V sigma_xz = gamma_dot V tau (viscous
 // heating), E = sum m c^2 / 2 + Hertz elastic energy of the contacts.

@@ -202,6 +202,8 @@ TEST(Run, ShearedResumeIsBitExact) {
   for (const auto& e : series) {
     EXPECT_GT(e["temperature"].get<double>(), 0.0);
     EXPECT_GT(e["pressure_Pa"].get<double>(), 0.0);
+    EXPECT_EQ(e["layer_mean_cx_m_s"].size(), 4u);  // 8 d high box: layers of 2 d
+    EXPECT_LE(e["temperature_local"].get<double>(), e["temperature"].get<double>());
   }
   EXPECT_GT(series[1]["shear_stress_Pa"].get<double>(), 0.0);
   // the snapshot holds the same record, and the run's other physics is refused on resume
@@ -212,6 +214,7 @@ TEST(Run, ShearedResumeIsBitExact) {
   ASSERT_TRUE(snap.shear.has_value());
   EXPECT_EQ(snap.shear->shear_stress, series[1]["shear_stress_Pa"].get<double>());
   EXPECT_EQ(snap.shear->rate, 3000.0);
+  EXPECT_EQ(snap.shear->layer_mean_cx.size(), 4u);
   for (const auto& x : snap.position) EXPECT_TRUE(x.z >= 0.0 && x.z < snap.box_length.z);
   const auto faster = cgcm::scene::parse_scene(kScene, "tiny.toml", {"shear.rate=4000.0"});
   EXPECT_THROW((void)cgcm::app::run_scene(faster, {split_dir, false, false, UINT64_MAX, true}), std::runtime_error);
