@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import concurrent.futures as cf
 import csv
+import hashlib
 import json
 import math
 import os
@@ -213,17 +214,27 @@ def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict, parent_dir: Pa
         with open(log, "a") as out:
             out.write("$ " + " ".join(cmd) + "\n")
             out.flush()
-            r = subprocess.run(cmd, stdout=out, stderr=subprocess.STDOUT)
+            rc, cpu = run_with_cpu_time(cmd, out)
         wall = time.monotonic() - t0
         walls["invocations"].append({"cmd": "--resume" if "--resume" in cmd else "--force", "wall_s": wall,
-                                     "rc": r.returncode})
+                                     "cpu_s": cpu, "rc": rc})
         book.write_text(json.dumps(walls, indent=1))
-        if r.returncode == 0:
+        if rc == 0:
             return {"state": "resumed" if "--resume" in cmd else "ran",
                     "wall_s": sum(i["wall_s"] for i in walls["invocations"] if i["rc"] == 0)}
         if k + 1 < len(attempts):
             log_line(log, "resume refused (see above): starting the run again with --force")
-    raise ProfileError(f"run '{run['name']}' failed (exit {r.returncode}); log: {log}")
+    raise ProfileError(f"run '{run['name']}' failed (exit {rc}); log: {log}")
+
+
+def run_with_cpu_time(cmd: list[str], out) -> tuple[int, float]:
+    """Runs cmd with its output to `out`; its exit status and the CPU seconds (user + system)
+    it used. On a shared machine the CPU time is what a run costs, the wall time also
+    measures the other work beside it (the cost model is calibrated on both)."""
+    proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT)
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    return proc.returncode, usage.ru_utime + usage.ru_stime
 
 
 def out_parent(run: dict, out: Path) -> Path | None:
@@ -284,6 +295,24 @@ def run_all(cgcm: Path, runs: list[dict], infos: dict, parents: dict, out: Path,
     return results
 
 
+def cost_entry(run_dir: Path) -> dict:
+    """What the run cost, from its summary.json: the calibration data of the cost model
+    (solver/app/cost_model.hpp, bench/cost_model/calibrate.py). wall_s, cost_s and steps_run are
+    those of the last invocation (a resumed run's earlier ones are in runs/<run>.wall.json)."""
+    s = read_json(run_dir / "summary.json") or {}
+    book = read_json(run_dir.parent / f"{run_dir.name}.wall.json") or {"invocations": []}
+    last = book["invocations"][-1] if book["invocations"] else {}
+    gas = s.get("gas", {})
+    steps = s.get("steps")
+    run = steps - s["resumed_at"]["step"] if steps is not None and "resumed_at" in s else steps
+    return {"wall_s": s.get("wall_s"), "cpu_s": last.get("cpu_s") if last.get("rc") == 0 else None,
+            "steps_run": run, "particles": s.get("particles"),
+            "particle_steps_per_s": s.get("particle_steps_per_s"), "neighbour_rebuilds": s.get("neighbour_rebuilds"),
+            "cost_s": gas.get("cost_s"), "gas_cells": gas.get("cells"),
+            "dem_steps_per_gas_step": gas.get("dem_steps_per_gas_step"),
+            "pressure_iterations_per_step": gas.get("pressure_iterations_per_step")}
+
+
 def start_entry(run: dict, run_dir: Path, out: Path) -> dict:
     """index.json's start_from of a staged run: the run it started from, that run's id and the
     time of its state, and every key this run changed (summary.json started_from)."""
@@ -323,12 +352,19 @@ def analysis_args(prof: dict) -> list[str]:
 HEADER_PATHS = "relative to the index folder"
 
 
+def analyzer_id(analyze: Path) -> str:
+    """The cgcm-analyze build (a digest of the executable): another build may write other or
+    more tables, so an analysis stamped by another build is redone (the runs are kept)."""
+    return hashlib.sha256(analyze.read_bytes()).hexdigest()[:16]
+
+
 def analyse(analyze: Path, prof: dict, run: dict, run_dir: Path, out_dir: Path, mesh: float,
             t_min: float, vti: bool, base: Path) -> dict:
     summary = read_json(run_dir / "summary.json") or {}
     snaps = [p.name for p in snapshot_files(run_dir)]
     stamp = {"run_id": summary.get("run_id"), "snapshots": snaps, "mesh_d": mesh, "t_min": t_min,
-             "options": analysis_args(prof), "vti": vti, "header_paths": HEADER_PATHS}
+             "options": analysis_args(prof), "vti": vti, "header_paths": HEADER_PATHS,
+             "analyzer": analyzer_id(analyze)}
     old = read_json(out_dir / "stamp.json")
     if old == stamp and (out_dir / "pressure.csv").is_file():
         return {"state": "kept", **(read_json(out_dir / "timing.json") or {})}
@@ -412,7 +448,7 @@ def accuracy_cost(analyze: Path, prof: dict, index: dict, out: Path, jobs: int) 
         after = [p for p in snapshot_files(run_dir)][-run["snapshots_analysed"]:][:k]
         run_id = (read_json(run_dir / "summary.json") or {}).get("run_id")
         stamp = {"run_id": run_id, "files": [p.name for p in after], "options": analysis_args(prof),
-                 "header_paths": HEADER_PATHS}
+                 "header_paths": HEADER_PATHS, "analyzer": analyzer_id(analyze)}
         if read_json(sub / "stamp.json") != stamp:
             if sub.exists():
                 shutil.rmtree(sub)
@@ -589,8 +625,8 @@ def main() -> int:
             print(f"  {r['name']:<22} {i['particles']['count_estimate']:>10.3g} particles  {i['run']['steps']:>9.3g} steps  "
                   f"Fr_p {ch['Fr_p']:6.1f}  Bo* {ch.get('Bo', 0.0):6.0f}  ~{hours:8.3g} core-h  [{state}]")
         print(f"  estimated cost of what is left: {total:.3g} core-hours, ~{total / max(1, jobs):.3g} h of wall time "
-              f"(basis: cgcm info's {infos[runs[0]['name']]['run']['estimate_basis_particle_steps_per_s']:.2g} "
-              "particle-steps/s per core; measured rates of finished runs are in their summary.json)")
+              f"(basis: cgcm info's {infos[runs[0]['name']]['run']['estimate']['basis']}; measured rates of "
+              "finished runs are in their summary.json)")
         if args.dry_run:
             return 0
         if meta.get("requires_confirmation") and os.environ.get("CGCM_PAPER_PROFILE") != "run":
@@ -631,7 +667,7 @@ def main() -> int:
                 "name": r["name"], "case": case_of(i, scene_text), "info": i,
                 "run_dir": relative_to(run_dir, out), "warmup_tau_st": float(r.get("warmup_tau_st", 0.0)),
                 "snapshots_analysed": n_after, "wall_s": results[r["name"]]["wall_s"],
-                **start_entry(r, run_dir, out),
+                **start_entry(r, run_dir, out), "cost": cost_entry(run_dir),
                 "analysis": [{"mesh_d": float(m), "dir": relative_to(out / "analysis" / r["name"] / f"mesh{m:g}", out),
                               "analysis_wall_s": done[(r["name"], m)].get("analysis_wall_s", 0.0)}
                              for m in meshes_of(r, meta)],

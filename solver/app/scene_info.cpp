@@ -1,5 +1,7 @@
 #include "solver/app/scene_info.hpp"
 
+#include "solver/app/cost_model.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -131,7 +133,10 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
                     {"rayleigh_time", lim.rayleigh_time},
                     {"max_impact_speed", s.time_step.max_impact_speed}};
   const double particle_steps = n_particles * steps;
-  const double cost_factor = s.effects.gas ? kGasCouplingCostFactor : 1.0;
+  const CostEstimate cost = estimate_cost(
+      {n_particles, steps, phi, s.effects.cohesion != scene::Cohesion::off, s.effects.gas,
+       static_cast<double>(s.gas.coupling_interval),
+       j.contains("gas") ? static_cast<double>(j["gas"]["cell_count"].get<long long>()) : 0.0});
   j["run"] = {
       {"duration_s", s.run.duration},
       {"duration_tau_st", s.run.duration / scene::stokes_time(s)},
@@ -139,8 +144,14 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
       {"snapshots",
        s.run.snapshot_interval > 0.0 ? std::floor(s.run.duration / s.run.snapshot_interval * (1.0 + 1e-9)) : 1.0},
       {"particle_steps", particle_steps},
-      {"estimated_core_hours", cost_factor * particle_steps / kEstimatedParticleStepsPerSecond / 3600.0},
-      {"estimate_basis_particle_steps_per_s", kEstimatedParticleStepsPerSecond}};
+      {"estimated_core_hours", cost.wall_s / 3600.0},
+      {"estimate",
+       {{"wall_s", cost.wall_s},
+        {"dem_s", cost.dem_s},
+        {"mapping_interpolation_s", cost.coupling_s},
+        {"gas_s", cost.gas_s},
+        {"dem_particle_steps_per_s", cost.dem_particle_steps_per_s},
+        {"basis", cost_model_basis()}}}};
   return j;
 }
 
@@ -206,9 +217,14 @@ std::string scene_info_text(const scene::Scene& s) {
   t += fmt::format("  run            {:.4g} s = {:.4g} tau_p^St, {:.4g} steps, {:g} snapshots\n",
                    r["duration_s"].get<double>(), r["duration_tau_st"].get<double>(), r["steps"].get<double>(),
                    r["snapshots"].get<double>());
-  t += fmt::format("  cost estimate  {:.4g} particle-steps ~ {:.3g} core-hours at {:.2g} particle-steps/s{}\n",
+  const auto& e = r["estimate"];
+  t += fmt::format("  cost estimate  {:.4g} particle-steps ~ {:.3g} core-hours (DEM {:.3g} s at {:.3g} particle-steps/s{})\n",
                    r["particle_steps"].get<double>(), r["estimated_core_hours"].get<double>(),
-                   kEstimatedParticleStepsPerSecond, s.effects.gas ? ", x 1.67 for the gas coupling" : "");
+                   e["dem_s"].get<double>(), e["dem_particle_steps_per_s"].get<double>(),
+                   s.effects.gas ? fmt::format(", mapping + interpolation {:.3g} s, gas {:.3g} s",
+                                               e["mapping_interpolation_s"].get<double>(), e["gas_s"].get<double>())
+                                 : std::string());
+  t += "                 " + e["basis"].get<std::string>() + "\n";
   if (j.contains("warnings"))
     for (const auto& w : j["warnings"]) t += "  warning        " + w.get<std::string>() + "\n";
   return t;

@@ -53,6 +53,11 @@ for m in a["analysis"]:
 check(a["snapshots_analysed"] == 3 and index["runs"][1]["snapshots_analysed"] == 4, f"snapshots after the warm-up counted ({a['snapshots_analysed']})")
 check(a["wall_s"] > 0 and (out / a["run_dir"] / "summary.json").is_file(), "wall time and run directory recorded")
 check((out / "accuracy_cost.csv").is_file(), "accuracy-cost table written")
+cost = a.get("cost", {})
+check(cost.get("steps_run", 0) > 0 and cost.get("particles", 0) > 0 and cost.get("wall_s", 0) > 0
+      and set(cost.get("cost_s", {})) == {"dem", "mapping", "interpolation", "gas"}
+      and cost.get("dem_steps_per_gas_step", 0) > 0 and len(cost.get("gas_cells", [])) == 3,
+      f"index.json carries the run's cost split, the cost model's calibration data ({cost})")
 # the staged run c: cgcm run --start-from a's final checkpoint, once a has finished
 c = index["runs"][2]
 summary_a = json.loads((out / "runs" / "a" / "summary.json").read_text())

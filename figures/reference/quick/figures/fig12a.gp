@@ -14,5 +14,4 @@ set format y '%g'
 set key outside right top box
 set grid
 set bars small
-plot 'fig12a.csv' using (column(3)):((abs(column(1)-3)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'phi = 0.405', \
-     'fig12a_curves.csv' using (column(2)):((abs(column(1)-3)<0.5)?column(3):NaN) with lines lw 2 dt 3 lc 4 title 'eq. (3.28), phi = 0.405'
+plot 

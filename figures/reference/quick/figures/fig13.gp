@@ -12,4 +12,4 @@ set format x '%g'
 set key outside right top box
 set grid
 set bars small
-plot 'fig13.csv' using (column(3)):((abs(column(1)-3)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'phi = 0.405'
+plot 

@@ -14,5 +14,4 @@ set format y '%g'
 set key outside right top box
 set grid
 set bars small
-plot 'fig15b.csv' using (column(3)):((abs(column(1)-3)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'phi = 0.405', \
-     'fig15b.csv' using (column(3)):((abs(column(1)-3)<0.5)?column(6):NaN) with lines lw 2 dt 3 lc 4 title 'model, phi = 0.405'
+plot 

@@ -1,0 +1,52 @@
+#pragma once
+// The wall-time model behind `cgcm info`'s cost estimate and the profile plan, calibrated on
+// measured runs (bench/cost_model/calibrate.py fits it to the `cost` entries a profile's
+// index.json copies from each run's summary.json, and prints the block below):
+//
+//   wall = overhead (steps N t_dem(phi, cohesion) + (steps / n_c) (N t_couple + cells t_gas))
+//
+//   t_dem    seconds per particle-step of the DEM: linear in <phi> through the calibration
+//            runs at phi = 0.1 and 0.3 (never below the phi = 0.1 value), times
+//            cohesion_factor when cohesion is on;
+//   t_couple seconds per particle per gas step of mapping + interpolation;
+//   t_gas    seconds per gas cell per gas step of the gas solve;
+//   overhead wall time over the summed split (snapshots, checkpoints, set-up).
+//
+// What the model cannot know: how the flow organises itself. A small <phi> = 0.3 box that
+// slugs (Z ~ 2-4) runs about twice as slowly per particle-step as a fluidized one (Z ~ 0.2),
+// and a cohesive run that agglomerates slower still; the calibration runs are the quick
+// profile's, so the estimate is a quick-profile-like state.
+
+#include <string>
+
+namespace cgcm::app {
+
+struct CostModel {
+  // bench/cost_model/calibrate.py figures/reference/quick/index.json (the quick profile's
+  // runs, this 2-core machine, two runs at a time beside other work; ctest
+  // bench.cost_model_calibration keeps this block equal to what those data give).
+  double t_dem_phi_lo = 8.11e-08;
+  double t_dem_phi_hi = 1.25e-07;
+  double cohesion_factor = 6.43;
+  double t_couple = 2.56e-06;
+  double t_gas = 9.1e-07;
+  double overhead = 1;
+};
+
+struct CostInputs {
+  double particles = 0.0, steps = 0.0, phi = 0.0;
+  bool cohesion = false, gas = false;
+  double coupling_interval = 1.0, gas_cells = 0.0;
+};
+
+struct CostEstimate {
+  double dem_s = 0.0, coupling_s = 0.0, gas_s = 0.0;  // before the overhead factor
+  double wall_s = 0.0;
+  double dem_particle_steps_per_s = 0.0;  // 1 / t_dem at this phi
+};
+
+[[nodiscard]] CostEstimate estimate_cost(const CostInputs& in, const CostModel& m = {});
+// "calibrated on the quick profile's runs (...): t_dem(phi) = ..." for cgcm info.
+[[nodiscard]] std::string cost_model_basis(const CostModel& m = {});
+
+}  // namespace cgcm::app
