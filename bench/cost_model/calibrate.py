@@ -115,6 +115,9 @@ def main() -> int:
     ap.add_argument("--cgcm", help="also compare this cgcm's estimate (cgcm info) with each run's wall time")
     ap.add_argument("--max-error", type=float, default=0.3,
                     help="with --cgcm: exit 1 if an estimate is off by more than this fraction (default 0.3)")
+    ap.add_argument("--deviation", action="append", default=[], metavar="RUN",
+                    help="with --cgcm: a run known to lie beyond --max-error (documented deviation); exit 1 "
+                         "if it no longer does, so the list stays current")
     a = ap.parse_args()
     runs = runs_of(a.index)
     model = fit(runs)
@@ -122,14 +125,22 @@ def main() -> int:
     rc = 0
     if a.cgcm:
         print(f"\n{'run':<36} {'phi':>5} {'coh':>4} {'measured s':>11} {'clock':>5} {'cgcm info s':>12} {'ratio':>6}")
-        worst = 0.0
+        worst, bad = 0.0, []
         for r in runs:
             p = cgcm_estimate(a.cgcm, r["index_file"], r["index"], r["entry"]) * r["steps"]
-            worst = max(worst, abs(p / r["wall"] - 1))
+            err = abs(p / r["wall"] - 1)
+            listed = r["name"] in a.deviation
+            if listed != (err > a.max_error):
+                bad.append(f"{r['name']}: {err:.2f} {'(listed as a deviation, now within)' if listed else ''}")
+            if not listed:
+                worst = max(worst, err)
             print(f"{r['name']:<36} {r['phi']:5.2f} {'yes' if r['cohesive'] else 'no':>4} {r['wall']:11.1f} {r['clock']:>5} {p:12.1f} "
-                  f"{p / r['wall']:6.2f}")
-        print(f"largest |estimate/measured - 1|: {worst:.2f} (allowed {a.max_error})")
-        rc = 1 if worst > a.max_error else 0
+                  f"{p / r['wall']:6.2f}{'  (documented deviation)' if listed else ''}")
+        print(f"largest |estimate/measured - 1| of the runs not listed: {worst:.2f} (allowed {a.max_error})")
+        unknown = set(a.deviation) - {r["name"] for r in runs}
+        if bad or unknown:
+            print("estimate check failed:\n  " + "\n  ".join(bad + [f"{u}: no such run" for u in unknown]), file=sys.stderr)
+            rc = 1
     if a.check:
         text = Path(a.check).read_text()
         bad = []
