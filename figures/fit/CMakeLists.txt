@@ -6,6 +6,7 @@ add_library(cgcm_fit STATIC
   nonlinear_least_squares.cpp
   regimes.cpp
   fit_input.cpp
+  coefficients.cpp
   table2_fits.cpp
   report.cpp)
 target_include_directories(cgcm_fit PUBLIC ${PROJECT_SOURCE_DIR})

@@ -10,6 +10,7 @@
 
 #include "closures/cohesive.hpp"
 #include "closures/non_cohesive.hpp"
+#include "figures/fit/coefficients.hpp"
 #include "figures/fit/regimes.hpp"
 #include "figures/fit/students_t.hpp"
 
@@ -20,37 +21,20 @@ namespace cc = cgcm::closures;
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double jam_margin = 1e-4;  // closures' default: phi is capped at phi_c - 1e-4
+const double jam_margin = cc::Parameters{}.jamming_margin;  // the closures cap phi at phi_c - this
 
 // The coefficients as far as fitted (published defaults until a fit determines them).
 struct Current {
   cc::Parameters c;
-  double alpha_J0 = 1.0;  // prefactor of J_0 (eq. 3.15 has none: published 1)
+  double alpha_J0 = coefficient("alpha_J0").published();  // prefactor of J_0 (eq. 3.15 has none)
   std::map<std::string, bool> fitted;
   [[nodiscard]] double get(const std::string& name) const {
-    if (name == "alpha_J0") return alpha_J0;
-    return c.*(member(name));
-  }
-  static double cc::Parameters::*member(const std::string& name) {
-    static const std::map<std::string, double cc::Parameters::*> m = {
-        {"phi_c", &cc::Parameters::phi_c},         {"alpha_g0", &cc::Parameters::alpha_g0},
-        {"alpha_mub_com", &cc::Parameters::alpha_mub_com}, {"alpha_mub_dil", &cc::Parameters::alpha_mub_dil},
-        {"alpha_mus_g", &cc::Parameters::alpha_mus_g}, {"alpha_0", &cc::Parameters::alpha_0},
-        {"alpha_Jg", &cc::Parameters::alpha_Jg},   {"alpha_Ju", &cc::Parameters::alpha_Ju},
-        {"alpha_coh1", &cc::Parameters::alpha_coh1}, {"alpha_coh2", &cc::Parameters::alpha_coh2},
-        {"phi_a", &cc::Parameters::phi_a},
-        {"f_phi_c3", &cc::Parameters::f_phi_c3},   {"f_phi_c2", &cc::Parameters::f_phi_c2},
-        {"f_phi_c1", &cc::Parameters::f_phi_c1},   {"f_phi_c0", &cc::Parameters::f_phi_c0},
-        {"alpha_w", &cc::Parameters::alpha_w},     {"alpha_e", &cc::Parameters::alpha_e},
-        {"alpha_coh3", &cc::Parameters::alpha_coh3}};
-    return m.at(name);
+    const Coefficient& k = coefficient(name);
+    return k.member ? c.*(k.member) : alpha_J0;
   }
   void set(const std::string& name, double v) {
-    if (name == "alpha_J0") {
-      alpha_J0 = v;
-    } else {
-      c.*(member(name)) = v;
-    }
+    const Coefficient& k = coefficient(name);
+    (k.member ? c.*(k.member) : alpha_J0) = v;
   }
   // "inputs: phi_c = 0.61 (fitted), alpha_g0 = 0.58 (published; not determined)"
   [[nodiscard]] std::string inputs(std::initializer_list<const char*> names) const {
@@ -117,19 +101,14 @@ std::size_t distinct_runs(const std::vector<Point>& pts) {
   return r.size();
 }
 
-struct Spec {
-  const char* name;
-  const char* group;
-  const char* equation;
-  double published;
-};
+using Spec = Coefficient;
 
 CoefficientFit skeleton(const Spec& s, const PointSet& ps) {
   CoefficientFit c;
   c.name = s.name;
   c.group = s.group;
   c.equation = s.equation;
-  c.published = s.published;
+  c.published = s.published();
   c.source = ps.source;
   c.skipped = ps.skipped();
   return c;
@@ -320,7 +299,7 @@ class Fitter {
 
   // ---- g0: phi_c, alpha_g0 from p/(rho_s T) = H(phi) = phi [1 + 4 eta phi g0], eqs. (3.4)-(3.6)
   void fit_g0() {
-    const Spec s_phic{"phi_c", "g0", "eq. (3.6)", 0.61}, s_ag0{"alpha_g0", "g0", "eq. (3.6)", 0.58};
+    const Spec &s_phic = coefficient("phi_c"), &s_ag0 = coefficient("alpha_g0");
     const PointSet ps = collect_points(in_, false, "pressure.csv", "p_over_rho_s_T", "p_over_rho_s_T_se");
     if (const std::string why = no_data_reason(ps, false); !why.empty()) {
       add(not_determined(s_phic, ps, why));
@@ -346,7 +325,7 @@ class Fitter {
       return true;
     };
     Eigen::VectorXd start(2), scale(2);
-    start << std::max(0.61, std::min(phi_max + 0.02, 0.99)), 0.58;
+    start << std::max(s_phic.published(), std::min(phi_max + 0.02, 0.99)), s_ag0.published();
     scale << 0.05, 0.5;
     LevenbergMarquardtOptions lm;
     lm.req = opt_.req;
@@ -360,13 +339,12 @@ class Fitter {
   // ---- mu_b: slope of (1/3) tr sigma vs -div u_s = alpha_mub eta 8/(3 sqrt pi) phi^2 g0 rho_s d sqrt(T), eq. (3.8)
   void fit_mu_b() {
     struct Side {
-      Spec spec;
+      const Spec& spec;
       const char* prefix;
       double div;
-      double cc::Parameters::*member;
     };
-    const Side sides[] = {{{"alpha_mub_com", "mu_b", "eq. (3.8)", 1.5}, "compaction", -1.0, &cc::Parameters::alpha_mub_com},
-                          {{"alpha_mub_dil", "mu_b", "eq. (3.8)", 1.0}, "dilation", 1.0, &cc::Parameters::alpha_mub_dil}};
+    const Side sides[] = {{coefficient("alpha_mub_com"), "compaction", -1.0},
+                          {coefficient("alpha_mub_dil"), "dilation", 1.0}};
     for (const Side& sd : sides) {
       const PointSet ps = collect_points(in_, false, "bulk_viscosity.csv", std::string(sd.prefix) + "_slope",
                                          std::string(sd.prefix) + "_slope_se");
@@ -379,7 +357,7 @@ class Fitter {
       Eigen::MatrixXd X(v.y.size(), 1);
       for (std::size_t i = 0; i < pts.size(); ++i) {
         cc::Parameters P = params(pts[i]);
-        P.*(sd.member) = 1.0;
+        P.*(sd.spec.member) = 1.0;
         X(static_cast<Eigen::Index>(i), 0) = cc::bulk_viscosity(pts[i].phi, pts[i].T, sd.div, P);
       }
       const LeastSquaresResult r = weighted_linear_least_squares(X, v.y, v.se, opt_.req);
@@ -431,7 +409,7 @@ class Fitter {
 
   // ---- mu_s = min(alpha_mus_g g0 phi^2 rho_s T sqrt(d/g), (2 + alpha_0)/6 [...] rho_s d sqrt(T)), eqs. (3.10)-(3.13)
   void fit_mu_s() {
-    const Spec s_g{"alpha_mus_g", "mu_s", "eq. (3.12)", 8.0}, s_0{"alpha_0", "mu_s", "eq. (3.10)", 1.6};
+    const Spec &s_g = coefficient("alpha_mus_g"), &s_0 = coefficient("alpha_0");
     const PointSet ps = collect_points(in_, false, "shear_viscosity.csv", "mu_s", "mu_s_se");
     if (const std::string why = no_data_reason(ps, false); !why.empty()) {
       add(not_determined(s_g, ps, why));
@@ -461,8 +439,7 @@ class Fitter {
   // ---- J at div u_s = 0 (intercept J_0 of pte_balance.csv) = min(alpha_Jg J_g|1, alpha_J0 J_0), eqs. (3.15), (3.21)-(3.23);
   //      J_u (slope) = alpha_Ju (-3 (1 - e_eff^2) phi^2 rho_s g0 T), eq. (3.19), over the collisional bins.
   void fit_J() {
-    const Spec s_g{"alpha_Jg", "J", "eq. (3.22)", 45.0}, s_0{"alpha_J0", "J", "eq. (3.15) prefactor", 1.0},
-        s_u{"alpha_Ju", "J", "eq. (3.19)", 3.5};
+    const Spec &s_g = coefficient("alpha_Jg"), &s_0 = coefficient("alpha_J0"), &s_u = coefficient("alpha_Ju");
     const PointSet ps = collect_points(in_, false, "pte_balance.csv", "J_intercept", "J_intercept_se");
     const PointSet pu = collect_points(in_, false, "pte_balance.csv", "J_slope", "J_slope_se");
     if (const std::string why = no_data_reason(ps, false); !why.empty()) {
@@ -533,18 +510,21 @@ class Fitter {
 
   // Generic nonlinear fit of a cohesive group: spec per parameter, model per point.
   struct NonlinearGroup {
-    std::vector<Spec> specs;
-    std::vector<double cc::Parameters::*> members;
+    std::vector<const Spec*> specs;  // each with its closures::Parameters member
     Eigen::VectorXd scale;
-    std::string source_note;
   };
+  static std::vector<const Spec*> specs(std::initializer_list<const char*> names) {
+    std::vector<const Spec*> out;
+    for (const char* n : names) out.push_back(&coefficient(n));
+    return out;
+  }
   void nonlinear_group(const NonlinearGroup& g, const PointSet& ps, const std::vector<Point>& pts,
                        const std::function<bool(const Eigen::VectorXd&, const Point&, const cc::Parameters&, double&)>& point_model,
                        const std::string& extra_note) {
     const Eigen::Index np = static_cast<Eigen::Index>(g.specs.size());
     if (const std::string why = no_data_reason(ps, true); !why.empty() || pts.empty()) {
       for (Eigen::Index j = 0; j < np; ++j) {
-        add(not_determined(g.specs[static_cast<std::size_t>(j)], ps, why.empty() ? "no bin inside the model's domain" : why,
+        add(not_determined(*g.specs[static_cast<std::size_t>(j)], ps, why.empty() ? "no bin inside the model's domain" : why,
                            extra_note));
       }
       return;
@@ -555,7 +535,7 @@ class Fitter {
     auto model = [&](const Eigen::VectorXd& th, Eigen::VectorXd& pred) {
       for (std::size_t i = 0; i < pts.size(); ++i) {
         cc::Parameters P = base[i];
-        for (Eigen::Index j = 0; j < np; ++j) P.*(g.members[static_cast<std::size_t>(j)]) = th[j];
+        for (Eigen::Index j = 0; j < np; ++j) P.*(g.specs[static_cast<std::size_t>(j)]->member) = th[j];
         double out = 0.0;
         try {  // a trial step outside a closure's domain (e.g. f_phi < 0: W of x < -1/e) is a rejected step
           if (!point_model(th, pts[i], P, out)) return false;
@@ -567,7 +547,7 @@ class Fitter {
       return true;
     };
     Eigen::VectorXd start(np);
-    for (Eigen::Index j = 0; j < np; ++j) start[j] = g.specs[static_cast<std::size_t>(j)].published;
+    for (Eigen::Index j = 0; j < np; ++j) start[j] = g.specs[static_cast<std::size_t>(j)]->published();
     LevenbergMarquardtOptions lm;
     lm.req = opt_.req;
     const LeastSquaresResult r = levenberg_marquardt(model, v.y, v.se, start, g.scale, lm);
@@ -575,19 +555,14 @@ class Fitter {
                                    extra_note});
     std::vector<CoefficientFit> cs;
     for (Eigen::Index j = 0; j < np; ++j) {
-      cs.push_back(from_result(g.specs[static_cast<std::size_t>(j)], ps, r, j, distinct_runs(pts), opt_.level, note));
+      cs.push_back(from_result(*g.specs[static_cast<std::size_t>(j)], ps, r, j, distinct_runs(pts), opt_.level, note));
     }
     add_joint(std::move(cs), r);
   }
 
   // ---- cohesive pressure p = rho_s H T - alpha_coh1 F/d^2 phi^2 (+ alpha_coh2 F/d^2 (phi - phi_a)^2/(phi_c - phi)), eq. (3.28)
   void fit_coh_pressure() {
-    NonlinearGroup g{{{"alpha_coh1", "coh_pressure", "eq. (3.26)", 3e-3},
-                      {"alpha_coh2", "coh_pressure", "eq. (3.27)", 3.4e-3},
-                      {"phi_a", "coh_pressure", "eq. (3.27)", 0.2}},
-                     {&cc::Parameters::alpha_coh1, &cc::Parameters::alpha_coh2, &cc::Parameters::phi_a},
-                     Eigen::Vector3d(1e-3, 1e-3, 0.05),
-                     {}};
+    const NonlinearGroup g{specs({"alpha_coh1", "alpha_coh2", "phi_a"}), Eigen::Vector3d(1e-3, 1e-3, 0.05)};
     const PointSet ps = collect_points(in_, true, "pressure.csv", "p", "p_se");
     std::vector<Point> pts;
     std::size_t jammed = 0;
@@ -606,15 +581,8 @@ class Fitter {
   // ---- yield stress: mu_s = mu_s^* + tau_y W(x)/x / gammadot, tau_y = f_phi F/((phi_c - phi) d^2),
   //      x = alpha_w rho_s T / tau_y, eqs. (3.29)-(3.32)
   void fit_yield() {
-    NonlinearGroup g{{{"f_phi_c3", "yield", "eq. (3.31)", 0.0249},
-                      {"f_phi_c2", "yield", "eq. (3.31)", -0.0215},
-                      {"f_phi_c1", "yield", "eq. (3.31)", 0.0048},
-                      {"f_phi_c0", "yield", "eq. (3.31)", 0.0005},
-                      {"alpha_w", "yield", "section 3.2.2", 14.0}},
-                     {&cc::Parameters::f_phi_c3, &cc::Parameters::f_phi_c2, &cc::Parameters::f_phi_c1,
-                      &cc::Parameters::f_phi_c0, &cc::Parameters::alpha_w},
-                     (Eigen::VectorXd(5) << 0.0249, 0.0215, 0.0048, 0.0005, 14.0).finished(),
-                     {}};
+    NonlinearGroup g{specs({"f_phi_c3", "f_phi_c2", "f_phi_c1", "f_phi_c0", "alpha_w"}), Eigen::VectorXd(5)};
+    for (Eigen::Index j = 0; j < 5; ++j) g.scale[j] = std::abs(g.specs[static_cast<std::size_t>(j)]->published());
     const PointSet ps = collect_points(in_, true, "shear_viscosity.csv", "mu_s", "mu_s_se", true);
     std::vector<Point> pts;
     std::size_t jammed = 0;
@@ -633,10 +601,7 @@ class Fitter {
   // ---- cohesive PTE balance (Table 2 form, errata #5): J at div u_s = 0 =
   //      min(alpha_Jg J_g|1(e_coh), alpha_J0 J_0(e_coh)) + alpha_coh3 tau_y W(x)/x sqrt(T)/d, e_coh eq. (3.33)
   void fit_e_coh() {
-    NonlinearGroup g{{{"alpha_e", "e_coh", "eq. (3.33)", 1e-7}, {"alpha_coh3", "e_coh", "Table 2 (cohesive PTE)", 1.2}},
-                     {&cc::Parameters::alpha_e, &cc::Parameters::alpha_coh3},
-                     Eigen::Vector2d(1e-7, 1.0),
-                     {}};
+    const NonlinearGroup g{specs({"alpha_e", "alpha_coh3"}), Eigen::Vector2d(1e-7, 1.0)};
     const PointSet ps = collect_points(in_, true, "pte_balance.csv", "J_intercept", "J_intercept_se");
     std::vector<Point> pts;
     std::size_t jammed = 0;
@@ -672,10 +637,9 @@ const std::vector<std::string>& fit_groups() {
 }
 
 std::vector<std::string> coefficient_names() {
-  return {"phi_c",      "alpha_g0",   "alpha_mub_com", "alpha_mub_dil", "alpha_mus_g", "alpha_0",
-          "alpha_Jg",   "alpha_J0",   "alpha_Ju",      "alpha_coh1",    "alpha_coh2",  "phi_a",
-          "f_phi_c3",   "f_phi_c2",   "f_phi_c1",      "f_phi_c0",      "alpha_w",     "alpha_e",
-          "alpha_coh3"};
+  std::vector<std::string> out;
+  for (const Coefficient& c : table2_coefficients()) out.emplace_back(c.name);
+  return out;
 }
 
 FitReport fit_table2(const FitInput& input, const FitOptions& options) {
