@@ -82,7 +82,7 @@ ClusterResult cohesive_gas(const ClusterGasSpec& spec) {
   const double v_dt = std::max(3 * spec.v_rms, 2 * energy_balance_capture_speed(spec.hamaker, 0.9));
   c.max_impact_speed = v_dt;
   c.dt = pair_contact_time(spec.youngs, v_dt) / spec.k;
-  c.i_know = true;
+  c.allow_dt_above_limit = true;
   System s(c, std::move(p));
   const double t0 = granular_temperature(s.particles());
   const double t_free = std::sqrt(std::numbers::pi) * diameter / (24.0 * spec.phi * g0_eq_3_6(spec.phi) * std::sqrt(t0));

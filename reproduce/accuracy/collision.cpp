@@ -37,14 +37,14 @@ ImpactResult head_on_impact(const ImpactSpec& spec) {
   const double dt_speed = spec.dt_speed > 0 ? spec.dt_speed : v;
   c.max_impact_speed = dt_speed;
   c.dt = pair_contact_time(spec.youngs, dt_speed) / spec.k;
-  c.i_know = spec.i_know;
+  c.allow_dt_above_limit = spec.allow_dt_above_limit;
   const double s_max = 0.5 * r;  // (r_i + r_k)/4
   const double gap0 = (cohesive ? 0.9998 * s_max : 0.02 * diameter) + spec.phase * v * c.dt;
   const double mid = 10 * diameter;
   Particles p;
   p.add({mid - r - 0.5 * gap0, mid, mid}, {0.5 * v, 0, 0}, r, density, 0, 0);
   p.add({mid + r + 0.5 * gap0, mid, mid}, {-0.5 * v, 0, 0}, r, density, 0, 1);
-  System s(c, std::move(p));  // throws std::invalid_argument for dt above the limit without i_know
+  System s(c, std::move(p));  // throws std::invalid_argument for dt above the limit without allow_dt_above_limit
   out.dt = s.dt();
   const Stopwatch clock;
   // separation x_1 - x_0 (both ids), relative normal speed (positive = separating)

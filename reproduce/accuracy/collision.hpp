@@ -35,7 +35,7 @@ struct ImpactSpec {
   double k = 50.0;           // dt = t_c(dt_speed) / k
   double dt_speed = 0.0;     // speed for t_c in dt (0: speed)
   CohesionSetup cohesion;
-  bool i_know = true;        // false: let the engine's time-step rule refuse a large dt
+  bool allow_dt_above_limit = true;        // false: let the engine's time-step rule refuse a large dt
   double phase = 0.0;        // initial gap += phase * v dt: where in a step the contact begins
 };
 
@@ -54,7 +54,7 @@ struct ImpactResult {
 // back beyond s_max moving apart (rebound) or turns back towards each other after the
 // first contact (captured: with a conservative attraction and dissipative contact, a pair
 // whose separation speed vanishes inside the range cannot escape).
-// Throws std::invalid_argument (from the engine) when i_know is false and dt exceeds the
+// Throws std::invalid_argument (from the engine) when allow_dt_above_limit is false and dt exceeds the
 // engine's stability limit; std::runtime_error when the run diverges.
 [[nodiscard]] ImpactResult head_on_impact(const ImpactSpec& spec);
 

@@ -27,7 +27,7 @@ System make_gas(const GasSpec& spec) {
   c.effects = {false, false, CohesionModel::none};
   c.max_impact_speed = 3.0 * spec.v_rms;
   c.dt = pair_contact_time(spec.youngs, c.max_impact_speed) / spec.k;
-  c.i_know = true;  // the sweep sets dt relative to t_c, possibly above the engine's limit
+  c.allow_dt_above_limit = true;  // the sweep sets dt relative to t_c, possibly above the engine's limit
   c.skin_fraction = spec.skin_fraction;
   return System(c, std::move(p));
 }

@@ -30,7 +30,7 @@ struct GasSpec {
 };
 
 // The frictionless granular gas of a spec: jittered lattice, Gaussian velocities,
-// dt = t_c(3 v_rms) / k (i_know: k may put dt above the engine's limit), spec.skin_fraction.
+// dt = t_c(3 v_rms) / k (allow_dt_above_limit: k may put dt above the engine's limit), spec.skin_fraction.
 [[nodiscard]] dem::System make_gas(const GasSpec& spec);
 
 struct ElasticResult {

@@ -47,7 +47,7 @@ void sweep_timestep(const std::filesystem::path& out, bool quick) {
     CsvTable t(out / "timestep_collision.csv",
                {"Head-on binary collisions, d = 75 um, Y = 1e6 Pa, nu = 0.42, dt = t_c(v)/k (Hertz contact time at v)",
                 "refused = 1: the engine's default rule (dt <= min(t_c/10, 0.2 t_R), max_impact_speed = v) throws for this dt;",
-                "the runs are then made with i_know = true. Restitution errors |e/e_p - 1| over contact-start phases (mean, max);",
+                "the runs are then made with allow_dt_above_limit = true. Restitution errors |e/e_p - 1| over contact-start phases (mean, max);",
                 "contact_err: e_p = 1, phase 0, against t_c = 2.8683 (m*^2/(r* Y*^2 v))^(1/5)"},
                {"k [-]", "v [m/s]", "dt [s]", "refused [-]", "e0.9_mean_abs_err [-]", "e0.9_max_abs_err [-]",
                 "e0.5_mean_abs_err [-]", "e0.5_max_abs_err [-]", "contact_err [-]", "wall_per_impact [s]"});
@@ -58,7 +58,7 @@ void sweep_timestep(const std::filesystem::path& out, bool quick) {
         s.youngs = y;
         s.speed = v;
         s.k = k;
-        s.i_know = false;
+        s.allow_dt_above_limit = false;
         double refused = 0;
         try {
           (void)head_on_impact(s);
@@ -66,7 +66,7 @@ void sweep_timestep(const std::filesystem::path& out, bool quick) {
           refused = 1;
           msg << "k = " << k << ", v = " << v << " m/s: " << e.what() << "\n";
         }
-        s.i_know = true;
+        s.allow_dt_above_limit = true;
         s.restitution = 0.9;
         const PhaseStats e9 = restitution_error(s, n_phase);
         s.restitution = 0.5;

@@ -308,7 +308,11 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   // faster than the time step resolves: say so before running
   if (const std::string w = options.resume ? "" : scene::overlap_warning(scene, sim.dem()); !w.empty()) {
     std::cerr << "cgcm: warning: " << w << "\n";
-    summary["warnings"] = {w};
+    summary["warnings"].push_back(w);
+  }
+  for (const std::string& d : scene.deprecations) {
+    std::cerr << "cgcm: note: " << d << "\n";
+    summary["warnings"].push_back(d);
   }
   if (!info.started_from.empty()) summary["started_from"] = nlohmann::json::parse(info.started_from);
   LastCheckpoint last;

@@ -81,6 +81,7 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
                                          {"ids", {r.id_i, r.id_j}}};
     if (const std::string w = scene::overlap_warning(s, sys); !w.empty()) j["warnings"].push_back(w);
   }
+  for (const std::string& d : s.deprecations) j["warnings"].push_back(d);
   j["particles"]["count"] = n_particles;
   j["particles"]["count_estimate"] = n_particles;  // the name before files were read; same value
   j["particles"]["count_source"] = s.initial.kind == scene::InitialKind::file ? "file" : "phi V / V_p";

@@ -73,11 +73,11 @@ System::System(SystemConfig config, Particles particles)
   limits_ = time_step_limit(materials_, r_min, config_.max_impact_speed, config_.safety);
   max_step_ = r_min;
   if (config_.dt > 0.0) {
-    if (config_.dt > limits_.limit && !config_.i_know)
+    if (config_.dt > limits_.limit && !config_.allow_dt_above_limit)
       throw std::invalid_argument("System: dt = " + num(config_.dt) + " s exceeds the stability limit " +
                                   num(limits_.limit) + " s (min of t_c/10 = " + num(limits_.hertz_time / 10) +
                                   " s at " + num(config_.max_impact_speed) + " m/s and 0.2 t_R = " +
-                                  num(0.2 * limits_.rayleigh_time) + " s); set i_know to force it");
+                                  num(0.2 * limits_.rayleigh_time) + " s); set allow_dt_above_limit to force it");
     dt_ = config_.dt;
   } else if (config_.dt == 0.0) {
     dt_ = limits_.recommended;

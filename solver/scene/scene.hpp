@@ -76,7 +76,7 @@ struct TimeStepSpec {
   double dt = 0.0;                // [s] for explicit_dt
   double safety = 0.5;            // automatic: dt = safety * stability limit
   double max_impact_speed = 1.0;  // [m/s] for the Hertz contact time
-  bool i_know = false;            // accept an explicit dt above the stability limit
+  bool allow_dt_above_limit = false;  // accept an explicit dt above the stability limit
   bool operator==(const TimeStepSpec&) const = default;
 };
 
@@ -105,6 +105,9 @@ struct Scene {
   std::uint64_t hash = 0;              // FNV-1a of `text`: the same for every way to write this scene
   std::string original_text;           // the file as given
   std::vector<std::string> overrides;  // the --set assignments, in order
+  // Keys read under an old name (cgcm info and cgcm run print each): "[time_step] i_know is
+  // the old name of allow_dt_above_limit".
+  std::vector<std::string> deprecations;
   std::uint64_t seed = 1;
   Domain domain;
   MaterialSpec material;

@@ -117,6 +117,16 @@ void read_shear(TableReader& top, Scene& s, double tau) {
   sh->finish();
 }
 
+// [time_step] allow_dt_above_limit, or its old name i_know: still read, and noted in the
+// scene's deprecations so that cgcm info and cgcm run say so; both at once is an error.
+bool allow_dt_above_limit(TableReader& ts, std::vector<std::string>& deprecations) {
+  if (!ts.has("i_know")) return ts.boolean("allow_dt_above_limit", false);
+  if (ts.has("allow_dt_above_limit"))
+    throw SceneError(ts.where("i_know") + " is the old name of allow_dt_above_limit: give only one of them");
+  deprecations.push_back(ts.where("i_know") + " is the old name of allow_dt_above_limit (still read; rename it)");
+  return ts.boolean("i_know", false);
+}
+
 }  // namespace
 
 std::uint64_t fnv1a(const std::string& text) noexcept {
@@ -274,7 +284,7 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
         ts->choice("rule", 0, {"auto", "explicit"}) == 0 ? TimeStepRule::automatic : TimeStepRule::explicit_dt;
     s.time_step.safety = ts->number("safety", s.time_step.safety, {0.0, 1.0, true, false});
     s.time_step.max_impact_speed = ts->number("max_impact_speed", s.time_step.max_impact_speed, Range::positive());
-    s.time_step.i_know = ts->boolean("i_know", false);
+    s.time_step.allow_dt_above_limit = allow_dt_above_limit(*ts, s.deprecations);
     if (s.time_step.rule == TimeStepRule::explicit_dt)
       s.time_step.dt = ts->required_number("dt", Range::positive());
     else if (ts->has("dt"))
@@ -285,10 +295,10 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
           {dem::Material{s.material.Y_soft, s.material.nu, s.material.e_p, s.material.mu_p, s.material.rho_p}});
       const double r_min = 0.5 * (s.material.d_min > 0.0 ? s.material.d_min : s.material.d);
       const auto lim = dem::time_step_limit(mats, r_min, s.time_step.max_impact_speed, s.time_step.safety);
-      if (s.time_step.dt > lim.limit && !s.time_step.i_know)
+      if (s.time_step.dt > lim.limit && !s.time_step.allow_dt_above_limit)
         throw SceneError(
             fmt::format("{} = {:g} s is above the stability limit {:g} s (min of t_c/10 = {:g} s at "
-                        "max_impact_speed = {:g} m/s and 0.2 t_Rayleigh = {:g} s); lower dt or set i_know = true",
+                        "max_impact_speed = {:g} m/s and 0.2 t_Rayleigh = {:g} s); lower dt or set allow_dt_above_limit = true",
                         ts->where("dt"), s.time_step.dt, lim.limit, 0.1 * lim.hertz_time, s.time_step.max_impact_speed,
                         0.2 * lim.rayleigh_time));
     }

@@ -34,7 +34,7 @@ dem::SystemConfig make_system_config(const Scene& s) {
   c.dt = s.time_step.rule == TimeStepRule::explicit_dt ? s.time_step.dt : 0.0;
   c.max_impact_speed = s.time_step.max_impact_speed;
   c.safety = s.time_step.safety;
-  c.i_know = s.time_step.i_know;
+  c.allow_dt_above_limit = s.time_step.allow_dt_above_limit;
   return c;
 }
 

@@ -1,5 +1,5 @@
 // Sweep 1 reduced: dt = t_c / k. The engine's time-step rule refuses k = 5 with a clear
-// message, and forced (i_know) k = 5 stays stable; restitution, contact-duration and
+// message, and forced (allow_dt_above_limit) k = 5 stays stable; restitution, contact-duration and
 // elastic-energy errors fall with k.
 #include <gtest/gtest.h>
 
@@ -29,14 +29,14 @@ double restitution_error(double e, double k) {
 TEST(TimeStep, FiveStepsPerContactIsRefusedByTheRule) {
   ImpactSpec s;
   s.k = 5;
-  s.i_know = false;
+  s.allow_dt_above_limit = false;
   try {
     (void)head_on_impact(s);
-    FAIL() << "dt = t_c/5 accepted without i_know";
+    FAIL() << "dt = t_c/5 accepted without allow_dt_above_limit";
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("exceeds the stability limit"), std::string::npos) << m;
-    EXPECT_NE(m.find("i_know"), std::string::npos) << m;
+    EXPECT_NE(m.find("allow_dt_above_limit"), std::string::npos) << m;
   }
 }
 

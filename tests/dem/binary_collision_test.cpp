@@ -30,7 +30,7 @@ Outcome head_on(double v, double e, double dt_over_tc) {
   c.effects = {true, true, CohesionModel::none};
   c.dt = dt_over_tc * tc;
   c.max_impact_speed = v;
-  c.i_know = true;  // the step is set relative to t_c(v), possibly above the default limit
+  c.allow_dt_above_limit = true;  // the step is set relative to t_c(v), possibly above the default limit
   Particles p;
   const double gap = 0.02 * d;
   p.add({10 * d - r - gap / 2, 10 * d, 10 * d}, {0.5 * v, 0, 0}, r, rho, 0, 0);

@@ -78,7 +78,7 @@ Measured collide(const Collision& k) {
   c.max_impact_speed = v_n;
   if (k.dt_over_tc > 0.0) {
     c.dt = k.dt_over_tc * tc;
-    c.i_know = true;  // the coarse steps are above the default limit on purpose
+    c.allow_dt_above_limit = true;  // the coarse steps are above the default limit on purpose
   }
   const Vec3 centre{10 * d_max, 10 * d_max, 10 * d_max};
   const double dt = k.dt_over_tc > 0.0

@@ -49,7 +49,7 @@ inline HaffResult haff_cooling(std::size_t n_side, double phi, bool friction, do
   {  // t_c / 25 at 3 v_rms (the Rayleigh limit is meant for dense packings)
     const double m = rho * std::numbers::pi / 6 * d * d * d, ys = youngs / (2 * (1 - 0.42 * 0.42));
     c.dt = 2.8683 * std::pow(0.25 * m * m / (0.25 * d * ys * ys * c.max_impact_speed), 0.2) / 25;
-    c.i_know = true;
+    c.allow_dt_above_limit = true;
   }
   System s(c, std::move(p));
   const double ee = e_eff_eq_3_16(e, mu);

@@ -154,9 +154,9 @@ TEST(HardCases, TimeStepAboveTheLimitIsRejected) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("exceeds the stability limit"), std::string::npos) << msg;
   }
-  c.i_know = true;
+  c.allow_dt_above_limit = true;
   EXPECT_NO_THROW(System(c, p));
-  c.i_know = false;
+  c.allow_dt_above_limit = false;
   c.dt = 0.9 * lim.limit;
   EXPECT_NO_THROW(System(c, p));
 }

@@ -5,7 +5,7 @@
 // DEM side: a scene (solver/scene) with a random non-overlapping start and Maxwellian
 // velocities, d = 75 um, rho_s = 1500, nu = 0.42, e_p = 0.9, Hertz-Mindlin (mu_p > 0:
 // friction + rotation, with initial angular velocities giving a rotational temperature equal
-// to the translational one, as tests/dem/haff.hpp). dt = t_c/25 at 3 v_rms (i_know).
+// to the translational one, as tests/dem/haff.hpp). dt = t_c/25 at 3 v_rms (allow_dt_above_limit).
 // T_DEM = (1/(3N)) sum |v_i - <v>|^2 (errata #2).
 //
 // Transient: the start has no collisional pair structure (random sequential addition, not
@@ -139,7 +139,7 @@ inline CrossCheck run_cross_check(const CrossCheckCase& c) {
                 "[material]\nd = %.6g\nrho_p = %.6g\nY_soft = %.6g\nnu = %.6g\ne_p = %.6g\nmu_p = %.6g\n"
                 "[effects]\ngravity = false\nfriction = %s\nrotation = %s\ncohesion = \"off\"\n"
                 "[initial]\nkind = \"random\"\nphi = %.6g\nspeed_rms = %.6g\n"
-                "[time_step]\nrule = \"explicit\"\ndt = %.12g\nmax_impact_speed = %.6g\ni_know = true\n"
+                "[time_step]\nrule = \"explicit\"\ndt = %.12g\nmax_impact_speed = %.6g\nallow_dt_above_limit = true\n"
                 "[run]\nunit = \"s\"\nduration = 1.0\n",
                 static_cast<unsigned long long>(c.seed), edge, edge, edge, d, rho, c.youngs, nu, par.e_p, c.mu_p,
                 friction ? "true" : "false", friction ? "true" : "false", c.phi, c.v_rms, dt, 3.0 * c.v_rms);

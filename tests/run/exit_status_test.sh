@@ -69,7 +69,7 @@ file = "pair.csv"
 [time_step]
 rule = "explicit"
 dt = 1e-5
-i_know = true
+allow_dt_above_limit = true
 [run]
 duration = 1e-3
 EOF

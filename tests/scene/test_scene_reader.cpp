@@ -99,9 +99,21 @@ TEST(SceneReader, TimeStepAboveStabilityLimit) {
   const std::string ts = "\n[time_step]\nrule = \"explicit\"\ndt = 1e-3\n";
   const std::string e = error_of(kMinimal + ts);
   EXPECT_NE(e.find("[time_step] dt = 0.001 s is above the stability limit"), std::string::npos) << e;
-  EXPECT_NE(e.find("i_know"), std::string::npos) << e;
-  EXPECT_EQ(error_of(kMinimal + ts + "i_know = true\n"), "");
+  EXPECT_NE(e.find("allow_dt_above_limit"), std::string::npos) << e;
+  EXPECT_EQ(error_of(kMinimal + ts + "allow_dt_above_limit = true\n"), "");
   EXPECT_EQ(error_of(kMinimal + "\n[time_step]\nrule = \"explicit\"\ndt = 1e-8\n"), "");
+}
+
+TEST(SceneReader, OldNameOfAllowDtAboveLimitIsReadAndNoted) {
+  const std::string ts = "\n[time_step]\nrule = \"explicit\"\ndt = 1e-3\n";
+  const auto old = cs::parse_scene(kMinimal + ts + "i_know = true\n", "scene.toml");
+  EXPECT_TRUE(old.time_step.allow_dt_above_limit);
+  ASSERT_EQ(old.deprecations.size(), 1u);
+  EXPECT_NE(old.deprecations[0].find("[time_step] i_know is the old name of allow_dt_above_limit"), std::string::npos)
+      << old.deprecations[0];
+  EXPECT_TRUE(cs::parse_scene(kMinimal + ts + "allow_dt_above_limit = true\n", "scene.toml").deprecations.empty());
+  const std::string both = error_of(kMinimal + ts + "i_know = true\nallow_dt_above_limit = true\n");
+  EXPECT_NE(both.find("give only one of them"), std::string::npos) << both;
 }
 
 TEST(SceneReader, ShearRateUnitsAndLimits) {
