@@ -225,7 +225,10 @@ Summary run_figures(const fs::path& index_json, const fs::path& out_dir, const O
         p.curves->write(out_dir / (p.id + "_curves.csv"));
         sum.written.push_back((out_dir / (p.id + "_curves.csv")).string());
       }
-      if (opt.png) {
+      if (opt.png && p.series.empty()) {  // no rows to draw: no script gnuplot would refuse, no stale plot
+        for (const char* ext : {".gp", ".png", ".gnuplot.log"}) fs::remove(out_dir / (p.id + ext));
+        sum.notes.push_back(fmt::format("{}: nothing to plot (no data rows; {}.csv written)", p.id, p.id));
+      } else if (opt.png) {
         std::ofstream gp(out_dir / (p.id + ".gp"));
         gp << gnuplot_script(p);
         gp.close();

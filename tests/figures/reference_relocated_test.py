@@ -86,6 +86,19 @@ def relocated(cgcm: Path, source: Path, work: Path) -> None:
     for name in sorted(written & committed):
         same = (fig_out / name).read_bytes() == (ref / "figures" / name).read_bytes()
         check(same, f"figures/{name} identical to the committed one")
+    # a panel without data rows gets no gnuplot script or PNG (gnuplot refuses an empty plot;
+    # an earlier run's PNG would be stale), and no committed PNG is empty
+    for f in sorted((ref / "figures").glob("fig*.csv")):
+        if f.stem.endswith("_curves"):
+            continue
+        def data_rows(t: Path) -> int:  # lines after the column header
+            return max(0, len([ln for ln in t.read_text().splitlines()[1:] if not ln.startswith("#")]) - 1) \
+                if t.exists() else 0
+        if data_rows(f) + data_rows(f.with_name(f.stem + "_curves.csv")) == 0:
+            check(not (ref / "figures" / (f.stem + ".gp")).exists() and not (ref / "figures" / (f.stem + ".png")).exists(),
+                  f"figures/{f.stem}: no data rows, so no .gp or .png committed")
+    empty = [p.name for p in (ref / "figures").glob("*.png") if p.stat().st_size == 0]
+    check(not empty, f"no empty PNG under figures/reference/quick/figures ({empty})")
     checks = [ln.split(",")[:3] for ln in (ref / "figures" / "checks.csv").read_text().splitlines()[2:]]
     check(len(checks) >= 40 and any(c[2] == "pass" for c in checks) and any(c[2] == "fail" for c in checks),
           f"checks.csv holds passing and failing checks ({len(checks)})")
