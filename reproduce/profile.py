@@ -183,6 +183,18 @@ def run_state(run_dir: Path, info: dict, parent_dir: Path | None = None) -> str:
     return "replace" if run_dir.exists() and any(run_dir.iterdir()) else "new"
 
 
+def fraction_left(run_dir: Path, info: dict, state: str) -> float:
+    """The part of a run still to compute: 0 when done, the part after its checkpoint when it
+    resumes (from the summary an interrupted run leaves; all of it when there is none)."""
+    if state == "done":
+        return 0.0
+    if state != "resume":
+        return 1.0
+    ck = (read_json(run_dir / "summary.json") or {}).get("checkpoint", {})
+    duration = info["run"]["duration_s"]
+    return max(0.0, 1.0 - ck.get("time_s", 0.0) / duration) if duration > 0 else 1.0
+
+
 def log_line(log: Path, text: str) -> None:
     with open(log, "a") as f:
         f.write(text + "\n")
@@ -617,11 +629,14 @@ def main() -> int:
         for r in runs:
             i = infos[r["name"]]
             state = run_state(out / "runs" / r["name"], i, parents[r["name"]])
+            left = fraction_left(out / "runs" / r["name"], i, state)
+            if state == "resume":
+                state += f" at {100 * (1 - left):.0f} %"
             if "start_from" in r:
                 state += f", from {r['start_from']}"
             ch = i["characteristic"]
             hours = i["run"]["estimated_core_hours"]
-            total += 0.0 if state == "done" else hours
+            total += left * hours
             print(f"  {r['name']:<22} {i['particles']['count_estimate']:>10.3g} particles  {i['run']['steps']:>9.3g} steps  "
                   f"Fr_p {ch['Fr_p']:6.1f}  Bo* {ch.get('Bo', 0.0):6.0f}  ~{hours:8.3g} core-h  [{state}]")
         print(f"  estimated cost of what is left: {total:.3g} core-hours, ~{total / max(1, jobs):.3g} h of wall time "
