@@ -5,6 +5,7 @@
 #   ode/       SUNDIALS checks of the closed PTE and two-fluid ODEs (reproduce/ode/README.md)
 #   accuracy/  what accuracy costs in time: DEM time step, softening, skin (reproduce/accuracy/README.md)
 #   runs/, snapshots/  the gas-free scenes of reproduce/scenes/dem, run and rendered
+#   shear/      (workstation and paper) sheared boxes against Table 2 (reproduce/shear/run_shear.py)
 #   <profile>/  the fluidization runs of the profile, their analysis tables, index.json,
 #               the accuracy-cost table, cgcm fit and cgcm figures (reproduce/profiles/README.md)
 # PROFILE=quick (default: ~25 minutes on 2 cores, measured), workstation (hours; the complete accuracy
@@ -80,6 +81,13 @@ echo "== Fluidization runs of the $profile profile -> analysis -> index.json -> 
 profile_rc=0
 python3 "$root/reproduce/profile.py" "$profile" --build "$build" --out "$out/$profile" || profile_rc=$?
 
+shear_rc=0
+if [ "$profile" != quick ]; then  # ~15 core-minutes; the quick profile leaves it out for time
+  echo "== Beyond the paper: homogeneous simple shear (Lees-Edwards) against Table 2"
+  python3 "$root/reproduce/shear/run_shear.py" "$build" "$out/shear" || shear_rc=$?
+fi
+
 echo "reproduce: outputs in $out"
 echo "  open a run in ParaView: paraview $out/runs/granular_gas_phi0.3/particles.pvd"
-exit $profile_rc
+[ $profile_rc -ne 0 ] && exit $profile_rc
+exit $shear_rc

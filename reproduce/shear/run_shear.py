@@ -3,7 +3,21 @@
 reproduce/scenes/shear with `cgcm run`, averages the whole-box T, p and tau of the second
 half of each run's snapshots (summary.json "shear" series) and writes, per scene, the
 measured values next to eqs. (3.5), (3.10), (3.13), (3.31) and (3.29) at the measured T
-(`cgcm closures`). Usage: run_shear.py BUILD OUT [SCENE ...]. Resumable: a run whose
+(`cgcm closures`), with block standard errors; then the checks of what Table 2 claims for
+these flows (beyond the paper: its data are fluidized beds, not sheared boxes) and a plot.
+
+    run_shear.py BUILD OUT [SCENE ...]            runs, OUT/shear_table.csv, checks, OUT/shear.png
+    run_shear.py --check TABLE [--expect-deviations FILE] [--out DIR]    checks of a written table
+
+Checks (one per scene; "not applicable" when the box shear-bands, banding > 0.2, so that the
+flow is not the imposed homogeneous one):
+  non-cohesive, phi <= 0.5:  p / eq. (3.5) within 0.10 + 2 se of 1, mu_s / eq. (3.10) within
+                             0.15 + 2 se (the scatter of the paper's data about these curves,
+                             g0 of eq. 3.6 above Carnahan-Starling, soft contacts);
+  non-cohesive, phi > 0.5:   the same (the model's phi_c = 0.61);
+  cohesive:                  tau / eq. (3.29) within 0.15 + 2 se of 1.
+A check listed in the deviations file (CSV scene,check,reason) must fail and the others must
+pass (exit 1 otherwise), as `cgcm figures --expect-deviations`. Resumable: a run whose
 summary says finished for the same scene hash is not run again."""
 import csv
 import json
@@ -40,6 +54,16 @@ def mean(xs):
     return sum(xs) / len(xs)
 
 
+def block_se(xs, blocks=4):
+    """Standard error of the mean of a correlated series: the spread of `blocks` block means."""
+    n = len(xs) // blocks
+    if n < 1:
+        return math.nan
+    means = [mean(xs[k * n:(k + 1) * n]) for k in range(blocks)]
+    m = mean(means)
+    return math.sqrt(sum((b - m) ** 2 for b in means) / (blocks - 1) / blocks)
+
+
 def row(cgcm, scene, out):
     s, info = run(cgcm, scene, out)
     series = s["shear"]["series"]
@@ -47,6 +71,8 @@ def row(cgcm, scene, out):
     T = mean([e["temperature"] for e in steady])
     p = mean([e["pressure_Pa"] for e in steady])
     tau = mean([e["shear_stress_Pa"] for e in steady])
+    p_se = block_se([e["pressure_Pa"] for e in steady])
+    tau_se = block_se([e["shear_stress_Pa"] for e in steady])
     face = abs(s["shear"]["rate_1_s"]) * info["domain"]["size_m"][2] / 2.0
     if "temperature_local" in steady[0]:
         T_local = mean([e["temperature_local"] for e in steady])
@@ -67,17 +93,123 @@ def row(cgcm, scene, out):
         "scene": scene.stem, "phi": phi, "Bo": info["characteristic"]["Bo"] if A > 0 else 0.0,
         "rate_1_s": rate, "T": T, "T_local": T_local, "banding": banding,
         "rate_d_over_sqrtT": abs(rate) * d / math.sqrt(T),
-        "p_Pa": p, "p_eq3_5_Pa": q["p"], "p_ratio": p / q["p"],
+        "p_Pa": p, "p_se_Pa": p_se, "p_eq3_5_Pa": q["p"], "p_ratio": p / q["p"], "p_ratio_se": p_se / q["p"],
         "p_coh_eq3_28_Pa": q["p_coh"],
         "mu_s_Pa_s": tau / abs(rate), "mu_s_c_eq3_10": q["mu_s_c"], "mu_ratio_3_10": tau / abs(rate) / q["mu_s_c"],
+        "mu_ratio_se": tau_se / abs(rate) / q["mu_s_c"],
         "mu_s_eq3_13_g9.81": q["mu_s"],
-        "tau_Pa": tau, "tau_y_eq3_31_Pa": q["tau_y"], "tau_coh_eq3_29_Pa": q["shear_stress_coh"],
+        "tau_Pa": tau, "tau_se_Pa": tau_se, "tau_y_eq3_31_Pa": q["tau_y"], "tau_coh_eq3_29_Pa": q["shear_stress_coh"],
         "tau_ratio_3_29": tau / q["shear_stress_coh"] if q["shear_stress_coh"] > 0 else math.nan,
+        "tau_ratio_se": tau_se / q["shear_stress_coh"] if q["shear_stress_coh"] > 0 else math.nan,
         "snapshots_averaged": len(steady),
     }
 
 
+def read_table(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(ln for ln in f if not ln.startswith("#")))
+    return [{k: (v if k == "scene" else float(v)) for k, v in r.items()} for r in rows]
+
+
+BANDING_LIMIT = 0.2
+
+
+def checks(rows):
+    """(scene, check, status, statistic, detail) per scene; status pass / fail / not applicable."""
+    out = []
+
+    def within(r, key, se_key, tol, what):
+        x, se = r[key], r[se_key]
+        dev = abs(x - 1) - 2 * (se if math.isfinite(se) else 0.0)
+        return ("pass" if dev <= tol else "fail", x, f"{what} = {x:.3f} +- {se:.3f} (within {tol} + 2 se of 1)")
+
+    for r in rows:
+        cohesive = r["Bo"] > 0
+        names = [("tau_eq3.29", "tau_ratio_3_29", "tau_ratio_se", 0.15, "tau / eq. (3.29)")] if cohesive else [
+            ("p_eq3.5", "p_ratio", "p_ratio_se", 0.10, "p / eq. (3.5)"),
+            ("mu_s_eq3.10", "mu_ratio_3_10", "mu_ratio_se", 0.15, "mu_s / eq. (3.10)")]
+        for name, key, se_key, tol, what in names:
+            if math.isfinite(r["banding"]) and r["banding"] > BANDING_LIMIT:
+                out.append((r["scene"], name, "not applicable", r["banding"],
+                            f"the box shear-bands: layers lag the imposed profile by {r['banding']:.2f} of the face speed "
+                            f"(> {BANDING_LIMIT}): not homogeneous shear"))
+                continue
+            status, x, detail = within(r, key, se_key, tol, what)
+            out.append((r["scene"], name, status, x, detail))
+    return out
+
+
+def judge(results, deviations_file):
+    listed = {}
+    if deviations_file:
+        with open(deviations_file) as f:
+            for d in csv.DictReader(ln for ln in f if not ln.startswith("#")):
+                listed[(d["scene"], d["check"])] = d["reason"]
+    bad = []
+    for scene, name, status, _, detail in results:
+        key = (scene, name)
+        if key in listed and status != "fail":
+            bad.append(f"{scene}/{name} is listed as a deviation but is '{status}' ({detail})")
+        elif key not in listed and status == "fail":
+            bad.append(f"{scene}/{name} fails: {detail}")
+    known = {(s, n) for s, n, *_ in results}
+    bad += [f"{s}/{n}: listed as a deviation, but no such check" for s, n in listed if (s, n) not in known]
+    return bad, listed
+
+
+def write_checks(results, out):
+    with open(out / "shear_checks.csv", "w", newline="") as f:
+        f.write("# run_shear.py --check: Table 2 in homogeneous simple shear (beyond the paper)\n")
+        w = csv.writer(f)
+        w.writerow(["scene", "check", "status", "statistic", "detail"])
+        for s, n, st, x, d in results:
+            w.writerow([s, n, st, f"{x:.6g}", d])
+
+
+def plot(table, out):
+    """shear.png: p / eq. (3.5) and mu_s / eq. (3.10) against phi (non-cohesive), tau / eq. (3.29)
+    against the imposed rate (cohesive); gnuplot pngcairo, skipped when absent."""
+    gp = out / "shear.gp"
+    gp.write_text(f"""set datafile separator ','
+set datafile columnheaders
+set datafile missing 'nan'
+set terminal pngcairo size 1200,500 noenhanced font ',11'
+set output 'shear.png'
+set multiplot layout 1,2 title 'Homogeneous simple shear (Lees-Edwards, no gas) against Table 2 - beyond the paper'
+set grid; set key top left; set xlabel 'phi'; set ylabel 'measured / model at the measured T'
+set yrange [0:1.6]
+plot '{table.name}' using (column('Bo')==0?column('phi'):NaN):(column('p_ratio')):(column('p_ratio_se')) with yerrorbars pt 7 title 'p / eq. (3.5)', '' using (column('Bo')==0?column('phi')+0.004:NaN):(column('mu_ratio_3_10')):(column('mu_ratio_se')) with yerrorbars pt 5 title 'mu_s / eq. (3.10)', 1 dt 2 lc 0 notitle
+set xlabel 'imposed shear rate [1/s]  (Bo* = 960 at 100/s: shear-banded)'; set logscale x; set xrange [50:2000]
+plot '{table.name}' using (column('Bo')>0 && column('Bo')<500?column('rate_1_s')*0.97:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 7 title 'tau / eq. (3.29), Bo* = 96', '' using (column('Bo')>500?column('rate_1_s')*1.03:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 5 title 'tau / eq. (3.29), Bo* = 960', 1 dt 2 lc 0 notitle
+unset multiplot
+""")
+    if subprocess.run(["sh", "-c", "command -v gnuplot"], capture_output=True).returncode == 0:
+        subprocess.run(["gnuplot", gp.name], cwd=out, check=False)
+
+
+def check_main(argv):
+    table = pathlib.Path(argv[0])
+    dev = argv[argv.index("--expect-deviations") + 1] if "--expect-deviations" in argv else None
+    out = pathlib.Path(argv[argv.index("--out") + 1]) if "--out" in argv else None
+    results = checks(read_table(table))
+    bad, listed = judge(results, dev)
+    for s, n, st, _, d in results:
+        note = f"  [deviation: {listed[(s, n)]}]" if (s, n) in listed else ""
+        print(f"  {st:<15} {s:<28} {n:<12} {d}{note}")
+    counts = {k: sum(1 for r in results if r[2] == k) for k in ("pass", "fail", "not applicable")}
+    print(f"shear checks: {counts['pass']} pass, {counts['fail']} fail ({len(listed)} documented deviations), "
+          f"{counts['not applicable']} not applicable")
+    if out:
+        out.mkdir(parents=True, exist_ok=True)
+        write_checks(results, out)
+    for b in bad:
+        print("  UNEXPECTED: " + b)
+    return 1 if bad else 0
+
+
 def main():
+    if len(sys.argv) >= 3 and sys.argv[1] == "--check":
+        sys.exit(check_main(sys.argv[2:]))
     if len(sys.argv) < 3:
         sys.exit(__doc__)
     cgcm = str(pathlib.Path(sys.argv[1]) / "cgcm")
@@ -99,6 +231,10 @@ def main():
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
     print("table:", out / "shear_table.csv")
+    plot(out / "shear_table.csv", out)
+    dev = ROOT / "figures" / "reference" / "shear" / "expected_deviations.csv"
+    sys.exit(check_main([str(out / "shear_table.csv"), "--out", str(out)]
+                        + (["--expect-deviations", str(dev)] if dev.is_file() else [])))
 
 
 if __name__ == "__main__":

@@ -25,3 +25,12 @@ add_test(NAME reproduce.cost_model_calibration
                  --check ${PROJECT_SOURCE_DIR}/solver/app/cost_model.hpp --cgcm $<TARGET_FILE:cgcm>
                  --deviation quick-segments/Fr65_phi0.1_box18)
 set_tests_properties(reproduce.cost_model_calibration PROPERTIES LABELS unit TIMEOUT 120)
+
+# The sheared-box checks (beyond the paper, reproduce/shear/run_shear.py) on the committed
+# table figures/reference/shear/: every check passes, is not applicable (a shear-banded box)
+# or is a listed deviation that still fails.
+add_test(NAME reproduce.shear_reference_check
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/reproduce/shear/run_shear.py --check
+                 ${PROJECT_SOURCE_DIR}/figures/reference/shear/shear_table.csv
+                 --expect-deviations ${PROJECT_SOURCE_DIR}/figures/reference/shear/expected_deviations.csv)
+set_tests_properties(reproduce.shear_reference_check PROPERTIES LABELS unit TIMEOUT 60)
