@@ -107,6 +107,19 @@ absolute = [str(f.relative_to(ref)) for f in ref.rglob("*")
             if f.is_file() and f.suffix in (".csv", ".json", ".txt", ".gp") and re.search(r"""(?:^|[\s'"(=:,;\[{])/[A-Za-z0-9_.~+-]+/""", f.read_text(), re.M)]
 check(not absolute, f"reference export: no absolute path in any text file ({absolute[:3]})")
 
+# an interrupted run (its summary says so, its checkpoint at half its duration): the plan
+# counts only the half left
+sb = json.loads((out / "runs" / "b" / "summary.json").read_text())
+duration = next(x for x in index["runs"] if x["name"] == "b")["info"]["run"]["duration_s"]
+(out / "runs" / "b" / "summary.json").write_text(json.dumps(
+    {**sb, "status": "interrupted", "checkpoint": {"time_s": 0.5 * duration, "step": sb["steps"] // 2}}))
+r = profile("--dry-run")
+check(r.returncode == 0 and "[resume at 50 %]" in r.stdout, "an interrupted run is planned as 'resume at 50 %'")
+hours = {x["name"]: x["info"]["run"]["estimated_core_hours"] for x in index["runs"]}
+left = float(re.search(r"estimated cost of what is left: (\S+) core-hours", r.stdout).group(1))
+check(abs(left - 0.5 * hours["b"]) <= 0.01 * hours["b"] + 5e-4 * max(hours.values()),
+      f"the plan counts only the half of b that is left ({left:.3g} core-h of {hours['b']:.3g})")
+
 (out / "runs" / "b" / "summary.json").unlink()  # as after a kill -9: only the checkpoint is left
 r = profile()
 check(r.returncode == 0 and "run b                      resumed" in r.stdout, "a killed run is resumed")
