@@ -34,7 +34,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 PROFILES = ROOT / "reproduce" / "profiles"
 ANALYSIS_KEYS = {"min_count", "T_bins_per_decade", "div_bins", "phi_bins", "div_max"}
-RUN_KEYS = {"name", "scene", "set", "warmup_tau_st", "mesh_d", "start_from"}
+RUN_KEYS = {"name", "scene", "set", "warmup_tau_st", "mesh_d", "start_from", "start_at_tau_st"}
 
 
 class ProfileError(Exception):
@@ -84,6 +84,8 @@ def check_start_from(path: Path, runs: list[dict]) -> None:
     statistical steady state. The chain must end in a run that starts from its scene."""
     by_name = {r["name"]: r for r in runs}
     for run in runs:
+        if "start_at_tau_st" in run and ("start_from" not in run or not float(run["start_at_tau_st"]) >= 0):
+            raise ProfileError(f"{path}: run '{run['name']}': start_at_tau_st needs start_from and must be >= 0")
         if "start_from" not in run:
             continue
         parent = run["start_from"]
@@ -142,29 +144,53 @@ def read_json(path: Path):
         return None
 
 
-def start_record(run_dir: Path) -> dict | None:
-    """The state a run of this driver must start from: the parent run's id and the time of its
-    checkpoint (None when run_dir holds no finished run to start from)."""
-    summary = read_json(run_dir / "summary.json")
-    if summary is None or summary.get("status") != "finished" or "checkpoint" not in summary:
+class StartPoint:
+    """Where a staged run starts: the final checkpoint of run `dir` or, with start_at_tau_st,
+    its first snapshot at or after that time (a fluidized window of a run that later slugs;
+    `cgcm run --start-from` a snapshot: the particles, springs from zero, fresh gas)."""
+
+    def __init__(self, run_dir: Path, at_s: float | None):
+        self.dir, self.at_s = run_dir, at_s
+
+    def _snapshot(self, summary: dict) -> tuple[Path, int] | None:
+        dt = summary.get("dt", 0.0)
+        for f in snapshot_files(self.dir):
+            step = int(f.stem.split("_")[1])
+            if step * dt >= self.at_s * (1 - 1e-9):
+                return f, step
         return None
-    return {"run_id": summary.get("run_id"), "time_s": summary["checkpoint"]["time_s"]}
+
+    def record(self) -> dict | None:
+        """The parent's id and the state's time (checkpoint) or step (snapshot); None while the
+        parent has not finished or has no such snapshot."""
+        summary = read_json(self.dir / "summary.json")
+        if summary is None or summary.get("status") != "finished" or "checkpoint" not in summary:
+            return None
+        if self.at_s is None:
+            return {"run_id": summary.get("run_id"), "time_s": summary["checkpoint"]["time_s"]}
+        snap = self._snapshot(summary)
+        return None if snap is None else {"run_id": summary.get("run_id"), "step": snap[1], "file": snap[0]}
+
+    def file(self) -> Path:
+        return self.dir / "checkpoint.h5" if self.at_s is None else self.record()["file"]
+
+    def matches(self, was: dict) -> bool:
+        now = self.record()
+        return now is not None and all(was.get(k) == now[k] for k in now if k != "file")
 
 
-def started_from_stale(run_dir: Path, parent_dir: Path | None) -> bool:
-    """True when the run in run_dir began from another state than the parent's current final
-    one (the parent was rerun or extended since), so it must be run again."""
-    if parent_dir is None:
+def started_from_stale(run_dir: Path, start: StartPoint | None) -> bool:
+    """True when the run in run_dir began from another state than the parent's current one
+    (the parent was rerun or extended since), so it must be run again."""
+    if start is None:
         return False
     summary = read_json(run_dir / "summary.json")
     if summary is None:
         return False  # a killed run: its checkpoint carries started_from, --resume keeps it
-    was = summary.get("started_from") or {}
-    now = start_record(parent_dir)
-    return now is None or was.get("run_id") != now["run_id"] or was.get("time_s") != now["time_s"]
+    return not start.matches(summary.get("started_from") or {})
 
 
-def run_state(run_dir: Path, info: dict, parent_dir: Path | None = None) -> str:
+def run_state(run_dir: Path, info: dict, parent_dir: "StartPoint | None" = None) -> str:
     """'done', 'resume', 'new' or 'replace' (the directory holds a run of another scene, or one
     started from another state of its parent run)."""
     if started_from_stale(run_dir, parent_dir) and run_dir.exists() and any(run_dir.iterdir()):
@@ -200,7 +226,7 @@ def log_line(log: Path, text: str) -> None:
         f.write(text + "\n")
 
 
-def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict, parent_dir: Path | None = None) -> dict:
+def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict, parent_dir: StartPoint | None = None) -> dict:
     state = run_state(run_dir, info, parent_dir)
     book = run_dir.parent / f"{run['name']}.wall.json"  # wall time of every invocation
     walls = read_json(book) or {"invocations": []}
@@ -216,10 +242,10 @@ def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict, parent_dir: Pa
     base = [str(cgcm), "run", str(run["scene_path"]), *set_args(run), "--out", str(run_dir), "--quiet"]
     fresh = base + ["--force"]
     if parent_dir is not None:
-        if start_record(parent_dir) is None:
+        if parent_dir.record() is None:
             raise ProfileError(f"run '{run['name']}' starts from run '{run['start_from']}', which has not finished "
-                               f"({parent_dir}/summary.json)")
-        fresh += ["--start-from", str(parent_dir / "checkpoint.h5")]
+                               f"or has no snapshot at start_at_tau_st ({parent_dir.dir})")
+        fresh += ["--start-from", str(parent_dir.file())]
     attempts = [base + ["--resume"], fresh] if state == "resume" else [fresh]
     for k, cmd in enumerate(attempts):
         t0 = time.monotonic()
@@ -249,9 +275,12 @@ def run_with_cpu_time(cmd: list[str], out) -> tuple[int, float]:
     return proc.returncode, usage.ru_utime + usage.ru_stime
 
 
-def out_parent(run: dict, out: Path) -> Path | None:
-    """The run directory a run starts from (start_from), None for a run from its scene."""
-    return out / "runs" / run["start_from"] if "start_from" in run else None
+def out_parent(run: dict, out: Path, tau_st: float) -> StartPoint | None:
+    """Where a run starts (start_from, start_at_tau_st), None for a run from its scene."""
+    if "start_from" not in run:
+        return None
+    at = float(run["start_at_tau_st"]) * tau_st if "start_at_tau_st" in run else None
+    return StartPoint(out / "runs" / run["start_from"], at)
 
 
 def critical_path(runs: list[dict], infos: dict) -> dict:
@@ -331,7 +360,8 @@ def start_entry(run: dict, run_dir: Path, out: Path) -> dict:
     if "start_from" not in run:
         return {}
     rec = (read_json(run_dir / "summary.json") or {}).get("started_from", {})
-    return {"start_from": {"run": run["start_from"], "run_id": rec.get("run_id"), "time_s": rec.get("time_s"),
+    return {"start_from": {"run": run["start_from"], "state": "snapshot" if "snapshot" in rec else "checkpoint",
+                           "run_id": rec.get("run_id"), "time_s": rec.get("time_s"),
                            "step": rec.get("step"), "changes": rec.get("changes", [])}}
 
 
@@ -614,15 +644,15 @@ def main() -> int:
             if unknown:
                 raise ProfileError(f"--only: no run named {', '.join(sorted(unknown))} in {path}")
             runs = [r for r in runs if r["name"] in wanted]
-        parents = {r["name"]: out_parent(r, out) for r in runs}
+        infos = {r["name"]: scene_info(cgcm, r) for r in runs}
+        parents = {r["name"]: out_parent(r, out, infos[r["name"]]["characteristic"]["tau_st"]) for r in runs}
         for r in runs:  # a parent left out by --only must have finished already
             if "start_from" in r and r["start_from"] not in {x["name"] for x in runs} \
-                    and start_record(parents[r["name"]]) is None:
+                    and parents[r["name"]].record() is None:
                 raise ProfileError(f"--only: run '{r['name']}' starts from run '{r['start_from']}', which has not "
                                    f"finished: add it to --only")
 
         # 1. the plan and its cost, before anything runs
-        infos = {r["name"]: scene_info(cgcm, r) for r in runs}
         print(f"== profile {name} ({path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}): {len(runs)} runs, "
               f"{jobs} at a time, output {out}")
         total = 0.0

@@ -32,8 +32,9 @@ void register_run_command(CLI::App& app) {
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_option("--max-steps", a->max_steps, "stop after this many steps (checkpoint written)");
   cmd->add_option("--start-from", a->start_from,
-                  "begin from another run's state (RUN_DIR or checkpoint): its particles, histories and gas, with "
-                  "this scene's physics (e.g. cohesion on after a warm-up); the changes are recorded");
+                  "begin from another run's state (RUN_DIR or checkpoint: its particles, histories and gas; or one "
+                  "of its hdf5/snapshot_*.h5: the particles at that time, springs from zero, fresh gas), with this "
+                  "scene's physics (e.g. cohesion on after a warm-up); the changes are recorded");
   cmd->callback([a] {
     const auto s = scene::read_scene(a->scene, a->overrides);
     const auto summary = run_scene(s, {a->out, a->force, !a->quiet, a->max_steps, a->resume, a->start_from});

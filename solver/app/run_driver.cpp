@@ -150,12 +150,10 @@ struct Start {
 // and, when both runs couple the same gas grid, the gas state of another run's checkpoint,
 // stepped on with this scene's physics from t = 0. The particles themselves (box, sizes,
 // density) must be the same; every other difference is listed in the summary.
-Start start_from(const scene::Scene& scene, const std::filesystem::path& from, std::string hash) {
-  const std::filesystem::path file =
-      std::filesystem::is_directory(from) ? io::checkpoint_path(from) : std::filesystem::path(from);
-  if (!std::filesystem::exists(file)) throw std::runtime_error("--start-from: no checkpoint " + file.string());
-  const io::Checkpoint ck = io::read_checkpoint(file);
-  const scene::Scene other = scene::parse_recorded_scene(ck.run.scene_text, file.string());
+// The scene of the run started from, whose particles (box, sizes, density) must be this scene's.
+scene::Scene run_started_from(const scene::Scene& scene, const std::string& recorded_text,
+                              const std::filesystem::path& file) {
+  const scene::Scene other = scene::parse_recorded_scene(recorded_text, file.string());
   const auto& a = other.material;
   const auto& b = scene.material;
   if (other.domain.size != scene.domain.size || a.d != b.d || a.d_min != b.d_min || a.d_max != b.d_max ||
@@ -164,6 +162,44 @@ Start start_from(const scene::Scene& scene, const std::filesystem::path& from, s
         "--start-from {}: {} has other particles or another box ([domain] size, [material] d, d_min, d_max and "
         "rho_p must be those of the run started from); nothing was written",
         file.string(), scene.file.string()));
+  return other;
+}
+
+// --start-from a snapshot (RUN/hdf5/snapshot_*.h5): the particles (positions, velocities,
+// spins) at that time, e.g. inside a fluidized window of a run that later slugs. A snapshot
+// holds no tangential springs and no restartable gas state: the springs start from zero and
+// the gas from this scene's initial state; the record says so.
+Start start_from_snapshot(const scene::Scene& scene, const std::filesystem::path& file, std::string hash) {
+  const io::Snapshot snap = io::read_snapshot(file);
+  const scene::Scene other = run_started_from(scene, snap.run.scene_text, file);
+  if (other.shear.rate != 0.0 || scene.shear.rate != 0.0)
+    throw std::runtime_error("--start-from " + file.string() +
+                             ": a snapshot start is for unsheared runs (a sheared start needs the image offset and "
+                             "springs of a checkpoint: give RUN_DIR or its checkpoint.h5); nothing was written");
+  dem::Particles p;
+  for (std::size_t i = 0; i < snap.n_particles(); ++i)
+    p.add(snap.position[i], snap.velocity[i], snap.radius[i], scene.material.rho_p, snap.material[i], snap.id[i],
+          snap.angular_velocity[i]);
+  dem::System sys(scene::make_system_config(scene), std::move(p));
+  const nlohmann::json record = {{"snapshot", file.string()},
+                                 {"run_id", snap.run.run_id},
+                                 {"scene_hash", snap.run.scene_hash},
+                                 {"time_s", snap.time},
+                                 {"step", snap.step},
+                                 {"gas_state", scene.effects.gas ? "fresh" : "none"},
+                                 {"contact_history", "reset"},
+                                 {"changes", scene::scene_differences(snap.run.scene_text, scene.text, {"name", "run."})}};
+  auto sim = std::make_unique<scene::Simulation>(scene, std::move(sys), std::nullopt);
+  return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash), record.dump()}};
+}
+
+Start start_from(const scene::Scene& scene, const std::filesystem::path& from, std::string hash) {
+  const std::filesystem::path file =
+      std::filesystem::is_directory(from) ? io::checkpoint_path(from) : std::filesystem::path(from);
+  if (!std::filesystem::exists(file)) throw std::runtime_error("--start-from: no checkpoint " + file.string());
+  if (file.filename().string().starts_with("snapshot_")) return start_from_snapshot(scene, file, std::move(hash));
+  const io::Checkpoint ck = io::read_checkpoint(file);
+  const scene::Scene other = run_started_from(scene, ck.run.scene_text, file);
   dem::Particles p = io::system_state(ck).particles;  // with the other run's image offset
   p.clear_ghosts();
   for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = {};

@@ -40,7 +40,7 @@ check(r.returncode == 0, "first call succeeds")
 check("estimated cost of what is left" in r.stdout and r.stdout.index("estimated cost") < r.stdout.index("run a"),
       "the cost is printed before the runs start")
 index = json.loads((out / "index.json").read_text())
-check(index["profile"] == "tiny" and [x["name"] for x in index["runs"]] == ["a", "b", "c"], "index lists the three runs")
+check(index["profile"] == "tiny" and [x["name"] for x in index["runs"]] == ["a", "b", "c", "d"], "index lists the four runs")
 a = index["runs"][0]
 for key in ("Fr_p", "phi_mean", "Bo", "drag", "cohesion", "d", "rho_p", "g", "v_t", "tau_st", "A_real", "e_p", "mu_p",
             "mu_g", "rho_g"):
@@ -71,6 +71,14 @@ check(c.get("start_from", {}).get("run") == "a" and c["start_from"].get("run_id"
 check("--start-from" in (out / "runs" / "c.log").read_text(), "run c's log shows --start-from")
 check(r.stdout.index("run a ") < r.stdout.index("run c "), "run c runs after run a")
 check("[new, from a]" in r.stdout, "the plan names c's start")
+# the staged run d: from a's first snapshot at or after 0.03 tau_st (springs from zero, fresh gas)
+started_d = json.loads((out / "runs" / "d" / "summary.json").read_text()).get("started_from", {})
+want = next(f for f in sorted((out / "runs" / "a" / "hdf5").glob("snapshot_*.h5"))
+            if int(f.stem.split("_")[1]) * summary_a["dt"] >= 0.03 * a["case"]["tau_st"] * (1 - 1e-9))
+check(started_d.get("snapshot", "").endswith(want.name) and started_d.get("contact_history") == "reset"
+      and started_d.get("run_id") == summary_a["run_id"], f"run d started from a's snapshot {want.name} ({started_d})")
+check(index["runs"][3].get("start_from", {}).get("state") == "snapshot"
+      and index["runs"][2]["start_from"]["state"] == "checkpoint", "index.json says which state each stage began from")
 # every path relative to the index's folder, pointing where it should
 paths = [index["profile_file"], a["run_dir"], a["info"]["scene"]["file"]] + [m["dir"] for m in a["analysis"]]
 check(not any(os.path.isabs(p) for p in paths), f"index.json paths are relative ({paths})")
@@ -88,14 +96,14 @@ rows = [ln for ln in (out / "accuracy_cost.csv").read_text().splitlines() if not
 check(len(rows) >= 1 + 3 + 2, f"accuracy-cost rows: a mesh 2, a mesh 3, b mesh 2, and snapshot subsets ({len(rows) - 1})")
 
 r = profile()
-check(r.returncode == 0 and all(f"run {n}                      kept" in r.stdout for n in "abc"),
+check(r.returncode == 0 and all(f"run {n}                      kept" in r.stdout for n in "abcd"),
       "second call keeps every run")
-check(r.stdout.count(" kept") >= 3 + 4, "second call keeps every analysis")
+check(r.stdout.count(" kept") >= 4 + 5, "second call keeps every analysis")
 
 ref = work / "reference"
 r = profile("--export-reference", str(ref))
 exported = json.loads((ref / "index.json").read_text())
-check(r.returncode == 0 and [x["name"] for x in exported["runs"]] == ["a", "b", "c"], "reference export: index.json")
+check(r.returncode == 0 and [x["name"] for x in exported["runs"]] == ["a", "b", "c", "d"], "reference export: index.json")
 check(all((ref / m["dir"] / "pressure.csv").is_file() for x in exported["runs"] for m in x["analysis"]),
       "reference export: every analysis table, at the index's relative paths")
 check(not list(ref.rglob("*.h5")) and not list(ref.rglob("*.vti")), "reference export: no snapshots, no .vti")
@@ -146,7 +154,8 @@ r = profile("--only", "c", "--dry-run")
 check(r.returncode == 2 and "add it to --only" in r.stderr, "--only c refused while its parent a has not finished")
 r = profile()
 check(r.returncode == 0 and "run a                      ran" in r.stdout and "run c                      ran" in r.stdout
-      and "[replace, from a]" in r.stdout, "rerunning a reruns c, which started from it")
+      and "run d                      ran" in r.stdout and "[replace, from a]" in r.stdout,
+      "rerunning a reruns c and d, which started from it")
 summary_c = json.loads((out / "runs" / "c" / "summary.json").read_text())
 check(summary_c["started_from"]["run_id"] == json.loads((out / "runs" / "a" / "summary.json").read_text())["run_id"],
       "c started from the new run a")

@@ -319,6 +319,45 @@ TEST(Run, StartFromAnotherRunsStateWithOtherPhysics) {
   for (const auto& d : {a_dir, b_dir}) fs::remove_all(d);
 }
 
+// --start-from one of a run's snapshots (a time inside its history, e.g. a fluidized window
+// before the run slugs): the new run starts from the particles of that snapshot, bit for bit,
+// with its tangential springs at zero and the gas fresh, and records which snapshot.
+TEST(Run, StartFromASnapshotTakesItsParticles) {
+  const auto a_dir = fresh_dir("snapstart_a"), b_dir = fresh_dir("snapstart_b");
+  const auto a = cgcm::app::run_scene(cgcm::scene::parse_scene(kScene, "tiny.toml"), {a_dir, false, false});
+  ASSERT_EQ(a["status"], "finished");
+  std::vector<fs::path> snaps;
+  for (const auto& e : fs::directory_iterator(a_dir / "hdf5")) snaps.push_back(e.path());
+  std::sort(snaps.begin(), snaps.end());
+  ASSERT_GE(snaps.size(), 2u);
+  const fs::path mid = snaps[snaps.size() / 2];
+  const auto snap = cgcm::io::read_snapshot(mid);
+  cgcm::app::RunOptions at_start{b_dir, false, false, 0};
+  at_start.start_from = mid;
+  const auto b = cgcm::app::run_scene(
+      cgcm::scene::parse_scene(kScene, "tiny.toml", {"effects.cohesion=\"modified\"", "material.A_real=1e-19"}), at_start);
+  ASSERT_EQ(b["status"], "stopped");
+  EXPECT_EQ(b["started_from"]["snapshot"], mid.string());
+  EXPECT_EQ(b["started_from"]["step"].get<std::uint64_t>(), snap.step);
+  EXPECT_EQ(b["started_from"]["time_s"].get<double>(), snap.time);
+  EXPECT_EQ(b["started_from"]["contact_history"], "reset");
+  EXPECT_EQ(b["time_s"].get<double>(), 0.0);
+  const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(b_dir));
+  std::map<std::uint32_t, std::array<double, 6>> from_snapshot;
+  for (std::size_t i = 0; i < snap.n_particles(); ++i)
+    from_snapshot[snap.id[i]] = {snap.position[i].x, snap.position[i].y, snap.position[i].z,
+                                 snap.velocity[i].x, snap.velocity[i].y, snap.velocity[i].z};
+  EXPECT_EQ(states_by_id(cb), from_snapshot);
+  // the springs start from zero: at most the one increment (relative tangential speed x dt)
+  // of the first force evaluation, which every new run's start has
+  double v_max = 0.0;
+  for (const auto& v : snap.velocity) v_max = std::max(v_max, std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z));
+  const double one_step = (2.0 * v_max + 1e-12) * b["dt"].get<double>();
+  for (const auto& [pair, d] : histories(cb))
+    EXPECT_LE(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), one_step) << pair.first << "-" << pair.second;
+  for (const auto& d : {a_dir, b_dir}) fs::remove_all(d);
+}
+
 // --start-from a run at rest in its frame into a sheared scene: the streaming profile of the
 // new rate is added, so every peculiar velocity v - gamma_dot (z - L_z/2) e_x of the new
 // start is the old velocity (a particle outside the box is wrapped through the sliding
