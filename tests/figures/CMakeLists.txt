@@ -15,6 +15,16 @@ target_compile_definitions(test_figure_checks PRIVATE CGCM_TEST_OUT="${CMAKE_CUR
 # The committed quick-profile tables (figures/reference/quick/, added by the lead engineer):
 # `cgcm figures ... --check` must pass on them, except the deviations from the paper listed
 # (with their reasons) in expected_deviations.csv beside them, which must still fail (strict).
+# The workstation-profile tables committed so far (figures/reference/workstation/, case by
+# case as they finish): the same rule with their own deviations list.
+set(CGCM_WORKSTATION_REFERENCE ${PROJECT_SOURCE_DIR}/figures/reference/workstation/index.json)
+if(EXISTS ${CGCM_WORKSTATION_REFERENCE})
+  add_test(NAME figures.reference_workstation_check
+           COMMAND $<TARGET_FILE:cgcm> figures ${CGCM_WORKSTATION_REFERENCE}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/reference_workstation --check --no-png
+                   --expect-deviations ${PROJECT_SOURCE_DIR}/figures/reference/workstation/expected_deviations.csv)
+  set_tests_properties(figures.reference_workstation_check PROPERTIES LABELS figure TIMEOUT 600)
+endif()
 set(CGCM_QUICK_REFERENCE ${PROJECT_SOURCE_DIR}/figures/reference/quick/index.json)
 if(EXISTS ${CGCM_QUICK_REFERENCE})
   add_test(NAME figures.reference_quick_check
