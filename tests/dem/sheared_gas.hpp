@@ -4,6 +4,7 @@
 // averaged over a steady stretch, compared with p = rho_s H(phi) T (eqs. 3.4-3.5) and
 // mu_s,c (eq. 3.10) at the measured T. Shared by the default and the slow test.
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <vector>
 
@@ -81,6 +82,13 @@ inline ShearedGasResult sheared_gas_against_closures(std::size_t n_side, double 
   r.mu_scatter = standard_error(mu_block);
   r.rate_star = rate * d / std::sqrt(r.T);
   return r;
+}
+
+// One line of a sheared-gas result for the test log.
+inline void report(const char* what, const ShearedGasResult& r) {
+  std::printf("%s: T = %.4g m^2/s^2, gamma_dot d / sqrt(T) = %.3g, p = %.4g Pa, tau = %.4g Pa, p / eq. (3.5) = %.4f "
+              "+- %.4f, mu_s / eq. (3.10) = %.4f +- %.4f\n",
+              what, r.T, r.rate_star, r.pressure, r.tau, r.p_ratio, r.p_scatter, r.mu_ratio, r.mu_scatter);
 }
 
 }  // namespace cgcm::dem::testing

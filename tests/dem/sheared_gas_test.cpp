@@ -22,16 +22,10 @@
 namespace cgcm::dem {
 namespace {
 
-void report(const char* what, const testing::ShearedGasResult& r) {
-  std::printf("%s: T = %.4g m^2/s^2, gamma_dot d / sqrt(T) = %.3g, p = %.4g Pa, tau = %.4g Pa, p / eq. (3.5) = %.4f "
-              "+- %.4f, mu_s / eq. (3.10) = %.4f +- %.4f\n",
-              what, r.T, r.rate_star, r.pressure, r.tau, r.p_ratio, r.p_scatter, r.mu_ratio, r.mu_scatter);
-}
-
 TEST(ShearedGas, PressureAndViscosityAgainstTable2) {
   // 2197 spheres, strain 3 to the sheared steady state, then 6 strain units averaged
   const auto r = testing::sheared_gas_against_closures(13, 0.3, 2000.0, 3.0, 6.0);
-  report("phi = 0.3, N = 2197", r);
+  testing::report("phi = 0.3, N = 2197", r);
   EXPECT_LT(r.p_scatter, 0.03);
   EXPECT_LT(r.mu_scatter, 0.04);
   EXPECT_NEAR(r.p_ratio, 1.0, 0.10);
