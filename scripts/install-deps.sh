@@ -7,6 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config   # toolchain
   libeigen3-dev            # small tensors, sparse linear algebra
+  libboost-dev             # Boost.Math headers: TOMS 748 root finding (solver/physics), Student t quantiles (figures/fit)
   libfftw3-dev             # FFT preconditioner of the gas pressure solver
   libvtk9-dev              # VTK XML writers for ParaView (.vtp/.vti); also python3-vtk9 for readback tests
   libhdf5-dev              # snapshots, checkpoints

@@ -7,5 +7,8 @@ add_library(cgcm_physics STATIC
   modified_cohesion.cpp
   characteristic_scales.cpp)
 target_include_directories(cgcm_physics PUBLIC ${PROJECT_SOURCE_DIR})
+# Boost.Math (header-only): TOMS 748 bracketed root finding in root_finding.hpp, a public header.
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(cgcm_physics PUBLIC Boost::headers)
 target_compile_features(cgcm_physics PUBLIC cxx_std_20)
 cgcm_warnings(cgcm_physics)

@@ -71,7 +71,7 @@ ModifiedCohesion solve_modified_cohesion(const ModifiedCohesionInputs& in) {
   }
   double delta = 0.0;
   try {
-    delta = brent_root(eq211, in.s_min_real, m.s_max, tol, "eq. (2.11)");
+    delta = bracketed_root(eq211, in.s_min_real, m.s_max, tol, "eq. (2.11)");
   } catch (const RootFindingError& e) {
     throw ModifiedCohesionError(std::string("solve_modified_cohesion: ") + e.what());
   }
@@ -91,7 +91,7 @@ ModifiedCohesion solve_modified_cohesion(const ModifiedCohesionInputs& in) {
         std::to_string(m.theta) + ")");
   }
   try {
-    m.s_o = brent_root(eq212, 0.0, s_o_hi, tol, "eq. (2.12)");
+    m.s_o = bracketed_root(eq212, 0.0, s_o_hi, tol, "eq. (2.12)");
   } catch (const RootFindingError& e) {
     throw ModifiedCohesionError(std::string("solve_modified_cohesion: ") + e.what());
   }

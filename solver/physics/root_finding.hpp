@@ -1,11 +1,14 @@
 #pragma once
 // Bracketed scalar root finding shared by the physics solvers (terminal velocity,
-// modified-cohesion parameters). Brent's method (Brent 1973, "Algorithms for
-// Minimization without Derivatives", ch. 4, procedure zero): inverse quadratic /
-// secant steps safeguarded by bisection, so it converges whenever [a, b] brackets
-// a sign change of a continuous f, and never leaves the bracket.
+// modified-cohesion parameters of eqs. 2.11-2.12): Boost.Math's TOMS 748 (Alefeld, Potra
+// & Shi 1995; boost/math/tools/toms748_solve.hpp, header-only, Debian libboost-dev). It
+// converges whenever [a, b] brackets a sign change of a continuous f and never leaves the
+// bracket; this wrapper adds the checks and messages the callers rely on.
 
+#include <algorithm>
+#include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -13,7 +16,7 @@
 
 namespace cgcm::physics {
 
-// Thrown when a root finder is given no sign change or does not converge.
+// Thrown when a root finder is given no sign change, meets a non-finite f or does not converge.
 class RootFindingError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -25,13 +28,15 @@ struct RootTolerance {
   int max_iterations = 200;
 };
 
-// Root of f in [a, b] with f(a), f(b) of opposite sign (or one of them zero).
-// Returns x with |x - x*| <= 2 (x_rel |x| + x_abs) (or a point where f is exactly 0).
+// Root of f in [a, b] (either order) with f(a), f(b) of opposite sign (or one of them zero).
+// Iterates until the bracket is at most 4 (x_rel |x| + x_abs / 2) wide and returns the end with
+// the smaller |f| (or a point where f is exactly 0).
 template <class F>
-[[nodiscard]] double brent_root(F&& f, double a, double b, const RootTolerance& tol = {},
-                                const char* what = "brent_root") {
-  double fa = f(a);
-  double fb = f(b);
+[[nodiscard]] double bracketed_root(F&& f, double a, double b, const RootTolerance& tol = {},
+                                    const char* what = "bracketed_root") {
+  if (b < a) std::swap(a, b);
+  const double fa = f(a);
+  const double fb = f(b);
   if (fa == 0.0) return a;
   if (fb == 0.0) return b;
   if (!(std::isfinite(fa) && std::isfinite(fb)) || (fa > 0.0) == (fb > 0.0)) {
@@ -39,65 +44,22 @@ template <class F>
                            std::to_string(b) + "] (f = " + std::to_string(fa) + ", " +
                            std::to_string(fb) + ")");
   }
-  double c = a;
-  double fc = fa;
-  double d = b - a;
-  double e = d;
-  for (int it = 0; it < tol.max_iterations; ++it) {
-    if ((fb > 0.0) == (fc > 0.0)) {  // keep the root between b and c
-      c = a;
-      fc = fa;
-      d = b - a;
-      e = d;
-    }
-    if (std::abs(fc) < std::abs(fb)) {  // b is the best estimate
-      a = b;
-      b = c;
-      c = a;
-      fa = fb;
-      fb = fc;
-      fc = fa;
-    }
-    const double t = 2.0 * tol.x_rel * std::abs(b) + tol.x_abs;
-    const double m = 0.5 * (c - b);
-    if (std::abs(m) <= t || fb == 0.0) return b;
-    if (std::abs(e) >= t && std::abs(fa) > std::abs(fb)) {
-      double p = 0.0;
-      double q = 0.0;
-      const double s = fb / fa;
-      if (a == c) {  // secant
-        p = 2.0 * m * s;
-        q = 1.0 - s;
-      } else {  // inverse quadratic interpolation
-        const double qq = fa / fc;
-        const double r = fb / fc;
-        p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
-        q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-      }
-      if (p > 0.0) {
-        q = -q;
-      } else {
-        p = -p;
-      }
-      if (2.0 * p < 3.0 * m * q - std::abs(t * q) && p < std::abs(0.5 * e * q)) {
-        e = d;
-        d = p / q;
-      } else {
-        d = m;
-        e = m;
-      }
-    } else {
-      d = m;
-      e = m;
-    }
-    a = b;
-    fa = fb;
-    b += (std::abs(d) > t) ? d : (m > 0.0 ? t : -t);
-    fb = f(b);
-    if (!std::isfinite(fb)) throw RootFindingError(std::string(what) + ": f is not finite at " + std::to_string(b));
+  auto checked = [&](double x) {
+    const double y = f(x);
+    if (!std::isfinite(y)) throw RootFindingError(std::string(what) + ": f is not finite at " + std::to_string(x));
+    return y;
+  };
+  auto narrow = [&tol](double lo, double hi) {
+    return hi - lo <= 4.0 * tol.x_rel * std::min(std::abs(lo), std::abs(hi)) + 2.0 * tol.x_abs;
+  };
+  std::uintmax_t iterations = static_cast<std::uintmax_t>(tol.max_iterations);
+  const auto [lo, hi] = boost::math::tools::toms748_solve(checked, a, b, fa, fb, narrow, iterations);
+  if (lo == hi) return lo;
+  if (iterations >= static_cast<std::uintmax_t>(tol.max_iterations) && !narrow(lo, hi)) {
+    throw RootFindingError(std::string(what) + ": no convergence in " + std::to_string(tol.max_iterations) +
+                           " iterations");
   }
-  throw RootFindingError(std::string(what) + ": no convergence in " + std::to_string(tol.max_iterations) +
-                         " iterations");
+  return std::abs(checked(lo)) <= std::abs(checked(hi)) ? lo : hi;
 }
 
 }  // namespace cgcm::physics

@@ -39,7 +39,7 @@ double terminal_velocity(const SettlingParticle& p, const DragCoefficientFn& dra
     }
   }
   double lo = 0.0;
-  // Tighten the lower end where possible so Brent starts on a narrow bracket.
+  // Tighten the lower end where possible so the root finder starts on a narrow bracket.
   double trial = hi;
   for (int k = 0; k < 200; ++k) {
     trial *= 0.5;
@@ -49,7 +49,7 @@ double terminal_velocity(const SettlingParticle& p, const DragCoefficientFn& dra
     }
     hi = trial;
   }
-  return brent_root(residual, lo, hi, RootTolerance{0.0, 2.0 * 2.220446049250313e-16, 200},
+  return bracketed_root(residual, lo, hi, RootTolerance{0.0, 2.0 * 2.220446049250313e-16, 200},
                     "terminal_velocity");
 }
 

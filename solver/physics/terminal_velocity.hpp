@@ -4,7 +4,7 @@
 //     m_p g (1 - rho_g/rho_p) = |f_d(v_t)|           (buoyancy included, the default)
 //     m_p g                   = |f_d(v_t)|           (Buoyancy::excluded)
 // with f_d the drag part of the gas force (drag.hpp; the -V_p grad p_g part is the
-// buoyancy term on the left). Solved by Brent's method on a bracket grown from the
+// buoyancy term on the left). Solved by TOMS 748 (root_finding.hpp) on a bracket grown from the
 // Stokes estimate, to relative accuracy ~1e-15, for any drag evaluator whose force
 // gamma_p(v) v increases with v.
 
