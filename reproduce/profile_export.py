@@ -1,0 +1,114 @@
+"""reproduce/profile.py, what a profile leaves: index.json (the cases, runs and analyses, every
+path relative to its folder), cgcm fit and cgcm figures on it, and the reference copy without
+the snapshots (--export-reference). Python standard library only.
+"""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+from profile_analysis import meshes_of, snapshots_analysed
+from profile_plan import ROOT, ProfileError, case_of, relative_to
+from profile_runs import cost_entry, start_entry
+
+
+def write_index(name: str, path: Path, runs: list[dict], infos: dict, meta: dict, results: dict, done: dict,
+                out: Path) -> dict:
+    """index.json: per run its case, cgcm info, run folder, warm-up, snapshots analysed, wall
+    time, start and cost, and its analyses; returned as written."""
+    index = {"profile": name, "profile_file": relative_to(os.path.abspath(path), out), "runs": []}
+    for r in runs:
+        i = dict(infos[r["name"]])
+        i["scene"] = {**i["scene"], "file": relative_to(i["scene"]["file"], out)}
+        run_dir = out / "runs" / r["name"]
+        scene_text = (run_dir / "scene.toml").read_text()
+        n_after = snapshots_analysed(out / "analysis" / r["name"] / f"mesh{meshes_of(r, meta)[0]:g}")
+        index["runs"].append({
+            "name": r["name"], "case": case_of(i, scene_text), "info": i,
+            "run_dir": relative_to(run_dir, out), "warmup_tau_st": float(r.get("warmup_tau_st", 0.0)),
+            "snapshots_analysed": n_after, "wall_s": results[r["name"]]["wall_s"],
+            **start_entry(r, run_dir, out), "cost": cost_entry(run_dir),
+            "analysis": [{"mesh_d": float(m), "dir": relative_to(out / "analysis" / r["name"] / f"mesh{m:g}", out),
+                          "analysis_wall_s": done[(r["name"], m)].get("analysis_wall_s", 0.0)}
+                         for m in meshes_of(r, meta)],
+        })
+    (out / "index.json").write_text(json.dumps(index, indent=1))
+    print(f"  index: {out / 'index.json'}")
+    return index
+
+
+def fit_and_figures(cgcm: Path, out: Path, name: str) -> int:
+    """cgcm fit, then cgcm figures --check (with the reference's expected deviations when there
+    are any) on index.json, each when this build has it; the first nonzero exit status."""
+    rc = 0
+    deviations = ROOT / "figures" / "reference" / name / "expected_deviations.csv"
+    fig_args = ["--check"] + (["--expect-deviations", str(deviations)] if deviations.is_file() else [])
+    for sub, extra in (("fit", []), ("figures", fig_args)):
+        if not has_subcommand(cgcm, sub):
+            print(f"  cgcm {sub}: not in this build")
+            continue
+        cmd = [str(cgcm), sub, str(out / "index.json"), "--out", str(out / sub), *extra]
+        print("  $ " + " ".join(cmd), flush=True)
+        r = subprocess.run(cmd)
+        if r.returncode != 0:
+            print(f"  cgcm {sub} exited with {r.returncode}")
+            rc = rc or r.returncode
+    return rc
+
+
+def export_reference(out: Path, dest: Path) -> None:
+    """Copy what figure checks and readers need without the snapshots: index.json, every
+    analysis table (CSV, no .vti), the accuracy-cost table, the fit and the figure tables and
+    plots. The copy is a self-contained index: the analysis tables keep their paths relative to
+    the index, run_dir keeps naming the (not copied) run folder of that layout, and the paths
+    that point outside the output folder (profile file, scene files, where it was exported
+    from) are rewritten relative to the copy's folder."""
+    if not (out / "index.json").is_file():
+        raise ProfileError(f"--export-reference: {out / 'index.json'} does not exist: run the profile first")
+    keep = {"expected_deviations.csv", "README.md"}  # written by hand beside the tables
+    if dest.exists():
+        for f in dest.iterdir():
+            if f.name in keep:
+                continue
+            shutil.rmtree(f) if f.is_dir() else f.unlink()
+    dest.mkdir(parents=True, exist_ok=True)
+    index = json.loads((out / "index.json").read_text())
+
+    def rebase(p: str) -> str:
+        return os.path.relpath(os.path.join(out, p), dest)
+    if "profile_file" in index:
+        index["profile_file"] = rebase(index["profile_file"])
+    for run in index["runs"]:
+        scene = run.get("info", {}).get("scene", {})
+        if "file" in scene:
+            scene["file"] = rebase(scene["file"])
+    index["exported_from"] = rebase(".")
+    index["note"] = "analysis tables of a profile run, without the snapshots (run_dir is not included)"
+    (dest / "index.json").write_text(json.dumps(index, indent=1))
+    n = 0
+    for run in index["runs"]:
+        for a in run["analysis"]:
+            for f in sorted((out / a["dir"]).glob("*.csv")):
+                target = dest / a["dir"] / f.name
+                target.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(f, target)
+                n += 1
+    for extra in ("accuracy_cost.csv",):
+        if (out / extra).is_file():
+            shutil.copy2(out / extra, dest / extra)
+            n += 1
+    for sub in ("fit", "figures"):
+        for f in sorted((out / sub).glob("*")) if (out / sub).is_dir() else []:
+            if f.suffix in (".csv", ".png", ".json", ".txt", ".gp") and f.is_file():
+                (dest / sub).mkdir(exist_ok=True)
+                shutil.copy2(f, dest / sub / f.name)
+                n += 1
+    print(f"  reference: {n} files copied to {dest}")
+
+
+def has_subcommand(cgcm: Path, name: str) -> bool:
+    r = subprocess.run([str(cgcm), "--help"], capture_output=True, text=True)
+    return any(line.strip().startswith(name + " ") or line.strip() == name for line in r.stdout.splitlines())

@@ -1,0 +1,272 @@
+"""reproduce/profile.py, the runs: where each starts (its scene, or a state of the run it
+starts from), its state in the output folder (done, resume, new, replace), the plan printed
+before anything runs, `cgcm run` with its wall and CPU time, the scheduling of all runs, and
+what each cost. Python standard library only.
+"""
+from __future__ import annotations
+
+import concurrent.futures as cf
+import json
+import os
+import subprocess
+import time
+from pathlib import Path
+
+from profile_plan import ROOT, ProfileError, read_json, set_args
+
+
+def snapshot_files(run_dir: Path) -> list[Path]:
+    return sorted((run_dir / "hdf5").glob("snapshot_*.h5"))
+
+
+class StartPoint:
+    """Where a staged run starts: the final checkpoint of run `dir` or, with start_at_tau_st,
+    its first snapshot at or after that time (a fluidized window of a run that later slugs;
+    `cgcm run --start-from` a snapshot: the particles, springs from zero, fresh gas)."""
+
+    def __init__(self, run_dir: Path, at_s: float | None):
+        self.dir, self.at_s = run_dir, at_s
+
+    def _snapshot(self, summary: dict) -> tuple[Path, int] | None:
+        dt = summary.get("dt", 0.0)
+        for f in snapshot_files(self.dir):
+            step = int(f.stem.split("_")[1])
+            if step * dt >= self.at_s * (1 - 1e-9):
+                return f, step
+        return None
+
+    def record(self) -> dict | None:
+        """The parent's id and the state's time (checkpoint) or step (snapshot); None while the
+        parent has not finished or has no such snapshot."""
+        summary = read_json(self.dir / "summary.json")
+        if summary is None or summary.get("status") != "finished" or "checkpoint" not in summary:
+            return None
+        if self.at_s is None:
+            return {"run_id": summary.get("run_id"), "time_s": summary["checkpoint"]["time_s"]}
+        snap = self._snapshot(summary)
+        return None if snap is None else {"run_id": summary.get("run_id"), "step": snap[1], "file": snap[0]}
+
+    def file(self) -> Path:
+        return self.dir / "checkpoint.h5" if self.at_s is None else self.record()["file"]
+
+    def matches(self, was: dict) -> bool:
+        now = self.record()
+        return now is not None and all(was.get(k) == now[k] for k in now if k != "file")
+
+
+def started_from_stale(run_dir: Path, start: StartPoint | None) -> bool:
+    """True when the run in run_dir began from another state than the parent's current one
+    (the parent was rerun or extended since), so it must be run again."""
+    if start is None:
+        return False
+    summary = read_json(run_dir / "summary.json")
+    if summary is None:
+        return False  # a killed run: its checkpoint carries started_from, --resume keeps it
+    return not start.matches(summary.get("started_from") or {})
+
+
+def run_state(run_dir: Path, info: dict, parent_dir: "StartPoint | None" = None) -> str:
+    """'done', 'resume', 'new' or 'replace' (the directory holds a run of another scene, or one
+    started from another state of its parent run)."""
+    if started_from_stale(run_dir, parent_dir) and run_dir.exists() and any(run_dir.iterdir()):
+        return "replace"
+    summary = read_json(run_dir / "summary.json")
+    if summary is not None:
+        same = summary.get("scene", {}).get("hash") == info["scene"]["hash"]
+        # "finished" is written only when the run reached its duration (the same hash: the same
+        # duration); its last time may sit up to one coupling interval below the nominal end
+        if same and summary.get("status") == "finished":
+            return "done"
+        if not same and summary.get("status") == "finished":
+            return "replace"
+    if (run_dir / "checkpoint.h5").is_file():
+        return "resume"
+    return "replace" if run_dir.exists() and any(run_dir.iterdir()) else "new"
+
+
+def fraction_left(run_dir: Path, info: dict, state: str) -> float:
+    """The part of a run still to compute: 0 when done, the part after its checkpoint when it
+    resumes (from the summary an interrupted run leaves; all of it when there is none)."""
+    if state == "done":
+        return 0.0
+    if state != "resume":
+        return 1.0
+    ck = (read_json(run_dir / "summary.json") or {}).get("checkpoint", {})
+    duration = info["run"]["duration_s"]
+    return max(0.0, 1.0 - ck.get("time_s", 0.0) / duration) if duration > 0 else 1.0
+
+
+def log_line(log: Path, text: str) -> None:
+    with open(log, "a") as f:
+        f.write(text + "\n")
+
+
+def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict, parent_dir: StartPoint | None = None) -> dict:
+    state = run_state(run_dir, info, parent_dir)
+    book = run_dir.parent / f"{run['name']}.wall.json"  # wall time of every invocation
+    walls = read_json(book) or {"invocations": []}
+    if state == "done":
+        wall = sum(i["wall_s"] for i in walls["invocations"] if i.get("rc", 0) == 0)
+        if wall == 0.0:  # finished outside this driver (by hand, or its driver was stopped): the run's own record
+            wall = float((read_json(run_dir / "summary.json") or {}).get("wall_s", 0.0))
+        return {"state": "kept", "wall_s": wall}
+    if state in ("new", "replace"):  # a fresh run: the wall time of an earlier one does not count
+        walls = {"invocations": []}
+    run_dir.parent.mkdir(parents=True, exist_ok=True)
+    log = run_dir.parent / f"{run['name']}.log"
+    base = [str(cgcm), "run", str(run["scene_path"]), *set_args(run), "--out", str(run_dir), "--quiet"]
+    fresh = base + ["--force"]
+    if parent_dir is not None:
+        if parent_dir.record() is None:
+            raise ProfileError(f"run '{run['name']}' starts from run '{run['start_from']}', which has not finished "
+                               f"or has no snapshot at start_at_tau_st ({parent_dir.dir})")
+        fresh += ["--start-from", str(parent_dir.file())]
+    attempts = [base + ["--resume"], fresh] if state == "resume" else [fresh]
+    for k, cmd in enumerate(attempts):
+        t0 = time.monotonic()
+        with open(log, "a") as out:
+            out.write("$ " + " ".join(cmd) + "\n")
+            out.flush()
+            rc, cpu = run_with_cpu_time(cmd, out)
+        wall = time.monotonic() - t0
+        walls["invocations"].append({"cmd": "--resume" if "--resume" in cmd else "--force", "wall_s": wall,
+                                     "cpu_s": cpu, "rc": rc})
+        book.write_text(json.dumps(walls, indent=1))
+        if rc == 0:
+            return {"state": "resumed" if "--resume" in cmd else "ran",
+                    "wall_s": sum(i["wall_s"] for i in walls["invocations"] if i["rc"] == 0)}
+        if k + 1 < len(attempts):
+            log_line(log, "resume refused (see above): starting the run again with --force")
+    raise ProfileError(f"run '{run['name']}' failed (exit {rc}); log: {log}")
+
+
+def run_with_cpu_time(cmd: list[str], out) -> tuple[int, float]:
+    """Runs cmd with its output to `out`; its exit status and the CPU seconds (user + system)
+    it used. On a shared machine the CPU time is what a run costs, the wall time also
+    measures the other work beside it (the cost model is calibrated on both)."""
+    proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT)
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    return proc.returncode, usage.ru_utime + usage.ru_stime
+
+
+def out_parent(run: dict, out: Path, tau_st: float) -> StartPoint | None:
+    """Where a run starts (start_from, start_at_tau_st), None for a run from its scene."""
+    if "start_from" not in run:
+        return None
+    at = float(run["start_at_tau_st"]) * tau_st if "start_at_tau_st" in run else None
+    return StartPoint(out / "runs" / run["start_from"], at)
+
+
+def check_parents_finished(runs: list[dict], parents: dict) -> None:
+    """A run whose parent --only left out needs that parent finished already."""
+    for r in runs:
+        if "start_from" in r and r["start_from"] not in {x["name"] for x in runs} \
+                and parents[r["name"]].record() is None:
+            raise ProfileError(f"--only: run '{r['name']}' starts from run '{r['start_from']}', which has not "
+                               f"finished: add it to --only")
+
+
+def print_plan(name: str, path: Path, runs: list[dict], infos: dict, parents: dict, out: Path, jobs: int) -> None:
+    """Every run with its particles, steps, estimated core-hours and state, and the cost of what is left."""
+    print(f"== profile {name} ({path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}): {len(runs)} runs, "
+          f"{jobs} at a time, output {out}")
+    total = 0.0
+    for r in runs:
+        i = infos[r["name"]]
+        state = run_state(out / "runs" / r["name"], i, parents[r["name"]])
+        left = fraction_left(out / "runs" / r["name"], i, state)
+        if state == "resume":
+            state += f" at {100 * (1 - left):.0f} %"
+        if "start_from" in r:
+            state += f", from {r['start_from']}"
+        ch = i["characteristic"]
+        hours = i["run"]["estimated_core_hours"]
+        total += left * hours
+        print(f"  {r['name']:<22} {i['particles']['count_estimate']:>10.3g} particles  {i['run']['steps']:>9.3g} steps  "
+              f"Fr_p {ch['Fr_p']:6.1f}  Bo* {ch.get('Bo', 0.0):6.0f}  ~{hours:8.3g} core-h  [{state}]")
+    print(f"  estimated cost of what is left: {total:.3g} core-hours, ~{total / max(1, jobs):.3g} h of wall time "
+          f"(basis: cgcm info's {infos[runs[0]['name']]['run']['estimate']['basis']}; measured rates of "
+          "finished runs are in their summary.json)")
+
+
+def critical_path(runs: list[dict], infos: dict) -> dict:
+    """Estimated core-hours of each run plus the longest chain of runs that start from it."""
+    children = {}
+    for r in runs:
+        children.setdefault(r.get("start_from"), []).append(r["name"])
+    memo = {}
+
+    def length(name: str) -> float:
+        if name not in memo:
+            memo[name] = infos[name]["run"]["estimated_core_hours"] + max(
+                (length(c) for c in children.get(name, [])), default=0.0)
+        return memo[name]
+    return {r["name"]: length(r["name"]) for r in runs}
+
+
+def run_all(cgcm: Path, runs: list[dict], infos: dict, parents: dict, out: Path, jobs: int) -> dict:
+    """Every run, `jobs` at a time, each started once the run it starts from has finished; of
+    the runs that may start, the one heading the longest chain first (runs whose parent failed
+    are not started; the failure is raised after the others finish)."""
+    results, failed = {}, {}
+    path = critical_path(runs, infos)
+    waiting = sorted(runs, key=lambda r: -path[r["name"]])  # stable: profile order among equals
+    in_list = {r["name"] for r in runs}
+    with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
+        running = {}
+        while waiting or running:
+            for r in list(waiting):
+                parent = r.get("start_from")
+                if parent in failed:
+                    failed[r["name"]] = ProfileError(f"run '{r['name']}' not started: run '{parent}' failed")
+                    waiting.remove(r)
+                elif len(running) < jobs and (parent is None or parent in results or parent not in in_list):
+                    running[ex.submit(execute_run, cgcm, r, out / "runs" / r["name"], infos[r["name"]],
+                                      parents[r["name"]])] = r
+                    waiting.remove(r)
+            if not running:
+                break
+            done, _ = cf.wait(running, return_when=cf.FIRST_COMPLETED)
+            for fut in done:
+                r = running.pop(fut)
+                try:
+                    res = fut.result()
+                except ProfileError as e:
+                    failed[r["name"]] = e
+                    print(f"  run {r['name']:<22} failed: {e}", flush=True)
+                    continue
+                results[r["name"]] = res
+                print(f"  run {r['name']:<22} {res['state']:<8} {res['wall_s']:8.1f} s of wall time", flush=True)
+    if failed:
+        raise next(iter(failed.values()))
+    return results
+
+
+def cost_entry(run_dir: Path) -> dict:
+    """What the run cost, from its summary.json: the calibration data of the cost model
+    (solver/app/cost_model.hpp, bench/cost_model/calibrate.py). wall_s, cost_s and steps_run are
+    those of the last invocation (a resumed run's earlier ones are in runs/<run>.wall.json)."""
+    s = read_json(run_dir / "summary.json") or {}
+    book = read_json(run_dir.parent / f"{run_dir.name}.wall.json") or {"invocations": []}
+    last = book["invocations"][-1] if book["invocations"] else {}
+    gas = s.get("gas", {})
+    steps = s.get("steps")
+    run = steps - s["resumed_at"]["step"] if steps is not None and "resumed_at" in s else steps
+    return {"wall_s": s.get("wall_s"), "cpu_s": last.get("cpu_s") if last.get("rc") == 0 else None,
+            "steps_run": run, "particles": s.get("particles"),
+            "particle_steps_per_s": s.get("particle_steps_per_s"), "neighbour_rebuilds": s.get("neighbour_rebuilds"),
+            "cost_s": gas.get("cost_s"), "gas_cells": gas.get("cells"),
+            "dem_steps_per_gas_step": gas.get("dem_steps_per_gas_step"),
+            "pressure_iterations_per_step": gas.get("pressure_iterations_per_step")}
+
+
+def start_entry(run: dict, run_dir: Path, out: Path) -> dict:
+    """index.json's start_from of a staged run: the run it started from, that run's id and the
+    time of its state, and every key this run changed (summary.json started_from)."""
+    if "start_from" not in run:
+        return {}
+    rec = (read_json(run_dir / "summary.json") or {}).get("started_from", {})
+    return {"start_from": {"run": run["start_from"], "state": "snapshot" if "snapshot" in rec else "checkpoint",
+                           "run_id": rec.get("run_id"), "time_s": rec.get("time_s"),
+                           "step": rec.get("step"), "changes": rec.get("changes", [])}}
