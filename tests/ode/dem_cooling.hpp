@@ -5,7 +5,9 @@
 // DEM side: a scene (solver/scene) with a random non-overlapping start and Maxwellian
 // velocities, d = 75 um, rho_s = 1500, nu = 0.42, e_p = 0.9, Hertz-Mindlin (mu_p > 0:
 // friction + rotation, with initial angular velocities giving a rotational temperature equal
-// to the translational one, as tests/dem/haff.hpp). dt = t_c/25 at 3 v_rms (allow_dt_above_limit).
+// to the translational one, accuracy::spin_at_equipartition as in tests/dem/haff.hpp).
+// dt = t_c/25 at 3 v_rms (allow_dt_above_limit). Haff's K and decay time and the slope fit:
+// reproduce/accuracy/gas.hpp.
 // T_DEM = (1/(3N)) sum |v_i - <v>|^2 (errata #2).
 //
 // Transient: the start has no collisional pair structure (random sequential addition, not
@@ -23,15 +25,15 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "closures/kinetic_theory.hpp"
 #include "closures/parameters.hpp"
+#include "reproduce/accuracy/collision.hpp"
+#include "reproduce/accuracy/gas.hpp"
 #include "reproduce/ode/homogeneous_cooling.hpp"
 #include "solver/dem/observables.hpp"
-#include "solver/dem/time_step.hpp"
 #include "solver/scene/scene_reader.hpp"
 #include "solver/scene/scene_system.hpp"
 
@@ -107,8 +109,8 @@ inline double dem_rotational_temperature(const dem::Particles& p) {
 
 inline closures::Parameters cross_check_parameters(const CrossCheckCase& c) {
   closures::Parameters p;
-  p.d = 75e-6;
-  p.rho_s = 1500.0;
+  p.d = accuracy::diameter;  // the particles of accuracy::pair_contact_time
+  p.rho_s = accuracy::density;
   p.e_p = 0.9;
   p.mu_p = c.mu_p;
   p.g = 0.0;  // no gravity: the ODE is the J_0 (Haff) branch
@@ -121,17 +123,15 @@ inline double enskog_frequency(const closures::Parameters& p, double phi, double
   return 24.0 * phi * closures::radial_distribution(phi, p) * std::sqrt(T) / (std::sqrt(std::numbers::pi) * p.d);
 }
 
-inline CrossCheck run_cross_check(const CrossCheckCase& c) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  const closures::Parameters par = cross_check_parameters(c);
-  const double d = par.d, rho = par.rho_s, nu = 0.42;
+// Step 1: the DEM granular gas of a case, through a scene (solver/scene), with the spins at
+// equipartition when frictional.
+inline dem::System build_cross_check_system(const CrossCheckCase& c, const closures::Parameters& par) {
+  const double d = par.d, rho = par.rho_s, nu = accuracy::poisson;
   const bool friction = c.mu_p > 0.0;
   // Box edge in diameters for n_particles at phi.
   const double edge = std::cbrt(static_cast<double>(c.n_particles) * std::numbers::pi / 6.0 / c.phi);
   // dt = t_c / 25 at 3 v_rms (the Rayleigh limit is meant for dense packings).
-  const double m = rho * std::numbers::pi / 6.0 * d * d * d;
-  const double y_eff = c.youngs / (2.0 * (1.0 - nu * nu));
-  const double dt = dem::hertz_contact_time(y_eff, 0.25 * d, 0.5 * m, 3.0 * c.v_rms) / 25.0;
+  const double dt = accuracy::pair_contact_time(c.youngs, 3.0 * c.v_rms) / 25.0;
   char text[2048];
   std::snprintf(text, sizeof text,
                 "name = \"ode_dem_cross_check\"\nseed = %llu\n"
@@ -146,20 +146,17 @@ inline CrossCheck run_cross_check(const CrossCheckCase& c) {
   const scene::Scene sc = scene::parse_scene(text, "ode_dem_cross_check.toml");
   dem::System s = scene::build_system(sc);
   auto& P = s.particles();
-  if (friction) {  // rotational temperature = translational: I w^2 = m v^2 per axis
-    std::mt19937_64 rng(c.seed + 101);
-    std::normal_distribution<double> g(0.0, 1.0);
+  if (friction) {  // rotational temperature = translational: I w^2 = m v^2 per axis, v_axis^2 = T
     const double T = dem_temperature(P);
-    for (std::size_t i = 0; i < P.n_owned; ++i) {
-      const double sw = std::sqrt(T * P.mass[i] * P.inv_inertia[i]);
-      P.omega[i] = {sw * g(rng), sw * g(rng), sw * g(rng)};
-    }
+    accuracy::spin_at_equipartition(P, c.seed + 101,
+                                    [&](std::size_t i) { return std::sqrt(T * P.mass[i] * P.inv_inertia[i]); });
     s.refresh_forces();
   }
-  CrossCheck r;
-  r.n = P.n_owned;
-  r.T_initial = dem_temperature(P);
-  // Transient: advance in chunks of ~1/20 collision until transient_collisions per particle.
+  return s;
+}
+
+// Step 2, the transient: advance in chunks of ~1/20 collision until transient_collisions per particle.
+inline void run_transient(dem::System& s, const CrossCheckCase& c, const closures::Parameters& par) {
   double collisions = 0.0;
   while (collisions < c.transient_collisions) {
     const double T = dem_temperature(s.particles());
@@ -169,18 +166,14 @@ inline CrossCheck run_cross_check(const CrossCheckCase& c) {
     collisions += enskog_frequency(par, c.phi, 0.5 * (T + dem_temperature(s.particles()))) *
                   static_cast<double>(steps) * s.dt();
   }
-  r.t_start = s.time();
-  r.T_start = dem_temperature(s.particles());
-  {  // contact time at the rms relative speed sqrt(6 T) over the free time
-    const double vrel = std::sqrt(6.0 * r.T_start);
-    r.contact_over_free = dem::hertz_contact_time(y_eff, 0.25 * d, 0.5 * m, vrel) *
-                          enskog_frequency(par, c.phi, r.T_start);
-  }
-  // The ODE's decay time (Haff: T = T0 / (1 + K sqrt(T0) t / 2)^2).
-  const double e = closures::effective_restitution(par);
-  const double K = 8.0 * c.phi * closures::radial_distribution(c.phi, par) * (1.0 - e * e) /
-                   (std::sqrt(std::numbers::pi) * d);
-  const double t_run = 2.0 * (std::sqrt(c.decay) - 1.0) / (K * std::sqrt(r.T_start));
+}
+
+// Step 3: the ODE from T_DEM(t_start) over its decay time (Haff: T = T0 / (1 + K sqrt(T0) t / 2)^2)
+// and the DEM advanced to each of its sample times; returns K.
+inline double run_beside_ode(dem::System& s, const CrossCheckCase& c, const closures::Parameters& par, CrossCheck& r) {
+  const double K = accuracy::haff_rate(c.phi, closures::radial_distribution(c.phi, par),
+                                       closures::effective_restitution(par), par.d);
+  const double t_run = accuracy::haff_time(K, r.T_start, 1.0 / c.decay);
   std::vector<double> t_out;
   for (int k = 1; k <= c.n_samples; ++k) t_out.push_back(t_run * k / c.n_samples);
   CoolingOptions co;
@@ -195,17 +188,30 @@ inline CrossCheck run_cross_check(const CrossCheckCase& c) {
     r.rows.push_back({s.time() - r.t_start, dem_temperature(s.particles()), ode.samples[k].T,
                       dem_rotational_temperature(s.particles())});
   }
+  return K;
+}
+
+inline CrossCheck run_cross_check(const CrossCheckCase& c) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const closures::Parameters par = cross_check_parameters(c);
+  dem::System s = build_cross_check_system(c, par);
+  CrossCheck r;
+  r.n = s.particles().n_owned;
+  r.T_initial = dem_temperature(s.particles());
+  run_transient(s, c, par);
+  r.t_start = s.time();
+  r.T_start = dem_temperature(s.particles());
+  // contact time at the rms relative speed sqrt(6 T) over the free time
+  r.contact_over_free = accuracy::pair_contact_time(c.youngs, std::sqrt(6.0 * r.T_start)) *
+                        enskog_frequency(par, c.phi, r.T_start);
+  const double K = run_beside_ode(s, c, par, r);
   // Least-squares slope of 1/sqrt(T_DEM) against t, over the ODE's Haff slope K/2.
-  double mt = 0, my = 0;
-  for (const auto& row : r.rows) { mt += row.t; my += 1.0 / std::sqrt(row.T_dem); }
-  mt /= static_cast<double>(r.rows.size());
-  my /= static_cast<double>(r.rows.size());
-  double sty = 0, stt = 0;
+  std::vector<double> ts, ys;
   for (const auto& row : r.rows) {
-    sty += (row.t - mt) * (1.0 / std::sqrt(row.T_dem) - my);
-    stt += (row.t - mt) * (row.t - mt);
+    ts.push_back(row.t);
+    ys.push_back(1.0 / std::sqrt(row.T_dem));
   }
-  r.rate_ratio = sty / stt / (0.5 * K);
+  r.rate_ratio = accuracy::least_squares_slope(ts, ys) / (0.5 * K);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }
