@@ -1,8 +1,10 @@
-// Student t quantiles against the printed tables (e.g. Abramowitz & Stegun table 26.10) and
-// the incomplete beta function against closed forms.
+// Student t quantiles (Boost.Math behind figures/fit/students_t.hpp) against the printed
+// tables (e.g. Abramowitz & Stegun table 26.10) and closed forms for 1 and 2 dof.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <stdexcept>
 
 #include "figures/fit/students_t.hpp"
 
@@ -19,12 +21,10 @@ TEST(StudentT, TwoSidedQuantilesMatchTheTables) {
   EXPECT_THROW((void)student_t_quantile_two_sided(0.95, 0.5), std::invalid_argument);
 }
 
-TEST(StudentT, IncompleteBetaClosedForms) {
-  for (double x : {0.0, 0.1, 0.5, 0.9, 1.0}) {
-    EXPECT_NEAR(regularised_incomplete_beta(1.0, 1.0, x), x, 1e-14);                          // uniform
-    EXPECT_NEAR(regularised_incomplete_beta(2.0, 1.0, x), x * x, 1e-14);                      // x^a for b = 1
-    EXPECT_NEAR(regularised_incomplete_beta(3.0, 2.5, x), 1.0 - regularised_incomplete_beta(2.5, 3.0, 1.0 - x), 1e-13);
-  }
+TEST(StudentT, ClosedForms) {
+  // 1 dof: t = tan(pi (level/2)); 2 dof: t = sqrt(2/(a (2 - a)) - 2), a = 1 - level
+  EXPECT_NEAR(student_t_quantile_two_sided(0.95, 1) / std::tan(0.475 * std::numbers::pi), 1.0, 1e-14);
+  EXPECT_NEAR(student_t_quantile_two_sided(0.95, 2) / std::sqrt(2.0 / (0.05 * 1.95) - 2.0), 1.0, 1e-14);
   // t with 1 dof is Cauchy: P(|t| > 1) = 1/2
   EXPECT_NEAR(student_t_two_sided_p(1.0, 1.0), 0.5, 1e-13);
   // t with 2 dof: P(|t| > t0) = 1 - t0 / sqrt(2 + t0^2)
