@@ -3,11 +3,41 @@
 // the modified soft-particle model eq. (2.10). Each returns the attractive magnitude f_v
 // for a surface gap s (s <= 0 when overlapping); the force on i is -f_v n (n from k to i).
 // Pairs interact up to s_max = (r_i + r_k)/4, so the neighbour range is 1.25 (r_i + r_k).
+// Contract of contact.hpp: force(Contact) and elastic_energy(Contact), the potential
+// U(s) = -int_s^{s_max} f_v ds' (<= 0, zero at the range limit: minus the work the
+// attraction does as the pair closes from s_max to s), so that f . n = -f_v = dU/d(delta).
+#include <cmath>
 #include <stdexcept>
 
+#include "solver/dem/contact.hpp"
 #include "solver/physics/van_der_waals.hpp"
 
 namespace cgcm::dem {
+
+// Hamaker's sphere-sphere potential (Hamaker 1937), the closed-form antiderivative of
+// eq. (2.9): dU_H/ds = F_vdw(A, s). With D = r_i + r_k + s the centre distance,
+//   U_H = -(A/6) [2 r_i r_k/(D^2 - (r_i+r_k)^2) + 2 r_i r_k/(D^2 - (r_i-r_k)^2)
+//                 + ln((D^2 - (r_i+r_k)^2)/(D^2 - (r_i-r_k)^2))],
+// with D^2 - (r_i+r_k)^2 = s (2(r_i+r_k) + s) written without cancellation, as in
+// physics::vdw_force.
+[[nodiscard]] inline double hamaker_potential(double hamaker, double s, double r_i, double r_k) noexcept {
+  const double rs = r_i + r_k, rd = r_i - r_k;
+  const double near = s * (2.0 * rs + s);            // D^2 - (r_i + r_k)^2
+  const double far = (rs + s) * (rs + s) - rd * rd;  // D^2 - (r_i - r_k)^2
+  const double two_rr = 2.0 * r_i * r_k;
+  return -hamaker / 6.0 * (two_rr / near + two_rr / far + std::log(near / far));
+}
+
+// Potential of a force F_vdw(A, s - shift) for s > s_sat, saturated at f_sat below, cut
+// at s_max: U(s) = -int_s^{s_max} f ds' (the form of both eqs. 2.8 and 2.10).
+[[nodiscard]] inline double saturated_vdw_potential(double hamaker, double shift, double s_sat, double f_sat,
+                                                    double s, double r_i, double r_k) noexcept {
+  const double s_max = physics::vdw_cutoff(r_i, r_k);
+  if (s >= s_max) return 0.0;
+  const double u_max = hamaker_potential(hamaker, s_max - shift, r_i, r_k);
+  if (s > s_sat) return hamaker_potential(hamaker, s - shift, r_i, r_k) - u_max;
+  return hamaker_potential(hamaker, s_sat - shift, r_i, r_k) - u_max - f_sat * (s_sat - s);
+}
 
 struct NoCohesion {
   static constexpr bool active = false;
@@ -33,6 +63,12 @@ struct PlainVdw {
   }
   [[nodiscard]] double force(double s, double r_i, double r_k) const noexcept {
     return physics::vdw_force(params.hamaker, s > params.s_min ? s : params.s_min, r_i, r_k);
+  }
+  [[nodiscard]] double force(const Contact& c) const noexcept { return force(-c.delta, c.r_i, c.r_j); }
+  // exact: Hamaker's potential above s_min, linear (the saturated force) below
+  [[nodiscard]] double elastic_energy(const Contact& c) const noexcept {
+    const double f_sat = physics::vdw_force(params.hamaker, params.s_min, c.r_i, c.r_j);
+    return saturated_vdw_potential(params.hamaker, 0.0, params.s_min, f_sat, -c.delta, c.r_i, c.r_j);
   }
 };
 
@@ -60,6 +96,14 @@ struct ModifiedVdw {
     if (s <= params.s_min_soft)
       return physics::vdw_force(params.theta * params.hamaker_real, params.s_min_real, r_i, r_k);
     return physics::vdw_force(params.hamaker_real, s - params.s_o, r_i, r_k);
+  }
+  [[nodiscard]] double force(const Contact& c) const noexcept { return force(-c.delta, c.r_i, c.r_j); }
+  // exact as well: above s_min^S the force is Hamaker's shifted by s_o, so its potential
+  // is Hamaker's at s - s_o; below, linear in the saturated force F_vdw(A^S, s_min^R)
+  [[nodiscard]] double elastic_energy(const Contact& c) const noexcept {
+    const double f_sat = physics::vdw_force(params.theta * params.hamaker_real, params.s_min_real, c.r_i, c.r_j);
+    return saturated_vdw_potential(params.hamaker_real, params.s_o, params.s_min_soft, f_sat, -c.delta, c.r_i,
+                                   c.r_j);
   }
 };
 

@@ -2,8 +2,11 @@
 // Normal and tangential parts of the contact law, eqs. (2.3)-(2.7), with the readings of
 // errata #10-#12: n points from j to i, v_ij = v_i - v_j, t_ij = int v_ij^t dt, and every
 // damping term opposes the relative motion (beta <= 0). Forces are those on particle i.
+// Each part implements the contract of contact.hpp (force and elastic_energy of a
+// Contact); the scalar forms below it are the formulas themselves, kept for direct use.
 #include <cmath>
 
+#include "solver/dem/contact.hpp"
 #include "solver/dem/material.hpp"
 #include "solver/dem/vec3.hpp"
 
@@ -11,15 +14,17 @@ namespace cgcm::dem {
 
 // Hertz spring with viscoelastic damping, eq. (2.3) with S_n of eq. (2.6b).
 struct HertzNormal {
+  static constexpr double range_factor = 1.0;
   struct Params {};  // everything comes from the materials
   [[no_unique_address]] Params params{};
 
-  struct Result {
-    double elastic;       // (4/3) Y* sqrt(r*) delta^{3/2}  (> 0, repulsive)
-    double total;         // elastic + damping, along n
-    double sqrt_r_delta;  // sqrt(r* delta), reused by the tangential part
-    double sqrt_srd_m;    // sqrt(sqrt(r* delta) m*), reused by the tangential damping
-  };
+  // elastic = (4/3) Y* sqrt(r*) delta^{3/2}; sqrt_r_delta, sqrt_srd_m reused by Mindlin
+  using Result = NormalResult;
+  [[nodiscard]] static Result force(const Contact& k) noexcept { return force(*k.pc, k.delta, k.r_eff, k.m_eff, k.vn); }
+  [[nodiscard]] static double elastic_energy(const Contact& k) noexcept {
+    return elastic_energy(*k.pc, k.delta, k.r_eff);
+  }
+
   // vn = (v_i - v_j) . n  (< 0 while approaching)
   [[nodiscard]] static Result force(const PairConstants& c, double delta, double r_eff, double m_eff,
                                     double vn) noexcept {
@@ -44,7 +49,9 @@ enum class CoulombCap {
 
 // Frictionless contacts: no tangential force, no history storage.
 struct NoTangential {
+  static constexpr bool active = false;
   static constexpr bool has_history = false;
+  static constexpr double range_factor = 1.0;
   struct Params {};
   [[no_unique_address]] Params params{};
 };
@@ -55,11 +62,26 @@ struct NoTangential {
 // the force is scaled onto the cap and t_ij is reset to the displacement that gives it
 // (spring + damping = capped force), so |f_t| <= mu_p |f_n| holds at every step.
 struct MindlinTangential {
+  static constexpr bool active = true;
   static constexpr bool has_history = true;
+  static constexpr double range_factor = 1.0;
   struct Params {
     CoulombCap cap = CoulombCap::total_normal;
   };
   [[no_unique_address]] Params params{};
+
+  [[nodiscard]] Vec3 force(const Contact& k, const NormalResult& fn, Vec3& history) const noexcept {
+    return force(*k.pc, k.n, k.vt, fn.sqrt_r_delta, fn.sqrt_srd_m, fn.elastic, fn.total, k.dt, history);
+  }
+  // Energy held by the spring now: (1/2) S_t |t|^2, S_t = 8 G* sqrt(r* delta) (eq. 2.7b),
+  // whose gradient in t is minus the spring force -S_t t. This is the incremental-spring
+  // reading (LIGGGHTS, LAMMPS): the work the spring returns if unloaded at the present
+  // stiffness. No exact potential exists: S_t changes with delta while t is integrated
+  // from v_t (eq. 2.4), so E_kin + (1/2) S_t |t|^2 changes by the stiffness work
+  // int (1/2) |t|^2 dS_t, and the Coulomb cap dissipates on top of that.
+  [[nodiscard]] double elastic_energy(const Contact& k, const Vec3& history) const noexcept {
+    return 0.5 * (8.0 * k.pc->g_eff * std::sqrt(k.r_eff * k.delta)) * norm2(history);
+  }
 
   // sqrt_srd_m = sqrt(sqrt(r* delta) m*) from the normal part.
   [[nodiscard]] Vec3 force(const PairConstants& c, const Vec3& n, const Vec3& vt, double sqrt_r_delta,

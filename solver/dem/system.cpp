@@ -7,6 +7,7 @@
 #include <string>
 
 #include "solver/dem/diverged.hpp"
+#include "solver/dem/effects_law.hpp"
 #include "solver/dem/force_kernel.hpp"
 #include "solver/dem/pair_law.hpp"
 
@@ -89,7 +90,7 @@ System::System(SystemConfig config, Particles particles)
     throw std::invalid_argument("System: shear rate " + num(config_.box.shear_rate) + " 1/s is not finite");
   p_.shear.velocity = config_.box.shear_rate * config_.box.length.z;  // the offset comes with the particles
 
-  range_factor_ = config_.effects.cohesion == CohesionModel::none ? NoCohesion::range_factor : PlainVdw::range_factor;
+  range_factor_ = range_factor(config_.effects);  // PairLaw::range_factor of the kernel's law (effects_law.hpp)
   skin_ = config_.skin_fraction * 2.0 * r_max;
   ghost_cut_ = range_factor_ * 2.0 * r_max + skin_;
   cell_ = ghost_cut_;

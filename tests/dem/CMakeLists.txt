@@ -18,3 +18,9 @@ cgcm_add_gtest(dem_lees_edwards_test LABELS physics SOURCES lees_edwards_test.cp
 # Homogeneous shear against Table 2 (eqs. 3.5, 3.10): a short run in the default set, the long one slow
 cgcm_add_gtest(dem_sheared_gas_test LABELS physics SOURCES sheared_gas_test.cpp LIBS cgcm_dem cgcm_closures)
 cgcm_add_gtest(dem_sheared_gas_slow_test LABELS slow SOURCES sheared_gas_slow_test.cpp LIBS cgcm_dem cgcm_closures TIMEOUT 1800)
+# The contact-part contract (issue 13): force = derivative of each part's elastic energy,
+# a part from outside solver/dem through the unmodified kernel, the range factor from the law
+cgcm_add_gtest(dem_contact_contract_test LABELS unit SOURCES contact_contract_test.cpp LIBS cgcm_dem)
+# Total energy (kinetic + rotational + the parts' elastic energies) through elastic binary
+# contacts: frictionless, sticking frictional (less the Mindlin stiffness work), cohesive
+cgcm_add_gtest(dem_contact_energy_test LABELS unit SOURCES contact_energy_test.cpp LIBS cgcm_dem)

@@ -1,0 +1,114 @@
+#pragma once
+// The one contract between the force kernel and the parts of a contact law (LAMMPS
+// granular sub-models, MercuryDPM Interaction<Normal, Friction, Adhesive>): the kernel
+// computes the pair's geometry and kinematics once into a `Contact`; each part reads it
+// and returns only its force; the kernel adds the forces, applies Newton's third law and
+// the torque of the tangential force (arms a_i, a_j), and owns the history storage.
+//
+// Roles (checked by the concepts below, so a new part fails at compile time, not at run):
+//   normal      NormalResult force(const Contact&) const        touching pairs (delta > 0)
+//               double elastic_energy(const Contact&) const
+//   tangential  Vec3 force(const Contact&, const NormalResult&, Vec3& history) const
+//               double elastic_energy(const Contact&, const Vec3& history) const
+//               touching pairs; the force on i, in the tangent plane; `history` is the
+//               pair's stored Vec3 (ContactHistory holds one per pair, so only this role
+//               may have one)
+//   cohesion    double force(const Contact&) const       attractive magnitude: -f n on i
+//               double elastic_energy(const Contact&) const    every pair within range
+// Every part declares `range_factor` (interaction range / (r_i + r_j), 1 for contact-only
+// parts); tangential and cohesion parts declare `active` (false: the empty part, which
+// the kernel skips at compile time) and the tangential one `has_history`.
+// elastic_energy is the potential whose derivative is the part's elastic force:
+// f . n = dU/d(delta) along the normal, f_t = -dU/dt in the tangent plane.
+#include <concepts>
+
+#include "solver/dem/material.hpp"
+#include "solver/dem/vec3.hpp"
+
+namespace cgcm::dem {
+
+struct Contact {
+  // geometry: set for every pair within the law's range
+  Vec3 n{};           // unit normal from j to i
+  double delta = 0;   // overlap r_i + r_j - |x_i - x_j| (< 0: surface gap s = -delta)
+  double r_i = 0, r_j = 0;
+  // kinematics: set for touching pairs (delta > 0) only
+  const PairConstants* pc = nullptr;  // the material pair's constants, eqs. (2.5)-(2.7)
+  double r_eff = 0, m_eff = 0;        // r* = r_i r_j / (r_i + r_j), m* = m_i m_j / (m_i + m_j)
+  double vn = 0;      // (v_i - v_j) . n (< 0 approaching; the spin adds nothing to it)
+  Vec3 v_ij{};        // relative velocity of the contact point (spin included with rotation)
+  Vec3 vt{};          // its tangential part v_ij - (v_ij . n) n (tangential parts only)
+  double a_i = 0, a_j = 0;  // arms: R_i = -a_i n, R_j = +a_j n, a = r - delta/2 (one point)
+  double dt = 0;      // history increment of this evaluation (0 when forces are refreshed)
+};
+
+// What the normal part hands to the tangential one (Mindlin's stiffness, damping and
+// Coulomb cap are built from Hertz's quantities, eqs. 2.4, 2.7). A non-Hertz normal part
+// fills sqrt_r_delta = sqrt(r* delta) and sqrt_srd_m = sqrt(sqrt(r* delta) m*) if it is
+// to be combined with MindlinTangential.
+struct NormalResult {
+  double elastic = 0;       // elastic normal force along n (> 0 repulsive)
+  double total = 0;         // elastic + damping, along n: the force on i is total * n
+  double sqrt_r_delta = 0;  // sqrt(r* delta)
+  double sqrt_srd_m = 0;    // sqrt(sqrt(r* delta) m*)
+};
+
+// Geometry of a pair from d = x_i - x_j and |d| (the kernel has both).
+[[nodiscard]] inline Contact contact_geometry(const Vec3& d, double dist, double r_i, double r_j) noexcept {
+  Contact c;
+  c.n = (1.0 / dist) * d;
+  c.delta = (r_i + r_j) - dist;
+  c.r_i = r_i;
+  c.r_j = r_j;
+  return c;
+}
+
+// Kinematics of a touching pair; Rotation adds the spin to v_ij, Tangential computes
+// v_ij and vt at all (a law without a tangential part reads neither).
+template <bool Rotation, bool Tangential>
+[[gnu::always_inline]] inline void contact_kinematics(Contact& c, const PairConstants& pc, double inv_m_i,
+                                                      double inv_m_j, const Vec3& v_i, const Vec3& v_j,
+                                                      [[maybe_unused]] const Vec3& w_i,
+                                                      [[maybe_unused]] const Vec3& w_j, double dt) noexcept {
+  c.pc = &pc;
+  c.r_eff = c.r_i * c.r_j / (c.r_i + c.r_j);
+  c.m_eff = 1.0 / (inv_m_i + inv_m_j);
+  const Vec3 vij = v_i - v_j;
+  c.vn = dot(vij, c.n);
+  c.a_i = c.r_i - 0.5 * c.delta;
+  c.a_j = c.r_j - 0.5 * c.delta;
+  c.dt = dt;
+  if constexpr (Tangential) {
+    c.v_ij = vij;
+    if constexpr (Rotation) c.v_ij -= cross(c.a_i * w_i + c.a_j * w_j, c.n);
+    c.vt = c.v_ij - dot(c.v_ij, c.n) * c.n;
+  }
+}
+
+template <class P>
+concept NormalPart = requires(const P& p, const Contact& c) {
+  { P::range_factor } -> std::convertible_to<double>;
+  { p.force(c) } -> std::same_as<NormalResult>;
+  { p.elastic_energy(c) } -> std::convertible_to<double>;
+};
+
+template <class P>
+concept TangentialPart = requires {
+  { P::range_factor } -> std::convertible_to<double>;
+  { P::active } -> std::convertible_to<bool>;
+  { P::has_history } -> std::convertible_to<bool>;
+} && (!P::active || requires(const P& p, const Contact& c, const NormalResult& fn, Vec3& h) {
+  { p.force(c, fn, h) } -> std::same_as<Vec3>;
+  { p.elastic_energy(c, h) } -> std::convertible_to<double>;
+});
+
+template <class P>
+concept CohesionPart = requires {
+  { P::range_factor } -> std::convertible_to<double>;
+  { P::active } -> std::convertible_to<bool>;
+} && (!P::active || requires(const P& p, const Contact& c) {
+  { p.force(c) } -> std::convertible_to<double>;
+  { p.elastic_energy(c) } -> std::convertible_to<double>;
+});
+
+}  // namespace cgcm::dem
