@@ -10,12 +10,13 @@
 #include <random>
 #include <vector>
 
-#include "solver/gas/coupling.hpp"
+#include "solver/coupling/two_way_coupling.hpp"
 #include "solver/gas/gas_solver.hpp"
 
 namespace {
 
 using namespace cgcm::gas;
+using namespace cgcm::coupling;
 
 constexpr double kD = 75e-6;
 

@@ -1,6 +1,8 @@
 add_subdirectory(physics)
 add_subdirectory(dem)
 add_subdirectory(gas)
+add_subdirectory(coupling)
 add_subdirectory(io)
 add_subdirectory(scene)
+add_subdirectory(simulation)
 add_subdirectory(app)

@@ -24,9 +24,9 @@
 #include "solver/io/snapshot.hpp"
 #include "solver/io/vtk_series.hpp"
 #include "solver/scene/scene_reader.hpp"
-#include "solver/scene/scene_system.hpp"
+#include "solver/simulation/system_builder.hpp"
 #include "solver/scene/scene_writer.hpp"
-#include "solver/scene/simulation.hpp"
+#include "solver/simulation/simulation.hpp"
 
 namespace cgcm::app {
 
@@ -142,7 +142,7 @@ void remove_previous_run(const std::filesystem::path& dir) {
 // The simulation to step and the identity its files carry: a new run, or the run in `dir`
 // continued from its checkpoint. Everything is checked here, before a file is touched.
 struct Start {
-  std::unique_ptr<scene::Simulation> simulation;
+  std::unique_ptr<simulation::Simulation> simulation;
   io::RunInfo info;
 };
 
@@ -180,7 +180,7 @@ Start start_from_snapshot(const scene::Scene& scene, const std::filesystem::path
   for (std::size_t i = 0; i < snap.n_particles(); ++i)
     p.add(snap.position[i], snap.velocity[i], snap.radius[i], scene.material.rho_p, snap.material[i], snap.id[i],
           snap.angular_velocity[i]);
-  dem::System sys(scene::make_system_config(scene), std::move(p));
+  dem::System sys(simulation::make_system_config(scene), std::move(p));
   const nlohmann::json record = {{"snapshot", file.string()},
                                  {"run_id", snap.run.run_id},
                                  {"scene_hash", snap.run.scene_hash},
@@ -189,7 +189,7 @@ Start start_from_snapshot(const scene::Scene& scene, const std::filesystem::path
                                  {"gas_state", scene.effects.gas ? "fresh" : "none"},
                                  {"contact_history", "reset"},
                                  {"changes", scene::scene_differences(snap.run.scene_text, scene.text, {"name", "run."})}};
-  auto sim = std::make_unique<scene::Simulation>(scene, std::move(sys), std::nullopt);
+  auto sim = std::make_unique<simulation::Simulation>(scene, std::move(sys), std::nullopt);
   return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash), record.dump()}};
 }
 
@@ -203,7 +203,7 @@ Start start_from(const scene::Scene& scene, const std::filesystem::path& from, s
   dem::Particles p = io::system_state(ck).particles;  // with the other run's image offset
   p.clear_ghosts();
   for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = {};
-  dem::SystemConfig config = scene::make_system_config(scene);
+  dem::SystemConfig config = simulation::make_system_config(scene);
   if (other.shear.rate != scene.shear.rate) {  // keep the peculiar velocities, change the streaming profile
     dem::PeriodicBox change = config.box;
     change.shear_rate = scene.shear.rate - other.shear.rate;
@@ -224,7 +224,7 @@ Start start_from(const scene::Scene& scene, const std::filesystem::path& from, s
                            {"step", ck.step},
                            {"gas_state", gas.has_value() ? "carried" : (scene.effects.gas ? "fresh" : "none")},
                            {"changes", scene::scene_differences(ck.run.scene_text, scene.text, {"name", "run."})}};
-  auto sim = std::make_unique<scene::Simulation>(scene, std::move(sys), std::move(gas));
+  auto sim = std::make_unique<simulation::Simulation>(scene, std::move(sys), std::move(gas));
   return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash), record.dump()}};
 }
 
@@ -238,7 +238,7 @@ Start open_run(const scene::Scene& scene, const RunOptions& options, const std::
                       "directory: nothing was written",
                       dir.string()));
     if (!options.start_from.empty()) return start_from(scene, options.start_from, hash);
-    return {std::make_unique<scene::Simulation>(scene), {io::make_run_id(), scene.text, hash}};
+    return {std::make_unique<simulation::Simulation>(scene), {io::make_run_id(), scene.text, hash}};
   }
   if (!options.start_from.empty())
     throw std::runtime_error("--resume continues the run in --out; --start-from begins a new one: give one of them");
@@ -254,8 +254,8 @@ Start open_run(const scene::Scene& scene, const RunOptions& options, const std::
   if (scene.effects.gas && !ck.gas)
     throw std::runtime_error("--resume: " + io::checkpoint_path(dir).string() +
                              " holds no gas state for this gas-coupled scene");
-  auto sim = std::make_unique<scene::Simulation>(
-      scene, dem::System::restore(scene::make_system_config(scene), io::system_state(ck)), gas_state(ck));
+  auto sim = std::make_unique<simulation::Simulation>(
+      scene, dem::System::restore(simulation::make_system_config(scene), io::system_state(ck)), gas_state(ck));
   return {std::move(sim), {ck.run.run_id, scene.text, hash, ck.run.started_from}};
 }
 
@@ -279,7 +279,7 @@ struct LastCheckpoint {
   std::uint64_t step = 0;
 };
 
-nlohmann::json summary_start(const scene::Scene& scene, const scene::Simulation& sim, const io::RunInfo& info,
+nlohmann::json summary_start(const scene::Scene& scene, const simulation::Simulation& sim, const io::RunInfo& info,
                              const RunOptions& options) {
   const dem::System& sys = sim.dem();
   nlohmann::json summary;
@@ -303,7 +303,7 @@ nlohmann::json summary_start(const scene::Scene& scene, const scene::Simulation&
   return summary;
 }
 
-void summary_finish(nlohmann::json& summary, const scene::Simulation& sim, const std::filesystem::path& dir,
+void summary_finish(nlohmann::json& summary, const simulation::Simulation& sim, const std::filesystem::path& dir,
                     const LastCheckpoint& ck, double wall, std::uint64_t steps_run) {
   const dem::System& sys = sim.dem();
   const double n = static_cast<double>(sys.particles().n_owned);
@@ -336,13 +336,13 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   const std::filesystem::path dir =
       options.out_dir.empty() ? std::filesystem::path("runs") / scene.name : options.out_dir;
   Start start = open_run(scene, options, dir);  // throws before anything is written
-  scene::Simulation& sim = *start.simulation;
+  simulation::Simulation& sim = *start.simulation;
   const io::RunInfo& info = start.info;
   dem::System& sys = sim.dem();
   nlohmann::json summary = summary_start(scene, sim, info, options);
   // a particle file taken as given may hold overlaps whose stored energy launches particles
   // faster than the time step resolves: say so before running
-  if (const std::string w = options.resume ? "" : scene::overlap_warning(scene, sim.dem()); !w.empty()) {
+  if (const std::string w = options.resume ? "" : simulation::overlap_warning(scene, sim.dem()); !w.empty()) {
     std::cerr << "cgcm: warning: " << w << "\n";
     summary["warnings"].push_back(w);
   }

@@ -12,9 +12,9 @@
 #include "solver/dem/time_step.hpp"
 #include "solver/physics/characteristic_scales.hpp"
 #include "solver/physics/modified_cohesion.hpp"
-#include "solver/scene/initial_particles.hpp"
+#include "solver/simulation/initial_particles.hpp"
 #include "solver/scene/scene_reader.hpp"
-#include "solver/scene/scene_system.hpp"
+#include "solver/simulation/system_builder.hpp"
 
 namespace cgcm::app {
 
@@ -66,20 +66,20 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
   double n_particles = std::round(s.initial.phi * volume / vp);
   double phi = s.initial.phi;
   if (s.initial.kind == scene::InitialKind::file) {  // read and validated as `cgcm run` does
-    const dem::System sys(scene::make_system_config(s), scene::read_particle_file(s));
+    const dem::System sys(simulation::make_system_config(s), simulation::read_particle_file(s));
     const auto& p = sys.particles();
     n_particles = static_cast<double>(p.n_owned);
     double v = 0.0;
     for (std::size_t i = 0; i < p.n_owned; ++i) v += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
     phi = v / volume;
-    const auto r = scene::largest_overlap(sys);
+    const auto r = simulation::largest_overlap(sys);
     j["particles"]["file"] = s.initial.file.string();
     j["particles"]["largest_overlap"] = {{"fraction_of_contact_distance", r.fraction},
                                          {"launch_speed", r.launch_speed},
                                          {"heavy", r.heavy(s.time_step.max_impact_speed)},
                                          {"relaxed_before_run", s.initial.relax},
                                          {"ids", {r.id_i, r.id_j}}};
-    if (const std::string w = scene::overlap_warning(s, sys); !w.empty()) j["warnings"].push_back(w);
+    if (const std::string w = simulation::overlap_warning(s, sys); !w.empty()) j["warnings"].push_back(w);
   }
   for (const std::string& d : s.deprecations) j["warnings"].push_back(d);
   j["particles"]["count"] = n_particles;

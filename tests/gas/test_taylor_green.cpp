@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "solver/gas/gas_solver.hpp"
-#include "tests/gas/helpers.hpp"
+#include "tests/gas/table1_gas.hpp"
 
 namespace cgcm::gas {
 namespace {

@@ -35,7 +35,7 @@
 #include "reproduce/ode/homogeneous_cooling.hpp"
 #include "solver/dem/observables.hpp"
 #include "solver/scene/scene_reader.hpp"
-#include "solver/scene/scene_system.hpp"
+#include "solver/simulation/system_builder.hpp"
 
 namespace cgcm::ode::test {
 
@@ -144,7 +144,7 @@ inline dem::System build_cross_check_system(const CrossCheckCase& c, const closu
                 static_cast<unsigned long long>(c.seed), edge, edge, edge, d, rho, c.youngs, nu, par.e_p, c.mu_p,
                 friction ? "true" : "false", friction ? "true" : "false", c.phi, c.v_rms, dt, 3.0 * c.v_rms);
   const scene::Scene sc = scene::parse_scene(text, "ode_dem_cross_check.toml");
-  dem::System s = scene::build_system(sc);
+  dem::System s = simulation::build_system(sc);
   auto& P = s.particles();
   if (friction) {  // rotational temperature = translational: I w^2 = m v^2 per axis, v_axis^2 = T
     const double T = dem_temperature(P);

@@ -5,7 +5,9 @@
 
 #include "solver/gas/grid.hpp"
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
+
+using gas::Vec3d;
 
 struct ParticleView {
   std::span<const Vec3d> x;          // centre [m] (any position: the mapping wraps periodically)
@@ -16,4 +18,4 @@ struct ParticleView {
   [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
 };
 
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

@@ -30,11 +30,17 @@
 #include <vector>
 
 #include "solver/gas/gas_solver.hpp"
-#include "solver/gas/kernel.hpp"
-#include "solver/gas/particle_view.hpp"
+#include "solver/coupling/kernel.hpp"
+#include "solver/coupling/particle_view.hpp"
 #include "solver/physics/drag.hpp"
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
+
+using gas::FaceField;
+using gas::GasSolver;
+using gas::GasStepStats;
+using gas::PhaseCoupling;
+using gas::ScalarField;
 
 struct CouplingParams {
   physics::DragLaw drag{};                      // Wen & Yu (the paper's) by default
@@ -100,4 +106,4 @@ class TwoWayCoupling {
   double particle_volume_ = 0.0;
 };
 
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

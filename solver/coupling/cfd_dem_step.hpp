@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "solver/dem/system.hpp"
-#include "solver/gas/coupling.hpp"
+#include "solver/coupling/two_way_coupling.hpp"
 #include "solver/gas/gas_solver.hpp"
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
 
 // Wall seconds spent in each part of the coupled step, accumulated.
 struct CouplingCost {
@@ -39,12 +39,12 @@ struct CouplingCost {
 // DEM's default soft Young's modulus).
 inline constexpr int kDefaultDemStepsPerGasStep = 50;
 
-class DemGasCoupling {
+class CfdDemStep {
  public:
   // dem_steps_per_gas_step >= 1 (the coupling interval). Maps the initial particle state
   // into the gas (eps without a continuity source). Throws std::invalid_argument when the
   // box, grid or gravity of the two sides disagree.
-  DemGasCoupling(dem::System& dem, GasSolver& gas, TwoWayCoupling& coupling,
+  CfdDemStep(dem::System& dem, GasSolver& gas, TwoWayCoupling& coupling,
                  int dem_steps_per_gas_step = kDefaultDemStepsPerGasStep);
 
   // One coupling interval (steps 1-4 above). Throws std::runtime_error when the gas's
@@ -75,4 +75,4 @@ class DemGasCoupling {
   CouplingCost cost_;
 };
 
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

@@ -8,12 +8,13 @@
 #include <numbers>
 #include <utility>
 
-#include "solver/scene/initial_particles.hpp"
+#include "solver/simulation/initial_particles.hpp"
 #include "solver/scene/scene_error.hpp"
 #include "solver/scene/scene_reader.hpp"
-#include "solver/scene/scene_system.hpp"
+#include "solver/simulation/system_builder.hpp"
 
 namespace cs = cgcm::scene;
+namespace sim = cgcm::simulation;
 
 namespace {
 
@@ -60,24 +61,24 @@ double max_overlap(const cgcm::dem::Particles& p, const cs::Scene& s) {
 
 TEST(InitialParticles, RandomMeetsPhiWithoutOverlap) {
   const auto s = scene("random", 0.3);
-  const auto p = cs::make_initial_particles(s);
+  const auto p = sim::make_initial_particles(s);
   EXPECT_NEAR(solid_fraction(p, s), 0.3, 0.3 / static_cast<double>(p.n_owned));
   EXPECT_LE(max_overlap(p, s), 0.0);
 }
 
 TEST(InitialParticles, LatticeMeetsPhiWithoutOverlap) {
   const auto s = scene("lattice", 0.5);  // 12^3 sites at exactly 1 d: touching, not overlapping
-  const auto p = cs::make_initial_particles(s);
+  const auto p = sim::make_initial_particles(s);
   EXPECT_NEAR(solid_fraction(p, s), 0.5, 0.5 / static_cast<double>(p.n_owned));
   EXPECT_LE(max_overlap(p, s), 1e-12);
   const auto s2 = scene("lattice", 0.4);
-  const auto p2 = cs::make_initial_particles(s2);
+  const auto p2 = sim::make_initial_particles(s2);
   EXPECT_LE(max_overlap(p2, s2), 0.0);
 }
 
 TEST(InitialParticles, VelocitiesHaveTheRmsAndNoNetMomentum) {
   const auto s = scene("random", 0.2, 0.2);
-  const auto p = cs::make_initial_particles(s);
+  const auto p = sim::make_initial_particles(s);
   double sum2 = 0.0, px = 0.0, py = 0.0, pz = 0.0;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     sum2 += p.v[i][0] * p.v[i][0] + p.v[i][1] * p.v[i][1] + p.v[i][2] * p.v[i][2];
@@ -93,15 +94,15 @@ TEST(InitialParticles, VelocitiesHaveTheRmsAndNoNetMomentum) {
 }
 
 TEST(InitialParticles, DeterministicInTheSeed) {
-  const auto a = cs::make_initial_particles(scene("random", 0.2));
-  const auto b = cs::make_initial_particles(scene("random", 0.2));
+  const auto a = sim::make_initial_particles(scene("random", 0.2));
+  const auto b = sim::make_initial_particles(scene("random", 0.2));
   ASSERT_EQ(a.n_owned, b.n_owned);
   for (std::size_t i = 0; i < a.n_owned; ++i) EXPECT_EQ(a.x[i][0], b.x[i][0]);
 }
 
 TEST(InitialParticles, DenseStartRelaxesToSmallOverlaps) {
   const auto s = scene("random_dense", 0.58, 0.0);
-  auto sys = cs::build_system(s);
+  auto sys = sim::build_system(s);
   EXPECT_LT(sys.max_overlap_fraction(), 0.0051);
   EXPECT_NEAR(solid_fraction(sys.particles(), s), 0.58, 0.01);
 }
@@ -109,8 +110,8 @@ TEST(InitialParticles, DenseStartRelaxesToSmallOverlaps) {
 // The documented limit of kind = "random_dense" is reached, not only accepted.
 TEST(InitialParticles, DenseStartReachesItsDocumentedLimit) {
   const auto s = scene("random_dense", 0.62, 0.0);
-  auto sys = cs::build_system(s);
-  EXPECT_LT(sys.max_overlap_fraction(), cs::kRelaxTolerance + 1e-4);
+  auto sys = sim::build_system(s);
+  EXPECT_LT(sys.max_overlap_fraction(), sim::kRelaxTolerance + 1e-4);
   EXPECT_NEAR(solid_fraction(sys.particles(), s), 0.62, 0.01);
 }
 
@@ -127,13 +128,13 @@ TEST(InitialParticles, ParticleListFile) {
       "[domain]\nsize=[12,12,12]\n[material]\nd=1e-4\n[initial]\nkind=\"file\"\nfile=\"list.csv\"\n"
       "[run]\nduration=1e-3\n";
   const auto s = cs::parse_scene(text, (dir / "s.toml").string());
-  const auto p = cs::make_initial_particles(s);
+  const auto p = sim::make_initial_particles(s);
   ASSERT_EQ(p.n_owned, 2u);
   EXPECT_DOUBLE_EQ(p.v[1][0], -0.1);
   std::string t2 = text;
   t2.replace(t2.find("list.csv"), 8, "bad.csv");
   try {
-    (void)cs::make_initial_particles(cs::parse_scene(t2, (dir / "s.toml").string()));
+    (void)sim::make_initial_particles(cs::parse_scene(t2, (dir / "s.toml").string()));
     FAIL();
   } catch (const cs::SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.csv:2: 'abc' is not a number"), std::string::npos) << e.what();
@@ -166,7 +167,7 @@ TEST(InitialParticles, ParticleListErrorsNameFileAndLine) {
         "[run]\nduration=1e-3\n",
         (dir / "s.toml").string());
     try {
-      (void)cs::read_particle_file(s);
+      (void)sim::read_particle_file(s);
       ADD_FAILURE() << "accepted: " << row;
     } catch (const cs::SceneError& e) {
       const std::string what = e.what();
@@ -176,7 +177,7 @@ TEST(InitialParticles, ParticleListErrorsNameFileAndLine) {
   }
   // spaces around numbers and CRLF line ends are fine
   std::ofstream(dir / "list.csv") << "1e-4, 1e-4 ,1e-4,5e-5\r\n3e-4,3e-4,3e-4,5e-5\r\n";
-  EXPECT_EQ(cs::read_particle_file(cs::parse_scene("[domain]\nsize=[12,12,12]\n[material]\nd=1e-4\n[initial]\nkind="
+  EXPECT_EQ(sim::read_particle_file(cs::parse_scene("[domain]\nsize=[12,12,12]\n[material]\nd=1e-4\n[initial]\nkind="
                                                    "\"file\"\nfile=\"list.csv\"\n[run]\nduration=1e-3\n",
                                                    (dir / "s.toml").string()))
                 .n_owned,
@@ -195,8 +196,8 @@ TEST(InitialParticles, HeavyOverlapsAreReportedAndRelaxedOnRequest) {
       "[domain]\nsize=[12,12,12]\n[material]\nd=1e-4\nY_soft=1e7\nnu=0.3\nrho_p=2000\n"
       "[initial]\nkind=\"file\"\nfile=\"pair.csv\"\n[run]\nduration=1e-3\n";
   const auto s = cs::parse_scene(text, (dir / "s.toml").string());
-  const auto as_given = cs::build_system(s);
-  const auto r = cs::largest_overlap(as_given);
+  const auto as_given = sim::build_system(s);
+  const auto r = sim::largest_overlap(as_given);
   EXPECT_NEAR(r.fraction, 0.3, 1e-12);
   const double y_eff = 1e7 / (2.0 * (1.0 - 0.09)), r_eff = 2.5e-5, delta = 3e-5;
   const double m = 2000.0 * std::numbers::pi * 1e-12 / 6.0, m_eff = 0.5 * m;
@@ -207,8 +208,8 @@ TEST(InitialParticles, HeavyOverlapsAreReportedAndRelaxedOnRequest) {
 
   std::string relaxed_text = text;
   relaxed_text.replace(relaxed_text.find("[run]"), 5, "relax=true\n[run]");
-  const auto relaxed = cs::build_system(cs::parse_scene(relaxed_text, (dir / "s.toml").string()));
-  EXPECT_LT(cs::largest_overlap(relaxed).fraction, cs::kRelaxTolerance);
+  const auto relaxed = sim::build_system(cs::parse_scene(relaxed_text, (dir / "s.toml").string()));
+  EXPECT_LT(sim::largest_overlap(relaxed).fraction, sim::kRelaxTolerance);
   const auto& p = relaxed.particles();
   for (std::size_t i = 0; i < p.n_owned; ++i)  // the file's velocities are kept
     EXPECT_EQ(p.v[i].x, p.id[i] == 0 ? 0.01 : -0.01);

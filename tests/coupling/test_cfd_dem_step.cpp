@@ -6,11 +6,13 @@
 #include <random>
 
 #include "solver/dem/system.hpp"
-#include "solver/gas/dem_coupling.hpp"
-#include "tests/gas/helpers.hpp"
+#include "solver/coupling/cfd_dem_step.hpp"
+#include "tests/coupling/helpers.hpp"
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
 namespace {
+
+using namespace cgcm::gas;  // the gas solver the coupling drives
 
 // Particles on a jittered lattice (no overlaps), random velocities; Table 1 material with
 // the DEM's default soft Young's modulus.
@@ -42,7 +44,7 @@ TEST(GasDemCoupling, TotalMomentumConservedWithCollisions) {
   prm.gravity = grav;
   GasSolver gas(g, prm);
   TwoWayCoupling cp(g, CouplingParams{});
-  DemGasCoupling loop(dem, gas, cp, 10);
+  CfdDemStep loop(dem, gas, cp, 10);
   EXPECT_DOUBLE_EQ(loop.gas_dt(), 10 * dem.dt());
   const Vec3d p0 = loop.total_momentum();
   double scale = 0.0, msum = 0.0;
@@ -76,16 +78,16 @@ TEST(GasDemCoupling, RejectsInconsistentSetups) {
   prm.gravity = {0.0, 0.0, -9.81};
   GasSolver gas(g, prm);
   TwoWayCoupling cp(g, CouplingParams{});
-  EXPECT_THROW(DemGasCoupling(dem, gas, cp, 0), std::invalid_argument);
+  EXPECT_THROW(CfdDemStep(dem, gas, cp, 0), std::invalid_argument);
   GasParams other = prm;
   other.gravity = {0.0, 0.0, -2.45};
   GasSolver gas2(g, other);
-  EXPECT_THROW(DemGasCoupling(dem, gas2, cp, 5), std::invalid_argument);
+  EXPECT_THROW(CfdDemStep(dem, gas2, cp, 5), std::invalid_argument);
   const Grid g2(6, 6, 7, 3 * test::kD);
   GasSolver gas3(g2, prm);
   TwoWayCoupling cp3(g2, CouplingParams{});
-  EXPECT_THROW(DemGasCoupling(dem, gas3, cp3, 5), std::invalid_argument);
+  EXPECT_THROW(CfdDemStep(dem, gas3, cp3, 5), std::invalid_argument);
 }
 
 }  // namespace
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

@@ -8,13 +8,15 @@
 #include <string>
 #include <vector>
 
-#include "solver/gas/coupling.hpp"
+#include "solver/coupling/two_way_coupling.hpp"
 #include "solver/physics/characteristic_scales.hpp"
 #include "solver/physics/drag.hpp"
-#include "tests/gas/helpers.hpp"
+#include "tests/coupling/helpers.hpp"
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
 namespace {
+
+using namespace cgcm::gas;  // the gas solver the coupling drives
 
 using test::kD;
 using test::kMuG;
@@ -187,4 +189,4 @@ TEST(GasSettlingPosition, TerminalSlipAtCellCentre) {
 }
 
 }  // namespace
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

@@ -8,12 +8,14 @@
 #include <numeric>
 #include <string>
 
-#include "solver/gas/coupling.hpp"
+#include "solver/coupling/two_way_coupling.hpp"
 #include "solver/physics/drag.hpp"
-#include "tests/gas/helpers.hpp"
+#include "tests/coupling/helpers.hpp"
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
 namespace {
+
+using namespace cgcm::gas;  // the gas solver the coupling drives
 
 using test::Cloud;
 using test::kD;
@@ -213,4 +215,4 @@ TEST(GasSuspension, CrowdedAndEmptyCellsStayFinite) {
 }
 
 }  // namespace
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

@@ -10,12 +10,14 @@
 #include <random>
 
 #include "solver/dem/system.hpp"
-#include "solver/gas/dem_coupling.hpp"
+#include "solver/coupling/cfd_dem_step.hpp"
 #include "solver/physics/characteristic_scales.hpp"
-#include "tests/gas/helpers.hpp"
+#include "tests/coupling/helpers.hpp"
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
 namespace {
+
+using namespace cgcm::gas;  // the gas solver the coupling drives
 
 struct Outcome {
   double slip = 0.0;  // mean u_g(x_i) - v_i (z) [m/s]
@@ -49,7 +51,7 @@ Outcome run(int n_sub, double rtol) {
   prm.pressure.rtol = rtol;
   GasSolver gas(g, prm);
   TwoWayCoupling cp(g, CouplingParams{});
-  DemGasCoupling loop(dem, gas, cp, n_sub);
+  CfdDemStep loop(dem, gas, cp, n_sub);
   const double tau_st = physics::stokes_relaxation_time(test::kD, test::kRhoP, test::kMuG);
   const auto intervals = static_cast<std::size_t>(std::lround(tau_st / loop.gas_dt()));
   const auto t0 = std::chrono::steady_clock::now();
@@ -104,4 +106,4 @@ TEST(GasCouplingIntervalSlow, SlipInsensitiveToPressureTolerance) {
 }
 
 }  // namespace
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

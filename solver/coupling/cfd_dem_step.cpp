@@ -1,4 +1,4 @@
-#include "solver/gas/dem_coupling.hpp"
+#include "solver/coupling/cfd_dem_step.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,29 +6,29 @@
 
 #include "solver/dem/diverged.hpp"
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
 
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 }  // namespace
 
-DemGasCoupling::DemGasCoupling(dem::System& dem, GasSolver& gas, TwoWayCoupling& coupling, int dem_steps_per_gas_step)
+CfdDemStep::CfdDemStep(dem::System& dem, GasSolver& gas, TwoWayCoupling& coupling, int dem_steps_per_gas_step)
     : dem_(&dem), gas_(&gas), coupling_(&coupling), n_sub_(dem_steps_per_gas_step) {
-  if (n_sub_ < 1) throw std::invalid_argument("DemGasCoupling: dem_steps_per_gas_step must be >= 1");
+  if (n_sub_ < 1) throw std::invalid_argument("CfdDemStep: dem_steps_per_gas_step must be >= 1");
   const Grid& g = gas.grid();
   for (int d = 0; d < 3; ++d) {
     const double lg = g.length(d), ld = dem.box().length[d];
-    if (std::abs(lg - ld) > 1e-12 * ld) throw std::invalid_argument("DemGasCoupling: gas grid and DEM box lengths differ");
+    if (std::abs(lg - ld) > 1e-12 * ld) throw std::invalid_argument("CfdDemStep: gas grid and DEM box lengths differ");
     if (gas.params().gravity[static_cast<std::size_t>(d)] != dem.config().gravity[d])
-      throw std::invalid_argument("DemGasCoupling: gas and DEM gravity differ");
+      throw std::invalid_argument("CfdDemStep: gas and DEM gravity differ");
   }
   if (coupling.grid().dims() != g.dims() || coupling.grid().h() != g.h())
-    throw std::invalid_argument("DemGasCoupling: coupling and gas grids differ");
+    throw std::invalid_argument("CfdDemStep: coupling and gas grids differ");
   coupling_->initialize(view(), *gas_);
 }
 
-ParticleView DemGasCoupling::view() {
+ParticleView CfdDemStep::view() {
   const dem::Particles& p = dem_->particles();
   const std::size_t n = p.n_owned;
   x_.resize(n);
@@ -44,7 +44,7 @@ ParticleView DemGasCoupling::view() {
   return ParticleView{x_, v_, r_, m_};
 }
 
-GasStepStats DemGasCoupling::step(std::vector<dem::PairForce>* record_last) {
+GasStepStats CfdDemStep::step(std::vector<dem::PairForce>* record_last) {
   const auto t0 = Clock::now();
   const ParticleView pv = view();
   coupling_->map(pv, *gas_);
@@ -53,7 +53,7 @@ GasStepStats DemGasCoupling::step(std::vector<dem::PairForce>* record_last) {
   const auto t2 = Clock::now();
   const double cfl = gas_->cfl(gas_dt()).convective;
   if (!(cfl <= max_cfl_))
-    throw dem::DivergedError("DemGasCoupling: gas CFL " + std::to_string(cfl) + " exceeds " + std::to_string(max_cfl_) +
+    throw dem::DivergedError("CfdDemStep: gas CFL " + std::to_string(cfl) + " exceeds " + std::to_string(max_cfl_) +
                              " at t = " + std::to_string(gas_->time()) + " s (the gas velocity is exploding); use fewer DEM steps per gas step");
   f_.resize(pv.size());
   coupling_->particle_forces(*gas_, f_);
@@ -80,7 +80,7 @@ GasStepStats DemGasCoupling::step(std::vector<dem::PairForce>* record_last) {
   return st;
 }
 
-Vec3d DemGasCoupling::total_momentum() const {
+Vec3d CfdDemStep::total_momentum() const {
   Vec3d m = gas_->momentum();
   const dem::Particles& p = dem_->particles();
   for (std::size_t i = 0; i < p.n_owned; ++i)
@@ -88,4 +88,4 @@ Vec3d DemGasCoupling::total_momentum() const {
   return m;
 }
 
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

@@ -1,17 +1,20 @@
 #pragma once
-// Shared set-ups for the gas tests: a particle cloud in the gas's own layout and the
+// Shared set-ups for the coupling tests: a particle cloud in the gas's own layout and the
 // tests' simple explicit particle update (collisions off).
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <vector>
 
-#include "solver/gas/particle_view.hpp"
+#include "solver/coupling/particle_view.hpp"
+#include "tests/gas/table1_gas.hpp"
 
-namespace cgcm::gas::test {
+namespace cgcm::coupling::test {
+
+using gas::test::kMuG, gas::test::kRhoG;
 
 // Table 1 material and gas.
-inline constexpr double kD = 75e-6, kRhoP = 1500.0, kRhoG = 1.3, kMuG = 1.8e-5;
+inline constexpr double kD = 75e-6, kRhoP = 1500.0;
 
 struct Cloud {
   std::vector<Vec3d> x, v, f;
@@ -51,4 +54,4 @@ inline Cloud random_cloud(std::size_t n, const Vec3d& box, double v_scale, unsig
   return c;
 }
 
-}  // namespace cgcm::gas::test
+}  // namespace cgcm::coupling::test

@@ -8,14 +8,14 @@
 #include "solver/dem/system.hpp"
 #include "solver/scene/scene.hpp"
 
-namespace cgcm::scene {
+namespace cgcm::simulation {
 
-[[nodiscard]] dem::SystemConfig make_system_config(const Scene& s);
+[[nodiscard]] dem::SystemConfig make_system_config(const scene::Scene& s);
 
 // The system at t = 0. A random_dense start is grown from a dilute packing and relaxed
 // (relax_overlaps below) at each growth stage; a file start with [initial] relax = true is
 // relaxed once. Both then get the scene's velocities.
-[[nodiscard]] dem::System build_system(const Scene& s);
+[[nodiscard]] dem::System build_system(const scene::Scene& s);
 
 // The largest overlap of a system's listed pairs, and what its stored Hertz energy does:
 // the relative speed at which the spring alone would launch the pair apart,
@@ -29,18 +29,18 @@ struct OverlapReport {
   [[nodiscard]] bool heavy(double max_impact_speed) const noexcept {
     return fraction > 0.05 || launch_speed > max_impact_speed;
   }
-  [[nodiscard]] std::string describe(const Scene& s) const;
+  [[nodiscard]] std::string describe(const scene::Scene& s) const;
 };
 [[nodiscard]] OverlapReport largest_overlap(const dem::System& sys);
 // The warning for a particle file taken as given (no [initial] relax) whose largest overlap
 // is heavy; empty otherwise. `cgcm run` and `cgcm info` print it.
-[[nodiscard]] std::string overlap_warning(const Scene& s, const dem::System& sys);
+[[nodiscard]] std::string overlap_warning(const scene::Scene& s, const dem::System& sys);
 
 // Frictionless DEM steps (no gravity, cohesion or rotation) damped by FIRE until the largest
 // overlap is below kRelaxTolerance of the contact distance.
 // Returns the particles at rest, or throws SceneError (naming `what`) after max_steps.
 inline constexpr double kRelaxTolerance = 0.005;
-[[nodiscard]] dem::Particles relax_overlaps(const Scene& s, dem::Particles p, std::size_t max_steps,
+[[nodiscard]] dem::Particles relax_overlaps(const scene::Scene& s, dem::Particles p, std::size_t max_steps,
                                             const std::string& what);
 
-}  // namespace cgcm::scene
+}  // namespace cgcm::simulation

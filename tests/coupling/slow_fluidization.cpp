@@ -12,12 +12,14 @@
 
 #include "solver/dem/observables.hpp"
 #include "solver/dem/system.hpp"
-#include "solver/gas/dem_coupling.hpp"
+#include "solver/coupling/cfd_dem_step.hpp"
 #include "solver/physics/characteristic_scales.hpp"
-#include "tests/gas/helpers.hpp"
+#include "tests/coupling/helpers.hpp"
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
 namespace {
+
+using namespace cgcm::gas;  // the gas solver the coupling drives
 
 double variance(const std::vector<double>& f) {
   double m = 0, v = 0;
@@ -53,7 +55,7 @@ TEST(GasFluidizationSlow, ClustersFormAndTemperatureLevelsOff) {
   prm.gravity = {0.0, 0.0, -9.81};
   GasSolver gas(g, prm);
   TwoWayCoupling cp(g, CouplingParams{});
-  DemGasCoupling loop(dem, gas, cp, 50);
+  CfdDemStep loop(dem, gas, cp, 50);
   loop.set_max_cfl(0.5);
 
   // random-placement reference: the same particles placed uniformly at random
@@ -85,4 +87,4 @@ TEST(GasFluidizationSlow, ClustersFormAndTemperatureLevelsOff) {
 }
 
 }  // namespace
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

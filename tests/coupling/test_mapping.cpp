@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <numeric>
 
-#include "solver/gas/coupling.hpp"
-#include "solver/gas/kernel.hpp"
-#include "tests/gas/helpers.hpp"
+#include "solver/coupling/two_way_coupling.hpp"
+#include "solver/coupling/kernel.hpp"
+#include "tests/coupling/helpers.hpp"
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
 namespace {
+
+using namespace cgcm::gas;  // the gas solver the coupling drives
 
 using test::Cloud;
 
@@ -271,4 +273,4 @@ INSTANTIATE_TEST_SUITE_P(Kernels, GasMapping, ::testing::Values(MappingKernel::c
                          [](const auto& p) { return std::string(to_string(p.param)); });
 
 }  // namespace
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

@@ -8,22 +8,22 @@
 #include <vector>
 
 #include "solver/dem/system.hpp"
-#include "solver/gas/coupling.hpp"
-#include "solver/gas/dem_coupling.hpp"
+#include "solver/coupling/two_way_coupling.hpp"
+#include "solver/coupling/cfd_dem_step.hpp"
 #include "solver/gas/gas_solver.hpp"
 #include "solver/scene/scene.hpp"
 
-namespace cgcm::scene {
+namespace cgcm::simulation {
 
 class Simulation {
  public:
   // Throws SceneError for a scene that cannot be built (impossible insertion, a box that
   // is not a whole number of gas cells, ...), before anything is written anywhere.
-  explicit Simulation(const Scene& scene);
+  explicit Simulation(const scene::Scene& scene);
   // From a given DEM system (restored from a checkpoint, or built from another run's
   // particles) and, for a gas-coupled scene, a saved gas state put back bit for bit, or
   // (nullopt) a fresh gas mapped from the particles.
-  Simulation(const Scene& scene, dem::System dem, std::optional<gas::GasState> gas_state);
+  Simulation(const scene::Scene& scene, dem::System dem, std::optional<gas::GasState> gas_state);
 
   // One unit of time advance(); with `record`, its last DEM step records the pair forces.
   void advance(std::vector<dem::PairForce>* record = nullptr);
@@ -34,8 +34,8 @@ class Simulation {
   [[nodiscard]] const dem::System& dem() const noexcept { return *dem_; }
   [[nodiscard]] bool has_gas() const noexcept { return gas_ != nullptr; }
   [[nodiscard]] const gas::GasSolver* gas() const noexcept { return gas_.get(); }
-  [[nodiscard]] const gas::TwoWayCoupling* coupling() const noexcept { return coupling_.get(); }
-  [[nodiscard]] const gas::DemGasCoupling* gas_driver() const noexcept { return driver_.get(); }
+  [[nodiscard]] const coupling::TwoWayCoupling* coupling() const noexcept { return coupling_.get(); }
+  [[nodiscard]] const coupling::CfdDemStep* gas_driver() const noexcept { return driver_.get(); }
 
   // Cell-centred gas fields for output: phi (from the last mapping), u_g (face values
   // averaged to centres), p_g'' (periodic part); x-fastest order.
@@ -47,12 +47,12 @@ class Simulation {
   [[nodiscard]] GasOutput gas_output() const;
 
  private:
-  void couple_gas(const Scene& scene);
+  void couple_gas(const scene::Scene& scene);
 
   std::unique_ptr<dem::System> dem_;
   std::unique_ptr<gas::GasSolver> gas_;
-  std::unique_ptr<gas::TwoWayCoupling> coupling_;
-  std::unique_ptr<gas::DemGasCoupling> driver_;
+  std::unique_ptr<coupling::TwoWayCoupling> coupling_;
+  std::unique_ptr<coupling::CfdDemStep> driver_;
 };
 
-}  // namespace cgcm::scene
+}  // namespace cgcm::simulation

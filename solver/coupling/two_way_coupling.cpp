@@ -1,11 +1,11 @@
-#include "solver/gas/coupling.hpp"
+#include "solver/coupling/two_way_coupling.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
 
 namespace {
 constexpr std::size_t u(int d) { return static_cast<std::size_t>(d); }
@@ -215,4 +215,4 @@ double TwoWayCoupling::mapped_solid_volume() const noexcept {
   return s * grid_.cell_volume();
 }
 
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

@@ -1,13 +1,16 @@
-#include "solver/scene/simulation.hpp"
+#include "solver/simulation/simulation.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 
 #include "solver/scene/scene_error.hpp"
-#include "solver/scene/scene_system.hpp"
+#include "solver/simulation/system_builder.hpp"
 
-namespace cgcm::scene {
+namespace cgcm::simulation {
+
+using scene::DragLawName;
+using scene::Scene;
 
 Simulation::Simulation(const Scene& scene) : dem_(std::make_unique<dem::System>(build_system(scene))) {
   if (scene.effects.gas) couple_gas(scene);
@@ -31,10 +34,10 @@ void Simulation::couple_gas(const Scene& scene) {
   const auto& g = dem_->config().gravity;
   gp.gravity = {g.x, g.y, g.z};
   gas_ = std::make_unique<gas::GasSolver>(grid, gp);
-  gas::CouplingParams cp;
+  coupling::CouplingParams cp;
   cp.drag.model = scene.gas.drag == DragLawName::wen_yu ? physics::DragModel::wen_yu : physics::DragModel::beetstra;
-  coupling_ = std::make_unique<gas::TwoWayCoupling>(grid, cp);
-  driver_ = std::make_unique<gas::DemGasCoupling>(*dem_, *gas_, *coupling_, scene.gas.coupling_interval);
+  coupling_ = std::make_unique<coupling::TwoWayCoupling>(grid, cp);
+  driver_ = std::make_unique<coupling::CfdDemStep>(*dem_, *gas_, *coupling_, scene.gas.coupling_interval);
 }
 
 void Simulation::advance(std::vector<dem::PairForce>* record) {
@@ -68,4 +71,4 @@ Simulation::GasOutput Simulation::gas_output() const {
   return out;
 }
 
-}  // namespace cgcm::scene
+}  // namespace cgcm::simulation

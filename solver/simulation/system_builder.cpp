@@ -1,4 +1,4 @@
-#include "solver/scene/scene_system.hpp"
+#include "solver/simulation/system_builder.hpp"
 
 #include <fmt/format.h>
 
@@ -7,10 +7,16 @@
 #include "solver/dem/hertz_mindlin.hpp"
 #include "solver/dem/shear.hpp"
 #include "solver/physics/modified_cohesion.hpp"
-#include "solver/scene/initial_particles.hpp"
+#include "solver/simulation/initial_particles.hpp"
 #include "solver/scene/scene_error.hpp"
 
-namespace cgcm::scene {
+namespace cgcm::simulation {
+
+using scene::Cohesion;
+using scene::InitialKind;
+using scene::TimeStepRule;
+using scene::Scene;
+using scene::SceneError;
 
 dem::SystemConfig make_system_config(const Scene& s) {
   const auto& m = s.material;
@@ -159,4 +165,4 @@ dem::System build_system(const Scene& s) {
   return sheared_start(s, std::move(relaxed));
 }
 
-}  // namespace cgcm::scene
+}  // namespace cgcm::simulation

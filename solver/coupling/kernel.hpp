@@ -24,7 +24,11 @@
 
 #include "solver/gas/grid.hpp"
 
-namespace cgcm::gas {
+namespace cgcm::coupling {
+
+using gas::Grid;
+using gas::Vec3d;
+using gas::kCellCentre, gas::kFaceX, gas::kFaceY, gas::kFaceZ;
 
 enum class MappingKernel { cic, tsc };
 
@@ -372,4 +376,4 @@ inline std::array<double, 2> gather_pair(const double* f, std::size_t sy, std::s
 }
 #pragma GCC diagnostic pop
 
-}  // namespace cgcm::gas
+}  // namespace cgcm::coupling

@@ -1,4 +1,4 @@
-#include "solver/scene/initial_particles.hpp"
+#include "solver/simulation/initial_particles.hpp"
 
 #include <fmt/format.h>
 
@@ -14,7 +14,11 @@
 
 #include "solver/scene/scene_error.hpp"
 
-namespace cgcm::scene {
+namespace cgcm::simulation {
+
+using scene::InitialKind;
+using scene::Scene;
+using scene::SceneError;
 
 namespace {
 
@@ -239,4 +243,4 @@ dem::Particles make_initial_particles(const Scene& s) {
   return p;
 }
 
-}  // namespace cgcm::scene
+}  // namespace cgcm::simulation

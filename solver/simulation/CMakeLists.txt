@@ -1,0 +1,10 @@
+# From a validated Scene to something that steps: the initial particles, the DEM system
+# (materials, effects, cohesion constants) and, for a gas-coupled scene, the gas and the
+# CFD-DEM step (Simulation).
+add_library(cgcm_simulation STATIC
+  initial_particles.cpp
+  system_builder.cpp
+  simulation.cpp)
+target_include_directories(cgcm_simulation PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cgcm_simulation PUBLIC cgcm_scene cgcm_coupling cgcm_dem cgcm_physics fmt::fmt)
+cgcm_warnings(cgcm_simulation)
