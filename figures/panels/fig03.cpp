@@ -10,67 +10,75 @@
 
 namespace cgcm::figures {
 
-FigureResult figure_03(const Context& ctx) {
-  FigureResult res;
-  const std::vector<double> phis{0.105, 0.195, 0.315, 0.405, 0.465};
-  // ---- (a)
+namespace {
+
+// (a), one phi bin (series k): its (T, p) bins, the eq. (3.4) line rho_s H T (series 100 + k)
+// and the slope-1 check.
+void pressure_vs_T_bin(Panel& p, FigureResult& res, const CsvTable& ta, const closures::Parameters& pr, double vt2,
+                       double phi, std::size_t k) {
+  const long g = phi_group_near(ta, phi);
+  if (g < 0) {
+    res.checks.push_back(not_enough("fig03a", fmt::format("slope1_phi{:g}", phi), "p scales with T (slope 1)",
+                                    "", fmt::format("no pressure bins at phi = {:g}", phi)));
+    return;
+  }
+  std::vector<double> x, y, se;
+  double phibar = 0.0;
+  for (std::size_t i : rows_where(ta, "i_phi", g)) {
+    const double rho = at(ta, i, "rho_s");
+    x.push_back(at(ta, i, "T") / vt2);
+    y.push_back(at(ta, i, "p") / (rho * vt2));
+    se.push_back(at(ta, i, "p_se") / (rho * vt2));
+    phibar = at(ta, i, "phi");
+    p.data.rows.push_back({static_cast<double>(k), phibar, x.back(), y.back(), se.back(), at(ta, i, "count"),
+                           at(ta, i, "n_snapshots")});
+  }
+  p.series.push_back({false, "T_over_vt2", "p_over_rho_s_vt2", "p_over_rho_s_vt2_se", static_cast<double>(k),
+                      fmt::format("phi = {:g}", phi), "points", static_cast<int>(k) + 1});
+  const double H = closures::pressure_factor(phibar, pr);
+  add_curve(*p.curves, 100.0 + static_cast<double>(k), grid(*std::min_element(x.begin(), x.end()),
+                                                             *std::max_element(x.begin(), x.end()), 2, true),
+            [&](double t) { return H * t; });
+  p.series.push_back({true, "T_over_vt2", "p_over_rho_s_vt2", "", 100.0 + static_cast<double>(k),
+                      fmt::format("eq. (3.4), phi = {:g}", phi), "dotted", static_cast<int>(k) + 1});
+  res.checks.push_back(slope_check(
+      "fig03a", fmt::format("slope1_phi{:g}", phi), fmt::format("p scales with T at phi = {:g} (slope 1)", phi),
+      x, y, se, 1.0, 0.1,
+      "allowance for the spread of T within a bin and the O(1/N_c) low bias of T at 3 d cells "
+      "(figures/analysis/README.md)"));
+}
+
+// (a): p/(rho_s v_t^2) vs T/v_t^2 per phi bin, Fr_p = 65, <phi> = 0.1, with the slope-1 line.
+void panel_03a(const Context& ctx, FigureResult& res, const std::vector<double>& phis) {
   const Selector sa = non_cohesive(65.0, 0.1);
   const auto ra = ctx.select(sa);
   const CsvTable* ta = ra.empty() ? nullptr : ctx.table(*ra.front(), 3, "pressure.csv");
   if (!ta) {
     res.skipped.push_back(skipped_msg("fig03a", sa));
-  } else {
-    const RunEntry& r = *ra.front();
-    const double vt2 = r.c.v_t * r.c.v_t;
-    Panel p = make_panel("fig03a", "Fig. 3(a): dimensionless pressure vs dimensionless granular temperature",
-                         {{"phi", "1"}, {"T_over_vt2", "1"}, {"p_over_rho_s_vt2", "1"}, {"p_over_rho_s_vt2_se", "1"},
-                          {"count", "1"}, {"n_snapshots", "1"}},
-                         "T / v_t^2", "p / (rho_s v_t^2)", true, true);
-    p.data.meta = source_meta(r, 3, "pressure.csv", *ta);
-    p.curves = curve_table("Fig. 3(a) lines: slope 1 (dashed), p = rho_s H(phi) T eq. (3.4) per phi bin (dotted)",
-                           {"T_over_vt2", "1"}, {"p_over_rho_s_vt2", "1"});
-    const auto pr = r.params();
-    for (std::size_t k = 0; k < phis.size(); ++k) {
-      const long g = phi_group_near(*ta, phis[k]);
-      if (g < 0) {
-        res.checks.push_back(not_enough("fig03a", fmt::format("slope1_phi{:g}", phis[k]), "p scales with T (slope 1)",
-                                        "", fmt::format("no pressure bins at phi = {:g}", phis[k])));
-        continue;
-      }
-      std::vector<double> x, y, se;
-      double phibar = 0.0;
-      for (std::size_t i : rows_where(*ta, "i_phi", g)) {
-        const double rho = at(*ta, i, "rho_s");
-        x.push_back(at(*ta, i, "T") / vt2);
-        y.push_back(at(*ta, i, "p") / (rho * vt2));
-        se.push_back(at(*ta, i, "p_se") / (rho * vt2));
-        phibar = at(*ta, i, "phi");
-        p.data.rows.push_back({static_cast<double>(k), phibar, x.back(), y.back(), se.back(), at(*ta, i, "count"),
-                               at(*ta, i, "n_snapshots")});
-      }
-      p.series.push_back({false, "T_over_vt2", "p_over_rho_s_vt2", "p_over_rho_s_vt2_se", static_cast<double>(k),
-                          fmt::format("phi = {:g}", phis[k]), "points", static_cast<int>(k) + 1});
-      const double H = closures::pressure_factor(phibar, pr);
-      add_curve(*p.curves, 100.0 + static_cast<double>(k), grid(*std::min_element(x.begin(), x.end()),
-                                                                 *std::max_element(x.begin(), x.end()), 2, true),
-                [&](double t) { return H * t; });
-      p.series.push_back({true, "T_over_vt2", "p_over_rho_s_vt2", "", 100.0 + static_cast<double>(k),
-                          fmt::format("eq. (3.4), phi = {:g}", phis[k]), "dotted", static_cast<int>(k) + 1});
-      res.checks.push_back(slope_check(
-          "fig03a", fmt::format("slope1_phi{:g}", phis[k]), fmt::format("p scales with T at phi = {:g} (slope 1)", phis[k]),
-          x, y, se, 1.0, 0.1,
-          "allowance for the spread of T within a bin and the O(1/N_c) low bias of T at 3 d cells "
-          "(figures/analysis/README.md)"));
-    }
-    if (!p.data.rows.empty()) {
-      double lo = HUGE_VAL, hi = -HUGE_VAL;
-      for (const auto& row : p.data.rows) lo = std::min(lo, row[2]), hi = std::max(hi, row[2]);
-      add_slope_line(*p.curves, 99, lo, hi, lo, 1.0 * lo, 1.0);
-      p.series.push_back({true, "T_over_vt2", "p_over_rho_s_vt2", "", 99, "slope 1", "dashed", 0});
-    }
-    res.panels.push_back(std::move(p));
+    return;
   }
-  // ---- (b)
+  const RunEntry& r = *ra.front();
+  const double vt2 = r.c.v_t * r.c.v_t;
+  Panel p = make_panel("fig03a", "Fig. 3(a): dimensionless pressure vs dimensionless granular temperature",
+                       {{"phi", "1"}, {"T_over_vt2", "1"}, {"p_over_rho_s_vt2", "1"}, {"p_over_rho_s_vt2_se", "1"},
+                        {"count", "1"}, {"n_snapshots", "1"}},
+                       "T / v_t^2", "p / (rho_s v_t^2)", true, true);
+  p.data.meta = source_meta(r, 3, "pressure.csv", *ta);
+  p.curves = curve_table("Fig. 3(a) lines: slope 1 (dashed), p = rho_s H(phi) T eq. (3.4) per phi bin (dotted)",
+                         {"T_over_vt2", "1"}, {"p_over_rho_s_vt2", "1"});
+  const auto pr = r.params();
+  for (std::size_t k = 0; k < phis.size(); ++k) pressure_vs_T_bin(p, res, *ta, pr, vt2, phis[k], k);
+  if (!p.data.rows.empty()) {
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (const auto& row : p.data.rows) lo = std::min(lo, row[2]), hi = std::max(hi, row[2]);
+    add_slope_line(*p.curves, 99, lo, hi, lo, 1.0 * lo, 1.0);
+    p.series.push_back({true, "T_over_vt2", "p_over_rho_s_vt2", "", 99, "slope 1", "dashed", 0});
+  }
+  res.panels.push_back(std::move(p));
+}
+
+// (b): p/(rho_s T) vs phi for every non-cohesive run, collapsing onto H(phi) of eq. (3.5).
+void panel_03b(const Context& ctx, FigureResult& res) {
   const Selector sb = non_cohesive();
   const auto rb = ctx.select(sb);
   Panel p = make_panel("fig03b", "Fig. 3(b): pressure scaled by granular temperature vs local particle volume fraction",
@@ -115,6 +123,15 @@ FigureResult figure_03(const Context& ctx) {
         "check of figures/analysis"));
     res.panels.push_back(std::move(p));
   }
+}
+
+}  // namespace
+
+FigureResult figure_03(const Context& ctx) {
+  FigureResult res;
+  const std::vector<double> phis{0.105, 0.195, 0.315, 0.405, 0.465};
+  panel_03a(ctx, res, phis);
+  panel_03b(ctx, res);
   return res;
 }
 

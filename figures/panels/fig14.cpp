@@ -10,6 +10,28 @@
 
 namespace cgcm::figures {
 
+namespace {
+
+// The model's zero above phi_a (0.001 steps up to 0.58); `otherwise` when there is none.
+double model_zero(const closures::Parameters& pr, double otherwise) {
+  for (double f = pr.phi_a; f < 0.58; f += 0.001) {
+    if (closures::cohesive_pressure(f, 0.0, pr) > 0.0) return f;
+  }
+  return otherwise;
+}
+
+// The scaled low-T correction of eqs. (3.26) (series 0, phi < phi_a) and (3.27) (series 1).
+void add_model_curves(Panel& p, const closures::Parameters& q) {
+  const double F = closures::cohesive_force_max(q) / (q.d * q.d);
+  auto excess = [&](double f) { return (closures::cohesive_pressure(f, 0.0, q) - closures::pressure(f, 0.0, q)) / F; };
+  add_curve(*p.curves, 0, grid(0.0, q.phi_a, 40, false), excess);
+  add_curve(*p.curves, 1, grid(q.phi_a, 0.58, 80, false), excess);
+  p.series.push_back({true, "phi", "excess_scaled", "", 0, "eq. (3.26)", "lines", 0});
+  p.series.push_back({true, "phi", "excess_scaled", "", 1, "eq. (3.27)", "dashed", 0});
+}
+
+}  // namespace
+
 FigureResult figure_14(const Context& ctx) {
   FigureResult res;
   Panel p = make_panel("fig14", "Fig. 14: scaled pressure contributed from cohesion vs phi (low T)",
@@ -39,12 +61,7 @@ FigureResult figure_14(const Context& ctx) {
     if (!pr0) pr0 = pr;
     const double sc = r.F_coh_max() / (r.c.d * r.c.d);
     for (const auto& m : source_meta(r, 3, "pressure.csv", *t)) p.data.meta.push_back(m);
-    for (double f = pr.phi_a; f < 0.58; f += 0.001) {  // the model's zero above phi_a
-      if (closures::cohesive_pressure(f, 0.0, pr) > 0.0) {
-        phi0 = f;
-        break;
-      }
-    }
+    phi0 = model_zero(pr, phi0);
     for (const auto& [g, rows] : group_rows(*t, "i_phi")) {
       RatioGroup rg;
       for (std::size_t i : rows) {
@@ -73,13 +90,7 @@ FigureResult figure_14(const Context& ctx) {
   }
   p.curves = curve_table("Fig. 14: eq. (3.26) (series 0, phi < phi_a) and eq. (3.27) (series 1, phi >= phi_a)",
                          {"phi", "1"}, {"excess_scaled", "1"});
-  const auto& q = *pr0;
-  const double F = closures::cohesive_force_max(q) / (q.d * q.d);
-  auto excess = [&](double f) { return (closures::cohesive_pressure(f, 0.0, q) - closures::pressure(f, 0.0, q)) / F; };
-  add_curve(*p.curves, 0, grid(0.0, q.phi_a, 40, false), excess);
-  add_curve(*p.curves, 1, grid(q.phi_a, 0.58, 80, false), excess);
-  p.series.push_back({true, "phi", "excess_scaled", "", 0, "eq. (3.26)", "lines", 0});
-  p.series.push_back({true, "phi", "excess_scaled", "", 1, "eq. (3.27)", "dashed", 0});
+  add_model_curves(p, *pr0);
   res.checks.push_back(sign_check("fig14", "negative_below_phi_a",
                                   "for phi < phi_a = 0.2 the cohesive correction is negative (attraction lowers p)",
                                   weighted_mean(lo, los), -1, "weighted mean of the low-T bins with phi <= phi_a", dom_lo));

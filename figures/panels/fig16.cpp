@@ -12,6 +12,28 @@
 
 namespace cgcm::figures {
 
+namespace {
+
+// Weighted mean over the phi bins in the domain of d(excess)/d log10 T (bins with >= 3 T bins);
+// n = 0 with fewer than two such bins.
+Mean agitation_slope(const std::map<long, std::pair<std::vector<double>, std::vector<double>>>& sl,
+                     std::map<long, std::vector<double>>& sls, std::map<long, std::pair<double, int>>& phi_sum,
+                     const Domain& dom, const CsvTable& t, const closures::Parameters& pr) {
+  std::vector<double> slopes, ses;
+  for (auto& [k, v] : sl) {
+    if (!dom.contains_phi(phi_sum[k].first / phi_sum[k].second)) continue;
+    const SlopeFit f = lin_slope(v.first, v.second, sls[k]);
+    if (f.n >= 3 && f.ok && std::isfinite(f.se) && std::abs(closures::yield_stress(at(t, 0, "phi"), pr)) > 0) {
+      slopes.push_back(f.slope), ses.push_back(f.se);
+    }
+  }
+  Mean m = weighted_mean(slopes, ses);
+  if (m.n < 2) m.n = 0;
+  return m;
+}
+
+}  // namespace
+
 FigureResult figure_16(const Context& ctx) {
   FigureResult res;
   const Selector s = cohesive(960.0);
@@ -76,16 +98,7 @@ FigureResult figure_16(const Context& ctx) {
   res.checks.push_back(collapse_check("fig16b", "tau_y_eq3.31",
                                       "rescaled by x/W(x) the excess shear stress of all T collapses onto tau_y, eq. (3.31)",
                                       gv, 0.3, "f_phi is a cubic fit and alpha_w = 14 a two-figure fit", 3, dom));
-  std::vector<double> slopes, ses;
-  for (auto& [k, v] : sl) {
-    if (!dom.contains_phi(phi_sum[k].first / phi_sum[k].second)) continue;
-    const SlopeFit f = lin_slope(v.first, v.second, sls[k]);
-    if (f.n >= 3 && f.ok && std::isfinite(f.se) && std::abs(closures::yield_stress(at(*t, 0, "phi"), pr)) > 0) {
-      slopes.push_back(f.slope), ses.push_back(f.se);
-    }
-  }
-  Mean m = weighted_mean(slopes, ses);
-  if (m.n < 2) m.n = 0;
+  const Mean m = agitation_slope(sl, sls, phi_sum, dom, *t, pr);
   res.checks.push_back(sign_check("fig16a", "weakened_by_agitation",
                                   "the yield-stress excess is weakened by agitation: it falls as T rises at fixed phi", m,
                                   -1, "weighted mean over phi bins of d(excess)/dlog10 T", dom));

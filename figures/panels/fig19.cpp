@@ -9,20 +9,23 @@
 
 namespace cgcm::figures {
 
-FigureResult figure_19(const Context& ctx) {
-  FigureResult res;
-  Selector sb;
-  sb.phi_mean = 0.1, sb.Bo = 0.0, sb.drag = "beetstra";
-  Selector sw = non_cohesive(65.0, 0.1);
-  auto rb = ctx.select(sb), rw = ctx.select(sw);
-  if (rw.empty()) rw = ctx.select(non_cohesive(std::nullopt, 0.1));
-  if (rb.empty() || rw.empty()) {
-    res.skipped.push_back(skipped_msg("fig19", rb.empty() ? sb : sw));
-    return res;
+namespace {
+
+// Per phi bin present in both runs, the ratio (Wen & Yu / Beetstra) of their weighted means,
+// at the Wen & Yu bin's mean phi (the domain test).
+std::vector<RatioGroup> drag_ratios(const std::map<long, Mean> (&m)[2], const std::map<long, double>& phi_of) {
+  std::vector<RatioGroup> out;
+  for (const auto& [g, m0] : m[0]) {
+    if (!m[1].count(g)) continue;
+    const Mean& m1 = m[1].at(g);
+    out.push_back({fmt::format("phi bin {}", g), {m0.value / m1.value}, {ratio_se(m0.value, m0.se, m1.value, m1.se)},
+                   phi_of.at(g)});
   }
-  const RunEntry* runs[2] = {rw.front(), rb.front()};
-  const char* lab[2] = {"W-Y", "B"};
-  // ---- (a)
+  return out;
+}
+
+// (a): p/(rho_s T) vs phi of both runs, eq. (3.5) dashed; their ratio per phi bin.
+void panel_19a(const Context& ctx, FigureResult& res, const RunEntry* const (&runs)[2], const char* const (&lab)[2]) {
   Panel a = make_panel("fig19a", "Fig. 19(a): pressure scaled by granular temperature vs phi, Wen & Yu and Beetstra drag",
                        {{"phi", "1"}, {"p_over_rho_s_T", "1"}, {"p_over_rho_s_T_se", "1"}}, "phi", "p / (rho_s T)", false,
                        true);
@@ -51,18 +54,16 @@ FigureResult figure_19(const Context& ctx) {
   const auto pr0 = runs[0]->params();
   add_curve(*a.curves, 0, grid(0.01, 0.6, 120, false), [&](double f) { return closures::pressure_factor(f, pr0); });
   a.series.push_back({true, "phi", "p_over_rho_s_T", "", 0, "eq. (3.5)", "dashed", 0});
-  std::vector<RatioGroup> gp;
-  for (const auto& [g, m0] : pm[0]) {
-    if (!pm[1].count(g)) continue;
-    const Mean& m1 = pm[1][g];
-    gp.push_back({fmt::format("phi bin {}", g), {m0.value / m1.value}, {ratio_se(m0.value, m0.se, m1.value, m1.se)},
-                  phi_a[g]});
-  }
   res.checks.push_back(collapse_check("fig19a", "pressure_drag_independent",
-                                      "p/(rho_s T) is the same for the two drag laws (ratio W-Y/B per phi bin)", gp, 0.1,
+                                      "p/(rho_s T) is the same for the two drag laws (ratio W-Y/B per phi bin)",
+                                      drag_ratios(pm, phi_a), 0.1,
                                       "10 %: drag changes mesostructure and T, not the equation of state", 3));
   res.panels.push_back(std::move(a));
-  // ---- (b)
+}
+
+// (b): mu_s/(rho_s d v_t) vs T/v_t^2 at phi = 0.105, 0.195, 0.315 of both runs; per phi bin the
+// ratio of the runs' mu_s/mu_s(Table 2).
+void panel_19b(const Context& ctx, FigureResult& res, const RunEntry* const (&runs)[2], const char* const (&lab)[2]) {
   Panel b = make_panel("fig19b", "Fig. 19(b): shear viscosity vs granular temperature, Wen & Yu and Beetstra drag",
                        {{"phi", "1"}, {"T_over_vt2", "1"}, {"mu_s_over_rho_s_d_vt", "1"}, {"mu_s_over_rho_s_d_vt_se", "1"}},
                        "T / v_t^2", "mu_s / (rho_s d v_t)", true, true);
@@ -97,18 +98,31 @@ FigureResult figure_19(const Context& ctx) {
                           k == 0 ? "points" : "open", static_cast<int>(j) + 1});
     }
   }
-  std::vector<RatioGroup> gm;
-  for (const auto& [g, m0] : mm[0]) {
-    if (!mm[1].count(g)) continue;
-    const Mean& m1 = mm[1][g];
-    gm.push_back({fmt::format("phi bin {}", g), {m0.value / m1.value}, {ratio_se(m0.value, m0.se, m1.value, m1.se)},
-                  phi_b[g]});
-  }
   res.checks.push_back(collapse_check("fig19b", "mu_s_drag_independent",
                                       "mu_s vs T is the same for the two drag laws: per phi bin, the ratio of the runs' "
                                       "mu_s/mu_s(Table 2) (weighted over T)",
-                                      gm, 0.2, "20 %: the runs cover different T ranges, compared through Table 2", 3));
+                                      drag_ratios(mm, phi_b), 0.2,
+                                      "20 %: the runs cover different T ranges, compared through Table 2", 3));
   res.panels.push_back(std::move(b));
+}
+
+}  // namespace
+
+FigureResult figure_19(const Context& ctx) {
+  FigureResult res;
+  Selector sb;
+  sb.phi_mean = 0.1, sb.Bo = 0.0, sb.drag = "beetstra";
+  Selector sw = non_cohesive(65.0, 0.1);
+  auto rb = ctx.select(sb), rw = ctx.select(sw);
+  if (rw.empty()) rw = ctx.select(non_cohesive(std::nullopt, 0.1));
+  if (rb.empty() || rw.empty()) {
+    res.skipped.push_back(skipped_msg("fig19", rb.empty() ? sb : sw));
+    return res;
+  }
+  const RunEntry* runs[2] = {rw.front(), rb.front()};
+  const char* lab[2] = {"W-Y", "B"};
+  panel_19a(ctx, res, runs, lab);
+  panel_19b(ctx, res, runs, lab);
   return res;
 }
 
