@@ -27,19 +27,22 @@
 
 namespace cgcm::dem {
 
+// No default member initializers on the scalars: the kernel builds one per pair in range
+// and zeroing the kinematic fields of every one costs ~1 % of the kernel's instructions
+// (callgrind); contact_geometry and contact_kinematics set what each phase promises.
 struct Contact {
   // geometry: set for every pair within the law's range
-  Vec3 n{};           // unit normal from j to i
-  double delta = 0;   // overlap r_i + r_j - |x_i - x_j| (< 0: surface gap s = -delta)
-  double r_i = 0, r_j = 0;
-  // kinematics: set for touching pairs (delta > 0) only
-  const PairConstants* pc = nullptr;  // the material pair's constants, eqs. (2.5)-(2.7)
-  double r_eff = 0, m_eff = 0;        // r* = r_i r_j / (r_i + r_j), m* = m_i m_j / (m_i + m_j)
-  double vn = 0;      // (v_i - v_j) . n (< 0 approaching; the spin adds nothing to it)
-  Vec3 v_ij{};        // relative velocity of the contact point (spin included with rotation)
-  Vec3 vt{};          // its tangential part v_ij - (v_ij . n) n (tangential parts only)
-  double a_i = 0, a_j = 0;  // arms: R_i = -a_i n, R_j = +a_j n, a = r - delta/2 (one point)
-  double dt = 0;      // history increment of this evaluation (0 when forces are refreshed)
+  Vec3 n;           // unit normal from j to i
+  double delta;     // overlap r_i + r_j - |x_i - x_j| (< 0: surface gap s = -delta)
+  double r_i, r_j;
+  // kinematics: set for touching pairs (delta > 0) only, indeterminate otherwise
+  const PairConstants* pc;  // the material pair's constants, eqs. (2.5)-(2.7)
+  double r_eff, m_eff;      // r* = r_i r_j / (r_i + r_j), m* = m_i m_j / (m_i + m_j)
+  double vn;        // (v_i - v_j) . n (< 0 approaching; the spin adds nothing to it)
+  Vec3 v_ij;        // relative velocity of the contact point (spin included with rotation)
+  Vec3 vt;          // its tangential part v_ij - (v_ij . n) n (tangential parts only)
+  double a_i, a_j;  // arms: R_i = -a_i n, R_j = +a_j n, a = r - delta/2 (one point)
+  double dt;        // history increment of this evaluation (0 when forces are refreshed)
 };
 
 // What the normal part hands to the tangential one (Mindlin's stiffness, damping and
