@@ -9,6 +9,9 @@ add_library(cgcm_fit STATIC
   regimes.cpp
   fit_input.cpp
   coefficients.cpp
+  fitter.cpp
+  fits_non_cohesive.cpp
+  fits_cohesive.cpp
   table2_fits.cpp
   report.cpp)
 target_include_directories(cgcm_fit PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,7 @@
 #include "figures/fit/nonlinear_least_squares.hpp"
 
+#include "figures/analysis/least_squares.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -20,29 +22,6 @@ bool enough_points(std::size_t n, std::size_t p, const DataRequirement& req, Lea
   return true;
 }
 
-// Whitened, column-scaled SVD of A = diag(1/se) J. Returns false if singular.
-bool whitened_svd(const Eigen::MatrixXd& J, const Eigen::VectorXd& se, Eigen::VectorXd& col_scale,
-                  Eigen::JacobiSVD<Eigen::MatrixXd>& svd, std::string& reason) {
-  Eigen::MatrixXd A = se.cwiseInverse().asDiagonal() * J;
-  col_scale = A.colwise().norm().transpose();
-  for (Eigen::Index j = 0; j < col_scale.size(); ++j) {
-    if (!(col_scale[j] > 0.0) || !std::isfinite(col_scale[j])) {
-      reason = fmt::format("singular normal matrix: the data do not depend on parameter {} (zero column)", j + 1);
-      return false;
-    }
-    A.col(j) /= col_scale[j];
-  }
-  svd.compute(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const auto& s = svd.singularValues();
-  if (!(s[s.size() - 1] > singular_ratio * s[0])) {
-    reason = fmt::format("singular normal matrix (singular value ratio {:.2g} < {:g}): a combination of the "
-                         "parameters is not constrained by the data",
-                         s[s.size() - 1] / s[0], singular_ratio);
-    return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 void finish_least_squares(const Eigen::MatrixXd& J, const Eigen::VectorXd& residual, const Eigen::VectorXd& se,
@@ -51,17 +30,13 @@ void finish_least_squares(const Eigen::MatrixXd& J, const Eigen::VectorXd& resid
   r.n = n;
   r.dof = n > p ? n - p : 0;
   r.chi2 = residual.cwiseQuotient(se).squaredNorm();
-  Eigen::VectorXd cs;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
-  std::string why;
-  if (!whitened_svd(J, se, cs, svd, why)) {
+  const analysis::WeightedDesign design(J, se, singular_ratio);
+  if (!design.ok()) {
     r.determined = false;
-    r.reason = why;
+    r.reason = design.reason();
     return;
   }
-  const Eigen::VectorXd inv_s2 = svd.singularValues().array().square().inverse();
-  const Eigen::MatrixXd V = cs.cwiseInverse().asDiagonal() * svd.matrixV();
-  r.covariance = V * inv_s2.asDiagonal() * V.transpose();
+  r.covariance = design.covariance();
   if (r.dof > 0 && r.chi2_per_dof() > 1.0) {
     r.covariance *= r.chi2_per_dof();
     r.se_scaled = true;
@@ -78,14 +53,13 @@ LeastSquaresResult weighted_linear_least_squares(const Eigen::MatrixXd& X, const
   r.n = n;
   r.value = Eigen::VectorXd::Constant(X.cols(), std::numeric_limits<double>::quiet_NaN());
   if (!enough_points(n, p, req, r)) return r;
-  Eigen::VectorXd cs;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
-  if (!whitened_svd(X, se, cs, svd, r.reason)) {
+  const analysis::WeightedDesign design(X, se, singular_ratio);
+  if (!design.ok()) {
     r.determined = false;
+    r.reason = design.reason();
     return r;
   }
-  const Eigen::VectorXd b = y.cwiseQuotient(se);
-  r.value = cs.cwiseInverse().asDiagonal() * svd.solve(b);
+  r.value = design.solve(y);
   finish_least_squares(X, y - X * r.value, se, r);
   return r;
 }

@@ -7,8 +7,9 @@
 //   covariance C = (J^T W J)^-1, J_ij = df_i/dtheta_j at the optimum; when chi2/dof > 1 the
 //   se_i understate the scatter (model error or unresolved noise) and C is multiplied by
 //   chi2/dof (`se_scaled`); with chi2/dof <= 1 the stated se_i are trusted as they are.
-// The normal matrix is inverted through an SVD of the whitened, column-scaled Jacobian; a
-// smallest/largest singular value ratio under 1e-10 is "singular": some parameter
+// The normal matrix is inverted through an SVD of the whitened, column-scaled Jacobian
+// (analysis::WeightedDesign, figures/analysis/least_squares.hpp, which also solves the linear
+// fits); a smallest/largest singular value ratio under 1e-10 is "singular": some parameter
 // combination is not constrained by the data and the fit is reported as not determined.
 #include <Eigen/Dense>
 #include <cstddef>

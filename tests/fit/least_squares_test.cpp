@@ -1,6 +1,7 @@
-// Weighted linear least squares against the independent straight-line fit of cgcm_analysis
-// (figures/analysis/least_squares.cpp, checked there by hand), Levenberg-Marquardt on a
-// nonlinear model with known answer, chi2 scaling and the not-determined cases.
+// Weighted linear least squares: the fit's result (chi2/dof scaling, dof, not-determined cases)
+// against cgcm_analysis' straight line (the same solver, figures/analysis/least_squares.cpp,
+// checked by hand in tests/analysis); Levenberg-Marquardt (Eigen's MINPACK port) on a
+// nonlinear model with known answer.
 #include <gtest/gtest.h>
 
 #include <cmath>
