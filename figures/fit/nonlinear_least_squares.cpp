@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <unsupported/Eigen/NonLinearOptimization>
 
 namespace cgcm::fit {
 
@@ -93,6 +94,49 @@ bool jacobian(const ModelFunction& model, const Eigen::VectorXd& theta, const Ei
 
 }  // namespace
 
+namespace {
+
+// The weighted problem in the form Eigen's MINPACK port minimises, ||r(theta)||^2 with the
+// whitened residual r_i = (f_i(theta) - y_i)/se_i, and its Jacobian diag(1/se) J (central
+// differences, `jacobian` above).
+struct WhitenedResiduals {
+  using Scalar = double;
+  using InputType = Eigen::VectorXd;
+  using ValueType = Eigen::VectorXd;
+  using JacobianType = Eigen::MatrixXd;
+  enum { InputsAtCompileTime = Eigen::Dynamic, ValuesAtCompileTime = Eigen::Dynamic };
+
+  const ModelFunction& model;
+  const Eigen::VectorXd &y, &inv_se, &scale;
+  Eigen::VectorXd f;             // model at the last point df() was called for
+  bool no_derivative = false;    // df() met a point with the model undefined on both sides
+
+  [[nodiscard]] int inputs() const { return static_cast<int>(scale.size()); }
+  [[nodiscard]] int values() const { return static_cast<int>(y.size()); }
+  int operator()(const Eigen::VectorXd& theta, Eigen::VectorXd& r) const {
+    Eigen::VectorXd pred(y.size());
+    if (model(theta, pred) && pred.allFinite()) {
+      r = (pred - y).cwiseProduct(inv_se);
+    } else {
+      // outside the model's domain: a residual far above any reachable one, so that the
+      // trial step is rejected (actual reduction < 0) and the trust region shrinks
+      r.setConstant(y.size(), 1e150);
+    }
+    return 0;
+  }
+  int df(const Eigen::VectorXd& theta, Eigen::MatrixXd& Jw) {
+    f.resize(y.size());
+    if (!model(theta, f) || !jacobian(model, theta, scale, f, Jw)) {
+      no_derivative = true;
+      return -1;
+    }
+    Jw = inv_se.asDiagonal() * Jw;
+    return 0;
+  }
+};
+
+}  // namespace
+
 LeastSquaresResult levenberg_marquardt(const ModelFunction& model, const Eigen::VectorXd& y, const Eigen::VectorXd& se,
                                        const Eigen::VectorXd& start, const Eigen::VectorXd& scale,
                                        const LevenbergMarquardtOptions& options) {
@@ -101,63 +145,34 @@ LeastSquaresResult levenberg_marquardt(const ModelFunction& model, const Eigen::
   r.n = n;
   r.value = start;
   if (!enough_points(n, p, options.req, r)) return r;
-  Eigen::VectorXd theta = start, f(y.size());
-  if (!model(theta, f) || !f.allFinite()) {
+  Eigen::VectorXd f(y.size());
+  if (!model(start, f) || !f.allFinite()) {
     r.reason = "the model is undefined at the starting point";
     return r;
   }
-  const Eigen::VectorXd w = se.array().square().inverse();
-  auto chi2_of = [&](const Eigen::VectorXd& pred) { return ((y - pred).array().square() * w.array()).sum(); };
-  double chi2 = chi2_of(f);
-  double lambda = options.lambda0;
-  Eigen::MatrixXd J;
-  bool converged = false;
-  int it = 0;
-  for (; it < options.max_iterations && !converged; ++it) {
-    if (!jacobian(model, theta, scale, f, J)) {
-      r.reason = "the model is undefined on both sides of the current point (no derivative)";
-      r.value = theta;
-      return r;
-    }
-    const Eigen::MatrixXd JtW = J.transpose() * w.asDiagonal();
-    const Eigen::MatrixXd A = JtW * J;
-    const Eigen::VectorXd g = JtW * (y - f);
-    Eigen::VectorXd D = A.diagonal();
-    for (Eigen::Index j = 0; j < D.size(); ++j) D[j] = std::max(D[j], 1e-30 * (D.maxCoeff() + 1e-300));
-    bool accepted = false;
-    while (lambda < 1e16) {
-      Eigen::MatrixXd M = A;
-      M.diagonal() += lambda * D;
-      const Eigen::VectorXd step = M.ldlt().solve(g);
-      Eigen::VectorXd trial = theta + step, ft(y.size());
-      if (step.allFinite() && model(trial, ft) && ft.allFinite()) {
-        const double c = chi2_of(ft);
-        if (c <= chi2) {
-          const double drop = chi2 - c;
-          bool small_step = true;
-          for (Eigen::Index j = 0; j < step.size(); ++j) {
-            small_step = small_step && std::abs(step[j]) <= options.relative_tolerance * 1e4 * (std::abs(theta[j]) + scale[j]);
-          }
-          theta = trial;
-          f = ft;
-          chi2 = c;
-          lambda = std::max(lambda / 10.0, 1e-12);
-          accepted = true;
-          if (drop <= options.relative_tolerance * (chi2 + 1e-300) || small_step) converged = true;
-          break;
-        }
-      }
-      lambda *= 10.0;
-    }
-    if (!accepted) converged = true;  // no descent direction left at any damping: a minimum
-  }
-  r.iterations = it;
+  const Eigen::VectorXd inv_se = se.cwiseInverse();
+  WhitenedResiduals problem{model, y, inv_se, scale, {}, false};
+  Eigen::LevenbergMarquardt<WhitenedResiduals> lm(problem);
+  lm.parameters.ftol = options.ftol;
+  lm.parameters.xtol = options.xtol;
+  lm.parameters.maxfev = options.max_evaluations;
+  Eigen::VectorXd theta = start;
+  const auto status = lm.minimize(theta);
+  r.iterations = static_cast<int>(lm.njev);
   r.value = theta;
-  if (!converged) {
-    r.reason = fmt::format("Levenberg-Marquardt did not converge in {} iterations", options.max_iterations);
+  namespace S = Eigen::LevenbergMarquardtSpace;
+  if (status == S::UserAsked && problem.no_derivative) {
+    r.reason = "the model is undefined on both sides of the current point (no derivative)";
     return r;
   }
-  if (!jacobian(model, theta, scale, f, J)) {
+  // 1-4: the ftol / xtol / gtol tests; 6-8: no further reduction possible at machine precision
+  if (status == S::TooManyFunctionEvaluation || status == S::ImproperInputParameters || status == S::UserAsked) {
+    r.reason = fmt::format("Levenberg-Marquardt did not converge in {} model evaluations (MINPACK status {})",
+                           lm.nfev, static_cast<int>(status));
+    return r;
+  }
+  Eigen::MatrixXd J;
+  if (!model(theta, f) || !jacobian(model, theta, scale, f, J)) {
     r.reason = "the model is undefined on both sides of the optimum (no derivative)";
     return r;
   }

@@ -1,6 +1,6 @@
 #pragma once
 // Weighted least squares for the Table 2 fits: linear-in-parameter models solved directly,
-// nonlinear ones by Levenberg-Marquardt (Gauss-Newton with Marquardt damping), both with Eigen.
+// nonlinear ones by Levenberg-Marquardt (Eigen's MINPACK port), both with Eigen.
 //
 // Data y_i with standard errors se_i (weights w_i = 1/se_i^2), model f_i(theta), p parameters:
 //   chi2 = sum_i w_i (y_i - f_i)^2,  dof = n - p
@@ -28,7 +28,7 @@ struct LeastSquaresResult {
   double chi2 = std::numeric_limits<double>::quiet_NaN();
   std::size_t n = 0, dof = 0;
   bool se_scaled = false;
-  int iterations = 0;           // Levenberg-Marquardt iterations (0 for linear fits)
+  int iterations = 0;           // Levenberg-Marquardt iterations = Jacobian evaluations (0 for linear fits)
   [[nodiscard]] double chi2_per_dof() const noexcept {
     return dof > 0 ? chi2 / static_cast<double>(dof) : std::numeric_limits<double>::quiet_NaN();
   }
@@ -47,10 +47,12 @@ struct DataRequirement {
 // the model's domain (e.g. phi_c at or below a bin's phi), which rejects the step.
 using ModelFunction = std::function<bool(const Eigen::VectorXd& theta, Eigen::VectorXd& prediction)>;
 
+// Eigen's MINPACK port (unsupported/Eigen/NonLinearOptimization, lmder): trust-region
+// Levenberg-Marquardt with the parameters scaled by the Jacobian's column norms.
 struct LevenbergMarquardtOptions {
-  int max_iterations = 300;
-  double lambda0 = 1e-3;
-  double relative_tolerance = 1e-12;  // on chi2 and on the step (relative to |theta| + scale)
+  double ftol = 1e-14;        // relative reduction of chi2 (actual and predicted) below this: converged
+  double xtol = 1e-14;        // trust region below this relative to the scaled |theta|: converged
+  int max_evaluations = 4000; // model evaluations, Jacobians not counted
   DataRequirement req;
 };
 
