@@ -17,11 +17,12 @@ namespace {
 
 using namespace cgcm::gas;
 using namespace cgcm::coupling;
+using cgcm::Vec3;
 
 constexpr double kD = 75e-6;
 
 struct Suspension {
-  std::vector<Vec3d> x, v, f;
+  std::vector<Vec3> x, v, f;
   std::vector<double> r, m;
   ParticleView view() const { return {x, v, r, m}; }
 };

@@ -11,12 +11,12 @@
 #include <span>
 #include <vector>
 
-#include "solver/dem/vec3.hpp"
+#include "solver/math/vec3.hpp"
 #include "solver/io/cell_fields.hpp"
 
 namespace cgcm::analysis {
 
-using dem::Vec3;
+using cgcm::Vec3;
 
 // One contribution of a particle to a cell: weight w (fraction of the particle's volume
 // attributed to the cell, the weights of one particle sum to 1).

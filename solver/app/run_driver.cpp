@@ -58,7 +58,7 @@ class InterruptGuard {
 // Kinetic energy (translational, rotational) and momentum of the owned particles.
 nlohmann::json budget(const dem::Particles& p) {
   const double kt = dem::kinetic_energy(p, false);
-  const dem::Vec3 mom = dem::momentum(p);
+  const cgcm::Vec3 mom = dem::momentum(p);
   return {{"kinetic_translational_J", kt},
           {"kinetic_rotational_J", dem::kinetic_energy(p, true) - kt},
           {"momentum_kg_m_s", {mom.x, mom.y, mom.z}},

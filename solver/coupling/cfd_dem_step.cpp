@@ -1,6 +1,7 @@
 #include "solver/coupling/cfd_dem_step.hpp"
 
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -28,20 +29,11 @@ CfdDemStep::CfdDemStep(dem::System& dem, GasSolver& gas, TwoWayCoupling& couplin
   coupling_->initialize(view(), *gas_);
 }
 
-ParticleView CfdDemStep::view() {
+ParticleView CfdDemStep::view() const {
   const dem::Particles& p = dem_->particles();
-  const std::size_t n = p.n_owned;
-  x_.resize(n);
-  v_.resize(n);
-  r_.resize(n);
-  m_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x_[i] = {p.x[i].x, p.x[i].y, p.x[i].z};
-    v_[i] = {p.v[i].x, p.v[i].y, p.v[i].z};
-    r_[i] = p.radius[i];
-    m_[i] = p.mass[i];
-  }
-  return ParticleView{x_, v_, r_, m_};
+  const std::size_t n = p.n_owned;  // the owned particles lead every array; ghosts follow
+  return ParticleView{std::span(p.x.data(), n), std::span(p.v.data(), n), std::span(p.radius.data(), n),
+                      std::span(p.mass.data(), n)};
 }
 
 GasStepStats CfdDemStep::step(std::vector<dem::PairForce>* record_last) {
@@ -57,12 +49,7 @@ GasStepStats CfdDemStep::step(std::vector<dem::PairForce>* record_last) {
                              " at t = " + std::to_string(gas_->time()) + " s (the gas velocity is exploding); use fewer DEM steps per gas step");
   f_.resize(pv.size());
   coupling_->particle_forces(*gas_, f_);
-  dem::Particles& p = dem_->particles();
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const dem::Vec3 fn{f_[i][0], f_[i][1], f_[i][2]};
-    p.force[i] += fn - p.external_force[i];  // force = external + m g + contacts (System::compute_forces)
-    p.external_force[i] = fn;
-  }
+  dem_->set_external_forces(f_);
   const auto t3 = Clock::now();
   if (record_last == nullptr) {
     dem_->run(static_cast<std::size_t>(n_sub_));
@@ -80,8 +67,8 @@ GasStepStats CfdDemStep::step(std::vector<dem::PairForce>* record_last) {
   return st;
 }
 
-Vec3d CfdDemStep::total_momentum() const {
-  Vec3d m = gas_->momentum();
+Vec3 CfdDemStep::total_momentum() const {
+  Vec3 m = gas_->momentum();
   const dem::Particles& p = dem_->particles();
   for (std::size_t i = 0; i < p.n_owned; ++i)
     for (int d = 0; d < 3; ++d) m[static_cast<std::size_t>(d)] += p.mass[i] * p.v[i][d];

@@ -1,13 +1,12 @@
 #pragma once
-// The ONE place the gas side depends on the DEM (cgcm::dem): a coupled CFD-DEM loop.
+// The CFD-DEM step: the one place where the coupling meets the DEM (cgcm::dem).
 //
 // One coupling interval (= one gas step, dt_gas = n_sub * dt_dem):
-//   1. copy the owned particles (x, v, r, m) into the gas's ParticleView layout;
+//   1. view the owned particles (x, v, r, m) as a ParticleView (spans, no copy);
 //   2. TwoWayCoupling::step: map phi and the drag, advance the gas by dt_gas, and
-//      interpolate f_{g->p,i} = -V_p grad p_g + f_d,i (coupling.hpp);
-//   3. write f_{g->p,i} into Particles::external_force (and into the DEM's current force,
-//      so the first velocity-Verlet half-kick already uses it: equivalent to
-//      System::refresh_forces without recomputing the contacts);
+//      interpolate f_{g->p,i} = -V_p grad p_g + f_d,i (two_way_coupling.hpp);
+//   3. hand f_{g->p,i} to the DEM as its external forces (System::set_external_forces:
+//      the first velocity-Verlet half-kick already uses them);
 //   4. run n_sub DEM steps with that force held constant.
 // The DEM applies m g itself (SystemConfig::gravity); it must equal GasParams::gravity.
 // Total momentum (gas + particles) is conserved to round-off across intervals: the
@@ -60,18 +59,17 @@ class CfdDemStep {
   [[nodiscard]] int dem_steps_per_gas_step() const noexcept { return n_sub_; }
   [[nodiscard]] const CouplingCost& cost() const noexcept { return cost_; }
   // Total momentum of the gas and the owned particles [kg m/s].
-  [[nodiscard]] Vec3d total_momentum() const;
+  [[nodiscard]] Vec3 total_momentum() const;
 
  private:
-  ParticleView view();
+  [[nodiscard]] ParticleView view() const;
 
   dem::System* dem_;
   GasSolver* gas_;
   TwoWayCoupling* coupling_;
   int n_sub_;
   double max_cfl_ = 1.0;
-  std::vector<Vec3d> x_, v_, f_;
-  std::vector<double> r_, m_;
+  std::vector<Vec3> f_;  // f_{g->p,i} of the current interval
   CouplingCost cost_;
 };
 

@@ -27,7 +27,6 @@
 namespace cgcm::coupling {
 
 using gas::Grid;
-using gas::Vec3d;
 using gas::kCellCentre, gas::kFaceX, gas::kFaceY, gas::kFaceZ;
 
 enum class MappingKernel { cic, tsc };
@@ -115,7 +114,7 @@ struct Stencil3D {
   }
 };
 
-[[nodiscard]] inline Stencil3D stencil(const Grid& g, int location, const Vec3d& x, MappingKernel kernel) noexcept {
+[[nodiscard]] inline Stencil3D stencil(const Grid& g, int location, const Vec3& x, MappingKernel kernel) noexcept {
   std::array<Stencil1D, 3> s;
   for (int d = 0; d < 3; ++d)
     s[static_cast<std::size_t>(d)] = stencil_1d(x[static_cast<std::size_t>(d)], g.h(), Grid::node_offset(location, d), g.n(d), kernel);
@@ -124,7 +123,7 @@ struct Stencil3D {
 
 // The stencils of all four MAC locations (faces x, y, z, cell centre) of one particle, from
 // the two distinct 1-D stencils (node offsets 0 and 1/2) per direction.
-[[nodiscard]] inline std::array<Stencil3D, 4> stencils_all(const Grid& g, const Vec3d& x, MappingKernel kernel) noexcept {
+[[nodiscard]] inline std::array<Stencil3D, 4> stencils_all(const Grid& g, const Vec3& x, MappingKernel kernel) noexcept {
   std::array<Stencil1D, 3> face, centre;
   for (std::size_t d = 0; d < 3; ++d) {
     const int n = g.n(static_cast<int>(d));
@@ -240,7 +239,7 @@ inline std::size_t fill_axis(std::array<double, 3>& w, double xi, long n, Mappin
 }
 }  // namespace detail
 
-inline void particle_stencil(ParticleStencil& p, const Grid& g, const PaddedLayout& pad, const Vec3d& x,
+inline void particle_stencil(ParticleStencil& p, const Grid& g, const PaddedLayout& pad, const Vec3& x,
                              MappingKernel kernel) noexcept {
   const std::array<std::size_t, 3> stride = pad.strides();
   std::array<std::size_t, 3> face{}, centre{};

@@ -7,11 +7,10 @@
 
 namespace cgcm::coupling {
 
-using gas::Vec3d;
 
 struct ParticleView {
-  std::span<const Vec3d> x;          // centre [m] (any position: the mapping wraps periodically)
-  std::span<const Vec3d> v;          // velocity [m/s]
+  std::span<const Vec3> x;          // centre [m] (any position: the mapping wraps periodically)
+  std::span<const Vec3> v;          // velocity [m/s]
   std::span<const double> radius;    // [m]
   std::span<const double> mass;      // [kg]
 

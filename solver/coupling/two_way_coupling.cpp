@@ -113,7 +113,7 @@ CGCM_SIMD_CLONES void TwoWayCoupling::map_drag(const ParticleView& p, const GasS
   for (auto& f : pad_pair_) f.assign(2 * pad_.size() + kPaddedTail, 0.0);  // (K, S) interleaved per node
   for (std::size_t i = 0; i < np; ++i) {
     const ParticleStencil& s = st_[i];
-    const Vec3d uo{gather_at<N, kFaceX>(pad_one_[kFaceX].data(), s, sy, sz), gather_at<N, kFaceY>(pad_one_[kFaceY].data(), s, sy, sz),
+    const Vec3 uo{gather_at<N, kFaceX>(pad_one_[kFaceX].data(), s, sy, sz), gather_at<N, kFaceY>(pad_one_[kFaceY].data(), s, sy, sz),
                    gather_at<N, kFaceZ>(pad_one_[kFaceZ].data(), s, sy, sz)};
     double slip2 = 0.0;
     for (int d = 0; d < 3; ++d) {
@@ -148,7 +148,7 @@ void TwoWayCoupling::initialize(const ParticleView& p, GasSolver& gas) {
   gas.set_void_fraction(fields_.eps_cell, fields_.eps_face);
 }
 
-void TwoWayCoupling::particle_forces(const GasSolver& gas, std::span<Vec3d> force) const {
+void TwoWayCoupling::particle_forces(const GasSolver& gas, std::span<Vec3> force) const {
   if (force.size() != st_.size()) throw std::invalid_argument("TwoWayCoupling::particle_forces: force span has the wrong length");
   const std::size_t n = grid_.cells();
   const auto& ug = gas.velocity();
@@ -163,8 +163,8 @@ void TwoWayCoupling::particle_forces(const GasSolver& gas, std::span<Vec3d> forc
 
 // f_{g->p,i} = -V_p grad p_g(x_i) + gamma_i (u_g^{n+1}(x_i) - v_i), grad p_g = grad p_g'' + rho_bar g (§2.2).
 template <int N>
-CGCM_SIMD_CLONES void TwoWayCoupling::forces(const GasSolver& gas, std::span<Vec3d> force) const {
-  const Vec3d& gv = gas.params().gravity;
+CGCM_SIMD_CLONES void TwoWayCoupling::forces(const GasSolver& gas, std::span<Vec3> force) const {
+  const Vec3& gv = gas.params().gravity;
   const double rho_bar = gas.mixture_density();
   const std::size_t sy = pad_.sy(), sz = pad_.sz();
   for (std::size_t i = 0; i < st_.size(); ++i) {
@@ -172,7 +172,7 @@ CGCM_SIMD_CLONES void TwoWayCoupling::forces(const GasSolver& gas, std::span<Vec
     const std::array<std::array<double, 2>, 3> at{gather_pair_at<N, kFaceX>(pad_pair_[kFaceX].data(), s, sy, sz),
                                                   gather_pair_at<N, kFaceY>(pad_pair_[kFaceY].data(), s, sy, sz),
                                                   gather_pair_at<N, kFaceZ>(pad_pair_[kFaceZ].data(), s, sy, sz)};
-    Vec3d f{};
+    Vec3 f{};
     for (std::size_t d = 0; d < 3; ++d) {
       const auto [gp, ugi] = at[d];  // (grad p_g'', u_g) at x_i
       f[d] = -vol_[i] * (gp + rho_bar * gv[d]) + gamma_[i] * (ugi - v_[i][d]);
@@ -181,25 +181,25 @@ CGCM_SIMD_CLONES void TwoWayCoupling::forces(const GasSolver& gas, std::span<Vec
   }
 }
 
-GasStepStats TwoWayCoupling::step(const ParticleView& p, GasSolver& gas, double dt, std::span<Vec3d> force) {
+GasStepStats TwoWayCoupling::step(const ParticleView& p, GasSolver& gas, double dt, std::span<Vec3> force) {
   map(p, gas);
   const GasStepStats st = gas.step(dt, &fields_);
   particle_forces(gas, force);
   return st;
 }
 
-Vec3d TwoWayCoupling::gas_velocity_at(const GasSolver& gas, const Vec3d& x) const {
-  Vec3d r{};
+Vec3 TwoWayCoupling::gas_velocity_at(const GasSolver& gas, const Vec3& x) const {
+  Vec3 r{};
   for (int d = 0; d < 3; ++d) r[u(d)] = stencil(grid_, d, x, params_.kernel).gather(gas.velocity()[u(d)]);
   return r;
 }
 
-double TwoWayCoupling::void_fraction_at(const Vec3d& x) const {
+double TwoWayCoupling::void_fraction_at(const Vec3& x) const {
   return 1.0 - stencil(grid_, kCellCentre, x, params_.kernel).gather(phi_c_);
 }
 
-Vec3d TwoWayCoupling::pressure_gradient_at(const GasSolver& gas, const Vec3d& x) const {
-  Vec3d r{};
+Vec3 TwoWayCoupling::pressure_gradient_at(const GasSolver& gas, const Vec3& x) const {
+  Vec3 r{};
   for (int d = 0; d < 3; ++d) {
     const Stencil3D s = stencil(grid_, d, x, params_.kernel);
     double acc = 0.0;

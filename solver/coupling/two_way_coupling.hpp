@@ -59,17 +59,17 @@ class TwoWayCoupling {
   [[nodiscard]] const PhaseCoupling& fields() const noexcept { return fields_; }
 
   // f_{g->p,i} for the particles of the last map(), with the gas state after its step.
-  void particle_forces(const GasSolver& gas, std::span<Vec3d> force) const;
+  void particle_forces(const GasSolver& gas, std::span<Vec3> force) const;
 
   // map(), gas.step(dt, &fields()), particle_forces(): one coupled gas step.
-  GasStepStats step(const ParticleView& p, GasSolver& gas, double dt, std::span<Vec3d> force);
+  GasStepStats step(const ParticleView& p, GasSolver& gas, double dt, std::span<Vec3> force);
 
   // ---- interpolation to any point (grid -> particle) ----
-  [[nodiscard]] Vec3d gas_velocity_at(const GasSolver& gas, const Vec3d& x) const;
+  [[nodiscard]] Vec3 gas_velocity_at(const GasSolver& gas, const Vec3& x) const;
   // eps = 1 - phi interpolated from the cell-centred phi of the last map().
-  [[nodiscard]] double void_fraction_at(const Vec3d& x) const;
+  [[nodiscard]] double void_fraction_at(const Vec3& x) const;
   // grad p_g = grad p_g'' + rho_bar g at x, with the gas's last rho_bar.
-  [[nodiscard]] Vec3d pressure_gradient_at(const GasSolver& gas, const Vec3d& x) const;
+  [[nodiscard]] Vec3 pressure_gradient_at(const GasSolver& gas, const Vec3& x) const;
 
   // ---- per particle, from the last map() ----
   [[nodiscard]] std::span<const double> drag_coefficients() const noexcept { return gamma_; }
@@ -87,7 +87,7 @@ class TwoWayCoupling {
   // the three sweeps (coupling.cpp), N = nodes per direction; compiled per instruction set
   template <int N> CGCM_SIMD_CLONES void map_solid(const ParticleView& p, const GasSolver& gas);
   template <int N> CGCM_SIMD_CLONES void map_drag(const ParticleView& p, const GasSolver& gas);
-  template <int N> CGCM_SIMD_CLONES void forces(const GasSolver& gas, std::span<Vec3d> force) const;
+  template <int N> CGCM_SIMD_CLONES void forces(const GasSolver& gas, std::span<Vec3> force) const;
 
   Grid grid_;
   CouplingParams params_;
@@ -101,7 +101,7 @@ class TwoWayCoupling {
   std::array<std::vector<double>, 4> pad_one_;
   mutable std::array<std::vector<double>, 3> pad_pair_;
   std::vector<ParticleStencil> st_;  // kernel weights of the last map(), one evaluation per particle
-  std::vector<Vec3d> v_, u_old_;
+  std::vector<Vec3> v_, u_old_;
   std::vector<double> gamma_, eps_p_, vol_;
   double particle_volume_ = 0.0;
 };

@@ -23,7 +23,7 @@
 #include <concepts>
 
 #include "solver/dem/material.hpp"
-#include "solver/dem/vec3.hpp"
+#include "solver/math/vec3.hpp"
 
 namespace cgcm::dem {
 

@@ -8,7 +8,7 @@
 
 #include "solver/dem/contact.hpp"
 #include "solver/dem/material.hpp"
-#include "solver/dem/vec3.hpp"
+#include "solver/math/vec3.hpp"
 
 namespace cgcm::dem {
 

@@ -3,7 +3,7 @@
 // sigma_c = (1/V) sum_pairs r_ij (x) f_ij.
 #include <cstdint>
 
-#include "solver/dem/vec3.hpp"
+#include "solver/math/vec3.hpp"
 
 namespace cgcm::dem {
 

@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "solver/dem/vec3.hpp"
+#include "solver/math/vec3.hpp"
 
 namespace cgcm::dem {
 

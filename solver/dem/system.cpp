@@ -206,6 +206,15 @@ void System::refresh_forces() {
   history_dt_ = dt_;
 }
 
+void System::set_external_forces(std::span<const Vec3> f) {
+  if (f.size() != p_.n_owned)
+    throw std::invalid_argument("System::set_external_forces: one force per owned particle expected");
+  for (std::size_t i = 0; i < p_.n_owned; ++i) {
+    p_.force[i] += f[i] - p_.external_force[i];
+    p_.external_force[i] = f[i];
+  }
+}
+
 void System::step_and_record(std::vector<PairForce>& pairs) { advance(&pairs); }
 
 void System::step() { advance(nullptr); }

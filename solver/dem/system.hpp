@@ -111,6 +111,12 @@ class System {
   // advance the tangential displacements.
   void refresh_forces();
 
+  // Replace the external force on every owned particle (f.size() == n_owned), e.g. the gas
+  // force of a coupling interval. The current force is updated by the difference, so the
+  // next step's first half-kick already uses it (force = external + m g + contacts, as
+  // compute_forces sums it), without recomputing the contacts.
+  void set_external_forces(std::span<const Vec3> f);
+
  private:
   using Kernel = void (*)(System&, std::vector<PairForce>*);
   template <class Law, bool Rotation, bool Record>

@@ -202,8 +202,8 @@ GasStepStats GasSolver::step(double dt, const PhaseCoupling* cpl) {
   return st;
 }
 
-Vec3d GasSolver::momentum() const noexcept {
-  Vec3d p{};
+Vec3 GasSolver::momentum() const noexcept {
+  Vec3 p{};
   const double f = params_.gas.rho * grid_.cell_volume();
   for (int d = 0; d < 3; ++d) {
     double s = 0.0;

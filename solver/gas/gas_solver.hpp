@@ -48,7 +48,7 @@ struct GasProperties {
 
 struct GasParams {
   GasProperties gas{};
-  Vec3d gravity{0.0, 0.0, -9.81};  // g [m/s^2]
+  Vec3 gravity{0.0, 0.0, -9.81};  // g [m/s^2]
   double eps_floor = physics::kDragVoidFloor;
   bool convection = true;  // div(rho eps u u)
   bool viscous = true;     // div tau_g
@@ -122,7 +122,7 @@ class GasSolver {
     return (p_[c] - p_[grid_.lower(c, d)]) / grid_.h();
   }
   // Total gas momentum sum_faces rho eps u V_c per component [kg m/s].
-  [[nodiscard]] Vec3d momentum() const noexcept;
+  [[nodiscard]] Vec3 momentum() const noexcept;
   // sum_faces (1/2) rho eps u^2 V_c [J].
   [[nodiscard]] double kinetic_energy() const noexcept;
   // max_c |div(eps u)| [1/s] at the current state.

@@ -11,9 +11,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "solver/math/vec3.hpp"
+
 namespace cgcm::gas {
 
-using Vec3d = std::array<double, 3>;
 
 class Grid {
  public:
@@ -59,9 +60,9 @@ class Grid {
   [[nodiscard]] std::size_t upper(std::size_t c, int d) const noexcept { return nbr_[6 * c + 2 * static_cast<std::size_t>(d) + 1]; }
 
   // Position of the node of `location` (0..2: lower face of component d; 3: cell centre) for cell (i,j,k).
-  [[nodiscard]] Vec3d node(int location, int i, int j, int k) const noexcept {
+  [[nodiscard]] Vec3 node(int location, int i, int j, int k) const noexcept {
     const std::array<int, 3> ijk{i, j, k};
-    Vec3d x{};
+    Vec3 x{};
     for (int d = 0; d < 3; ++d) x[static_cast<std::size_t>(d)] = (ijk[static_cast<std::size_t>(d)] + node_offset(location, d)) * h_;
     return x;
   }

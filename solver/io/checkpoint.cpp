@@ -11,7 +11,7 @@
 namespace cgcm::io {
 
 namespace fs = std::filesystem;
-using dem::Vec3;
+using cgcm::Vec3;
 
 namespace {
 template <class T>

@@ -22,7 +22,7 @@ struct Checkpoint {
   std::string cgcm_version;  // filled by read_checkpoint
   double time = 0.0, dt = 0.0, skin = 0.0;
   std::uint64_t step = 0, rebuilds = 0;
-  dem::Vec3 box_length{};
+  cgcm::Vec3 box_length{};
   // owned entries [0, n_owned) in storage order with every per-entry array (x, v, omega,
   // force, torque, radius, mass, inv_mass, inv_inertia, id, material, external_force);
   // positions as stored (not re-wrapped). No ghost entries. particles.shear: the
@@ -31,16 +31,16 @@ struct Checkpoint {
   dem::Particles particles;
   // ghost images made at the last neighbour-list rebuild (entry n_owned + g)
   std::vector<std::uint32_t> ghost_owner;
-  std::vector<dem::Vec3> ghost_shift;
+  std::vector<cgcm::Vec3> ghost_shift;
   // neighbour list (CSR over owned entries; partners index owned + ghost entries)
   std::vector<std::uint32_t> nl_first, nl_partner;
   // tangential history, one value and one active flag per list entry (list order) ...
-  std::vector<dem::Vec3> history_values;
+  std::vector<cgcm::Vec3> history_values;
   std::vector<std::uint8_t> history_active;
   // ... and the same active entries keyed by ids (id_a < id_b, displacement oriented from
   // a to b, as ContactHistory's store): enough to restore it after any rebuild.
   std::vector<std::uint32_t> history_id_a, history_id_b;
-  std::vector<dem::Vec3> history_displacement;
+  std::vector<cgcm::Vec3> history_displacement;
   // the rebuild trigger: System's bound on any displacement since the last rebuild [m]
   // (rebuild when > skin/2), System::displacement_bound(). Optional only so that files
   // written before it existed still read; system_state() requires it.

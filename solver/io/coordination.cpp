@@ -27,7 +27,7 @@ std::vector<std::uint32_t> coordination_numbers(const dem::System& system) {
     for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
       const std::uint32_t j = partner[k];
       const double sum = p.radius[i] + p.radius[j];
-      if (dem::norm2(p.x[i] - p.x[j]) >= sum * sum) continue;
+      if (cgcm::norm2(p.x[i] - p.x[j]) >= sum * sum) continue;
       ++z[i];
       ++z[j < p.n_owned ? j : p.ghost_owner[j - p.n_owned]];
     }

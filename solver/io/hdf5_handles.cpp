@@ -301,7 +301,7 @@ std::vector<hsize_t> dataset_shape(const Node& parent, std::string_view name) {
   return dims;
 }
 
-void write_vec3(const Node& parent, std::string_view name, std::span<const dem::Vec3> data, std::string_view units) {
+void write_vec3(const Node& parent, std::string_view name, std::span<const cgcm::Vec3> data, std::string_view units) {
   std::vector<double> flat(3 * data.size());
   for (std::size_t i = 0; i < data.size(); ++i) {
     flat[3 * i] = data[i].x;
@@ -311,9 +311,9 @@ void write_vec3(const Node& parent, std::string_view name, std::span<const dem::
   write_dataset<double>(parent, name, flat, {data.size(), 3}, units);
 }
 
-std::vector<dem::Vec3> read_vec3(const Node& parent, std::string_view name, long long n) {
+std::vector<cgcm::Vec3> read_vec3(const Node& parent, std::string_view name, long long n) {
   const std::vector<double> flat = read_dataset<double>(parent, name, {n, 3});
-  std::vector<dem::Vec3> out(flat.size() / 3);
+  std::vector<cgcm::Vec3> out(flat.size() / 3);
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
   return out;
 }

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "solver/dem/vec3.hpp"
+#include "solver/math/vec3.hpp"
 
 namespace cgcm::io::h5 {
 
@@ -105,8 +105,8 @@ template <class T>
 [[nodiscard]] std::vector<hsize_t> dataset_shape(const Node& parent, std::string_view name);
 
 // (n, 3) float64 datasets from/to Vec3 arrays.
-void write_vec3(const Node& parent, std::string_view name, std::span<const dem::Vec3> data, std::string_view units);
-[[nodiscard]] std::vector<dem::Vec3> read_vec3(const Node& parent, std::string_view name, long long n);
+void write_vec3(const Node& parent, std::string_view name, std::span<const cgcm::Vec3> data, std::string_view units);
+[[nodiscard]] std::vector<cgcm::Vec3> read_vec3(const Node& parent, std::string_view name, long long n);
 
 // Attributes: scalar float64 / uint64, float64 arrays, UTF-8 strings.
 void write_attr(const Node& node, std::string_view name, double value);

@@ -14,7 +14,7 @@
 namespace cgcm::io {
 
 namespace fs = std::filesystem;
-using dem::Vec3;
+using cgcm::Vec3;
 
 ContactList make_contact_list(const dem::Particles& p, std::span<const dem::PairForce> pairs) {
   ContactList c;
@@ -25,9 +25,9 @@ ContactList make_contact_list(const dem::Particles& p, std::span<const dem::Pair
     if (pf.i >= p.n_owned || pf.j >= p.n_owned)
       throw std::out_of_range("make_contact_list: pair (" + std::to_string(pf.i) + ", " + std::to_string(pf.j) +
                               ") refers past the owned particles");
-    const double dist = dem::norm(pf.r_ij);
+    const double dist = cgcm::norm(pf.r_ij);
     const Vec3 n = dist > 0.0 ? (1.0 / dist) * pf.r_ij : Vec3{};
-    const Vec3 fn = dem::dot(pf.f_ij, n) * n;
+    const Vec3 fn = cgcm::dot(pf.f_ij, n) * n;
     c.id_i.push_back(p.id[pf.i]);
     c.id_j.push_back(p.id[pf.j]);
     c.branch.push_back(pf.r_ij);
@@ -57,7 +57,7 @@ ShearRecord make_shear_record(const dem::System& system, std::span<const dem::Pa
   for (std::size_t i = 0; i < p.n_owned; ++i) d_max = std::max(d_max, 2.0 * p.radius[i]);
   const auto layers = static_cast<std::size_t>(std::max(1.0, std::floor(system.box().length.z / (2.0 * d_max))));
   const dem::LayerProfile lp = dem::layer_profile(p, system.box(), layers);
-  for (const dem::Vec3& c : lp.mean_c) r.layer_mean_cx.push_back(c.x);
+  for (const cgcm::Vec3& c : lp.mean_c) r.layer_mean_cx.push_back(c.x);
   r.temperature_local = lp.temperature_local;
   return r;
 }
@@ -82,7 +82,7 @@ Snapshot make_snapshot(const dem::System& system, std::span<const dem::PairForce
     s.material.push_back(p.material[k]);
     s.radius.push_back(p.radius[k]);
     s.mass.push_back(p.mass[k]);
-    dem::Vec3 x = p.x[k], v = p.v[k];
+    cgcm::Vec3 x = p.x[k], v = p.v[k];
     if (p.shear.active()) system.box().wrap_sheared_z(x, v, p.shear);  // across a sliding face: x, u_x too
     s.position.push_back(system.box().wrap(x));
     s.velocity.push_back(v);

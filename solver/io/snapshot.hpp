@@ -23,9 +23,9 @@ inline constexpr std::uint64_t snapshot_format_version = 1;
 
 struct ContactList {
   std::vector<std::uint32_t> id_i, id_j;    // particle ids of the pair
-  std::vector<dem::Vec3> branch;            // x_i - x_j, minimum image [m]
-  std::vector<dem::Vec3> force_normal;      // force on i from j along the branch (incl. cohesion) [N]
-  std::vector<dem::Vec3> force_tangential;  // force on i from j normal to the branch [N]
+  std::vector<cgcm::Vec3> branch;            // x_i - x_j, minimum image [m]
+  std::vector<cgcm::Vec3> force_normal;      // force on i from j along the branch (incl. cohesion) [N]
+  std::vector<cgcm::Vec3> force_tangential;  // force on i from j normal to the branch [N]
   std::vector<double> overlap;              // r_i + r_j - |branch| [m] (< 0: cohesion across a gap)
   std::vector<std::uint8_t> in_contact;     // 1 when overlapping
   [[nodiscard]] std::size_t size() const noexcept { return id_i.size(); }
@@ -57,11 +57,11 @@ struct Snapshot {
   double time = 0.0;         // [s]
   double dt = 0.0;           // [s]
   std::uint64_t step = 0;
-  dem::Vec3 box_length{};    // [m]
+  cgcm::Vec3 box_length{};    // [m]
   // owned particles, sorted by id
   std::vector<std::uint32_t> id, material;
   std::vector<double> radius, mass;                                // [m], [kg]
-  std::vector<dem::Vec3> position, velocity, angular_velocity, force;  // [m], [m/s], [1/s], [N]
+  std::vector<cgcm::Vec3> position, velocity, angular_velocity, force;  // [m], [m/s], [1/s], [N]
   ContactList contacts;
   std::optional<GasFields> gas;
   std::optional<ShearRecord> shear;  // only in sheared runs (group /shear)

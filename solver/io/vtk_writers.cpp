@@ -49,7 +49,7 @@ void add_frame(vtkFieldData* fd, const VtkFrame& frame) {
   fd->AddArray(r);
 }
 
-vtkSmartPointer<vtkDoubleArray> vec3_array(const char* name, const std::vector<dem::Vec3>& a, std::size_t n) {
+vtkSmartPointer<vtkDoubleArray> vec3_array(const char* name, const std::vector<cgcm::Vec3>& a, std::size_t n) {
   auto arr = vtkSmartPointer<vtkDoubleArray>::New();
   arr->SetName(name);
   arr->SetNumberOfComponents(3);

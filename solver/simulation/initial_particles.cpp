@@ -22,7 +22,7 @@ using scene::SceneError;
 
 namespace {
 
-using dem::Vec3;
+using cgcm::Vec3;
 
 double sphere_volume(double d) { return std::numbers::pi * d * d * d / 6.0; }
 

@@ -68,9 +68,9 @@ dem::Particles relax_overlaps(const Scene& s, dem::Particles p, std::size_t max_
     auto& q = sys.particles();
     double power = 0.0, vv = 0.0, ff = 0.0;
     for (std::size_t i = 0; i < q.n_owned; ++i) {
-      power += dem::dot(q.force[i], q.v[i]);
-      vv += dem::norm2(q.v[i]);
-      ff += dem::norm2(q.force[i]);
+      power += cgcm::dot(q.force[i], q.v[i]);
+      vv += cgcm::norm2(q.v[i]);
+      ff += cgcm::norm2(q.force[i]);
     }
     if (power > 0.0 && ff > 0.0) {
       const double mix = alpha * std::sqrt(vv / ff);
@@ -100,7 +100,7 @@ OverlapReport largest_overlap(const dem::System& sys) {
     for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
       const std::uint32_t j = partner[k];
       const double sum = p.radius[i] + p.radius[j];
-      const double delta = sum - dem::norm(p.x[i] - p.x[j]);
+      const double delta = sum - cgcm::norm(p.x[i] - p.x[j]);
       if (delta / sum <= r.fraction) continue;
       const double r_eff = p.radius[i] * p.radius[j] / sum;
       const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);

@@ -11,7 +11,7 @@
 using namespace cgcm::analysis;
 using cgcm::analysis::testing::add_pair;
 using cgcm::analysis::testing::add_particle;
-using cgcm::dem::Vec3;
+using cgcm::Vec3;
 
 namespace {
 

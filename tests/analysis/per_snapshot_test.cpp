@@ -47,9 +47,9 @@ TEST(PressurePerSnapshot, AggregatesToThePressureTable) {
       add_particle(s, {L * u01(rng), L * u01(rng), L * u01(rng)}, 0.5 * d, {g(rng), g(rng), g(rng)});
     }
     for (std::uint32_t i = 0; i + 1 < 1900; i += 2) {
-      cgcm::dem::Vec3 r = s.position[i] - s.position[i + 1];
+      cgcm::Vec3 r = s.position[i] - s.position[i + 1];
       for (int a = 0; a < 3; ++a) r[a] -= L * std::round(r[a] / L);  // minimum image
-      add_pair(s, i, i + 1, r, (1e-7 * u01(rng) / cgcm::dem::norm(r)) * r);
+      add_pair(s, i, i + 1, r, (1e-7 * u01(rng) / cgcm::norm(r)) * r);
     }
     cgcm::io::write_snapshot(cgcm::io::snapshot_path(dir, s.step), s, {false, false});
   }

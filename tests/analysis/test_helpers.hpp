@@ -10,7 +10,7 @@ namespace cgcm::analysis::testing {
 
 inline constexpr double rho = 1500.0;  // material density [kg/m^3]
 
-inline void add_particle(io::Snapshot& s, dem::Vec3 x, double r, dem::Vec3 v = {}) {
+inline void add_particle(io::Snapshot& s, cgcm::Vec3 x, double r, cgcm::Vec3 v = {}) {
   s.id.push_back(static_cast<std::uint32_t>(s.id.size()));
   s.material.push_back(0);
   s.radius.push_back(r);
@@ -21,8 +21,8 @@ inline void add_particle(io::Snapshot& s, dem::Vec3 x, double r, dem::Vec3 v = {
   s.force.push_back({});
 }
 
-inline void add_pair(io::Snapshot& s, std::uint32_t i, std::uint32_t j, dem::Vec3 branch, dem::Vec3 fn,
-                     dem::Vec3 ft = {}, bool in_contact = true) {
+inline void add_pair(io::Snapshot& s, std::uint32_t i, std::uint32_t j, cgcm::Vec3 branch, cgcm::Vec3 fn,
+                     cgcm::Vec3 ft = {}, bool in_contact = true) {
   auto& c = s.contacts;
   c.id_i.push_back(i);
   c.id_j.push_back(j);

@@ -17,10 +17,10 @@ using gas::test::kMuG, gas::test::kRhoG;
 inline constexpr double kD = 75e-6, kRhoP = 1500.0;
 
 struct Cloud {
-  std::vector<Vec3d> x, v, f;
+  std::vector<Vec3> x, v, f;
   std::vector<double> r, m;
 
-  void add(const Vec3d& pos, const Vec3d& vel, double d = kD, double rho_p = kRhoP) {
+  void add(const Vec3& pos, const Vec3& vel, double d = kD, double rho_p = kRhoP) {
     x.push_back(pos);
     v.push_back(vel);
     f.push_back({});
@@ -30,22 +30,22 @@ struct Cloud {
   [[nodiscard]] ParticleView view() const { return ParticleView{x, v, r, m}; }
   [[nodiscard]] std::size_t size() const { return x.size(); }
   // Explicit Euler with the coupling force held over dt: v += dt (f/m + g), x += dt v.
-  void advance(double dt, const Vec3d& g) {
+  void advance(double dt, const Vec3& g) {
     for (std::size_t i = 0; i < x.size(); ++i)
       for (std::size_t d = 0; d < 3; ++d) {
         v[i][d] += dt * (f[i][d] / m[i] + g[d]);
         x[i][d] += dt * v[i][d];
       }
   }
-  [[nodiscard]] Vec3d momentum() const {
-    Vec3d p{};
+  [[nodiscard]] Vec3 momentum() const {
+    Vec3 p{};
     for (std::size_t i = 0; i < x.size(); ++i)
       for (std::size_t d = 0; d < 3; ++d) p[d] += m[i] * v[i][d];
     return p;
   }
 };
 
-inline Cloud random_cloud(std::size_t n, const Vec3d& box, double v_scale, unsigned seed) {
+inline Cloud random_cloud(std::size_t n, const Vec3& box, double v_scale, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0), um(-1.0, 1.0);
   Cloud c;

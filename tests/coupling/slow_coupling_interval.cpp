@@ -30,7 +30,7 @@ struct Outcome {
 
 Outcome run(int n_sub, double rtol) {
   const Grid g(8, 8, 8, 3 * test::kD);
-  const Vec3d grav{0.0, 0.0, -9.81};
+  const Vec3 grav{0.0, 0.0, -9.81};
   dem::SystemConfig cfg;
   cfg.box.length = {g.length(0), g.length(1), g.length(2)};
   cfg.gravity = {grav[0], grav[1], grav[2]};
@@ -62,15 +62,15 @@ Outcome run(int n_sub, double rtol) {
   }
   o.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const dem::Particles& q = dem.particles();
-  Vec3d vm{};
+  Vec3 vm{};
   for (std::size_t i = 0; i < q.n_owned; ++i) {
-    const Vec3d x{q.x[i].x, q.x[i].y, q.x[i].z};
+    const Vec3 x{q.x[i].x, q.x[i].y, q.x[i].z};
     o.slip += cp.gas_velocity_at(gas, x)[2] - q.v[i].z;
     for (int d = 0; d < 3; ++d) vm[static_cast<std::size_t>(d)] += q.v[i][d];
   }
   const auto n = static_cast<double>(q.n_owned);
   o.slip /= n;
-  for (double& c : vm) c /= n;
+  vm *= 1.0 / n;
   for (std::size_t i = 0; i < q.n_owned; ++i)
     for (int d = 0; d < 3; ++d) o.temperature += (q.v[i][d] - vm[static_cast<std::size_t>(d)]) * (q.v[i][d] - vm[static_cast<std::size_t>(d)]);
   o.temperature /= 3.0 * n;

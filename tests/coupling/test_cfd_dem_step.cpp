@@ -16,7 +16,7 @@ using namespace cgcm::gas;  // the gas solver the coupling drives
 
 // Particles on a jittered lattice (no overlaps), random velocities; Table 1 material with
 // the DEM's default soft Young's modulus.
-dem::System make_dem(const Grid& g, int per_side, double v_scale, const Vec3d& gravity) {
+dem::System make_dem(const Grid& g, int per_side, double v_scale, const Vec3& gravity) {
   dem::SystemConfig cfg;
   cfg.box.length = {g.length(0), g.length(1), g.length(2)};
   cfg.gravity = {gravity[0], gravity[1], gravity[2]};
@@ -38,7 +38,7 @@ dem::System make_dem(const Grid& g, int per_side, double v_scale, const Vec3d& g
 // momentum to round-off, and the coupling really exchanges momentum.
 TEST(GasDemCoupling, TotalMomentumConservedWithCollisions) {
   const Grid g(6, 6, 6, 3 * test::kD);
-  const Vec3d grav{0.0, 0.0, -9.81};
+  const Vec3 grav{0.0, 0.0, -9.81};
   dem::System dem = make_dem(g, 12, 0.3, grav);  // 1728 particles, phi = 0.23
   GasParams prm;
   prm.gravity = grav;
@@ -46,10 +46,10 @@ TEST(GasDemCoupling, TotalMomentumConservedWithCollisions) {
   TwoWayCoupling cp(g, CouplingParams{});
   CfdDemStep loop(dem, gas, cp, 10);
   EXPECT_DOUBLE_EQ(loop.gas_dt(), 10 * dem.dt());
-  const Vec3d p0 = loop.total_momentum();
+  const Vec3 p0 = loop.total_momentum();
   double scale = 0.0, msum = 0.0;
   for (std::size_t i = 0; i < dem.particles().n_owned; ++i) {
-    scale += dem.particles().mass[i] * dem::norm(dem.particles().v[i]);
+    scale += dem.particles().mass[i] * cgcm::norm(dem.particles().v[i]);
     msum += dem.particles().mass[i];
   }
   const int intervals = 30;
@@ -57,17 +57,17 @@ TEST(GasDemCoupling, TotalMomentumConservedWithCollisions) {
   double worst = 0.0;
   for (int s = 0; s < intervals; ++s) {
     loop.step();
-    const Vec3d p = loop.total_momentum();
+    const Vec3 p = loop.total_momentum();
     for (std::size_t d = 0; d < 3; ++d) worst = std::max(worst, std::abs(p[d] - p0[d]));
   }
-  const double gas_p = dem::norm({gas.momentum()[0], gas.momentum()[1], gas.momentum()[2]});
+  const double gas_p = cgcm::norm({gas.momentum()[0], gas.momentum()[1], gas.momentum()[2]});
   std::printf("DEM dt %.3g s, gas dt %.3g s: max |P - P0| / P_scale = %.2e, |P_gas| / P_scale = %.2e; cost: dem %.3f s, map %.3f s, gas %.3f s, interp %.3f s, %zu CG iterations in %zu steps\n",
               dem.dt(), loop.gas_dt(), worst / scale, gas_p / scale, loop.cost().dem, loop.cost().mapping, loop.cost().gas,
               loop.cost().interpolation, loop.cost().pressure_iterations, loop.cost().gas_steps);
   EXPECT_LT(worst, 1e-12 * scale);
   EXPECT_GT(gas_p, 1e-3 * scale);  // momentum did flow into the gas
   double fmax = 0.0;
-  for (std::size_t i = 0; i < dem.particles().n_owned; ++i) fmax = std::max(fmax, dem::norm(dem.particles().external_force[i]));
+  for (std::size_t i = 0; i < dem.particles().n_owned; ++i) fmax = std::max(fmax, cgcm::norm(dem.particles().external_force[i]));
   EXPECT_GT(fmax, 0.0);
 }
 

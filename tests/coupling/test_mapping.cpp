@@ -62,7 +62,7 @@ class GasMapping : public ::testing::TestWithParam<MappingKernel> {};
 // on and beyond the periodic faces.
 TEST_P(GasMapping, ConservesSolidVolumeOnEveryLocation) {
   const Grid g(7, 5, 6, 3 * test::kD);
-  const Vec3d box{g.length(0), g.length(1), g.length(2)};
+  const Vec3 box{g.length(0), g.length(1), g.length(2)};
   Cloud c = test::random_cloud(400, box, 0.1, 7);
   c.add({0.0, 0.0, 0.0}, {});                       // on a corner
   c.add({box[0], 0.5 * box[1], 1e-20}, {});        // on the upper face
@@ -112,7 +112,7 @@ TEST_P(GasMapping, InterpolationIsTransposeOfMapping) {
     for (double& v : f) v = u(rng);
     double lhs = 0.0, rhs = 0.0;
     for (int i = 0; i < 50; ++i) {
-      const Vec3d x{u(rng), u(rng), u(rng)};
+      const Vec3 x{u(rng), u(rng), u(rng)};
       const double q = u(rng);
       const Stencil3D s = stencil(g, loc, x, GetParam());
       s.scatter(field, q);
@@ -131,15 +131,15 @@ TEST_P(GasMapping, InterpolatesConstantsAndLinearFunctions) {
   for (int k = 0; k < 12; ++k)
     for (int j = 0; j < 12; ++j)
       for (int i = 0; i < 12; ++i) {
-        const Vec3d x = g.node(kFaceY, i, j, k);
+        const Vec3 x = g.node(kFaceY, i, j, k);
         lin[g.index(i, j, k)] = 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2];
       }
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> any(-2.0, 3.0), inner(0.35, 0.85);
   for (int s = 0; s < 100; ++s) {
-    const Vec3d xa{any(rng), any(rng), any(rng)};
+    const Vec3 xa{any(rng), any(rng), any(rng)};
     EXPECT_NEAR(stencil(g, kFaceY, xa, GetParam()).gather(one), 1.0, 1e-14);
-    const Vec3d xi{inner(rng), inner(rng), inner(rng)};
+    const Vec3 xi{inner(rng), inner(rng), inner(rng)};
     EXPECT_NEAR(stencil(g, kFaceY, xi, GetParam()).gather(lin), 2.0 * xi[0] - 3.0 * xi[1] + 0.5 * xi[2], 1e-13);
   }
 }
@@ -170,7 +170,7 @@ TEST_P(GasMapping, ContinuousAcrossCellAndPeriodicBoundaries) {
 struct Reference {
   std::vector<double> phi_c, gamma, eps;
   FaceField phi_f, K, S;
-  std::vector<Vec3d> force;
+  std::vector<Vec3> force;
 };
 
 Reference reference_coupling(const Grid& g, const Cloud& c, const FaceField& u_before, const GasSolver& after, MappingKernel k) {
@@ -185,7 +185,7 @@ Reference reference_coupling(const Grid& g, const Cloud& c, const FaceField& u_b
   }
   for (std::size_t i = 0; i < c.size(); ++i) {
     const auto st = stencils_all(g, c.x[i], k);
-    Vec3d uo{};
+    Vec3 uo{};
     double slip2 = 0.0;
     for (std::size_t d = 0; d < 3; ++d) {
       uo[d] = st[d].gather(u_before[d]);
@@ -204,7 +204,7 @@ Reference reference_coupling(const Grid& g, const Cloud& c, const FaceField& u_b
     for (std::size_t cell = 0; cell < n; ++cell) r.S[d][cell] += r.K[d][cell] * u_before[d][cell];
   for (std::size_t i = 0; i < c.size(); ++i) {
     const auto st = stencils_all(g, c.x[i], k);
-    Vec3d f{};
+    Vec3 f{};
     for (std::size_t d = 0; d < 3; ++d) {
       double gp = 0.0;
       st[d].for_each([&](std::size_t cell, double w) { gp += w * after.pressure_gradient(static_cast<int>(d), cell); });
@@ -230,7 +230,7 @@ double relative_difference(const std::vector<double>& a, const std::vector<doubl
 TEST_P(GasMapping, SweepsMatchDirectStencilForm) {
   for (const std::array<int, 3> dims : {std::array<int, 3>{7, 5, 6}, std::array<int, 3>{1, 2, 8}, std::array<int, 3>{3, 3, 3}}) {
     const Grid g(dims[0], dims[1], dims[2], 3 * test::kD);
-    const Vec3d box{g.length(0), g.length(1), g.length(2)};
+    const Vec3 box{g.length(0), g.length(1), g.length(2)};
     Cloud c = test::random_cloud(60 * g.cells(), box, 0.2, 11);
     c.add({0.0, 0.0, 0.0}, {0.1, 0.0, 0.0});
     c.add({box[0], 0.5 * box[1], 1e-20}, {});

@@ -150,7 +150,7 @@ double drag_density_mismatch(bool hold_particle, double& bound) {
         const auto du = static_cast<std::size_t>(d);
         std::vector<double> mapped(g.cells(), 0.0);
         for (std::size_t i = 0; i < c.size(); ++i) {
-          const Vec3d gp = cp.pressure_gradient_at(gas, c.x[i]);
+          const Vec3 gp = cp.pressure_gradient_at(gas, c.x[i]);
           stencil(g, d, c.x[i], MappingKernel::tsc).scatter(mapped, -(c.f[i][du] + vp * gp[du]) / g.cell_volume());
         }
         for (std::size_t q = 0; q < g.cells(); ++q) {

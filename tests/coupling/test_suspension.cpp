@@ -126,7 +126,7 @@ TEST(GasSuspension, MixtureMomentumConserved) {
     GasSolver gas(g, prm);
     TwoWayCoupling cp(g, CouplingParams{});
     cp.initialize(c.view(), gas);
-    const Vec3d p0 = c.momentum();
+    const Vec3 p0 = c.momentum();
     const double msum = std::accumulate(c.m.begin(), c.m.end(), 0.0);
     double pscale = 0.0;
     for (std::size_t i = 0; i < c.size(); ++i) pscale += c.m[i] * std::sqrt(c.v[i][0] * c.v[i][0] + c.v[i][1] * c.v[i][1] + c.v[i][2] * c.v[i][2]);
@@ -137,7 +137,7 @@ TEST(GasSuspension, MixtureMomentumConserved) {
     for (int s = 0; s < steps; ++s) {
       cp.step(c.view(), gas, dt, c.f);
       c.advance(dt, prm.gravity);
-      const Vec3d pg = gas.momentum(), pp = c.momentum();
+      const Vec3 pg = gas.momentum(), pp = c.momentum();
       for (std::size_t d = 0; d < 3; ++d) worst = std::max(worst, std::abs(pg[d] + pp[d] - p0[d]));
     }
     std::printf("rtol %.0e: max |P(t) - P(0)| / P_scale = %.2e\n", rtol, worst / pscale);
@@ -199,8 +199,7 @@ TEST(GasSuspension, CrowdedAndEmptyCellsStayFinite) {
     for (int s = 0; s < 30; ++s) {
       const GasStepStats st = cp.step(c.view(), gas, 1e-4, c.f);
       c.advance(1e-4, gas.params().gravity);
-      for (const auto& f : c.f)
-        for (double v : f) ASSERT_TRUE(std::isfinite(v));
+      for (const auto& f : c.f) ASSERT_TRUE(is_finite(f));
       for (double e : gas.void_fraction()) {
         ASSERT_GE(e, gas.params().eps_floor);
         ASSERT_LE(e, 1.0);

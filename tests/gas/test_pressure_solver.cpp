@@ -17,7 +17,7 @@ FaceField smooth_coefficient(const Grid& g, double cmin, double cmax) {
     for (int k = 0; k < g.n(2); ++k)
       for (int j = 0; j < g.n(1); ++j)
         for (int i = 0; i < g.n(0); ++i) {
-          const Vec3d x = g.node(d, i, j, k);
+          const Vec3 x = g.node(d, i, j, k);
           const double s = std::sin(two_pi * x[0] / g.length(0)) * std::cos(two_pi * x[1] / g.length(1)) *
                            std::sin(two_pi * x[2] / g.length(2) + 0.3);
           c[static_cast<std::size_t>(d)][g.index(i, j, k)] = cmin + (cmax - cmin) * 0.5 * (1.0 + s);

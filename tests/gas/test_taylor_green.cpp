@@ -30,7 +30,7 @@ TgResult run_tg(int n, double t_end, double dt) {
   GasSolver gas(g, prm);
   const double k = 2.0 * std::numbers::pi / L, nu = test::kMuG / test::kRhoG;
   auto exact = [&](int d, int i, int j, double t) {
-    const Vec3d x = g.node(d, i, j, 0);
+    const Vec3 x = g.node(d, i, j, 0);
     const double a = U * std::exp(-2.0 * nu * k * k * t);
     return d == 0 ? a * std::sin(k * x[0]) * std::cos(k * x[1]) : (d == 1 ? -a * std::cos(k * x[0]) * std::sin(k * x[1]) : 0.0);
   };

@@ -38,7 +38,7 @@ TEST(Checkpoint, CapturesTheSystemState) {
   EXPECT_GE(flagged, s.history().n_active());  // n_active counts the non-zero values
   for (std::size_t k = 0; k < c.history_id_a.size(); ++k) {
     EXPECT_LT(c.history_id_a[k], c.history_id_b[k]);
-    const dem::Vec3 h = s.history().find(p, s.neighbours(), c.history_id_a[k], c.history_id_b[k]);
+    const cgcm::Vec3 h = s.history().find(p, s.neighbours(), c.history_id_a[k], c.history_id_b[k]);
     EXPECT_EQ(h.x, c.history_displacement[k].x);
     EXPECT_EQ(h.y, c.history_displacement[k].y);
     EXPECT_EQ(h.z, c.history_displacement[k].z);
@@ -109,8 +109,8 @@ TEST(Checkpoint, GhostEntriesAreRecreatedBitForBit) {
   // ghost v and omega are dead state at the end of a step in System (refreshed after the
   // drift of the next step, before any use; they still hold the mid-step values): compare
   // the owned entries, and the ghosts against their owners
-  const auto owned = [&](const std::vector<dem::Vec3>& a) {
-    return std::vector<dem::Vec3>(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(p.n_owned));
+  const auto owned = [&](const std::vector<cgcm::Vec3>& a) {
+    return std::vector<cgcm::Vec3>(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(p.n_owned));
   };
   EXPECT_TRUE(bitwise_equal(owned(q.v), owned(p.v)));
   EXPECT_TRUE(bitwise_equal(owned(q.omega), owned(p.omega)));

@@ -79,7 +79,7 @@ bool same_run(const RunInfo& a, const RunInfo& b) {
 }
 
 bool bits_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool bits_equal(const dem::Vec3& a, const dem::Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool bits_equal(const cgcm::Vec3& a, const cgcm::Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 bool same(const Snapshot& a, const Snapshot& b) {
   const ContactList &c = a.contacts, &d = b.contacts;

@@ -35,11 +35,11 @@ inline dem::Particles sample_particles(std::size_t n_side = 4, std::uint64_t see
   for (std::size_t iz = 0; iz < n_side; ++iz)
     for (std::size_t iy = 0; iy < n_side; ++iy)
       for (std::size_t ix = 0; ix < n_side; ++ix) {
-        const dem::Vec3 x{(static_cast<double>(ix) + 0.5) * a + 0.002 * sample_d * u(rng),
+        const cgcm::Vec3 x{(static_cast<double>(ix) + 0.5) * a + 0.002 * sample_d * u(rng),
                           (static_cast<double>(iy) + 0.5) * a + 0.002 * sample_d * u(rng),
                           (static_cast<double>(iz) + 0.5) * a + 0.002 * sample_d * u(rng)};
-        const dem::Vec3 v{0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)};
-        const dem::Vec3 w{1e3 * u(rng), 1e3 * u(rng), 1e3 * u(rng)};
+        const cgcm::Vec3 v{0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)};
+        const cgcm::Vec3 w{1e3 * u(rng), 1e3 * u(rng), 1e3 * u(rng)};
         const std::uint32_t mat = k % 3 == 0 ? 1u : 0u;
         const double rho = mat == 1 ? 2500.0 : 1500.0;
         // ids deliberately not 0..n-1 in storage order: 1000 + 7k mod a prime

@@ -100,11 +100,11 @@ TEST(Snapshot, ContentsOfARealSystem) {
     }
   // normal + tangential = recorded total, normal along the branch, tangential across it
   for (std::size_t m = 0; m < pairs.size(); ++m) {
-    const dem::Vec3 sum = snap.contacts.force_normal[m] + snap.contacts.force_tangential[m];
-    const double f = dem::norm(pairs[m].f_ij);
-    EXPECT_NEAR(dem::norm(sum - pairs[m].f_ij), 0.0, 1e-12 * f);
-    EXPECT_NEAR(dem::dot(snap.contacts.force_tangential[m], pairs[m].r_ij), 0.0,
-                1e-9 * f * dem::norm(pairs[m].r_ij));
+    const cgcm::Vec3 sum = snap.contacts.force_normal[m] + snap.contacts.force_tangential[m];
+    const double f = cgcm::norm(pairs[m].f_ij);
+    EXPECT_NEAR(cgcm::norm(sum - pairs[m].f_ij), 0.0, 1e-12 * f);
+    EXPECT_NEAR(cgcm::dot(snap.contacts.force_tangential[m], pairs[m].r_ij), 0.0,
+                1e-9 * f * cgcm::norm(pairs[m].r_ij));
     EXPECT_EQ(snap.contacts.id_i[m], p.id[pairs[m].i]);
     EXPECT_EQ(snap.contacts.id_j[m], p.id[pairs[m].j]);
     EXPECT_EQ(snap.contacts.in_contact[m] == 1, snap.contacts.overlap[m] > 0.0);

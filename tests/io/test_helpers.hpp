@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/dem/vec3.hpp"
+#include "solver/math/vec3.hpp"
 
 namespace cgcm::io::testing {
 

@@ -13,7 +13,7 @@
 
 namespace {
 
-using cgcm::dem::Vec3;
+using cgcm::Vec3;
 namespace fs = std::filesystem;
 
 nlohmann::json vec3s(const std::vector<Vec3>& a, std::size_t n) {

@@ -103,7 +103,7 @@ inline double dem_temperature(const dem::Particles& p) { return dem::granular_te
 
 inline double dem_rotational_temperature(const dem::Particles& p) {
   double s = 0.0;
-  for (std::size_t i = 0; i < p.n_owned; ++i) s += dem::norm2(p.omega[i]) / (p.inv_inertia[i] * p.mass[i]);
+  for (std::size_t i = 0; i < p.n_owned; ++i) s += cgcm::norm2(p.omega[i]) / (p.inv_inertia[i] * p.mass[i]);
   return s / (3.0 * static_cast<double>(p.n_owned));
 }
 

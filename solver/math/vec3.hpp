@@ -1,9 +1,13 @@
 #pragma once
-// Minimal 3-vector used by the DEM kernels (plain aggregate: no alignment
-// constraints, trivially copyable, vectorises well in the SoA arrays).
+// The 3-vector of the whole solver: DEM particles, gas grid, coupling and output share it,
+// so no layer copies between vector types. A plain aggregate (no alignment constraints,
+// trivially copyable) that vectorises well in the DEM's structure-of-arrays storage.
+// Component access by name (v.x) in the DEM kernels, by index (v[d], any integer type) in
+// the grid code; an index outside 0..2 reads z.
 #include <cmath>
+#include <concepts>
 
-namespace cgcm::dem {
+namespace cgcm {
 
 struct Vec3 {
   double x = 0.0, y = 0.0, z = 0.0;
@@ -11,8 +15,11 @@ struct Vec3 {
   constexpr Vec3& operator+=(const Vec3& o) noexcept { x += o.x; y += o.y; z += o.z; return *this; }
   constexpr Vec3& operator-=(const Vec3& o) noexcept { x -= o.x; y -= o.y; z -= o.z; return *this; }
   constexpr Vec3& operator*=(double s) noexcept { x *= s; y *= s; z *= s; return *this; }
-  constexpr double operator[](int d) const noexcept { return d == 0 ? x : (d == 1 ? y : z); }
-  constexpr double& operator[](int d) noexcept { return d == 0 ? x : (d == 1 ? y : z); }
+  template <std::integral I>
+  constexpr double operator[](I d) const noexcept { return d == 0 ? x : (d == 1 ? y : z); }
+  template <std::integral I>
+  constexpr double& operator[](I d) noexcept { return d == 0 ? x : (d == 1 ? y : z); }
+  friend constexpr bool operator==(const Vec3&, const Vec3&) = default;
 };
 
 constexpr Vec3 operator+(Vec3 a, const Vec3& b) noexcept { return a += b; }
@@ -28,4 +35,4 @@ constexpr double norm2(const Vec3& a) noexcept { return dot(a, a); }
 inline double norm(const Vec3& a) noexcept { return std::sqrt(dot(a, a)); }
 inline bool is_finite(const Vec3& a) noexcept { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
 
-}  // namespace cgcm::dem
+}  // namespace cgcm
