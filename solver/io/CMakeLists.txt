@@ -10,6 +10,7 @@ add_library(cgcm_io STATIC
   pvd_index.cpp
   run_info.cpp
   run_output.cpp
+  run_files.cpp
   snapshot.cpp
   vtk_series.cpp
   vtk_writers.cpp)

@@ -46,9 +46,12 @@ RunOutput::Written RunOutput::snapshot(const dem::System& system, std::span<cons
   return w;
 }
 
-fs::path RunOutput::checkpoint(const dem::System& system) {
+fs::path RunOutput::checkpoint(const dem::System& system, std::optional<Checkpoint::Gas> gas,
+                              std::optional<bool> durable) {
   const fs::path file = checkpoint_file();
-  write_checkpoint(file, make_checkpoint(system, run_), {options_.overwrite_foreign, options_.durable});
+  Checkpoint ck = make_checkpoint(system, run_);
+  ck.gas = std::move(gas);
+  write_checkpoint(file, ck, {options_.overwrite_foreign, durable.value_or(options_.durable)});
   return file;
 }
 

@@ -14,6 +14,7 @@
 #include "solver/dem/pair_force.hpp"
 #include "solver/dem/system.hpp"
 #include "solver/io/cell_fields.hpp"
+#include "solver/io/checkpoint.hpp"
 #include "solver/io/run_info.hpp"
 #include "solver/io/vtk_series.hpp"
 
@@ -37,8 +38,11 @@ class RunOutput {
   // optional (grid == nullptr: none); they go to the .vti and to the HDF5 /gas group.
   Written snapshot(const dem::System& system, std::span<const dem::PairForce> pairs, const CellGrid* grid = nullptr,
                    std::span<const FieldView> fields = {});
-  // Replace DIR/checkpoint.h5 (atomically: the previous one stays valid until then).
-  std::filesystem::path checkpoint(const dem::System& system);
+  // Replace DIR/checkpoint.h5 (atomically: the previous one stays valid until then), with
+  // the gas state of a gas-coupled run; `durable` overrides OutputOptions::durable (a run
+  // fsyncs its final checkpoint, not the one written with every snapshot).
+  std::filesystem::path checkpoint(const dem::System& system, std::optional<Checkpoint::Gas> gas = std::nullopt,
+                                   std::optional<bool> durable = std::nullopt);
   // A run resumed from a checkpoint at `time`: drop later entries from the VTK indices
   // (their files are rewritten as the run gets there again).
   void resume_at(double time);

@@ -1,0 +1,138 @@
+#include "solver/simulation/run_start.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "solver/dem/shear.hpp"
+#include "solver/io/checkpoint.hpp"
+#include "solver/io/run_files.hpp"
+#include "solver/io/snapshot.hpp"
+#include "solver/scene/scene_reader.hpp"
+#include "solver/scene/scene_writer.hpp"
+#include "solver/simulation/gas_checkpoint.hpp"
+#include "solver/simulation/system_builder.hpp"
+
+namespace cgcm::simulation {
+
+namespace {
+
+// The scene of the run started from, whose particles (box, sizes, density) must be this scene's.
+scene::Scene run_started_from(const scene::Scene& scene, const std::string& recorded_text,
+                              const std::filesystem::path& file) {
+  const scene::Scene other = scene::parse_recorded_scene(recorded_text, file.string());
+  const auto& a = other.material;
+  const auto& b = scene.material;
+  if (other.domain.size != scene.domain.size || a.d != b.d || a.d_min != b.d_min || a.d_max != b.d_max ||
+      a.rho_p != b.rho_p)
+    throw std::runtime_error(fmt::format(
+        "--start-from {}: {} has other particles or another box ([domain] size, [material] d, d_min, d_max and "
+        "rho_p must be those of the run started from); nothing was written",
+        file.string(), scene.file.string()));
+  return other;
+}
+
+// --start-from a snapshot (RUN/hdf5/snapshot_*.h5): the particles (positions, velocities,
+// spins) at that time, e.g. inside a fluidized window of a run that later slugs. A snapshot
+// holds no tangential springs and no restartable gas state: the springs start from zero and
+// the gas from this scene's initial state; the record says so.
+Start start_from_snapshot(const scene::Scene& scene, const std::filesystem::path& file, std::string hash) {
+  const io::Snapshot snap = io::read_snapshot(file);
+  const scene::Scene other = run_started_from(scene, snap.run.scene_text, file);
+  if (other.shear.rate != 0.0 || scene.shear.rate != 0.0)
+    throw std::runtime_error("--start-from " + file.string() +
+                             ": a snapshot start is for unsheared runs (a sheared start needs the image offset and "
+                             "springs of a checkpoint: give RUN_DIR or its checkpoint.h5); nothing was written");
+  dem::Particles p;
+  for (std::size_t i = 0; i < snap.n_particles(); ++i)
+    p.add(snap.position[i], snap.velocity[i], snap.radius[i], scene.material.rho_p, snap.material[i], snap.id[i],
+          snap.angular_velocity[i]);
+  dem::System sys(make_system_config(scene), std::move(p));
+  const nlohmann::json record = {{"snapshot", file.string()},
+                                 {"run_id", snap.run.run_id},
+                                 {"scene_hash", snap.run.scene_hash},
+                                 {"time_s", snap.time},
+                                 {"step", snap.step},
+                                 {"gas_state", scene.effects.gas ? "fresh" : "none"},
+                                 {"contact_history", "reset"},
+                                 {"changes", scene::scene_differences(snap.run.scene_text, scene.text, {"name", "run."})}};
+  auto sim = std::make_unique<Simulation>(scene, std::move(sys), std::nullopt);
+  return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash), record.dump()}};
+}
+
+// --start-from a checkpoint: the particles (positions, velocities, spins), their tangential
+// histories and, when both runs couple the same gas grid, the gas state of another run,
+// stepped on with this scene's physics from t = 0; every other difference is recorded.
+Start start_from(const scene::Scene& scene, const std::filesystem::path& from, std::string hash) {
+  const std::filesystem::path file =
+      std::filesystem::is_directory(from) ? io::checkpoint_path(from) : std::filesystem::path(from);
+  if (!std::filesystem::exists(file)) throw std::runtime_error("--start-from: no checkpoint " + file.string());
+  if (file.filename().string().starts_with("snapshot_")) return start_from_snapshot(scene, file, std::move(hash));
+  const io::Checkpoint ck = io::read_checkpoint(file);
+  const scene::Scene other = run_started_from(scene, ck.run.scene_text, file);
+  dem::Particles p = io::system_state(ck).particles;  // with the other run's image offset
+  p.clear_ghosts();
+  for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = {};
+  dem::SystemConfig config = make_system_config(scene);
+  if (other.shear.rate != scene.shear.rate) {  // keep the peculiar velocities, change the streaming profile
+    dem::PeriodicBox change = config.box;
+    change.shear_rate = scene.shear.rate - other.shear.rate;
+    dem::add_streaming_profile(p, change, scene.effects.rotation);
+  }
+  dem::System sys(std::move(config), std::move(p));
+  sys.seed_history(ck.history_id_a, ck.history_id_b, ck.history_displacement);
+  std::optional<gas::GasState> gas;
+  if (scene.effects.gas && other.effects.gas && other.gas.cell_size == scene.gas.cell_size) {
+    gas = gas_state(ck);
+    gas->time = 0.0;  // the new run's clock starts at 0 (sys.time() too)
+    gas->steps = 0;
+  }
+  const nlohmann::json record = {{"checkpoint", file.string()},
+                           {"run_id", ck.run.run_id},
+                           {"scene_hash", ck.run.scene_hash},
+                           {"time_s", ck.time},
+                           {"step", ck.step},
+                           {"gas_state", gas.has_value() ? "carried" : (scene.effects.gas ? "fresh" : "none")},
+                           {"changes", scene::scene_differences(ck.run.scene_text, scene.text, {"name", "run."})}};
+  auto sim = std::make_unique<Simulation>(scene, std::move(sys), std::move(gas));
+  return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash), record.dump()}};
+}
+
+}  // namespace
+
+Start open_run(const scene::Scene& scene, const StartRequest& options) {
+  const std::filesystem::path& dir = options.dir;
+  const std::string hash = fmt::format("{:016x}", scene.hash);
+  if (!options.resume) {
+    if (io::holds_a_run(dir) && !options.force)
+      throw std::runtime_error(
+          fmt::format("{} already holds a run (summary.json, snapshots or a checkpoint); pass "
+                      "--resume to continue it, --force to replace it or --out another "
+                      "directory: nothing was written",
+                      dir.string()));
+    if (!options.start_from.empty()) return start_from(scene, options.start_from, hash);
+    return {std::make_unique<Simulation>(scene), {io::make_run_id(), scene.text, hash}};
+  }
+  if (!options.start_from.empty())
+    throw std::runtime_error("--resume continues the run in --out; --start-from begins a new one: give one of them");
+  if (!std::filesystem::exists(io::checkpoint_path(dir)))
+    throw std::runtime_error(fmt::format("--resume: {} holds no checkpoint.h5 to resume from", dir.string()));
+  const io::Checkpoint ck = io::read_checkpoint(io::checkpoint_path(dir));
+  const scene::Scene recorded = scene::parse_recorded_scene(ck.run.scene_text, (dir / "scene.toml").string());
+  if (!scene::same_physics(recorded, scene))
+    throw std::runtime_error(
+        fmt::format("--resume: {} does not simulate the same physics as the run in {} (only the name, [run] duration, "
+                    "snapshot_interval and outputs may change); start a new run with --out",
+                    scene.file.string(), dir.string()));
+  if (scene.effects.gas && !ck.gas)
+    throw std::runtime_error("--resume: " + io::checkpoint_path(dir).string() +
+                             " holds no gas state for this gas-coupled scene");
+  auto sim = std::make_unique<Simulation>(
+      scene, dem::System::restore(make_system_config(scene), io::system_state(ck)), gas_state(ck));
+  return {std::move(sim), {ck.run.run_id, scene.text, hash, ck.run.started_from}};
+}
+
+}  // namespace cgcm::simulation
