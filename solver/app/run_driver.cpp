@@ -61,7 +61,6 @@ void write_scene_files(const std::filesystem::path& dir, const scene::Scene& sce
 // Warnings said before the run starts, also kept in the summary: a particle file taken as
 // given whose overlaps store more energy than the time step resolves, deprecated keys.
 void warn(nlohmann::json& summary, const scene::Scene& scene, const simulation::Simulation& sim, bool resumed) {
-  std::vector<std::string> notes;
   if (const std::string w = resumed ? "" : simulation::overlap_warning(scene, sim.dem()); !w.empty()) {
     std::cerr << "cgcm: warning: " << w << "\n";
     summary["warnings"].push_back(w);

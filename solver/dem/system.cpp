@@ -24,28 +24,17 @@ std::string num(double v) {
 
 template <class Law, bool Rotation, bool Record>
 void System::kernel(System& s, std::vector<PairForce>* rec) {
-  Law law;
-  if constexpr (Law::has_history) law.tangential.params = s.config_.tangential;
-  if constexpr (std::is_same_v<typename Law::Cohesion, PlainVdw>) law.cohesion.params = s.config_.plain_vdw;
-  if constexpr (std::is_same_v<typename Law::Cohesion, ModifiedVdw>) law.cohesion.params = s.config_.modified_vdw;
+  const Law law = make_law<Law>(s.config_);  // effects_law.hpp: the parameters each part takes
   accumulate_pair_forces<Law, Rotation, Record>(s.p_, s.nl_, s.history_, s.materials_, law, s.history_dt_, rec);
 }
 
+// The kernel of the effect set: the law from visit_law (the one map from effects to law
+// types), times rotation on/off.
 template <bool Record>
 System::Kernel System::select_kernel(const Effects& e) {
-  const auto with_cohesion = [&]<class T>() -> Kernel {
-    const auto with_rotation = [&]<class Law>() -> Kernel {
-      return e.rotation ? &System::kernel<Law, true, Record> : &System::kernel<Law, false, Record>;
-    };
-    switch (e.cohesion) {
-      case CohesionModel::none: return with_rotation.template operator()<PairLaw<HertzNormal, T, NoCohesion>>();
-      case CohesionModel::plain: return with_rotation.template operator()<PairLaw<HertzNormal, T, PlainVdw>>();
-      case CohesionModel::modified: return with_rotation.template operator()<PairLaw<HertzNormal, T, ModifiedVdw>>();
-    }
-    throw std::invalid_argument("unknown cohesion model");
-  };
-  return e.friction ? with_cohesion.template operator()<MindlinTangential>()
-                    : with_cohesion.template operator()<NoTangential>();
+  return visit_law(e, [&]<class Law>() -> Kernel {
+    return e.rotation ? &System::kernel<Law, true, Record> : &System::kernel<Law, false, Record>;
+  });
 }
 
 System::System(SystemConfig config, Particles particles)
