@@ -96,7 +96,10 @@ dem::SystemState system_state(const Checkpoint& c) {
 
 fs::path checkpoint_path(const fs::path& dir) { return dir / "checkpoint.h5"; }
 
-void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOptions& options) {
+namespace {
+
+// The writer's preconditions, all checked before anything is written.
+void check_sizes(const Checkpoint& c) {
   const dem::Particles& p = c.particles;
   const std::size_t n = p.n_owned;
   for (const std::size_t k : {p.x.size(), p.v.size(), p.omega.size(), p.force.size(), p.torque.size(), p.radius.size(),
@@ -108,77 +111,196 @@ void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOpti
     throw std::invalid_argument("write_checkpoint: history values and active flags differ in length");
   if (c.history_id_a.size() != c.history_id_b.size() || c.history_id_a.size() != c.history_displacement.size())
     throw std::invalid_argument("write_checkpoint: keyed history arrays differ in length");
+  if (!c.gas) return;
+  const Checkpoint::Gas& gs = *c.gas;
+  for (const std::size_t k : {gs.u.size(), gs.eps_face.size(), gs.h_prev.size()})
+    if (k != 3 * gs.n_cells) throw std::invalid_argument("write_checkpoint: gas face fields must hold 3 n_cells values");
+  if (gs.p.size() != gs.n_cells || gs.eps_cell.size() != gs.n_cells)
+    throw std::invalid_argument("write_checkpoint: gas cell fields must hold n_cells values");
+}
+
+// The writers below create attributes and groups in the order of the format's first
+// version: creation order is part of the byte layout (README, "HDF5 checkpoints"), which
+// is why the root attributes are not written through a header shared with snapshots.
+
+void write_root_attributes(const h5::Node& root, const Checkpoint& c) {
+  write_identity(root, checkpoint_format, checkpoint_format_version, c.run);
+  h5::write_attr(root, "time", c.time);
+  h5::write_attr(root, "dt", c.dt);
+  h5::write_attr(root, "skin", c.skin);
+  h5::write_attr(root, "step", c.step);
+  h5::write_attr(root, "rebuilds", c.rebuilds);
+  if (c.displacement_bound) h5::write_attr(root, "displacement_bound", *c.displacement_bound);
+  if (c.particles.shear.active()) {  // Lees-Edwards images: offset delta and streaming speed gamma_dot L_z
+    h5::write_attr(root, "shear_offset", c.particles.shear.offset);
+    h5::write_attr(root, "shear_velocity", c.particles.shear.velocity);
+  }
+  write_box_length(root, c.box_length);
+}
+
+void write_particles(const h5::Node& root, const dem::Particles& p) {
+  const std::size_t n = p.n_owned;
+  h5::Node g = h5::create_group(root, "particles");
+  h5::write_attr(g, "count", std::uint64_t{n});
+  h5::write_vec3(g, "x", p.x, "m");
+  h5::write_vec3(g, "v", p.v, "m/s");
+  h5::write_vec3(g, "omega", p.omega, "1/s");
+  h5::write_vec3(g, "force", p.force, "N");
+  h5::write_vec3(g, "torque", p.torque, "N m");
+  h5::write_vec3(g, "external_force", p.external_force, "N");
+  h5::write_dataset<double>(g, "radius", p.radius, {n}, "m");
+  h5::write_dataset<double>(g, "mass", p.mass, {n}, "kg");
+  h5::write_dataset<double>(g, "inv_mass", p.inv_mass, {n}, "1/kg");
+  h5::write_dataset<double>(g, "inv_inertia", p.inv_inertia, {n}, "1/(kg m^2)");
+  h5::write_dataset<std::uint32_t>(g, "id", p.id, {n});
+  h5::write_dataset<std::uint32_t>(g, "material", p.material, {n});
+}
+
+// /ghosts, /neighbour_list and /contact_history: the DEM's state of its last rebuild.
+void write_pair_state(const h5::Node& root, const Checkpoint& c) {
+  {
+    h5::Node g = h5::create_group(root, "ghosts");
+    h5::write_dataset<std::uint32_t>(g, "owner", c.ghost_owner, {c.ghost_owner.size()});
+    h5::write_vec3(g, "shift", c.ghost_shift, "m");
+  }
+  {
+    h5::Node g = h5::create_group(root, "neighbour_list");
+    h5::write_dataset<std::uint32_t>(g, "first", c.nl_first, {c.nl_first.size()});
+    h5::write_dataset<std::uint32_t>(g, "partner", c.nl_partner, {c.nl_partner.size()});
+  }
+  h5::Node g = h5::create_group(root, "contact_history");
+  h5::write_vec3(g, "values", c.history_values, "m");
+  h5::write_dataset<std::uint8_t>(g, "active", c.history_active, {c.history_active.size()});
+  h5::write_dataset<std::uint32_t>(g, "id_a", c.history_id_a, {c.history_id_a.size()});
+  h5::write_dataset<std::uint32_t>(g, "id_b", c.history_id_b, {c.history_id_b.size()});
+  h5::write_vec3(g, "displacement", c.history_displacement, "m");
+}
+
+void write_gas(const h5::Node& root, const Checkpoint::Gas& gs) {
+  const hsize_t nc = gs.n_cells;
+  h5::Node g = h5::create_group(root, "gas");
+  h5::write_attr(g, "n_cells", gs.n_cells);
+  h5::write_attr(g, "rho_bar", gs.rho_bar);
+  h5::write_attr(g, "dt_prev", gs.dt_prev);
+  h5::write_attr(g, "time", gs.time);
+  h5::write_attr(g, "steps", gs.steps);
+  h5::write_dataset<double>(g, "u", gs.u, {3, nc}, "m/s");
+  h5::write_dataset<double>(g, "eps_face", gs.eps_face, {3, nc}, "1");
+  h5::write_dataset<double>(g, "h_prev", gs.h_prev, {3, nc}, "N/m^3");
+  h5::write_dataset<double>(g, "p", gs.p, {nc}, "Pa");
+  h5::write_dataset<double>(g, "eps_cell", gs.eps_cell, {nc}, "1");
+}
+
+// The checkpoint-only root attributes (read_header has the common ones).
+void read_root_attributes(const h5::Node& root, Checkpoint& c) {
+  c.skin = h5::read_attr_double(root, "skin");
+  c.rebuilds = h5::read_attr_u64(root, "rebuilds");
+  if (h5::has_attr(root, "displacement_bound")) c.displacement_bound = h5::read_attr_double(root, "displacement_bound");
+  if (h5::has_attr(root, "shear_offset")) {
+    c.particles.shear.offset = h5::read_attr_double(root, "shear_offset");
+    c.particles.shear.velocity = h5::read_attr_double(root, "shear_velocity");
+  }
+}
+
+// /particles; returns N, the number of owned particles.
+long long read_particles(const h5::Node& root, dem::Particles& p) {
+  h5::Node g = h5::open_group(root, "particles");
+  std::vector<hsize_t> dims;
+  p.id = h5::read_dataset<std::uint32_t>(g, "id", {-1}, &dims);
+  const auto n = static_cast<long long>(dims[0]);
+  p.material = h5::read_dataset<std::uint32_t>(g, "material", {n});
+  p.radius = h5::read_dataset<double>(g, "radius", {n});
+  p.mass = h5::read_dataset<double>(g, "mass", {n});
+  p.inv_mass = h5::read_dataset<double>(g, "inv_mass", {n});
+  p.inv_inertia = h5::read_dataset<double>(g, "inv_inertia", {n});
+  p.x = h5::read_vec3(g, "x", n);
+  p.v = h5::read_vec3(g, "v", n);
+  p.omega = h5::read_vec3(g, "omega", n);
+  p.force = h5::read_vec3(g, "force", n);
+  p.torque = h5::read_vec3(g, "torque", n);
+  p.external_force = h5::read_vec3(g, "external_force", n);
+  p.n_owned = static_cast<std::size_t>(n);
+  return n;
+}
+
+// /ghosts, owners < n; returns G, the number of ghost images.
+long long read_ghosts(const h5::Node& root, Checkpoint& c, long long n) {
+  h5::Node g = h5::open_group(root, "ghosts");
+  std::vector<hsize_t> dims;
+  c.ghost_owner = h5::read_dataset<std::uint32_t>(g, "owner", {-1}, &dims);
+  const auto ng = static_cast<long long>(dims[0]);
+  c.ghost_shift = h5::read_vec3(g, "shift", ng);
+  for (const std::uint32_t o : c.ghost_owner)
+    if (o >= static_cast<std::uint64_t>(n))
+      throw IoError(root.file, "/ghosts/owner", "owner index " + std::to_string(o) + " past the " + std::to_string(n) + " particles");
+  return ng;
+}
+
+// /neighbour_list, a CSR over the n owned entries with partners < n + ng; returns P, the
+// number of list entries.
+long long read_neighbour_list(const h5::Node& root, Checkpoint& c, long long n, long long ng) {
+  const fs::path& file = root.file;
+  h5::Node g = h5::open_group(root, "neighbour_list");
+  std::vector<hsize_t> dims;
+  c.nl_first = h5::read_dataset<std::uint32_t>(g, "first", {n + 1});
+  c.nl_partner = h5::read_dataset<std::uint32_t>(g, "partner", {-1}, &dims);
+  const auto np = static_cast<long long>(dims[0]);
+  if (c.nl_first.front() != 0 || c.nl_first.back() != static_cast<std::uint64_t>(np))
+    throw IoError(file, "/neighbour_list/first", "does not span the " + std::to_string(np) + " partners");
+  for (std::size_t i = 0; i + 1 < c.nl_first.size(); ++i)
+    if (c.nl_first[i] > c.nl_first[i + 1]) throw IoError(file, "/neighbour_list/first", "is not non-decreasing");
+  for (const std::uint32_t j : c.nl_partner)
+    if (j >= static_cast<std::uint64_t>(n + ng))
+      throw IoError(file, "/neighbour_list/partner", "entry " + std::to_string(j) + " past the " +
+                                                         std::to_string(n + ng) + " owned + ghost entries");
+  return np;
+}
+
+// /contact_history: values and flags per list entry (np of them, or none without friction).
+void read_contact_history(const h5::Node& root, Checkpoint& c, long long np) {
+  h5::Node g = h5::open_group(root, "contact_history");
+  std::vector<hsize_t> dims;
+  c.history_values = h5::read_vec3(g, "values", -1);
+  if (!c.history_values.empty() && static_cast<long long>(c.history_values.size()) != np)
+    throw IoError(root.file, "/contact_history/values", std::to_string(c.history_values.size()) +
+                                                            " entries for " + std::to_string(np) + " neighbour-list pairs");
+  c.history_active = h5::read_dataset<std::uint8_t>(g, "active", {static_cast<long long>(c.history_values.size())});
+  c.history_id_a = h5::read_dataset<std::uint32_t>(g, "id_a", {-1}, &dims);
+  const auto k = static_cast<long long>(dims[0]);
+  c.history_id_b = h5::read_dataset<std::uint32_t>(g, "id_b", {k});
+  c.history_displacement = h5::read_vec3(g, "displacement", k);
+}
+
+Checkpoint::Gas read_gas(const h5::Node& root) {
+  h5::Node g = h5::open_group(root, "gas");
+  Checkpoint::Gas gs;
+  gs.n_cells = h5::read_attr_u64(g, "n_cells");
+  const auto nc = static_cast<long long>(gs.n_cells);
+  gs.rho_bar = h5::read_attr_double(g, "rho_bar");
+  gs.dt_prev = h5::read_attr_double(g, "dt_prev");
+  gs.time = h5::read_attr_double(g, "time");
+  gs.steps = h5::read_attr_u64(g, "steps");
+  gs.u = h5::read_dataset<double>(g, "u", {3, nc});
+  gs.eps_face = h5::read_dataset<double>(g, "eps_face", {3, nc});
+  gs.h_prev = h5::read_dataset<double>(g, "h_prev", {3, nc});
+  gs.p = h5::read_dataset<double>(g, "p", {nc});
+  gs.eps_cell = h5::read_dataset<double>(g, "eps_cell", {nc});
+  return gs;
+}
+
+}  // namespace
+
+void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOptions& options) {
+  check_sizes(c);
   h5::QuietErrors quiet;
   check_may_overwrite(file, c.run.run_id, options.overwrite_foreign);
   write_atomically(file, [&](const fs::path& tmp) {
     h5::Node root = h5::create_file(tmp);
-    root.file = file;
-    write_identity(root, checkpoint_format, checkpoint_format_version, c.run);
-    h5::write_attr(root, "time", c.time);
-    h5::write_attr(root, "dt", c.dt);
-    h5::write_attr(root, "skin", c.skin);
-    h5::write_attr(root, "step", c.step);
-    h5::write_attr(root, "rebuilds", c.rebuilds);
-    if (c.displacement_bound) h5::write_attr(root, "displacement_bound", *c.displacement_bound);
-    if (p.shear.active()) {  // Lees-Edwards images: offset delta and streaming speed gamma_dot L_z
-      h5::write_attr(root, "shear_offset", p.shear.offset);
-      h5::write_attr(root, "shear_velocity", p.shear.velocity);
-    }
-    const double box[3] = {c.box_length.x, c.box_length.y, c.box_length.z};
-    h5::write_attr(root, "box_length", std::span<const double>(box));
-    {
-      h5::Node g = h5::create_group(root, "particles");
-      h5::write_attr(g, "count", std::uint64_t{n});
-      h5::write_vec3(g, "x", p.x, "m");
-      h5::write_vec3(g, "v", p.v, "m/s");
-      h5::write_vec3(g, "omega", p.omega, "1/s");
-      h5::write_vec3(g, "force", p.force, "N");
-      h5::write_vec3(g, "torque", p.torque, "N m");
-      h5::write_vec3(g, "external_force", p.external_force, "N");
-      h5::write_dataset<double>(g, "radius", p.radius, {n}, "m");
-      h5::write_dataset<double>(g, "mass", p.mass, {n}, "kg");
-      h5::write_dataset<double>(g, "inv_mass", p.inv_mass, {n}, "1/kg");
-      h5::write_dataset<double>(g, "inv_inertia", p.inv_inertia, {n}, "1/(kg m^2)");
-      h5::write_dataset<std::uint32_t>(g, "id", p.id, {n});
-      h5::write_dataset<std::uint32_t>(g, "material", p.material, {n});
-    }
-    {
-      h5::Node g = h5::create_group(root, "ghosts");
-      h5::write_dataset<std::uint32_t>(g, "owner", c.ghost_owner, {c.ghost_owner.size()});
-      h5::write_vec3(g, "shift", c.ghost_shift, "m");
-    }
-    {
-      h5::Node g = h5::create_group(root, "neighbour_list");
-      h5::write_dataset<std::uint32_t>(g, "first", c.nl_first, {c.nl_first.size()});
-      h5::write_dataset<std::uint32_t>(g, "partner", c.nl_partner, {c.nl_partner.size()});
-    }
-    {
-      h5::Node g = h5::create_group(root, "contact_history");
-      h5::write_vec3(g, "values", c.history_values, "m");
-      h5::write_dataset<std::uint8_t>(g, "active", c.history_active, {c.history_active.size()});
-      h5::write_dataset<std::uint32_t>(g, "id_a", c.history_id_a, {c.history_id_a.size()});
-      h5::write_dataset<std::uint32_t>(g, "id_b", c.history_id_b, {c.history_id_b.size()});
-      h5::write_vec3(g, "displacement", c.history_displacement, "m");
-    }
-    if (c.gas) {
-      const Checkpoint::Gas& gs = *c.gas;
-      const hsize_t nc = gs.n_cells;
-      for (const std::size_t k : {gs.u.size(), gs.eps_face.size(), gs.h_prev.size()})
-        if (k != 3 * nc) throw std::invalid_argument("write_checkpoint: gas face fields must hold 3 n_cells values");
-      if (gs.p.size() != nc || gs.eps_cell.size() != nc)
-        throw std::invalid_argument("write_checkpoint: gas cell fields must hold n_cells values");
-      h5::Node g = h5::create_group(root, "gas");
-      h5::write_attr(g, "n_cells", gs.n_cells);
-      h5::write_attr(g, "rho_bar", gs.rho_bar);
-      h5::write_attr(g, "dt_prev", gs.dt_prev);
-      h5::write_attr(g, "time", gs.time);
-      h5::write_attr(g, "steps", gs.steps);
-      h5::write_dataset<double>(g, "u", gs.u, {3, nc}, "m/s");
-      h5::write_dataset<double>(g, "eps_face", gs.eps_face, {3, nc}, "1");
-      h5::write_dataset<double>(g, "h_prev", gs.h_prev, {3, nc}, "N/m^3");
-      h5::write_dataset<double>(g, "p", gs.p, {nc}, "Pa");
-      h5::write_dataset<double>(g, "eps_cell", gs.eps_cell, {nc}, "1");
-    }
+    root.file = file;  // errors name the file the user asked for
+    write_root_attributes(root, c);
+    write_particles(root, c.particles);
+    write_pair_state(root, c);
+    if (c.gas) write_gas(root, *c.gas);
     h5::close_file(root);
   }, options.durable);
 }
@@ -187,97 +309,19 @@ Checkpoint read_checkpoint(const fs::path& file) {
   h5::QuietErrors quiet;
   h5::Node root = h5::open_file(file);
   Checkpoint c;
-  const FileIdentity id = read_identity(root, checkpoint_format, checkpoint_format_version);
-  c.run = id.run;
-  c.cgcm_version = id.cgcm_version;
-  c.time = h5::read_attr_double(root, "time");
-  c.dt = h5::read_attr_double(root, "dt");
-  c.skin = h5::read_attr_double(root, "skin");
-  c.step = h5::read_attr_u64(root, "step");
-  c.rebuilds = h5::read_attr_u64(root, "rebuilds");
-  if (h5::has_attr(root, "displacement_bound")) c.displacement_bound = h5::read_attr_double(root, "displacement_bound");
-  const auto box = h5::read_attr_doubles(root, "box_length", 3);
-  c.box_length = {box[0], box[1], box[2]};
-  long long n = 0;
-  {
-    h5::Node g = h5::open_group(root, "particles");
-    dem::Particles& p = c.particles;
-    std::vector<hsize_t> dims;
-    p.id = h5::read_dataset<std::uint32_t>(g, "id", {-1}, &dims);
-    n = static_cast<long long>(dims[0]);
-    p.material = h5::read_dataset<std::uint32_t>(g, "material", {n});
-    p.radius = h5::read_dataset<double>(g, "radius", {n});
-    p.mass = h5::read_dataset<double>(g, "mass", {n});
-    p.inv_mass = h5::read_dataset<double>(g, "inv_mass", {n});
-    p.inv_inertia = h5::read_dataset<double>(g, "inv_inertia", {n});
-    p.x = h5::read_vec3(g, "x", n);
-    p.v = h5::read_vec3(g, "v", n);
-    p.omega = h5::read_vec3(g, "omega", n);
-    p.force = h5::read_vec3(g, "force", n);
-    p.torque = h5::read_vec3(g, "torque", n);
-    p.external_force = h5::read_vec3(g, "external_force", n);
-    p.n_owned = static_cast<std::size_t>(n);
-    if (h5::has_attr(root, "shear_offset")) {
-      p.shear.offset = h5::read_attr_double(root, "shear_offset");
-      p.shear.velocity = h5::read_attr_double(root, "shear_velocity");
-    }
-  }
-  long long ng = 0;
-  {
-    h5::Node g = h5::open_group(root, "ghosts");
-    std::vector<hsize_t> dims;
-    c.ghost_owner = h5::read_dataset<std::uint32_t>(g, "owner", {-1}, &dims);
-    ng = static_cast<long long>(dims[0]);
-    c.ghost_shift = h5::read_vec3(g, "shift", ng);
-    for (const std::uint32_t o : c.ghost_owner)
-      if (o >= static_cast<std::uint64_t>(n))
-        throw IoError(file, "/ghosts/owner", "owner index " + std::to_string(o) + " past the " + std::to_string(n) + " particles");
-  }
-  long long np = 0;
-  {
-    h5::Node g = h5::open_group(root, "neighbour_list");
-    std::vector<hsize_t> dims;
-    c.nl_first = h5::read_dataset<std::uint32_t>(g, "first", {n + 1});
-    c.nl_partner = h5::read_dataset<std::uint32_t>(g, "partner", {-1}, &dims);
-    np = static_cast<long long>(dims[0]);
-    if (c.nl_first.front() != 0 || c.nl_first.back() != static_cast<std::uint64_t>(np))
-      throw IoError(file, "/neighbour_list/first", "does not span the " + std::to_string(np) + " partners");
-    for (std::size_t i = 0; i + 1 < c.nl_first.size(); ++i)
-      if (c.nl_first[i] > c.nl_first[i + 1]) throw IoError(file, "/neighbour_list/first", "is not non-decreasing");
-    for (const std::uint32_t j : c.nl_partner)
-      if (j >= static_cast<std::uint64_t>(n + ng))
-        throw IoError(file, "/neighbour_list/partner", "entry " + std::to_string(j) + " past the " +
-                                                           std::to_string(n + ng) + " owned + ghost entries");
-  }
-  {
-    h5::Node g = h5::open_group(root, "contact_history");
-    std::vector<hsize_t> dims;
-    c.history_values = h5::read_vec3(g, "values", -1);
-    if (!c.history_values.empty() && static_cast<long long>(c.history_values.size()) != np)
-      throw IoError(file, "/contact_history/values", std::to_string(c.history_values.size()) +
-                                                         " entries for " + std::to_string(np) + " neighbour-list pairs");
-    c.history_active = h5::read_dataset<std::uint8_t>(g, "active", {static_cast<long long>(c.history_values.size())});
-    c.history_id_a = h5::read_dataset<std::uint32_t>(g, "id_a", {-1}, &dims);
-    const auto k = static_cast<long long>(dims[0]);
-    c.history_id_b = h5::read_dataset<std::uint32_t>(g, "id_b", {k});
-    c.history_displacement = h5::read_vec3(g, "displacement", k);
-  }
-  if (h5::has_link(root, "gas")) {
-    h5::Node g = h5::open_group(root, "gas");
-    Checkpoint::Gas gs;
-    gs.n_cells = h5::read_attr_u64(g, "n_cells");
-    const auto nc = static_cast<long long>(gs.n_cells);
-    gs.rho_bar = h5::read_attr_double(g, "rho_bar");
-    gs.dt_prev = h5::read_attr_double(g, "dt_prev");
-    gs.time = h5::read_attr_double(g, "time");
-    gs.steps = h5::read_attr_u64(g, "steps");
-    gs.u = h5::read_dataset<double>(g, "u", {3, nc});
-    gs.eps_face = h5::read_dataset<double>(g, "eps_face", {3, nc});
-    gs.h_prev = h5::read_dataset<double>(g, "h_prev", {3, nc});
-    gs.p = h5::read_dataset<double>(g, "p", {nc});
-    gs.eps_cell = h5::read_dataset<double>(g, "eps_cell", {nc});
-    c.gas = std::move(gs);
-  }
+  const FileHeader header = read_header(root, checkpoint_format, checkpoint_format_version);
+  c.run = header.identity.run;
+  c.cgcm_version = header.identity.cgcm_version;
+  c.time = header.time;
+  c.dt = header.dt;
+  c.step = header.step;
+  c.box_length = header.box_length;
+  read_root_attributes(root, c);
+  const long long n = read_particles(root, c.particles);
+  const long long ng = read_ghosts(root, c, n);
+  const long long np = read_neighbour_list(root, c, n, ng);
+  read_contact_history(root, c, np);
+  if (h5::has_link(root, "gas")) c.gas = read_gas(root);
   return c;
 }
 

@@ -207,6 +207,29 @@ Node open_group(const Node& parent, std::string_view name) {
   return make_node(g, H5Gclose, parent.file, parent.child(name));
 }
 
+std::vector<std::string> link_names(const Node& group, std::string_view what) {
+  const std::string fail_text = "cannot list " + std::string(what) + ": ";
+  H5G_info_t info{};
+  if (H5Gget_info(group.id(), &info) < 0) throw IoError(group.file, group.path, fail_text + last_error());
+  std::vector<std::string> names;
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    const ssize_t len = H5Lget_name_by_idx(group.id(), ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+    if (len < 0) throw IoError(group.file, group.path, fail_text + last_error());
+    std::string name(static_cast<std::size_t>(len) + 1, '\0');
+    H5Lget_name_by_idx(group.id(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), name.size(), H5P_DEFAULT);
+    name.resize(static_cast<std::size_t>(len));
+    names.push_back(std::move(name));
+  }
+  return names;
+}
+
+Node open_dataset(const Node& parent, std::string_view name) {
+  const std::string n(name);
+  Node d{Handle(H5Dopen2(parent.id(), n.c_str(), H5P_DEFAULT), H5Dclose), parent.file, parent.child(name)};
+  if (!d.handle.valid()) throw IoError(parent.file, d.path, "cannot open dataset (corrupt file?): " + last_error());
+  return d;
+}
+
 template <class T>
 void write_dataset(const Node& parent, std::string_view name, std::span<const T> data, const std::vector<hsize_t>& dims,
                    std::string_view units) {

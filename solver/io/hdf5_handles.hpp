@@ -89,6 +89,13 @@ void close_file(Node& file);
 [[nodiscard]] Node open_group(const Node& parent, std::string_view name);  // IoError "missing group"
 [[nodiscard]] bool has_link(const Node& parent, std::string_view name);
 
+// Names of the links in a group, in name order (the order HDF5 lists them by name); an
+// IoError "cannot list <what>: <HDF5 message>" naming the group when it cannot be read.
+[[nodiscard]] std::vector<std::string> link_names(const Node& group, std::string_view what);
+// A dataset as a Node, for reading its attributes; IoError "cannot open dataset (corrupt
+// file?): <HDF5 message>". The caller checks it exists (read_dataset / dataset_shape).
+[[nodiscard]] Node open_dataset(const Node& parent, std::string_view name);
+
 // Datasets of a fixed element type (float64, uint32, uint64, uint8 little-endian), written
 // contiguous, with a "units" string attribute when units is not empty.
 template <class T>

@@ -47,6 +47,22 @@ FileIdentity read_identity(const h5::Node& root, std::string_view expected_forma
   return id;
 }
 
+FileHeader read_header(const h5::Node& root, std::string_view expected_format, std::uint64_t max_format_version) {
+  FileHeader h;
+  h.identity = read_identity(root, expected_format, max_format_version);
+  h.time = h5::read_attr_double(root, "time");
+  h.dt = h5::read_attr_double(root, "dt");
+  h.step = h5::read_attr_u64(root, "step");
+  const auto box = h5::read_attr_doubles(root, "box_length", 3);
+  h.box_length = {box[0], box[1], box[2]};
+  return h;
+}
+
+void write_box_length(const h5::Node& root, const cgcm::Vec3& box_length) {
+  const double box[3] = {box_length.x, box_length.y, box_length.z};
+  h5::write_attr(root, "box_length", std::span<const double>(box));
+}
+
 std::optional<std::string> hdf5_file_run_id(const fs::path& file) {
   h5::QuietErrors quiet;
   try {

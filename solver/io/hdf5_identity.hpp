@@ -10,6 +10,7 @@
 
 #include "solver/io/hdf5_handles.hpp"
 #include "solver/io/run_info.hpp"
+#include "solver/math/vec3.hpp"
 
 namespace cgcm::io {
 
@@ -30,6 +31,24 @@ void write_identity(const h5::Node& root, std::string_view format, std::uint64_t
 // throws IoError ("not a cgcm snapshot file ...").
 [[nodiscard]] FileIdentity read_identity(const h5::Node& root, std::string_view expected_format,
                                          std::uint64_t max_format_version);
+
+// The root header every snapshot and checkpoint starts with: the identity, then the
+// simulated time, DEM step and box (root attributes time, dt, step, box_length). The one
+// reader of it for both formats; the writers add their attributes in their own order
+// (the attribute creation order is part of the byte layout, and a checkpoint interleaves
+// skin and rebuilds), so writing stays with them, through write_box_length.
+struct FileHeader {
+  FileIdentity identity;
+  double time = 0.0;  // [s]
+  double dt = 0.0;    // [s]
+  std::uint64_t step = 0;
+  cgcm::Vec3 box_length{};  // [m]
+};
+// read_identity, then time, dt, step and box_length (IoError naming the attribute).
+[[nodiscard]] FileHeader read_header(const h5::Node& root, std::string_view expected_format,
+                                     std::uint64_t max_format_version);
+// Root attribute box_length, float64 (3,): L_x, L_y, L_z.
+void write_box_length(const h5::Node& root, const cgcm::Vec3& box_length);
 
 // run_id of an existing cgcm HDF5 file; nullopt if it cannot be read or has none.
 [[nodiscard]] std::optional<std::string> hdf5_file_run_id(const std::filesystem::path& file);

@@ -102,6 +102,10 @@ fs::path snapshot_path(const fs::path& dir, std::uint64_t step) {
 
 namespace {
 
+bool unique_ascending(const std::vector<std::uint32_t>& id) {
+  return std::is_sorted(id.begin(), id.end()) && std::adjacent_find(id.begin(), id.end()) == id.end();
+}
+
 void check_sizes(const Snapshot& s) {
   const std::size_t n = s.id.size();
   const auto same = [&](std::size_t k, const char* what) {
@@ -112,7 +116,7 @@ void check_sizes(const Snapshot& s) {
   same(s.material.size(), "material"); same(s.radius.size(), "radius"); same(s.mass.size(), "mass");
   same(s.position.size(), "position"); same(s.velocity.size(), "velocity");
   same(s.angular_velocity.size(), "angular_velocity"); same(s.force.size(), "force");
-  if (!std::is_sorted(s.id.begin(), s.id.end()) || std::adjacent_find(s.id.begin(), s.id.end()) != s.id.end())
+  if (!unique_ascending(s.id))
     throw std::invalid_argument("write_snapshot: particle ids must be unique and ascending (make_snapshot sorts them)");
   const ContactList& c = s.contacts;
   const std::size_t m = c.id_i.size();
@@ -125,6 +129,147 @@ std::vector<hsize_t> field_dims(const CellGrid& g, int components) {
   std::vector<hsize_t> d{g.n[2], g.n[1], g.n[0]};
   if (components == 3) d.push_back(3);
   return d;
+}
+
+// The writers below create groups and attributes in the order of the format's first
+// version: creation order is part of the byte layout (README, "HDF5 snapshots").
+
+void write_particles(const h5::Node& root, const Snapshot& s) {
+  h5::Node g = h5::create_group(root, "particles");
+  const hsize_t n = s.id.size();
+  h5::write_attr(g, "count", std::uint64_t{n});
+  h5::write_dataset<std::uint32_t>(g, "id", s.id, {n});
+  h5::write_dataset<std::uint32_t>(g, "material", s.material, {n});
+  h5::write_dataset<double>(g, "radius", s.radius, {n}, "m");
+  h5::write_dataset<double>(g, "mass", s.mass, {n}, "kg");
+  h5::write_vec3(g, "position", s.position, "m");
+  h5::write_vec3(g, "velocity", s.velocity, "m/s");
+  h5::write_vec3(g, "angular_velocity", s.angular_velocity, "1/s");
+  h5::write_vec3(g, "force", s.force, "N");
+}
+
+void write_contacts(const h5::Node& root, const ContactList& c) {
+  h5::Node g = h5::create_group(root, "contacts");
+  const hsize_t m = c.size();
+  h5::write_attr(g, "count", std::uint64_t{m});
+  h5::write_dataset<std::uint32_t>(g, "id_i", c.id_i, {m});
+  h5::write_dataset<std::uint32_t>(g, "id_j", c.id_j, {m});
+  h5::write_vec3(g, "branch", c.branch, "m");
+  h5::write_vec3(g, "force_normal", c.force_normal, "N");
+  h5::write_vec3(g, "force_tangential", c.force_tangential, "N");
+  h5::write_dataset<double>(g, "overlap", c.overlap, {m}, "m");
+  h5::write_dataset<std::uint8_t>(g, "in_contact", c.in_contact, {m});
+}
+
+void write_gas(const h5::Node& root, const GasFields& gas) {
+  h5::Node g = h5::create_group(root, "gas");
+  const CellGrid& grid = gas.grid;
+  const std::uint64_t cells[3] = {grid.n[0], grid.n[1], grid.n[2]};
+  h5::write_attr(g, "cells", std::span<const std::uint64_t>(cells));
+  h5::write_attr(g, "origin", std::span<const double>(grid.origin));
+  h5::write_attr(g, "spacing", std::span<const double>(grid.spacing));
+  for (const CellField& f : gas.fields)
+    h5::write_dataset<double>(g, f.name, f.values, field_dims(grid, f.components), f.units);
+}
+
+void write_shear(const h5::Node& root, const ShearRecord& r) {
+  h5::Node g = h5::create_group(root, "shear");
+  h5::write_attr(g, "rate", r.rate);
+  h5::write_attr(g, "offset", r.offset);
+  h5::write_attr(g, "temperature", r.temperature);
+  h5::write_attr(g, "stress_contact", std::span<const double>(r.stress_contact));
+  h5::write_attr(g, "stress_kinetic", std::span<const double>(r.stress_kinetic));
+  h5::write_attr(g, "pressure", r.pressure);
+  h5::write_attr(g, "shear_stress", r.shear_stress);
+  h5::write_attr(g, "layers", std::uint64_t{r.layer_mean_cx.size()});
+  h5::write_attr(g, "layer_mean_cx", std::span<const double>(r.layer_mean_cx));
+  h5::write_attr(g, "temperature_local", r.temperature_local);
+}
+
+void read_particles(const h5::Node& root, Snapshot& s) {
+  h5::Node g = h5::open_group(root, "particles");
+  std::vector<hsize_t> dims;
+  s.id = h5::read_dataset<std::uint32_t>(g, "id", {-1}, &dims);
+  const auto n = static_cast<long long>(dims[0]);
+  s.material = h5::read_dataset<std::uint32_t>(g, "material", {n});
+  s.radius = h5::read_dataset<double>(g, "radius", {n});
+  s.mass = h5::read_dataset<double>(g, "mass", {n});
+  s.position = h5::read_vec3(g, "position", n);
+  s.velocity = h5::read_vec3(g, "velocity", n);
+  s.angular_velocity = h5::read_vec3(g, "angular_velocity", n);
+  s.force = h5::read_vec3(g, "force", n);
+  if (h5::read_attr_u64(g, "count") != dims[0])
+    throw IoError(root.file, "/particles attribute 'count'", "does not match the " + std::to_string(dims[0]) + " particles");
+  if (!unique_ascending(s.id)) throw IoError(root.file, "/particles/id", "ids are not unique and ascending");
+}
+
+// After read_particles: every contact must name a particle of the file.
+void read_contacts(const h5::Node& root, Snapshot& s) {
+  h5::Node g = h5::open_group(root, "contacts");
+  ContactList& c = s.contacts;
+  std::vector<hsize_t> dims;
+  c.id_i = h5::read_dataset<std::uint32_t>(g, "id_i", {-1}, &dims);
+  const auto m = static_cast<long long>(dims[0]);
+  c.id_j = h5::read_dataset<std::uint32_t>(g, "id_j", {m});
+  c.branch = h5::read_vec3(g, "branch", m);
+  c.force_normal = h5::read_vec3(g, "force_normal", m);
+  c.force_tangential = h5::read_vec3(g, "force_tangential", m);
+  c.overlap = h5::read_dataset<double>(g, "overlap", {m});
+  c.in_contact = h5::read_dataset<std::uint8_t>(g, "in_contact", {m});
+  if (h5::read_attr_u64(g, "count") != dims[0])
+    throw IoError(root.file, "/contacts attribute 'count'", "does not match the " + std::to_string(dims[0]) + " contacts");
+  for (std::size_t k = 0; k < c.size(); ++k)
+    for (const std::uint32_t pid : {c.id_i[k], c.id_j[k]})
+      if (!std::binary_search(s.id.begin(), s.id.end(), pid))
+        throw IoError(root.file, "/contacts/id_i, id_j", "contact " + std::to_string(k) + " names particle id " +
+                                                             std::to_string(pid) + ", which is not in /particles/id");
+}
+
+// One cell field of /gas; the rank decides: scalar (nz, ny, nx) or vector (nz, ny, nx, 3).
+CellField read_cell_field(const h5::Node& g, const CellGrid& grid, const std::string& name) {
+  const auto nz = static_cast<long long>(grid.n[2]), ny = static_cast<long long>(grid.n[1]),
+             nx = static_cast<long long>(grid.n[0]);
+  CellField f;
+  f.name = name;
+  f.components = h5::dataset_shape(g, name).size() == 4 ? 3 : 1;
+  f.values = f.components == 3 ? h5::read_dataset<double>(g, name, {nz, ny, nx, 3})
+                               : h5::read_dataset<double>(g, name, {nz, ny, nx});
+  const h5::Node dn = h5::open_dataset(g, name);
+  if (h5::has_attr(dn, "units")) f.units = h5::read_attr_string(dn, "units");
+  return f;
+}
+
+GasFields read_gas(const h5::Node& root) {
+  h5::Node g = h5::open_group(root, "gas");
+  GasFields gas;
+  const auto cells = h5::read_attr_u64s(g, "cells", 3);
+  const auto origin = h5::read_attr_doubles(g, "origin", 3);
+  const auto spacing = h5::read_attr_doubles(g, "spacing", 3);
+  for (std::size_t d = 0; d < 3; ++d) {
+    gas.grid.n[d] = cells[d];
+    gas.grid.origin[d] = origin[d];
+    gas.grid.spacing[d] = spacing[d];
+  }
+  // every dataset in the group is a field, in creation (= name) order
+  for (const std::string& name : h5::link_names(g, "the gas fields")) gas.fields.push_back(read_cell_field(g, gas.grid, name));
+  return gas;
+}
+
+ShearRecord read_shear(const h5::Node& root) {
+  h5::Node g = h5::open_group(root, "shear");
+  ShearRecord r;
+  r.rate = h5::read_attr_double(g, "rate");
+  r.offset = h5::read_attr_double(g, "offset");
+  r.temperature = h5::read_attr_double(g, "temperature");
+  const auto sc = h5::read_attr_doubles(g, "stress_contact", 9);
+  const auto sk = h5::read_attr_doubles(g, "stress_kinetic", 9);
+  std::copy(sc.begin(), sc.end(), r.stress_contact.begin());
+  std::copy(sk.begin(), sk.end(), r.stress_kinetic.begin());
+  r.pressure = h5::read_attr_double(g, "pressure");
+  r.shear_stress = h5::read_attr_double(g, "shear_stress");
+  r.layer_mean_cx = h5::read_attr_doubles(g, "layer_mean_cx", h5::read_attr_u64(g, "layers"));
+  r.temperature_local = h5::read_attr_double(g, "temperature_local");
+  return r;
 }
 
 }  // namespace
@@ -145,58 +290,11 @@ void write_snapshot(const fs::path& file, const Snapshot& s, const WriteOptions&
     h5::write_attr(root, "time", s.time);
     h5::write_attr(root, "dt", s.dt);
     h5::write_attr(root, "step", s.step);
-    const double box[3] = {s.box_length.x, s.box_length.y, s.box_length.z};
-    h5::write_attr(root, "box_length", std::span<const double>(box));
-    {
-      h5::Node g = h5::create_group(root, "particles");
-      const hsize_t n = s.id.size();
-      h5::write_attr(g, "count", std::uint64_t{n});
-      h5::write_dataset<std::uint32_t>(g, "id", s.id, {n});
-      h5::write_dataset<std::uint32_t>(g, "material", s.material, {n});
-      h5::write_dataset<double>(g, "radius", s.radius, {n}, "m");
-      h5::write_dataset<double>(g, "mass", s.mass, {n}, "kg");
-      h5::write_vec3(g, "position", s.position, "m");
-      h5::write_vec3(g, "velocity", s.velocity, "m/s");
-      h5::write_vec3(g, "angular_velocity", s.angular_velocity, "1/s");
-      h5::write_vec3(g, "force", s.force, "N");
-    }
-    {
-      const ContactList& c = s.contacts;
-      h5::Node g = h5::create_group(root, "contacts");
-      const hsize_t m = c.size();
-      h5::write_attr(g, "count", std::uint64_t{m});
-      h5::write_dataset<std::uint32_t>(g, "id_i", c.id_i, {m});
-      h5::write_dataset<std::uint32_t>(g, "id_j", c.id_j, {m});
-      h5::write_vec3(g, "branch", c.branch, "m");
-      h5::write_vec3(g, "force_normal", c.force_normal, "N");
-      h5::write_vec3(g, "force_tangential", c.force_tangential, "N");
-      h5::write_dataset<double>(g, "overlap", c.overlap, {m}, "m");
-      h5::write_dataset<std::uint8_t>(g, "in_contact", c.in_contact, {m});
-    }
-    if (s.gas) {
-      h5::Node g = h5::create_group(root, "gas");
-      const CellGrid& grid = s.gas->grid;
-      const std::uint64_t cells[3] = {grid.n[0], grid.n[1], grid.n[2]};
-      h5::write_attr(g, "cells", std::span<const std::uint64_t>(cells));
-      h5::write_attr(g, "origin", std::span<const double>(grid.origin));
-      h5::write_attr(g, "spacing", std::span<const double>(grid.spacing));
-      for (const CellField& f : s.gas->fields)
-        h5::write_dataset<double>(g, f.name, f.values, field_dims(grid, f.components), f.units);
-    }
-    if (s.shear) {
-      const ShearRecord& r = *s.shear;
-      h5::Node g = h5::create_group(root, "shear");
-      h5::write_attr(g, "rate", r.rate);
-      h5::write_attr(g, "offset", r.offset);
-      h5::write_attr(g, "temperature", r.temperature);
-      h5::write_attr(g, "stress_contact", std::span<const double>(r.stress_contact));
-      h5::write_attr(g, "stress_kinetic", std::span<const double>(r.stress_kinetic));
-      h5::write_attr(g, "pressure", r.pressure);
-      h5::write_attr(g, "shear_stress", r.shear_stress);
-      h5::write_attr(g, "layers", std::uint64_t{r.layer_mean_cx.size()});
-      h5::write_attr(g, "layer_mean_cx", std::span<const double>(r.layer_mean_cx));
-      h5::write_attr(g, "temperature_local", r.temperature_local);
-    }
+    write_box_length(root, s.box_length);
+    write_particles(root, s);
+    write_contacts(root, s.contacts);
+    if (s.gas) write_gas(root, *s.gas);
+    if (s.shear) write_shear(root, *s.shear);
     h5::close_file(root);
   }, options.durable);
 }
@@ -205,107 +303,17 @@ Snapshot read_snapshot(const fs::path& file) {
   h5::QuietErrors quiet;
   h5::Node root = h5::open_file(file);
   Snapshot s;
-  const FileIdentity id = read_identity(root, snapshot_format, snapshot_format_version);
-  s.run = id.run;
-  s.cgcm_version = id.cgcm_version;
-  s.time = h5::read_attr_double(root, "time");
-  s.dt = h5::read_attr_double(root, "dt");
-  s.step = h5::read_attr_u64(root, "step");
-  const auto box = h5::read_attr_doubles(root, "box_length", 3);
-  s.box_length = {box[0], box[1], box[2]};
-  {
-    h5::Node g = h5::open_group(root, "particles");
-    std::vector<hsize_t> dims;
-    s.id = h5::read_dataset<std::uint32_t>(g, "id", {-1}, &dims);
-    const auto n = static_cast<long long>(dims[0]);
-    s.material = h5::read_dataset<std::uint32_t>(g, "material", {n});
-    s.radius = h5::read_dataset<double>(g, "radius", {n});
-    s.mass = h5::read_dataset<double>(g, "mass", {n});
-    s.position = h5::read_vec3(g, "position", n);
-    s.velocity = h5::read_vec3(g, "velocity", n);
-    s.angular_velocity = h5::read_vec3(g, "angular_velocity", n);
-    s.force = h5::read_vec3(g, "force", n);
-    if (h5::read_attr_u64(g, "count") != dims[0])
-      throw IoError(file, "/particles attribute 'count'", "does not match the " + std::to_string(dims[0]) + " particles");
-    if (!std::is_sorted(s.id.begin(), s.id.end()) || std::adjacent_find(s.id.begin(), s.id.end()) != s.id.end())
-      throw IoError(file, "/particles/id", "ids are not unique and ascending");
-  }
-  {
-    h5::Node g = h5::open_group(root, "contacts");
-    ContactList& c = s.contacts;
-    std::vector<hsize_t> dims;
-    c.id_i = h5::read_dataset<std::uint32_t>(g, "id_i", {-1}, &dims);
-    const auto m = static_cast<long long>(dims[0]);
-    c.id_j = h5::read_dataset<std::uint32_t>(g, "id_j", {m});
-    c.branch = h5::read_vec3(g, "branch", m);
-    c.force_normal = h5::read_vec3(g, "force_normal", m);
-    c.force_tangential = h5::read_vec3(g, "force_tangential", m);
-    c.overlap = h5::read_dataset<double>(g, "overlap", {m});
-    c.in_contact = h5::read_dataset<std::uint8_t>(g, "in_contact", {m});
-    if (h5::read_attr_u64(g, "count") != dims[0])
-      throw IoError(file, "/contacts attribute 'count'", "does not match the " + std::to_string(dims[0]) + " contacts");
-    for (std::size_t k = 0; k < c.size(); ++k)
-      for (const std::uint32_t pid : {c.id_i[k], c.id_j[k]})
-        if (!std::binary_search(s.id.begin(), s.id.end(), pid))
-          throw IoError(file, "/contacts/id_i, id_j", "contact " + std::to_string(k) + " names particle id " +
-                                                          std::to_string(pid) + ", which is not in /particles/id");
-  }
-  if (h5::has_link(root, "gas")) {
-    h5::Node g = h5::open_group(root, "gas");
-    GasFields gas;
-    const auto cells = h5::read_attr_u64s(g, "cells", 3);
-    const auto origin = h5::read_attr_doubles(g, "origin", 3);
-    const auto spacing = h5::read_attr_doubles(g, "spacing", 3);
-    for (std::size_t d = 0; d < 3; ++d) {
-      gas.grid.n[d] = cells[d];
-      gas.grid.origin[d] = origin[d];
-      gas.grid.spacing[d] = spacing[d];
-    }
-    // every dataset in the group is a field, in creation (= name) order
-    H5G_info_t info{};
-    if (H5Gget_info(g.id(), &info) < 0) throw IoError(file, g.path, "cannot list the gas fields: " + h5::last_error());
-    for (hsize_t k = 0; k < info.nlinks; ++k) {
-      const ssize_t len = H5Lget_name_by_idx(g.id(), ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
-      if (len < 0) throw IoError(file, g.path, "cannot list the gas fields: " + h5::last_error());
-      std::string name(static_cast<std::size_t>(len) + 1, '\0');
-      H5Lget_name_by_idx(g.id(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), name.size(), H5P_DEFAULT);
-      name.resize(static_cast<std::size_t>(len));
-      const auto nz = static_cast<long long>(gas.grid.n[2]), ny = static_cast<long long>(gas.grid.n[1]),
-                 nx = static_cast<long long>(gas.grid.n[0]);
-      std::vector<hsize_t> dims;
-      CellField f;
-      f.name = name;
-      // rank decides: scalar (nz, ny, nx) or vector (nz, ny, nx, 3)
-      if (h5::dataset_shape(g, name).size() == 4) {
-        f.values = h5::read_dataset<double>(g, name, {nz, ny, nx, 3}, &dims);
-        f.components = 3;
-      } else {
-        f.values = h5::read_dataset<double>(g, name, {nz, ny, nx}, &dims);
-        f.components = 1;
-      }
-      h5::Node dn{h5::Handle(H5Dopen2(g.id(), name.c_str(), H5P_DEFAULT), H5Dclose), file, g.child(name)};
-      if (!dn.handle.valid()) throw IoError(file, dn.path, "cannot open dataset (corrupt file?): " + h5::last_error());
-      if (h5::has_attr(dn, "units")) f.units = h5::read_attr_string(dn, "units");
-      gas.fields.push_back(std::move(f));
-    }
-    s.gas = std::move(gas);
-  }
-  if (h5::has_link(root, "shear")) {
-    h5::Node g = h5::open_group(root, "shear");
-    ShearRecord r;
-    r.rate = h5::read_attr_double(g, "rate");
-    r.offset = h5::read_attr_double(g, "offset");
-    r.temperature = h5::read_attr_double(g, "temperature");
-    const auto sc = h5::read_attr_doubles(g, "stress_contact", 9);
-    const auto sk = h5::read_attr_doubles(g, "stress_kinetic", 9);
-    std::copy(sc.begin(), sc.end(), r.stress_contact.begin());
-    std::copy(sk.begin(), sk.end(), r.stress_kinetic.begin());
-    r.pressure = h5::read_attr_double(g, "pressure");
-    r.shear_stress = h5::read_attr_double(g, "shear_stress");
-    r.layer_mean_cx = h5::read_attr_doubles(g, "layer_mean_cx", h5::read_attr_u64(g, "layers"));
-    r.temperature_local = h5::read_attr_double(g, "temperature_local");
-    s.shear = r;
-  }
+  const FileHeader header = read_header(root, snapshot_format, snapshot_format_version);
+  s.run = header.identity.run;
+  s.cgcm_version = header.identity.cgcm_version;
+  s.time = header.time;
+  s.dt = header.dt;
+  s.step = header.step;
+  s.box_length = header.box_length;
+  read_particles(root, s);
+  read_contacts(root, s);
+  if (h5::has_link(root, "gas")) s.gas = read_gas(root);
+  if (h5::has_link(root, "shear")) s.shear = read_shear(root);
   return s;
 }
 
