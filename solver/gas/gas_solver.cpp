@@ -122,30 +122,35 @@ void GasSolver::explicit_terms(FaceField& h) const {
   }
 }
 
-GasStepStats GasSolver::step(double dt, const PhaseCoupling* cpl) {
-  if (!(dt > 0.0)) throw std::invalid_argument("GasSolver::step: dt must be > 0");
-  const Grid& g = grid_;
-  const std::size_t n = g.cells();
+// Discrete div(eps v) at cell c on the MAC grid, eps = the face void fractions in use:
+// sum_d (eps_d v_d at the upper d-face - at the lower d-face) / h, summed over d = x, y, z in
+// that order (the one summation of eq. (2.13)'s flux term: predictor, residual and
+// max_divergence give bit-identical sums for the same fields).
+double GasSolver::div_eps(const FaceField& v, std::size_t c, double ih) const noexcept {
+  double div = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const std::size_t up = grid_.upper(c, d);
+    div += (eps_f_[u(d)][up] * v[u(d)][up] - eps_f_[u(d)][c] * v[u(d)][c]) * ih;
+  }
+  return div;
+}
+
+void GasSolver::check_coupling(const PhaseCoupling& cpl) const {
+  const std::size_t n = grid_.cells();
+  if (cpl.eps_cell.size() != n) throw std::invalid_argument("GasSolver::step: coupling field size mismatch");
+  for (int d = 0; d < 3; ++d)
+    if (cpl.eps_face[u(d)].size() != n || cpl.drag_coefficient[u(d)].size() != n || cpl.drag_source[u(d)].size() != n)
+      throw std::invalid_argument("GasSolver::step: coupling field size mismatch");
+}
+
+// momentum predictor with implicit drag: (rho eps'/dt + K) u' = rho eps u/dt + H + eps'(rho - rho_bar) g + S - eps' grad p''
+// with H = c1 h + c0 h_prev (Adams-Bashforth 2); fills uhat_, a_ = eps'/(rho eps'/dt + K),
+// coeff_ = eps' a_ and sets the face void fractions to eps'.
+void GasSolver::predict_momentum(double dt, const PhaseCoupling* cpl, const FaceField& h, double c1, double c0,
+                                 double rho_bar) {
+  const std::size_t n = grid_.cells();
   const double rho = params_.gas.rho;
   const double fl = params_.eps_floor;
-  const double ih = 1.0 / g.h();
-
-  // explicit terms at time n (old eps, old u)
-  FaceField h = make_face_field(g);
-  explicit_terms(h);
-  const bool ab2 = dt_prev_ > 0.0;
-  const double w = ab2 ? dt / dt_prev_ : 0.0;
-  const double c1 = ab2 ? 1.0 + 0.5 * w : 1.0, c0 = ab2 ? -0.5 * w : 0.0;
-
-  const double rho_bar = cpl ? cpl->mixture_density : rho;
-  if (cpl) {
-    if (cpl->eps_cell.size() != n) throw std::invalid_argument("GasSolver::step: coupling field size mismatch");
-    for (int d = 0; d < 3; ++d)
-      if (cpl->eps_face[u(d)].size() != n || cpl->drag_coefficient[u(d)].size() != n || cpl->drag_source[u(d)].size() != n)
-        throw std::invalid_argument("GasSolver::step: coupling field size mismatch");
-  }
-
-  // momentum predictor with implicit drag: (rho eps'/dt + K) u' = rho eps u/dt + H + eps'(rho - rho_bar) g + S - eps' grad p''
   for (int d = 0; d < 3; ++d) {
     const double gd = params_.gravity[u(d)];
     for (std::size_t c = 0; c < n; ++c) {
@@ -162,43 +167,61 @@ GasStepStats GasSolver::step(double dt, const PhaseCoupling* cpl) {
       eps_f_[u(d)][c] = eps_new;
     }
   }
-  // continuity source and divergence of the predicted mass flux, eq. (2.13)
-  for (std::size_t c = 0; c < n; ++c) {
+}
+
+// continuity source and divergence of the predicted mass flux, eq. (2.13):
+// rhs_ = -(eps^{n+1} - eps^n)/dt - div(eps^{n+1} uhat); sets the cell void fractions to eps^{n+1}.
+void GasSolver::continuity_source(double dt, const PhaseCoupling* cpl) {
+  const double fl = params_.eps_floor;
+  const double ih = 1.0 / grid_.h();
+  for (std::size_t c = 0; c < grid_.cells(); ++c) {
     const double eps_new = cpl ? std::clamp(cpl->eps_cell[c], fl, 1.0) : eps_c_[c];
-    double div = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      const std::size_t up = g.upper(c, d);
-      div += (eps_f_[u(d)][up] * uhat_[u(d)][up] - eps_f_[u(d)][c] * uhat_[u(d)][c]) * ih;
-    }
+    const double div = div_eps(uhat_, c, ih);
     deps_dt_[c] = (eps_new - eps_c_[c]) / dt;
     rhs_[c] = -deps_dt_[c] - div;
     eps_c_[c] = eps_new;
   }
+}
+
+// projection: u^{n+1} = uhat - A grad p''
+void GasSolver::correct_velocity() {
+  const double ih = 1.0 / grid_.h();
+  for (int d = 0; d < 3; ++d)
+    for (std::size_t c = 0; c < grid_.cells(); ++c)
+      u_[u(d)][c] = uhat_[u(d)][c] - a_[u(d)][c] * (p_[c] - p_[grid_.lower(c, d)]) * ih;
+}
+
+// achieved discrete continuity, eq. (2.13): max_c |div(eps u^{n+1}) + (eps^{n+1} - eps^n)/dt| dt
+double GasSolver::continuity_residual(double dt) const noexcept {
+  const double ih = 1.0 / grid_.h();
+  double res = 0.0;
+  for (std::size_t c = 0; c < grid_.cells(); ++c) res = std::max(res, std::abs(div_eps(u_, c, ih) + deps_dt_[c]));
+  return res * dt;
+}
+
+GasStepStats GasSolver::step(double dt, const PhaseCoupling* cpl) {
+  if (!(dt > 0.0)) throw std::invalid_argument("GasSolver::step: dt must be > 0");
+  // explicit terms at time n (old eps, old u)
+  FaceField h = make_face_field(grid_);
+  explicit_terms(h);
+  const bool ab2 = dt_prev_ > 0.0;
+  const double w = ab2 ? dt / dt_prev_ : 0.0;
+  const double c1 = ab2 ? 1.0 + 0.5 * w : 1.0, c0 = ab2 ? -0.5 * w : 0.0;
+
+  const double rho_bar = cpl ? cpl->mixture_density : params_.gas.rho;
+  if (cpl) check_coupling(*cpl);
+  predict_momentum(dt, cpl, h, c1, c0, rho_bar);
+  continuity_source(dt, cpl);
   GasStepStats st;
   st.pressure = solver_.solve(coeff_, rhs_, p_);
-
-  // correction
-  for (int d = 0; d < 3; ++d)
-    for (std::size_t c = 0; c < n; ++c)
-      u_[u(d)][c] = uhat_[u(d)][c] - a_[u(d)][c] * (p_[c] - p_[g.lower(c, d)]) * ih;
+  correct_velocity();
 
   h_prev_ = std::move(h);
   dt_prev_ = dt;
   rho_bar_ = rho_bar;
   time_ += dt;
   ++steps_;
-
-  // achieved discrete continuity, eq. (2.13): max_c |div(eps u^{n+1}) + (eps^{n+1} - eps^n)/dt| dt
-  double res = 0.0;
-  for (std::size_t c = 0; c < n; ++c) {
-    double div = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      const std::size_t up = g.upper(c, d);
-      div += (eps_f_[u(d)][up] * u_[u(d)][up] - eps_f_[u(d)][c] * u_[u(d)][c]) * ih;
-    }
-    res = std::max(res, std::abs(div + deps_dt_[c]));
-  }
-  st.continuity_residual = res * dt;
+  st.continuity_residual = continuity_residual(dt);
   return st;
 }
 
@@ -223,14 +246,7 @@ double GasSolver::kinetic_energy() const noexcept {
 double GasSolver::max_divergence() const noexcept {
   double m = 0.0;
   const double ih = 1.0 / grid_.h();
-  for (std::size_t c = 0; c < grid_.cells(); ++c) {
-    double div = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      const std::size_t up = grid_.upper(c, d);
-      div += (eps_f_[u(d)][up] * u_[u(d)][up] - eps_f_[u(d)][c] * u_[u(d)][c]) * ih;
-    }
-    m = std::max(m, std::abs(div));
-  }
+  for (std::size_t c = 0; c < grid_.cells(); ++c) m = std::max(m, std::abs(div_eps(u_, c, ih)));
   return m;
 }
 

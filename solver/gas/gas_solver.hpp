@@ -131,6 +131,15 @@ class GasSolver {
 
  private:
   void explicit_terms(FaceField& h) const;  // convection + viscous at the current state
+  // div(eps_f_ v) at cell c, ih = 1/h: the one discrete divergence of eq. (2.13)
+  [[nodiscard]] double div_eps(const FaceField& v, std::size_t c, double ih) const noexcept;
+  // the steps of step(), in order
+  void check_coupling(const PhaseCoupling& coupling) const;
+  void predict_momentum(double dt, const PhaseCoupling* coupling, const FaceField& h, double c1, double c0,
+                        double rho_bar);
+  void continuity_source(double dt, const PhaseCoupling* coupling);
+  void correct_velocity();
+  [[nodiscard]] double continuity_residual(double dt) const noexcept;
 
   Grid grid_;
   GasParams params_;
