@@ -21,7 +21,7 @@ namespace cgcm::app {
 namespace {
 
 const char* name_of(scene::Cohesion c) {
-  return c == scene::Cohesion::off ? "off" : c == scene::Cohesion::plain ? "plain (eq. 2.8)" : "modified (eq. 2.10)";
+  return c == scene::Cohesion::none ? "off" : c == scene::Cohesion::plain ? "plain (eq. 2.8)" : "modified (eq. 2.10)";
 }
 
 // A sheared scene: the rate in the scales of the scene, and at the initial agitation
@@ -50,28 +50,24 @@ nlohmann::json shear_info(const scene::Scene& s, double phi, double g) {
   return j;
 }
 
-}  // namespace
+// The particles the run starts with: estimated from phi V / V_p, or read and validated from
+// the file as `cgcm run` does (then also its largest overlap and the overlap warning).
+struct ParticleCount {
+  double n = 0.0;    // particles
+  double phi = 0.0;  // their solid fraction
+};
 
-nlohmann::json scene_info_json(const scene::Scene& s) {
-  const auto& m = s.material;
-  const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] + s.gravity[2] * s.gravity[2]);
+ParticleCount add_particles(nlohmann::json& j, const scene::Scene& s) {
   const double volume = s.domain.size[0] * s.domain.size[1] * s.domain.size[2];
-  const double vp = std::numbers::pi * m.d * m.d * m.d / 6.0;
-
-  nlohmann::json j;
-  j["scene"] = {{"name", s.name}, {"file", s.file.string()}, {"hash", fmt::format("{:016x}", s.hash)}};
-  j["domain"] = {{"size_m", s.domain.size},
-                 {"size_d", {s.domain.size[0] / m.d, s.domain.size[1] / m.d, s.domain.size[2] / m.d}},
-                 {"periodic", s.domain.periodic}};
-  double n_particles = std::round(s.initial.phi * volume / vp);
-  double phi = s.initial.phi;
-  if (s.initial.kind == scene::InitialKind::file) {  // read and validated as `cgcm run` does
+  const double vp = std::numbers::pi * s.material.d * s.material.d * s.material.d / 6.0;
+  ParticleCount pc{std::round(s.initial.phi * volume / vp), s.initial.phi};
+  if (s.initial.kind == scene::InitialKind::file) {
     const dem::System sys(simulation::make_system_config(s), simulation::read_particle_file(s));
     const auto& p = sys.particles();
-    n_particles = static_cast<double>(p.n_owned);
+    pc.n = static_cast<double>(p.n_owned);
     double v = 0.0;
     for (std::size_t i = 0; i < p.n_owned; ++i) v += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
-    phi = v / volume;
+    pc.phi = v / volume;
     const auto r = simulation::largest_overlap(sys);
     j["particles"]["file"] = s.initial.file.string();
     j["particles"]["largest_overlap"] = {{"fraction_of_contact_distance", r.fraction},
@@ -81,31 +77,37 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
                                          {"ids", {r.id_i, r.id_j}}};
     if (const std::string w = simulation::overlap_warning(s, sys); !w.empty()) j["warnings"].push_back(w);
   }
-  for (const std::string& d : s.deprecations) j["warnings"].push_back(d);
-  j["particles"]["count"] = n_particles;
-  j["particles"]["count_estimate"] = n_particles;  // the name before files were read; same value
+  for (const std::string& w : s.deprecations) j["warnings"].push_back(w);
+  j["particles"]["count"] = pc.n;
+  j["particles"]["count_estimate"] = pc.n;  // the name before files were read; same value
   j["particles"]["count_source"] = s.initial.kind == scene::InitialKind::file ? "file" : "phi V / V_p";
-  j["particles"]["phi"] = phi;
-  j["particles"]["d"] = m.d;
-  j["particles"]["rho_p"] = m.rho_p;
-  j["effects"] = {{"gravity", s.effects.gravity},   {"friction", s.effects.friction},
-                  {"rotation", s.effects.rotation}, {"cohesion", name_of(s.effects.cohesion)},
-                  {"gas", s.effects.gas},           {"pressure_gradient_force", s.effects.pressure_gradient_force}};
-  if (s.effects.gas) {
-    std::array<long long, 3> cells{};
-    for (std::size_t k = 0; k < 3; ++k) cells[k] = std::llround(s.domain.size[k] / s.gas.cell_size);
-    j["gas"] = {{"cells", cells},
-                {"cell_count", cells[0] * cells[1] * cells[2]},
-                {"cell_size_d", s.gas.cell_size / m.d},
-                {"drag", s.gas.drag == scene::DragLawName::wen_yu ? "wen_yu" : "beetstra"},
-                {"coupling_interval", s.gas.coupling_interval}};
-  }
+  j["particles"]["phi"] = pc.phi;
+  j["particles"]["d"] = s.material.d;
+  j["particles"]["rho_p"] = s.material.rho_p;
+  return pc;
+}
 
-  // Table 1 quantities for these particles in this gas at |g| (also when gravity is off: then for reference).
+// The gas grid (scene::gas_cells, as the run builds it) and the coupling.
+nlohmann::json gas_info(const scene::Scene& s) {
+  const auto n = scene::gas_cells(s);
+  const std::array<long long, 3> cells{n[0], n[1], n[2]};
+  return {{"cells", cells},
+          {"cell_count", cells[0] * cells[1] * cells[2]},
+          {"cell_size_d", s.gas.cell_size / s.material.d},
+          {"drag", s.gas.drag == scene::DragLawName::wen_yu ? "wen_yu" : "beetstra"},
+          {"coupling_interval", s.gas.coupling_interval}};
+}
+
+// Table 1 quantities for these particles in this gas at |g| (also when gravity is off: then
+// at the standard g, for reference), and the modified-cohesion constants (eqs. 2.11-2.12).
+// Returns the g used.
+double add_characteristic(nlohmann::json& j, const scene::Scene& s) {
+  const auto& m = s.material;
+  const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] + s.gravity[2] * s.gravity[2]);
   physics::ScaleInputs in;
   in.d = m.d;
   in.rho_p = m.rho_p;
-  in.g = g > 0.0 ? g : 9.81;
+  in.g = g > 0.0 ? g : scene::kStandardGravity;
   in.rho_g = s.gas.rho_g;
   in.mu_g = s.gas.mu_g;
   in.hamaker = m.A_real;
@@ -119,40 +121,66 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
     const auto mc = physics::solve_modified_cohesion({m.Y_real, m.Y_soft, m.s_min_real, 0.5 * m.d, 0.5 * m.d});
     j["modified_cohesion"] = {{"theta", mc.theta}, {"s_min_S", mc.s_min_soft}, {"s_o", mc.s_o}};
   }
+  return in.g;
+}
 
-  if (s.shear.rate != 0.0) j["shear"] = shear_info(s, phi, in.g);
-
+// dt and the stability limits it comes from (t_c/10, 0.2 t_Rayleigh). Returns the steps of the run.
+double add_time_step(nlohmann::json& j, const scene::Scene& s) {
+  const auto& m = s.material;
   const dem::MaterialTable mats({dem::Material{m.Y_soft, m.nu, m.e_p, m.mu_p, m.rho_p}});
   const double r_min = 0.5 * (m.d_min > 0.0 ? m.d_min : m.d);
   const auto lim = dem::time_step_limit(mats, r_min, s.time_step.max_impact_speed, s.time_step.safety);
-  const double dt = s.time_step.rule == scene::TimeStepRule::explicit_dt ? s.time_step.dt : lim.recommended;
-  const double steps = std::ceil(s.run.duration / dt);
-  j["time_step"] = {{"rule", s.time_step.rule == scene::TimeStepRule::explicit_dt ? "explicit" : "auto"},
+  const bool explicit_dt = s.time_step.rule == scene::TimeStepRule::explicit_dt;
+  const double dt = explicit_dt ? s.time_step.dt : lim.recommended;
+  j["time_step"] = {{"rule", explicit_dt ? "explicit" : "auto"},
                     {"dt", dt},
                     {"stability_limit", lim.limit},
                     {"hertz_contact_time", lim.hertz_time},
                     {"rayleigh_time", lim.rayleigh_time},
                     {"max_impact_speed", s.time_step.max_impact_speed}};
-  const double particle_steps = n_particles * steps;
+  return std::ceil(s.run.duration / dt);
+}
+
+// The run's length, output and cost (cost_model.hpp), from what j already holds.
+nlohmann::json run_info(const nlohmann::json& j, const scene::Scene& s, const ParticleCount& pc, double steps) {
   const CostEstimate cost = estimate_cost(
-      {n_particles, steps, phi, s.effects.cohesion != scene::Cohesion::off, s.effects.gas,
+      {pc.n, steps, pc.phi, s.effects.cohesion != scene::Cohesion::none, s.effects.gas,
        static_cast<double>(s.gas.coupling_interval),
        j.contains("gas") ? static_cast<double>(j["gas"]["cell_count"].get<long long>()) : 0.0});
-  j["run"] = {
-      {"duration_s", s.run.duration},
-      {"duration_tau_st", s.run.duration / scene::stokes_time(s)},
-      {"steps", steps},
-      {"snapshots",
-       s.run.snapshot_interval > 0.0 ? std::floor(s.run.duration / s.run.snapshot_interval * (1.0 + 1e-9)) : 1.0},
-      {"particle_steps", particle_steps},
-      {"estimated_core_hours", cost.wall_s / 3600.0},
-      {"estimate",
-       {{"wall_s", cost.wall_s},
-        {"dem_s", cost.dem_s},
-        {"mapping_interpolation_s", cost.coupling_s},
-        {"gas_s", cost.gas_s},
-        {"dem_particle_steps_per_s", cost.dem_particle_steps_per_s},
-        {"basis", cost_model_basis()}}}};
+  return {{"duration_s", s.run.duration},
+          {"duration_tau_st", s.run.duration / scene::stokes_time(s)},
+          {"steps", steps},
+          {"snapshots",
+           s.run.snapshot_interval > 0.0 ? std::floor(s.run.duration / s.run.snapshot_interval * (1.0 + 1e-9)) : 1.0},
+          {"particle_steps", pc.n * steps},
+          {"estimated_core_hours", cost.wall_s / 3600.0},
+          {"estimate",
+           {{"wall_s", cost.wall_s},
+            {"dem_s", cost.dem_s},
+            {"mapping_interpolation_s", cost.coupling_s},
+            {"gas_s", cost.gas_s},
+            {"dem_particle_steps_per_s", cost.dem_particle_steps_per_s},
+            {"basis", cost_model_basis()}}}};
+}
+
+}  // namespace
+
+nlohmann::json scene_info_json(const scene::Scene& s) {
+  nlohmann::json j;
+  j["scene"] = {{"name", s.name}, {"file", s.file.string()}, {"hash", fmt::format("{:016x}", s.hash)}};
+  const double d = s.material.d;
+  j["domain"] = {{"size_m", s.domain.size},
+                 {"size_d", {s.domain.size[0] / d, s.domain.size[1] / d, s.domain.size[2] / d}},
+                 {"periodic", s.domain.periodic}};
+  const ParticleCount pc = add_particles(j, s);
+  j["effects"] = {{"gravity", s.effects.gravity},   {"friction", s.effects.friction},
+                  {"rotation", s.effects.rotation}, {"cohesion", name_of(s.effects.cohesion)},
+                  {"gas", s.effects.gas},           {"pressure_gradient_force", s.effects.pressure_gradient_force}};
+  if (s.effects.gas) j["gas"] = gas_info(s);
+  const double g_used = add_characteristic(j, s);
+  if (s.shear.rate != 0.0) j["shear"] = shear_info(s, pc.phi, g_used);
+  const double steps = add_time_step(j, s);
+  j["run"] = run_info(j, s, pc, steps);
   return j;
 }
 

@@ -1,6 +1,10 @@
 #pragma once
 // A scene: everything one run needs, in SI units, after parsing and validation
 // (scene_reader.hpp). The TOML format is documented in reproduce/scenes/README.md.
+//
+// A default here that is also an engine's default is that engine's value, named (the DEM's
+// Material, Effects and SystemConfig, the Table 1 inputs of solver/physics, the coupling's
+// interval), so that a scene that leaves a key out runs what the engine would run.
 
 #include <array>
 #include <cstdint>
@@ -8,9 +12,18 @@
 #include <string>
 #include <vector>
 
+#include "solver/coupling/defaults.hpp"
+#include "solver/dem/material.hpp"
+#include "solver/dem/system.hpp"
+#include "solver/physics/characteristic_scales.hpp"
+#include "solver/physics/modified_cohesion.hpp"
+
 namespace cgcm::scene {
 
-enum class Cohesion { off, plain, modified };
+// dem::CohesionModel's values, in its order ([effects] cohesion = "off" | "plain" | "modified").
+// `off` is the former name of `none`, kept while solver/simulation/system_builder.cpp and
+// tests/scene still spell it so; new code says `none`.
+enum class Cohesion { none, plain, modified, off = none };
 enum class DragLawName { wen_yu, beetstra };
 enum class InitialKind {
   random,        // random sequential addition, non-overlapping (phi up to ~0.35)
@@ -20,6 +33,10 @@ enum class InitialKind {
 };
 enum class TimeStepRule { automatic, explicit_dt };
 
+// |g| [m/s^2] of Table 1: [gravity] g when left out, and the g of cgcm info's Table 1
+// quantities for a scene without gravity.
+inline constexpr double kStandardGravity = physics::ScaleInputs{}.g;
+
 struct Domain {
   std::array<double, 3> size{};  // box lengths [m]
   std::array<bool, 3> periodic{true, true, true};
@@ -27,36 +44,38 @@ struct Domain {
 };
 
 struct MaterialSpec {
-  double d = 75e-6;    // mean diameter [m]
+  double d = physics::ScaleInputs{}.d;  // mean diameter [m] (Table 1: 75 um)
   double d_min = 0.0;  // polydisperse: diameters uniform in [d_min, d_max]; 0 = monodisperse
   double d_max = 0.0;
-  double rho_p = 1500.0;  // [kg/m^3]
-  double Y_real = 7e10;   // Y^R [Pa]
-  double Y_soft = 1e6;    // Y^S [Pa]: the modulus the simulation uses
-  double nu = 0.42;
-  double e_p = 0.9;
-  double mu_p = 0.5;
-  double A_real = 0.0;       // A^R [J]
-  double s_min_real = 1e-9;  // s_min^R [m]
+  double rho_p = dem::Material{}.density;                     // [kg/m^3] (1500)
+  double Y_real = physics::ModifiedCohesionInputs{}.young_real;  // Y^R [Pa] (7e10)
+  double Y_soft = dem::Material{}.youngs;                      // Y^S [Pa]: the modulus the simulation uses (1e6)
+  double nu = dem::Material{}.poisson;                         // (0.42)
+  double e_p = dem::Material{}.restitution;                    // (0.9)
+  double mu_p = dem::Material{}.friction;                      // (0.5)
+  double A_real = 0.0;                                         // A^R [J]; 0 = no cohesion
+  double s_min_real = physics::ModifiedCohesionInputs{}.s_min_real;  // s_min^R [m] (1e-9)
   bool operator==(const MaterialSpec&) const = default;
 };
 
 struct GasSpec {
-  double rho_g = 1.3;      // [kg/m^3]
-  double mu_g = 1.8e-5;    // [Pa s]
-  double cell_size = 0.0;  // [m] (paper: 3 d)
-  DragLawName drag = DragLawName::wen_yu;
-  // DEM steps per gas step; 50 is the measured default of solver/gas/README.md (T within
-  // ~1 %, mean slip within 0.02 % of the 5-step result at 40 % of the cost)
-  int coupling_interval = 50;
+  // the gas cell size when [gas] cell_size is left out, in particle diameters (paper: 3 d)
+  static constexpr double default_cell_size_d = 3.0;
+  double rho_g = physics::ScaleInputs{}.rho_g;  // [kg/m^3] (Table 1: 1.3)
+  double mu_g = physics::ScaleInputs{}.mu_g;    // [Pa s] (Table 1: 1.8e-5)
+  double cell_size = 0.0;                       // [m]; the reader sets default_cell_size_d * d
+  DragLawName drag = DragLawName::wen_yu;       // physics::DragLaw's default, the paper's law
+  // DEM steps per gas step (CfdDemStep's dem_steps_per_gas_step, summary.json
+  // "dem_steps_per_gas_step"); the default is the coupling's measured one (solver/coupling/defaults.hpp)
+  int coupling_interval = coupling::kDefaultDemStepsPerGasStep;
   bool operator==(const GasSpec&) const = default;
 };
 
 struct Effects {
   bool gravity = false;
-  bool friction = true;
-  bool rotation = true;
-  Cohesion cohesion = Cohesion::off;
+  bool friction = dem::Effects{}.friction;
+  bool rotation = dem::Effects{}.rotation;
+  Cohesion cohesion = Cohesion::none;
   bool gas = false;                     // two-way gas coupling (needs [gas])
   bool pressure_gradient_force = true;  // -V_p grad p_g on the particles (with gas)
   bool operator==(const Effects&) const = default;
@@ -74,9 +93,10 @@ struct InitialSpec {
 struct TimeStepSpec {
   TimeStepRule rule = TimeStepRule::automatic;
   double dt = 0.0;                // [s] for explicit_dt
-  double safety = 0.5;            // automatic: dt = safety * stability limit
-  double max_impact_speed = 1.0;  // [m/s] for the Hertz contact time
-  bool allow_dt_above_limit = false;  // accept an explicit dt above the stability limit
+  // the DEM's defaults (dem::SystemConfig), which make_system_config passes on
+  double safety = dem::SystemConfig{}.safety;                      // automatic: dt = safety * stability limit (0.5)
+  double max_impact_speed = dem::SystemConfig{}.max_impact_speed;  // [m/s] for the Hertz contact time (1)
+  bool allow_dt_above_limit = dem::SystemConfig{}.allow_dt_above_limit;  // accept an explicit dt above the limit
   bool operator==(const TimeStepSpec&) const = default;
 };
 
@@ -112,7 +132,7 @@ struct Scene {
   Domain domain;
   MaterialSpec material;
   GasSpec gas;
-  std::array<double, 3> gravity{0.0, 0.0, -9.81};  // [m/s^2], used when effects.gravity
+  std::array<double, 3> gravity{0.0, 0.0, -kStandardGravity};  // [m/s^2], used when effects.gravity
   Effects effects;
   InitialSpec initial;
   TimeStepSpec time_step;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "solver/scene/scene_error.hpp"
+#include "solver/scene/scene_reader.hpp"
 #include "solver/simulation/system_builder.hpp"
 
 namespace cgcm::simulation {
@@ -24,11 +25,9 @@ Simulation::Simulation(const Scene& scene, dem::System restored, std::optional<g
 }
 
 void Simulation::couple_gas(const Scene& scene) {
-  // parse_scene checked that the cells tile the box and that the coupling supports the scene
-  const double h = scene.gas.cell_size;
-  std::array<int, 3> n{};
-  for (std::size_t k = 0; k < 3; ++k) n[k] = static_cast<int>(std::llround(scene.domain.size[k] / h));
-  const gas::Grid grid(n[0], n[1], n[2], h);
+  // parse_scene checked (gas_cells) that the cells tile the box and that the coupling supports the scene
+  const auto n = scene::gas_cells(scene);
+  const gas::Grid grid(n[0], n[1], n[2], scene.gas.cell_size);
   gas::GasParams gp;
   gp.gas = {scene.gas.rho_g, scene.gas.mu_g};
   const auto& g = dem_->config().gravity;
