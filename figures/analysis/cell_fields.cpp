@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -23,20 +24,17 @@ Tensor outer(const Vec3& a, const Vec3& b) {
 
 Tensor nan_tensor() { return Tensor::Constant(nan); }
 
-}  // namespace
+// Every particle's mapping weights w_ic, flattened: particle i's are weights[offset[i] ..
+// offset[i + 1]).
+struct ParticleWeights {
+  std::vector<std::size_t> offset;
+  std::vector<CellWeight> weights;
+};
 
-CellFields compute_cell_fields(const io::Snapshot& snapshot, const MappingMesh& mesh, const CellFieldOptions& options,
-                               std::span<const Vec3> u_gas) {
-  const std::size_t nc = mesh.n_cells();
-  const std::size_t np = snapshot.n_particles();
-  if (!u_gas.empty() && u_gas.size() != nc) {
-    throw std::invalid_argument("compute_cell_fields: u_gas has " + std::to_string(u_gas.size()) +
-                                " values for " + std::to_string(nc) + " cells");
-  }
-  CellFields f;
+// The fields sized for nc cells: sums at 0, the per-cell means NaN until a cell has mass.
+void allocate_fields(CellFields& f, std::size_t nc, double cell_volume) {
   f.n_cells = nc;
-  f.cell_volume = mesh.cell_volume();
-  const double Vc = f.cell_volume;
+  f.cell_volume = cell_volume;
   f.count.assign(nc, 0.0);
   f.mass.assign(nc, 0.0);
   f.phi.assign(nc, 0.0);
@@ -48,39 +46,48 @@ CellFields compute_cell_fields(const io::Snapshot& snapshot, const MappingMesh& 
   f.sigma_kin.assign(nc, Tensor::Zero());
   f.sigma_col.assign(nc, Tensor::Zero());
   f.sigma.assign(nc, Tensor::Zero());
+}
 
-  // 1. Mapping weights w_ic, particle volume, mass and momentum per cell.
-  std::vector<std::size_t> offset(np + 1, 0);
-  std::vector<CellWeight> weights;
-  weights.reserve(np * 8);
+// 1. Mapping weights w_ic, particle volume, mass and momentum per cell; phi_c, u_s,c, rho_s,c.
+ParticleWeights map_particles(const io::Snapshot& snapshot, const MappingMesh& mesh, Mapping mapping, CellFields& f) {
+  const std::size_t nc = f.n_cells, np = snapshot.n_particles();
+  ParticleWeights pw;
+  pw.offset.assign(np + 1, 0);
+  pw.weights.reserve(np * 8);
   std::vector<CellWeight> one;
   std::vector<Vec3> momentum(nc, Vec3{});
   std::vector<double> volume(nc, 0.0);
   for (std::size_t i = 0; i < np; ++i) {
-    particle_weights(mesh, options.mapping, snapshot.position[i], snapshot.radius[i], one);
+    particle_weights(mesh, mapping, snapshot.position[i], snapshot.radius[i], one);
     const double Vp = 4.0 / 3.0 * std::numbers::pi * std::pow(snapshot.radius[i], 3);
     for (const CellWeight& cw : one) {
       f.count[cw.cell] += cw.weight;
       f.mass[cw.cell] += cw.weight * snapshot.mass[i];
       volume[cw.cell] += cw.weight * Vp;
       momentum[cw.cell] += (cw.weight * snapshot.mass[i]) * snapshot.velocity[i];
-      weights.push_back(cw);
+      pw.weights.push_back(cw);
     }
-    offset[i + 1] = weights.size();
+    pw.offset[i + 1] = pw.weights.size();
   }
   for (std::size_t c = 0; c < nc; ++c) {
-    f.phi[c] = volume[c] / Vc;
+    f.phi[c] = volume[c] / f.cell_volume;
     if (f.mass[c] > 0.0) {
       f.u_s[c] = (1.0 / f.mass[c]) * momentum[c];
       f.rho_s[c] = f.mass[c] / volume[c];
     }
   }
+  return pw;
+}
 
-  // 2. Fluctuations about u_s interpolated to the particle centre: trilinear from the cell
-  //    centres, renormalised over the stencil cells that hold particles (an empty cell has
-  //    no u_s); if all 8 are empty, the particle's own cells (its weights) are used.
-  std::vector<double> tsum(nc, 0.0);
-  for (std::size_t i = 0; i < np; ++i) {
+// 2. Fluctuations about u_s interpolated to the particle centre: trilinear from the cell
+//    centres, renormalised over the stencil cells that hold particles (an empty cell has
+//    no u_s); if all 8 are empty, the particle's own cells (its weights) are used. Adds
+//    w_ic m_i c_i (x) c_i to sigma_kin (not yet / V_c) and returns sum_i w_ic m_i |c_i|^2.
+std::vector<double> kinetic_sums(const io::Snapshot& snapshot, const MappingMesh& mesh, const ParticleWeights& pw,
+                                 CellFields& f) {
+  const auto& [offset, weights] = pw;
+  std::vector<double> tsum(f.n_cells, 0.0);
+  for (std::size_t i = 0; i < snapshot.n_particles(); ++i) {
     const Stencil st = mesh.trilinear(snapshot.position[i]);
     Vec3 u{};
     double wsum = 0.0;
@@ -105,27 +112,36 @@ CellFields compute_cell_fields(const io::Snapshot& snapshot, const MappingMesh& 
       tsum[weights[k].cell] += wm * norm2(ci);
     }
   }
+  return tsum;
+}
 
-  // 3. Contact/cohesion virial r_ij (x) f_ij and contacts per particle.
+// The snapshot index of particle `id` (snapshot ids are sorted).
+std::size_t locate(const io::Snapshot& snapshot, std::uint32_t id) {
+  auto it = std::lower_bound(snapshot.id.begin(), snapshot.id.end(), id);
+  if (it == snapshot.id.end() || *it != id) {
+    throw std::invalid_argument("compute_cell_fields: contact names particle id " + std::to_string(id) +
+                                " not in the snapshot");
+  }
+  return static_cast<std::size_t>(it - snapshot.id.begin());
+}
+
+// 3. Contact/cohesion virial r_ij (x) f_ij (added to sigma_col, not yet / V_c; split by
+//    options.pair_split) and contacts per particle; returns sum_i w_ic z_i.
+std::vector<double> contact_sums(const io::Snapshot& snapshot, const MappingMesh& mesh, PairSplit pair_split,
+                                 const ParticleWeights& pw, CellFields& f) {
+  const auto& [offset, weights] = pw;
+  const std::size_t np = snapshot.n_particles();
   std::vector<double> z(np, 0.0);
-  auto locate = [&](std::uint32_t id) {
-    auto it = std::lower_bound(snapshot.id.begin(), snapshot.id.end(), id);
-    if (it == snapshot.id.end() || *it != id) {
-      throw std::invalid_argument("compute_cell_fields: contact names particle id " + std::to_string(id) +
-                                  " not in the snapshot");
-    }
-    return static_cast<std::size_t>(it - snapshot.id.begin());
-  };
   const io::ContactList& cl = snapshot.contacts;
   for (std::size_t p = 0; p < cl.size(); ++p) {
-    const std::size_t i = locate(cl.id_i[p]);
-    const std::size_t j = locate(cl.id_j[p]);
+    const std::size_t i = locate(snapshot, cl.id_i[p]);
+    const std::size_t j = locate(snapshot, cl.id_j[p]);
     if (cl.in_contact[p] != 0) {
       z[i] += 1.0;
       z[j] += 1.0;
     }
     const Tensor X = outer(cl.branch[p], cl.force_normal[p] + cl.force_tangential[p]);
-    if (options.pair_split == PairSplit::half_half) {
+    if (pair_split == PairSplit::half_half) {
       for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) f.sigma_col[weights[k].cell] += (0.5 * weights[k].weight) * X;
       for (std::size_t k = offset[j]; k < offset[j + 1]; ++k) f.sigma_col[weights[k].cell] += (0.5 * weights[k].weight) * X;
       ++f.pairs_used;
@@ -139,14 +155,19 @@ CellFields compute_cell_fields(const io::Snapshot& snapshot, const MappingMesh& 
       }
     }
   }
-  std::vector<double> zsum(nc, 0.0);
+  std::vector<double> zsum(f.n_cells, 0.0);
   for (std::size_t i = 0; i < np; ++i) {
     for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) zsum[weights[k].cell] += weights[k].weight * z[i];
   }
+  return zsum;
+}
 
-  for (std::size_t c = 0; c < nc; ++c) {
-    f.sigma_kin[c] /= Vc;
-    f.sigma_col[c] /= Vc;
+// The per-cell means of steps 2-3: sigma_kin, sigma_col / V_c (2.15), T_c (2.16), Z_c, u_slip,c.
+void cell_means(CellFields& f, const std::vector<double>& tsum, const std::vector<double>& zsum,
+                std::span<const Vec3> u_gas) {
+  for (std::size_t c = 0; c < f.n_cells; ++c) {
+    f.sigma_kin[c] /= f.cell_volume;
+    f.sigma_col[c] /= f.cell_volume;
     f.sigma[c] = f.sigma_kin[c] + f.sigma_col[c];
     if (f.mass[c] > 0.0) {
       f.T[c] = tsum[c] / (3.0 * f.mass[c]);
@@ -154,8 +175,12 @@ CellFields compute_cell_fields(const io::Snapshot& snapshot, const MappingMesh& 
       if (!u_gas.empty()) f.u_slip[c] = norm(u_gas[c] - f.u_s[c]);
     }
   }
+}
 
-  // 4. Gradients by central differences, (grad u)_ab = d u_b / d x_a.
+// 4. Gradients by central differences, (grad u)_ab = d u_b / d x_a, where the cell and its 6
+//    neighbours hold particles; div u, S (3.2), gamma_dot, production (3.14), mu_s (3.9).
+void gradients(const MappingMesh& mesh, CellFields& f) {
+  const std::size_t nc = f.n_cells;
   f.gradient_valid.assign(nc, 0);
   f.grad_u.assign(nc, nan_tensor());
   f.S.assign(nc, nan_tensor());
@@ -194,6 +219,24 @@ CellFields compute_cell_fields(const io::Snapshot& snapshot, const MappingMesh& 
     f.mu_s_den[c] = (twoS.array() * twoS.array()).sum();
     f.mu_s[c] = f.mu_s_den[c] > 0.0 ? f.mu_s_num[c] / f.mu_s_den[c] : nan;
   }
+}
+
+}  // namespace
+
+CellFields compute_cell_fields(const io::Snapshot& snapshot, const MappingMesh& mesh, const CellFieldOptions& options,
+                               std::span<const Vec3> u_gas) {
+  const std::size_t nc = mesh.n_cells();
+  if (!u_gas.empty() && u_gas.size() != nc) {
+    throw std::invalid_argument("compute_cell_fields: u_gas has " + std::to_string(u_gas.size()) +
+                                " values for " + std::to_string(nc) + " cells");
+  }
+  CellFields f;
+  allocate_fields(f, nc, mesh.cell_volume());
+  const ParticleWeights pw = map_particles(snapshot, mesh, options.mapping, f);
+  const std::vector<double> tsum = kinetic_sums(snapshot, mesh, pw, f);
+  const std::vector<double> zsum = contact_sums(snapshot, mesh, options.pair_split, pw, f);
+  cell_means(f, tsum, zsum, u_gas);
+  gradients(mesh, f);
   return f;
 }
 

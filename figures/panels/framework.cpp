@@ -161,97 +161,137 @@ void write_checks_csv(const std::vector<Check>& checks, const fs::path& file) {
 }  // namespace
 
 // ---------------------------------------------------------------- driver
-Summary run_figures(const fs::path& index_json, const fs::path& out_dir, const Options& opt) {
-  const Context ctx(load_index(index_json));
-  fs::create_directories(out_dir);
-  Summary sum;
-  const bool have_gnuplot = opt.png && on_path(opt.gnuplot);
-  const fs::path script = opt.render_script.empty() ? fs::path(CGCM_RENDER_SCRIPT) : opt.render_script;
-  const bool have_render = opt.png && on_path("xvfb-run") && !script.empty() && fs::exists(script);
-  if (opt.png && !have_gnuplot) sum.notes.push_back("no PNG plots: " + opt.gnuplot + " is not on PATH (the .gp scripts are written)");
-  std::set<int> only(opt.only.begin(), opt.only.end());
-  for (const FigureDef& def : registry()) {
-    if (!only.empty() && !only.count(def.number)) continue;
+namespace {
+
+// What the PNG step can use on this machine: gnuplot for the plots, xvfb-run and
+// render_snapshot.py for the renderings of .vti fields.
+struct Tools {
+  bool have_gnuplot = false, have_render = false;
+  fs::path script;
+};
+
+Tools find_tools(const Options& opt, Summary& sum) {
+  Tools t;
+  t.have_gnuplot = opt.png && on_path(opt.gnuplot);
+  t.script = opt.render_script.empty() ? fs::path(CGCM_RENDER_SCRIPT) : opt.render_script;
+  t.have_render = opt.png && on_path("xvfb-run") && !t.script.empty() && fs::exists(t.script);
+  if (opt.png && !t.have_gnuplot) sum.notes.push_back("no PNG plots: " + opt.gnuplot + " is not on PATH (the .gp scripts are written)");
+  return t;
+}
+
+// A figure that throws is one failed check "built" (its message the detail), not the end of the run.
+FigureResult build_figure(const FigureDef& def, const Context& ctx) {
+  try {
+    return def.build(ctx);
+  } catch (const std::exception& e) {
     FigureResult res;
-    try {
-      res = def.build(ctx);
-    } catch (const std::exception& e) {
-      Check c{fmt::format("fig{:02d}", def.number), "built", "the figure can be built from the tables", "no error"};
-      c.status = Status::fail;
-      c.detail = e.what();
-      res.checks.push_back(c);
+    Check c{fmt::format("fig{:02d}", def.number), "built", "the figure can be built from the tables", "no error"};
+    c.status = Status::fail;
+    c.detail = e.what();
+    res.checks.push_back(c);
+    return res;
+  }
+}
+
+// A rendered panel (p.render): the note <id>.txt and, where the tools are there, <id>.png by
+// render_snapshot.py under xvfb-run.
+void render_panel(const Panel& p, const Context& ctx, const fs::path& out_dir, const Options& opt, const Tools& tools,
+                  Summary& sum) {
+  const fs::path png = out_dir / (p.id + ".png");
+  std::ofstream note(out_dir / (p.id + ".txt"));
+  // Paths in the note are relative (source: to the index's folder; PNG and log: beside
+  // the note), so that a copied output folder does not name the machine that made it.
+  note << p.title << "\n" << p.render->what << "\nsource: " << ctx.index().shown(p.render->fields_dir).string()
+       << "\narray: " << p.render->array << "\n";
+  const fs::path& script = tools.script;
+  if (!tools.have_render) {
+    const std::string why = !opt.png ? "--no-png" : script.empty() || !fs::exists(script)
+                                                        ? "figures/render_snapshot.py not found"
+                                                        : "xvfb-run is not on PATH";
+    note << "not rendered: " << why << "\n";
+    sum.notes.push_back(fmt::format("{}: not rendered ({}); {}", p.id, why, p.render->what));
+  } else {
+    const fs::path log = out_dir / (p.id + ".log");
+    const std::string cmd =
+        fmt::format("xvfb-run -a /usr/bin/python3 '{}' '{}' '{}' {} --array '{}' >> '{}' 2>&1", script.string(),
+                    p.render->fields_dir.string(), png.string(), p.render->fields ? "--fields" : "",
+                    p.render->array, log.string());
+    // the exact command, machine paths and all, heads the log (which is not exported)
+    std::ofstream(log) << "$ " << cmd << "\n";
+    const int rc = std::system(cmd.c_str());
+    note << "rendered by: " << script.filename().string() << (p.render->fields ? " --fields" : "") << " --array '"
+         << p.render->array << "' under xvfb-run: " << png.filename().string() << ", log " << p.id
+         << ".log\nexit status: " << rc << "\n";
+    if (rc != 0 || !fs::exists(png)) {
+      sum.notes.push_back(fmt::format("{}: render_snapshot.py failed (exit {}), see {}.log", p.id, rc, p.id));
+    } else {
+      sum.written.push_back(png.string());
     }
-    for (auto& s : res.skipped) sum.skipped.push_back(s);
-    for (auto& s : res.notes) sum.notes.push_back(s);
-    for (auto& c : res.checks) sum.checks.push_back(c);
-    for (const Panel& p : res.panels) {
-      if (p.render) {
-        const fs::path png = out_dir / (p.id + ".png");
-        std::ofstream note(out_dir / (p.id + ".txt"));
-        // Paths in the note are relative (source: to the index's folder; PNG and log: beside
-        // the note), so that a copied output folder does not name the machine that made it.
-        note << p.title << "\n" << p.render->what << "\nsource: " << ctx.index().shown(p.render->fields_dir).string()
-             << "\narray: " << p.render->array << "\n";
-        if (!have_render) {
-          const std::string why = !opt.png ? "--no-png" : script.empty() || !fs::exists(script)
-                                                              ? "figures/render_snapshot.py not found"
-                                                              : "xvfb-run is not on PATH";
-          note << "not rendered: " << why << "\n";
-          sum.notes.push_back(fmt::format("{}: not rendered ({}); {}", p.id, why, p.render->what));
-        } else {
-          const fs::path log = out_dir / (p.id + ".log");
-          const std::string cmd =
-              fmt::format("xvfb-run -a /usr/bin/python3 '{}' '{}' '{}' {} --array '{}' >> '{}' 2>&1", script.string(),
-                          p.render->fields_dir.string(), png.string(), p.render->fields ? "--fields" : "",
-                          p.render->array, log.string());
-          // the exact command, machine paths and all, heads the log (which is not exported)
-          std::ofstream(log) << "$ " << cmd << "\n";
-          const int rc = std::system(cmd.c_str());
-          note << "rendered by: " << script.filename().string() << (p.render->fields ? " --fields" : "") << " --array '"
-               << p.render->array << "' under xvfb-run: " << png.filename().string() << ", log " << p.id
-               << ".log\nexit status: " << rc << "\n";
-          if (rc != 0 || !fs::exists(png)) {
-            sum.notes.push_back(fmt::format("{}: render_snapshot.py failed (exit {}), see {}.log", p.id, rc, p.id));
-          } else {
-            sum.written.push_back(png.string());
-          }
-        }
-        sum.written.push_back((out_dir / (p.id + ".txt")).string());
-        continue;
-      }
-      p.data.write(out_dir / (p.id + ".csv"));
-      sum.written.push_back((out_dir / (p.id + ".csv")).string());
-      if (p.curves) {
-        p.curves->write(out_dir / (p.id + "_curves.csv"));
-        sum.written.push_back((out_dir / (p.id + "_curves.csv")).string());
-      }
-      if (opt.png && p.series.empty()) {  // no rows to draw: no script gnuplot would refuse, no stale plot
-        for (const char* ext : {".gp", ".png", ".gnuplot.log"}) fs::remove(out_dir / (p.id + ext));
-        sum.notes.push_back(fmt::format("{}: nothing to plot (no data rows; {}.csv written)", p.id, p.id));
-      } else if (opt.png) {
-        std::ofstream gp(out_dir / (p.id + ".gp"));
-        gp << gnuplot_script(p);
-        gp.close();
-        if (have_gnuplot) {
-          const std::string cmd = fmt::format("cd '{}' && '{}' '{}.gp' > '{}.gnuplot.log' 2>&1", out_dir.string(),
-                                              opt.gnuplot, p.id, p.id);
-          const int rc = std::system(cmd.c_str());
-          if (rc != 0) {
-            sum.notes.push_back(fmt::format("{}: gnuplot failed (exit {}), see {}.gnuplot.log", p.id, rc, p.id));
-          } else {
-            fs::remove(out_dir / (p.id + ".gnuplot.log"));
-            sum.written.push_back((out_dir / (p.id + ".png")).string());
-          }
-        }
+  }
+  sum.written.push_back((out_dir / (p.id + ".txt")).string());
+}
+
+// A plotted panel: <id>.csv (+ _curves.csv) and, with PNGs, <id>.gp and by gnuplot <id>.png.
+void plot_panel(const Panel& p, const fs::path& out_dir, const Options& opt, const Tools& tools, Summary& sum) {
+  p.data.write(out_dir / (p.id + ".csv"));
+  sum.written.push_back((out_dir / (p.id + ".csv")).string());
+  if (p.curves) {
+    p.curves->write(out_dir / (p.id + "_curves.csv"));
+    sum.written.push_back((out_dir / (p.id + "_curves.csv")).string());
+  }
+  if (opt.png && p.series.empty()) {  // no rows to draw: no script gnuplot would refuse, no stale plot
+    for (const char* ext : {".gp", ".png", ".gnuplot.log"}) fs::remove(out_dir / (p.id + ext));
+    sum.notes.push_back(fmt::format("{}: nothing to plot (no data rows; {}.csv written)", p.id, p.id));
+  } else if (opt.png) {
+    std::ofstream gp(out_dir / (p.id + ".gp"));
+    gp << gnuplot_script(p);
+    gp.close();
+    if (tools.have_gnuplot) {
+      const std::string cmd = fmt::format("cd '{}' && '{}' '{}.gp' > '{}.gnuplot.log' 2>&1", out_dir.string(),
+                                          opt.gnuplot, p.id, p.id);
+      const int rc = std::system(cmd.c_str());
+      if (rc != 0) {
+        sum.notes.push_back(fmt::format("{}: gnuplot failed (exit {}), see {}.gnuplot.log", p.id, rc, p.id));
+      } else {
+        fs::remove(out_dir / (p.id + ".gnuplot.log"));
+        sum.written.push_back((out_dir / (p.id + ".png")).string());
       }
     }
   }
+}
+
+void count_statuses(Summary& sum) {
   for (const Check& c : sum.checks) {
     if (c.status == Status::pass) ++sum.n_pass;
     if (c.status == Status::fail) ++sum.n_fail;
     if (c.status == Status::not_enough_data) ++sum.n_not_enough;
     if (c.status == Status::not_applicable) ++sum.n_not_applicable;
   }
+}
+
+}  // namespace
+
+Summary run_figures(const fs::path& index_json, const fs::path& out_dir, const Options& opt) {
+  const Context ctx(load_index(index_json));
+  fs::create_directories(out_dir);
+  Summary sum;
+  const Tools tools = find_tools(opt, sum);
+  std::set<int> only(opt.only.begin(), opt.only.end());
+  for (const FigureDef& def : registry()) {
+    if (!only.empty() && !only.count(def.number)) continue;
+    FigureResult res = build_figure(def, ctx);
+    for (auto& s : res.skipped) sum.skipped.push_back(s);
+    for (auto& s : res.notes) sum.notes.push_back(s);
+    for (auto& c : res.checks) sum.checks.push_back(c);
+    for (const Panel& p : res.panels) {
+      if (p.render) {
+        render_panel(p, ctx, out_dir, opt, tools, sum);
+      } else {
+        plot_panel(p, out_dir, opt, tools, sum);
+      }
+    }
+  }
+  count_statuses(sum);
   if (opt.check) write_checks_csv(sum.checks, out_dir / "checks.csv");
   return sum;
 }

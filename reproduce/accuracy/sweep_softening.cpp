@@ -1,4 +1,5 @@
 // Sweep 2: softening Y^S from 1e5 Pa towards Y^R = 7e10 Pa.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -102,18 +103,107 @@ struct Case {
   double bond;
 };
 
-}  // namespace
+// The head-on impacts of the capture and restitution tables: e_p, dt = t_c / k, and the
+// impact speeds of e_coh(v) as multiples of the reference capture speed.
+constexpr double impact_e = 0.9, impact_k = 50;
+constexpr std::array<double, 8> v_factors = {1.25, 1.5, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0};
 
-void sweep_softening(const std::filesystem::path& out, bool quick) {
-  softening_gas(out, quick);
+// The Hamaker constants and their Bond numbers Bo* = F_coh,max / (m g).
+std::vector<Case> softening_cases(bool quick) {
   const double mg = particle_mass() * 9.81;
   std::vector<Case> cases;
   for (double a : quick ? std::vector<double>{1e-19, 4e-18} : std::vector<double>{1e-19, 1e-18, 4e-18})
     cases.push_back({a, physics::max_cohesive_force(a, diameter, s_min_real) / mg});
+  return cases;
+}
+
+// The reference of a case: the plain model with the real stiffness (both models coincide at
+// Y^R), its capture speed and its e_coh at every v_factors speed.
+struct Reference {
+  CaptureSpec spec;
+  CaptureResult capture;
+  std::vector<double> e_ref;
+};
+
+Reference plain_reference(const Case& c) {
+  Reference ref;
+  ref.spec.youngs = young_real;
+  ref.spec.restitution = impact_e;
+  ref.spec.k = impact_k;
+  ref.spec.cohesion = {CohesionModel::plain, c.hamaker};
+  ref.capture = capture_speed(ref.spec);
+  for (double f : v_factors) {
+    ImpactSpec s;
+    s.youngs = young_real;
+    s.restitution = impact_e;
+    s.speed = f * ref.capture.speed;
+    s.k = impact_k;
+    s.cohesion = ref.spec.cohesion;
+    ref.e_ref.push_back(head_on_impact(s).restitution);
+  }
+  std::printf("softening capture A = %g (Bo* = %.0f): reference v_capture = %.4g m/s (%d impacts, %.1f s)\n", c.hamaker,
+              c.bond, ref.capture.speed, ref.capture.impacts, ref.capture.wall_s);
+  return ref;
+}
+
+// The softening_restitution.csv rows of (Y, model): e_coh at each v_factors speed (at Y^R the
+// reference's own).
+void restitution_rows(CsvTable& res, const Case& c, const Reference& ref, double y, CohesionModel model) {
+  const double mcode = model == CohesionModel::plain ? 0 : 1;
+  for (std::size_t i = 0; i < v_factors.size(); ++i) {
+    double ec = ref.e_ref[i];
+    if (y != young_real) {
+      ImpactSpec s;
+      s.youngs = y;
+      s.restitution = impact_e;
+      s.speed = v_factors[i] * ref.capture.speed;
+      s.k = impact_k;
+      s.cohesion = {model, c.hamaker};
+      ec = head_on_impact(s).restitution;
+    }
+    res.row({c.hamaker, c.bond, y, mcode, v_factors[i], v_factors[i] * ref.capture.speed, ec, ref.e_ref[i]});
+  }
+}
+
+// One (Y, model) of a case: the capture speed (a softened model whose eqs. 2.11-2.12 have no
+// solution is one row with solvable = 0 and nothing more), then its restitution rows.
+void soften(CsvTable& cap, CsvTable& res, const Case& c, const Reference& ref, double y, CohesionModel model) {
+  const double mcode = model == CohesionModel::plain ? 0 : 1;
+  double s_min_soft = s_min_real, s_o = 0;
+  if (model == CohesionModel::modified) {
+    try {
+      const auto p = modified_params(y, c.hamaker);
+      s_min_soft = p.s_min_soft;
+      s_o = p.s_o;
+    } catch (const physics::ModifiedCohesionError&) {
+      cap.row({c.hamaker, c.bond, y, mcode, 0, NAN, NAN, NAN, NAN, energy_balance_capture_speed(c.hamaker, impact_e), NAN, NAN});
+      std::printf("  Y = %g modified: eqs. (2.11)-(2.12) have no solution\n", y);
+      return;
+    }
+  }
+  const CaptureResult& vr = ref.capture;
+  CaptureResult r = vr;
+  if (y != young_real) {
+    CaptureSpec s = ref.spec;
+    s.youngs = y;
+    s.cohesion.model = model;
+    r = capture_speed(s);
+  }
+  const double dt = pair_contact_time(y, capture_dt_speed(ref.spec)) / impact_k;
+  cap.row({c.hamaker, c.bond, y, mcode, 1, s_min_soft, s_o, r.speed, r.speed / vr.speed,
+           energy_balance_capture_speed(c.hamaker, impact_e), dt, r.wall_per_impact_s});
+  std::printf("  Y = %g %s: v_capture = %.4g m/s (ratio %.3f), %.3f s per impact\n", y,
+              mcode ? "modified" : "plain", r.speed, r.speed / vr.speed, r.wall_per_impact_s);
+  restitution_rows(res, c, ref, y, model);
+}
+
+}  // namespace
+
+void sweep_softening(const std::filesystem::path& out, bool quick) {
+  softening_gas(out, quick);
+  const std::vector<Case> cases = softening_cases(quick);
   const std::vector<double> ys = quick ? std::vector<double>{1e5, 1e6, 1e7, 1e8, 7e10}
                                        : std::vector<double>{1e5, 3e5, 1e6, 1e7, 1e8, 1e9, 1e10, 7e10};
-  const double e = 0.9, k = 50;
-  const std::vector<double> v_factors = {1.25, 1.5, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0};
   CsvTable cap(out / "softening_capture.csv",
                {"Head-on cohesive impacts, d = 75 um, e_p = 0.9, dt = t_c(v_c^EB)/50; capture speed by bisection to 1 %",
                 "model: 0 = plain eq. (2.8) with Y, 1 = modified eq. (2.10) with Y^S = Y (s_min^S, s_o from eqs. 2.11-2.12);",
@@ -126,66 +216,9 @@ void sweep_softening(const std::filesystem::path& out, bool quick) {
                 "v = factor * v_capture(plain, Y^R); model: 0 plain eq. (2.8), 1 modified eq. (2.10); e_ref = plain at Y^R"},
                {"A [J]", "Bo* [-]", "Y [Pa]", "model [-]", "factor [-]", "v [m/s]", "e_coh [-]", "e_ref [-]"});
   for (const Case& c : cases) {
-    // reference: the plain model with the real stiffness (both models coincide at Y^R)
-    CaptureSpec ref;
-    ref.youngs = young_real;
-    ref.restitution = e;
-    ref.k = k;
-    ref.cohesion = {CohesionModel::plain, c.hamaker};
-    const CaptureResult vr = capture_speed(ref);
-    std::vector<double> e_ref;
-    for (double f : v_factors) {
-      ImpactSpec s;
-      s.youngs = young_real;
-      s.restitution = e;
-      s.speed = f * vr.speed;
-      s.k = k;
-      s.cohesion = ref.cohesion;
-      e_ref.push_back(head_on_impact(s).restitution);
-    }
-    std::printf("softening capture A = %g (Bo* = %.0f): reference v_capture = %.4g m/s (%d impacts, %.1f s)\n", c.hamaker,
-                c.bond, vr.speed, vr.impacts, vr.wall_s);
+    const Reference ref = plain_reference(c);
     for (double y : ys)
-      for (CohesionModel model : {CohesionModel::plain, CohesionModel::modified}) {
-        const double mcode = model == CohesionModel::plain ? 0 : 1;
-        double s_min_soft = s_min_real, s_o = 0;
-        if (model == CohesionModel::modified) {
-          try {
-            const auto p = modified_params(y, c.hamaker);
-            s_min_soft = p.s_min_soft;
-            s_o = p.s_o;
-          } catch (const physics::ModifiedCohesionError&) {
-            cap.row({c.hamaker, c.bond, y, mcode, 0, NAN, NAN, NAN, NAN, energy_balance_capture_speed(c.hamaker, e), NAN, NAN});
-            std::printf("  Y = %g modified: eqs. (2.11)-(2.12) have no solution\n", y);
-            continue;
-          }
-        }
-        CaptureResult r = vr;
-        if (y != young_real) {
-          CaptureSpec s = ref;
-          s.youngs = y;
-          s.cohesion.model = model;
-          r = capture_speed(s);
-        }
-        const double dt = pair_contact_time(y, capture_dt_speed(ref)) / k;
-        cap.row({c.hamaker, c.bond, y, mcode, 1, s_min_soft, s_o, r.speed, r.speed / vr.speed,
-                 energy_balance_capture_speed(c.hamaker, e), dt, r.wall_per_impact_s});
-        std::printf("  Y = %g %s: v_capture = %.4g m/s (ratio %.3f), %.3f s per impact\n", y,
-                    mcode ? "modified" : "plain", r.speed, r.speed / vr.speed, r.wall_per_impact_s);
-        for (std::size_t i = 0; i < v_factors.size(); ++i) {
-          double ec = e_ref[i];
-          if (y != young_real) {
-            ImpactSpec s;
-            s.youngs = y;
-            s.restitution = e;
-            s.speed = v_factors[i] * vr.speed;
-            s.k = k;
-            s.cohesion = {model, c.hamaker};
-            ec = head_on_impact(s).restitution;
-          }
-          res.row({c.hamaker, c.bond, y, mcode, v_factors[i], v_factors[i] * vr.speed, ec, e_ref[i]});
-        }
-      }
+      for (CohesionModel model : {CohesionModel::plain, CohesionModel::modified}) soften(cap, res, c, ref, y, model);
   }
 }
 
