@@ -20,10 +20,9 @@
 
 namespace cgcm::scene {
 
-// dem::CohesionModel's values, in its order ([effects] cohesion = "off" | "plain" | "modified").
-// `off` is the former name of `none`, kept while solver/simulation/system_builder.cpp and
-// tests/scene still spell it so; new code says `none`.
-enum class Cohesion { none, plain, modified, off = none };
+// dem::CohesionModel's values, in its order; the scene file spells `none` as "off"
+// ([effects] cohesion = "off" | "plain" | "modified").
+enum class Cohesion { none, plain, modified };
 enum class DragLawName { wen_yu, beetstra };
 enum class InitialKind {
   random,        // random sequential addition, non-overlapping (phi up to ~0.35)

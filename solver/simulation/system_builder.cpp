@@ -26,7 +26,7 @@ dem::SystemConfig make_system_config(const Scene& s) {
   c.materials = {dem::Material{m.Y_soft, m.nu, m.e_p, m.mu_p, m.rho_p}};
   c.effects.friction = s.effects.friction;
   c.effects.rotation = s.effects.rotation;
-  c.effects.cohesion = s.effects.cohesion == Cohesion::off     ? dem::CohesionModel::none
+  c.effects.cohesion = s.effects.cohesion == Cohesion::none    ? dem::CohesionModel::none
                        : s.effects.cohesion == Cohesion::plain ? dem::CohesionModel::plain
                                                                : dem::CohesionModel::modified;
   // eq. (2.8) with the real Hamaker constant and s_min^R on the soft particles.

@@ -54,7 +54,7 @@ TEST(SceneReader, MinimalSceneInSI) {
   EXPECT_DOUBLE_EQ(s.domain.size[2], 14 * 1e-4);
   const double tau = 1500.0 * 1e-8 / (18.0 * 1.8e-5);  // rho_p d^2 / (18 mu_g), defaults
   EXPECT_NEAR(s.run.duration, 2.0 * tau, 1e-15);
-  EXPECT_EQ(s.effects.cohesion, cs::Cohesion::off);
+  EXPECT_EQ(s.effects.cohesion, cs::Cohesion::none);
   EXPECT_FALSE(s.effects.gravity);
   EXPECT_NEAR(s.gas.cell_size, 3e-4, 1e-18);
 }
