@@ -1,0 +1,15 @@
+# gnuplot script written by cgcm figures; run in this folder: gnuplot fig10a.gp
+set datafile separator ','
+set datafile missing 'nan'
+set terminal pngcairo size 900,650 noenhanced font ',11'
+set output 'fig10a.png'
+set title 'Fig. 10(a): rescaled J_0 vs phi'
+set xlabel 'phi'
+set ylabel 'J_0 d / (rho_s T^1.5)'
+set logscale y
+set format y '%g'
+set key outside right top box
+set grid
+set bars small
+plot 'fig10a.csv' using (column(2)):((abs(column(1)-0)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'Fr_p = 65, <phi> = 0.3 (Fr65_phi0.3)', \
+     'fig10a_curves.csv' using (column(2)):((abs(column(1)-0)<0.5)?column(3):NaN) with lines lw 2 dt 2 lc 0 title 'eq. (3.15)'

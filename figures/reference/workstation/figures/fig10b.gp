@@ -1,0 +1,15 @@
+# gnuplot script written by cgcm figures; run in this folder: gnuplot fig10b.gp
+set datafile separator ','
+set datafile missing 'nan'
+set terminal pngcairo size 900,650 noenhanced font ',11'
+set output 'fig10b.png'
+set title 'Fig. 10(b): rescaled J_u vs phi'
+set xlabel 'phi'
+set ylabel '-J_u / (rho_s T)'
+set logscale y
+set format y '%g'
+set key outside right top box
+set grid
+set bars small
+plot 'fig10b.csv' using (column(2)):((abs(column(1)-0)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'Fr_p = 65, <phi> = 0.3 (Fr65_phi0.3)', \
+     'fig10b_curves.csv' using (column(2)):((abs(column(1)-0)<0.5)?column(3):NaN) with lines lw 2 dt 2 lc 0 title 'eq. (3.19), alpha_Ju = 3.5'
