@@ -59,7 +59,7 @@ class ModifiedCohesionError : public std::runtime_error {
 
 // Solves (2.11) for delta = s_min^S - s_o (F_vdw decreases monotonically in s, bracket
 // [s_min^R, s_max]), then (2.12) for s_o (its residual increases monotonically in s_o on
-// [0, s_max - delta]), both by Brent's method to ~1e-15 relative, with the integrals in
+// [0, s_max - delta]), both by TOMS 748 (Boost.Math, root_finding.hpp) to ~1e-15 relative, with the integrals in
 // closed form (vdw_work). Throws std::invalid_argument for non-positive inputs or
 // Y^S > Y^R, ModifiedCohesionError if either equation has no root (e.g. Y^S/Y^R so small
 // that even a plateau up to s_max cannot hold the real cohesive energy).
