@@ -5,6 +5,7 @@ add_library(cgcm_io STATIC
   cell_fields.cpp
   checkpoint.cpp
   coordination.cpp
+  hdf5_attributes.cpp
   hdf5_handles.cpp
   hdf5_identity.cpp
   pvd_index.cpp
