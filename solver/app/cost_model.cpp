@@ -20,7 +20,7 @@ CostEstimate estimate_cost(const CostInputs& in, const CostModel& m) {
   const double t = t_dem(m, in.phi, in.cohesion);
   e.dem_s = in.steps * in.particles * t;
   if (in.gas) {
-    const double gas_steps = in.steps / std::max(1.0, in.coupling_interval);
+    const double gas_steps = in.steps / std::max(1.0, in.dem_steps_per_gas_step);
     e.coupling_s = gas_steps * in.particles * m.t_couple;
     e.gas_s = gas_steps * in.gas_cells * m.t_gas;
   }

@@ -37,7 +37,7 @@ struct CostModel {
 struct CostInputs {
   double particles = 0.0, steps = 0.0, phi = 0.0;
   bool cohesion = false, gas = false;
-  double coupling_interval = 1.0, gas_cells = 0.0;
+  double dem_steps_per_gas_step = 1.0, gas_cells = 0.0;
 };
 
 struct CostEstimate {

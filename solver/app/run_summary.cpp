@@ -34,7 +34,7 @@ nlohmann::json summary_start(const scene::Scene& scene, const simulation::Simula
   summary["particles"] = sys.particles().n_owned;
   summary["dt"] = sys.dt();
   if (sim.has_gas())
-    summary["gas"] = {{"cells", sim.gas_output().n}, {"dem_steps_per_gas_step", scene.gas.coupling_interval}};
+    summary["gas"] = {{"cells", sim.gas_output().n}, {"dem_steps_per_gas_step", scene.gas.dem_steps_per_gas_step}};
   summary["budget_initial"] = budget(sys.particles());
   if (scene.shear.rate != 0.0)
     summary["shear"] = {{"rate_1_s", scene.shear.rate}, {"gradient", "z"}, {"flow", "x"},

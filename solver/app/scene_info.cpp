@@ -95,7 +95,7 @@ nlohmann::json gas_info(const scene::Scene& s) {
           {"cell_count", cells[0] * cells[1] * cells[2]},
           {"cell_size_d", s.gas.cell_size / s.material.d},
           {"drag", s.gas.drag == scene::DragLawName::wen_yu ? "wen_yu" : "beetstra"},
-          {"coupling_interval", s.gas.coupling_interval}};
+          {"coupling_interval", s.gas.dem_steps_per_gas_step}};
 }
 
 // Table 1 quantities for these particles in this gas at |g| (also when gravity is off: then
@@ -145,7 +145,7 @@ double add_time_step(nlohmann::json& j, const scene::Scene& s) {
 nlohmann::json run_info(const nlohmann::json& j, const scene::Scene& s, const ParticleCount& pc, double steps) {
   const CostEstimate cost = estimate_cost(
       {pc.n, steps, pc.phi, s.effects.cohesion != scene::Cohesion::none, s.effects.gas,
-       static_cast<double>(s.gas.coupling_interval),
+       static_cast<double>(s.gas.dem_steps_per_gas_step),
        j.contains("gas") ? static_cast<double>(j["gas"]["cell_count"].get<long long>()) : 0.0});
   return {{"duration_s", s.run.duration},
           {"duration_tau_st", s.run.duration / scene::stokes_time(s)},
@@ -208,7 +208,7 @@ std::string scene_info_text(const scene::Scene& s) {
   if (j.contains("gas"))
     t += fmt::format("  gas grid       {} cells of {:g} d, {} drag, {} DEM steps per gas step\n",
                      j["gas"]["cell_count"].get<long long>(), j["gas"]["cell_size_d"].get<double>(),
-                     j["gas"]["drag"].get<std::string>(), s.gas.coupling_interval);
+                     j["gas"]["drag"].get<std::string>(), s.gas.dem_steps_per_gas_step);
   const auto& c = j["characteristic"];
   t += fmt::format(
       "  Table 1        tau_p^St = {:.4g} s, v_t = {:.4g} m/s, Fr_p = {:.4g}, Re_p = {:.4g}, St_p = {:.4g}{}\n",

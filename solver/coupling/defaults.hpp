@@ -4,7 +4,7 @@
 
 namespace cgcm::coupling {
 
-// Default coupling interval, from tests/gas/slow_coupling_interval.cpp (README table): from
+// Default coupling interval, from tests/coupling/slow_coupling_interval.cpp (README table): from
 // 5 to 100 DEM steps per gas step the mean slip changes by < 0.02 % and T by 1.3 % at 50,
 // 2.2 % at 100, while the gas + coupling share of the wall time falls from 93 % to 60 % (50)
 // and 42 % (100). 50 keeps T within ~1 % and the gas CFL small (dt_gas = 3.8e-5 s with the

@@ -64,9 +64,9 @@ struct GasSpec {
   double mu_g = physics::ScaleInputs{}.mu_g;    // [Pa s] (Table 1: 1.8e-5)
   double cell_size = 0.0;                       // [m]; the reader sets default_cell_size_d * d
   DragLawName drag = DragLawName::wen_yu;       // physics::DragLaw's default, the paper's law
-  // DEM steps per gas step (CfdDemStep's dem_steps_per_gas_step, summary.json
+  // DEM steps per gas step, one name in C++ (CfdDemStep, summary.json
   // "dem_steps_per_gas_step"); the default is the coupling's measured one (solver/coupling/defaults.hpp)
-  int coupling_interval = coupling::kDefaultDemStepsPerGasStep;
+  int dem_steps_per_gas_step = coupling::kDefaultDemStepsPerGasStep;  // scene key [gas] coupling_interval
   bool operator==(const GasSpec&) const = default;
 };
 

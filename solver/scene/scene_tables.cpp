@@ -127,7 +127,7 @@ std::string read_gas(TableReader& top, Scene& s) {
   s.gas.mu_g = g->number("mu_g", s.gas.mu_g, Range::positive());
   s.gas.cell_size = g->number("cell_size", GasSpec::default_cell_size_d, {1.0, 1e6}) * d;
   s.gas.drag = g->choice("drag", 0, {"wen_yu", "beetstra"}) == 0 ? DragLawName::wen_yu : DragLawName::beetstra;
-  s.gas.coupling_interval = static_cast<int>(g->integer("coupling_interval", s.gas.coupling_interval, 1, 10000));
+  s.gas.dem_steps_per_gas_step = static_cast<int>(g->integer("coupling_interval", s.gas.dem_steps_per_gas_step, 1, 10000));
   g->finish();
   return g->where("cell_size");
 }

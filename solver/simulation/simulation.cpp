@@ -36,7 +36,7 @@ void Simulation::couple_gas(const Scene& scene) {
   coupling::CouplingParams cp;
   cp.drag.model = scene.gas.drag == DragLawName::wen_yu ? physics::DragModel::wen_yu : physics::DragModel::beetstra;
   coupling_ = std::make_unique<coupling::TwoWayCoupling>(grid, cp);
-  driver_ = std::make_unique<coupling::CfdDemStep>(*dem_, *gas_, *coupling_, scene.gas.coupling_interval);
+  driver_ = std::make_unique<coupling::CfdDemStep>(*dem_, *gas_, *coupling_, scene.gas.dem_steps_per_gas_step);
 }
 
 void Simulation::advance(std::vector<dem::PairForce>* record) {

@@ -1,7 +1,7 @@
 #pragma once
 // A scene's simulation: the DEM system and, when the scene couples a gas, the gas solver
 // with the two-way coupling (solver/gas). advance() moves it by one unit: one DEM step,
-// or one coupling interval (gas step + coupling_interval DEM steps).
+// or one coupling interval (gas step + dem_steps_per_gas_step DEM steps).
 
 #include <memory>
 #include <optional>
