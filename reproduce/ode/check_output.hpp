@@ -36,6 +36,10 @@ class Csv {
 bool have_gnuplot();
 
 // dir/name.gp (pngcairo, comma-separated data, then `script`), run into dir/name.png.
+// gnuplot axes of a temperature history T(t), log-log (the cooling and compaction plots).
+inline const std::string kTemperatureHistoryAxes =
+    "set logscale xy\nset format y '%.0e'\nset format x '1e%L'\nset grid\nset key bottom left\n"
+    "set xlabel 't [s]'\nset ylabel 'T [m^2/s^2]'\n";
 void gnuplot(const fs::path& dir, const std::string& name, const std::string& script);
 
 // Mean wall time of f() repeated until at least min_s have elapsed.

@@ -52,14 +52,7 @@ void compaction(const fs::path& dir, bool plots) {
             res[0].samples[i].T, res[1].samples[i].T, res[2].samples[i].phi, res[2].samples[i].T, res[3].samples[i].T);
   csv.close();
   if (plots)
-    gnuplot(dir, "compaction_dilation", fmt::format(R"(set logscale xy
-set format y '%.0e'
-set format x '1e%L'
-set grid
-set key bottom left
-set xlabel 't [s]'
-set ylabel 'T [m^2/s^2]'
-set title 'Uniform compaction (div u = -200/s) and dilation (+200/s), phi0 = 0.3: alpha_mub,com != alpha_mub,dil'
+    gnuplot(dir, "compaction_dilation", kTemperatureHistoryAxes + fmt::format(R"(set title 'Uniform compaction (div u = -200/s) and dilation (+200/s), phi0 = 0.3: alpha_mub,com != alpha_mub,dil'
 plot '{0}' u 1:3 w l lw 3 t 'compaction, alpha_com = 1.5 (Table 2)', '' u 1:4 w l lw 2 dt 2 t 'compaction, alpha_com = 1.0', \
      '' u 1:6 w l lw 3 t 'dilation, alpha_dil = 1.0 (Table 2)', '' u 1:7 w l lw 2 dt 2 t 'dilation, alpha_dil = 1.5')",
                                                     (dir / "compaction_dilation.csv").string()));

@@ -55,14 +55,7 @@ void cooling(const fs::path& dir, bool plots) {
   fmt::print("  non-cohesive: {}\n  cohesive:     {}\n", r.stats.summary(), rc.stats.summary());
   csv.close();
   if (plots)
-    gnuplot(dir, "cooling", fmt::format(R"(set logscale xy
-set format y '%.0e'
-set format x '1e%L'
-set grid
-set key bottom left
-set xlabel 't [s]'
-set ylabel 'T [m^2/s^2]'
-set title 'Homogeneous cooling, phi = 0.3: Haff (t^-2) then gravitational (t^-1) branch'
+    gnuplot(dir, "cooling", kTemperatureHistoryAxes + fmt::format(R"(set title 'Homogeneous cooling, phi = 0.3: Haff (t^-2) then gravitational (t^-1) branch'
 set arrow from {0},1e-14 to {0},1 nohead dt 2
 plot '{1}' every ::2 u 1:2 w l lw 3 t 'CVODE non-cohesive', '' every ::2 u 1:3 w l lw 1 dt 2 lc 'black' t 'analytic', \
      '' every ::2 u 1:5 w l lw 3 t 'CVODE cohesive A=1e-18 (eq 3.34)', '' every ::2 u 1:6 w l lw 1 dt 3 lc 'black' t 'analytic cohesive')",

@@ -33,8 +33,10 @@ Handle open_attr(const Node& node, std::string_view name) {
   return a;
 }
 
+// Opens attribute `name` of element type T holding `n` values and reads them into `out`;
+// the dtype and count are checked first. `single` words the count error for a scalar.
 template <class T>
-T read_scalar_attr(const Node& node, std::string_view name) {
+void read_checked_attr(const Node& node, std::string_view name, std::size_t n, T* out, bool single) {
   const std::string obj = node.path + " attribute '" + std::string(name) + "'";
   Handle a = open_attr(node, name);
   Handle t(H5Aget_type(a.get()), H5Tclose);
@@ -42,9 +44,24 @@ T read_scalar_attr(const Node& node, std::string_view name) {
   if (!t.valid() || !s.valid()) fail(node.file, obj, "cannot inspect attribute");
   if (H5Tget_class(t.get()) != Traits<T>::cls || H5Tget_size(t.get()) != sizeof(T))
     throw IoError(node.file, obj, "dtype " + describe_type(t.get()) + ", expected " + Traits<T>::name);
-  if (H5Sget_simple_extent_npoints(s.get()) != 1) throw IoError(node.file, obj, "expected a single value");
+  const hssize_t np = H5Sget_simple_extent_npoints(s.get());
+  if (np != static_cast<hssize_t>(n))
+    throw IoError(node.file, obj, single ? std::string("expected a single value")
+                                         : std::to_string(np) + " values, expected " + std::to_string(n));
+  if (H5Aread(a.get(), Traits<T>::mem(), out) < 0) fail(node.file, obj, "cannot read attribute");
+}
+
+template <class T>
+T read_scalar_attr(const Node& node, std::string_view name) {
   T v{};
-  if (H5Aread(a.get(), Traits<T>::mem(), &v) < 0) fail(node.file, obj, "cannot read attribute");
+  read_checked_attr(node, name, 1, &v, true);
+  return v;
+}
+
+template <class T>
+std::vector<T> read_array_attr(const Node& node, std::string_view name, std::size_t n) {
+  std::vector<T> v(n);
+  read_checked_attr(node, name, n, v.data(), false);
   return v;
 }
 
@@ -96,24 +113,6 @@ std::uint64_t read_attr_u64(const Node& node, std::string_view name) {
   return read_scalar_attr<std::uint64_t>(node, name);
 }
 
-namespace {
-template <class T>
-std::vector<T> read_array_attr(const Node& node, std::string_view name, std::size_t n) {
-  const std::string obj = node.path + " attribute '" + std::string(name) + "'";
-  Handle a = open_attr(node, name);
-  Handle t(H5Aget_type(a.get()), H5Tclose);
-  Handle s(H5Aget_space(a.get()), H5Sclose);
-  if (!t.valid() || !s.valid()) fail(node.file, obj, "cannot inspect attribute");
-  if (H5Tget_class(t.get()) != Traits<T>::cls || H5Tget_size(t.get()) != sizeof(T))
-    throw IoError(node.file, obj, "dtype " + describe_type(t.get()) + ", expected " + Traits<T>::name);
-  const hssize_t np = H5Sget_simple_extent_npoints(s.get());
-  if (np != static_cast<hssize_t>(n))
-    throw IoError(node.file, obj, std::to_string(np) + " values, expected " + std::to_string(n));
-  std::vector<T> v(n);
-  if (H5Aread(a.get(), Traits<T>::mem(), v.data()) < 0) fail(node.file, obj, "cannot read attribute");
-  return v;
-}
-}  // namespace
 
 std::vector<double> read_attr_doubles(const Node& node, std::string_view name, std::size_t n) {
   return read_array_attr<double>(node, name, n);
