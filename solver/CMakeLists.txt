@@ -1,5 +1,6 @@
 add_subdirectory(physics)
 add_subdirectory(dem)
+add_subdirectory(parallel)
 add_subdirectory(gas)
 add_subdirectory(coupling)
 add_subdirectory(io)

@@ -11,6 +11,10 @@
 
 namespace cgcm::dem {
 
+// Stashed histories between a stash and a restore: pair_key -> displacement oriented from
+// the smaller to the larger id.
+using HistoryStore = std::unordered_map<std::uint64_t, Vec3>;
+
 [[nodiscard]] constexpr std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) noexcept {
   return a < b ? (std::uint64_t{a} << 32) | b : (std::uint64_t{b} << 32) | a;
 }
@@ -62,6 +66,9 @@ class ContactHistory {
       store_.emplace(pair_key(id_a[k], id_b[k]), id_a[k] < id_b[k] ? displacement[k] : -displacement[k]);
     restore(p, nl);
   }
+  // The stash between stash() and restore(): a domain decomposition moves the entries of
+  // pairs near its faces to the processes that list them next (halo.hpp).
+  [[nodiscard]] HistoryStore& stashed() noexcept { return store_; }
   // Contacts with a non-zero history (for diagnostics and tests).
   [[nodiscard]] std::size_t n_active() const noexcept {
     std::size_t n = 0;
@@ -82,7 +89,7 @@ class ContactHistory {
   }
 
  private:
-  std::unordered_map<std::uint64_t, Vec3> store_;
+  HistoryStore store_;
 };
 
 }  // namespace cgcm::dem

@@ -6,11 +6,11 @@
 
 namespace cgcm::dem {
 
-CellGrid neighbour_grid(const PeriodicBox& box, double ghost_cut, double cell) {
+CellGrid neighbour_grid(const Vec3& lo, const Vec3& hi, double ghost_cut, double cell) {
   CellGrid g;
   for (int d = 0; d < 3; ++d) {
-    g.lo[d] = -ghost_cut;
-    const double extent = box.length[d] + 2.0 * ghost_cut;
+    g.lo[d] = lo[d] - ghost_cut;
+    const double extent = (hi[d] - lo[d]) + 2.0 * ghost_cut;
     // cap the cell count so that a tiny cell over a huge box cannot exhaust memory
     g.n[d] = std::clamp(static_cast<int>(extent / cell), 1, 1024);
     g.inv_cell[d] = g.n[d] / extent;

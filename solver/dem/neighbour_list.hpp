@@ -32,8 +32,9 @@ struct CellGrid {
   [[nodiscard]] std::size_t size() const noexcept { return static_cast<std::size_t>(n[0]) * n[1] * n[2]; }
 };
 
-// Grid over [-ghost_cut, L + ghost_cut) with cells no smaller than `cell`.
-[[nodiscard]] CellGrid neighbour_grid(const PeriodicBox& box, double ghost_cut, double cell);
+// Grid over [lo - ghost_cut, hi + ghost_cut) with cells no smaller than `cell`: the box
+// [0, L) of a serial run, or one process's subdomain.
+[[nodiscard]] CellGrid neighbour_grid(const Vec3& lo, const Vec3& hi, double ghost_cut, double cell);
 
 class NeighbourList {
  public:

@@ -1,9 +1,10 @@
 #pragma once
 // Structure-of-arrays particle storage. Entries [0, n_owned) are the particles this
-// process owns; entries [n_owned, size()) are ghost images (periodic images now, MPI
-// halo copies later), refreshed from their owners every step. A ghost carries its
-// owner's id, radius, mass and material; ghost_owner[g - n_owned] is the owner's index
-// and ghost_shift[g - n_owned] the image offset (x_ghost = x_owner + shift).
+// process owns; entries [n_owned, size()) are ghost images (periodic images, or copies of
+// another process's entries in an MPI halo, halo.hpp), refreshed from their owners every
+// step. A ghost carries its owner's id, radius, mass and material; ghost_owner[g - n_owned]
+// is the owner's index and ghost_shift[g - n_owned] the image offset (x_ghost = x_owner +
+// shift); a halo copy has no local owner (kNoLocalOwner) and is refreshed by its Halo.
 //
 // Lees-Edwards (sliding periodic) boundary, flow along x, gradient along z: the periodic
 // images above the box (shift.z = +L_z) slide by +offset in x and stream at +velocity =
@@ -79,10 +80,22 @@ struct Particles {
     return n_owned - 1;
   }
 
+  // The arrays with one element per entry (owned and ghost), and those with one per owned
+  // particle (the per-entry ones and external_force): the one list of the fields, for
+  // every operation that moves whole particles (reserve, permute, migrate, copy).
+  template <class F>
+  void visit_entry_arrays(F&& f) {
+    f(x); f(v); f(omega); f(force); f(torque); f(radius); f(mass); f(inv_mass); f(inv_inertia); f(id); f(material);
+  }
+  template <class F>
+  void visit_owned_arrays(F&& f) {
+    visit_entry_arrays(f);
+    f(external_force);
+  }
+
   // Reserve room for n entries (owned + ghosts) in the per-entry arrays.
   void reserve(std::size_t n) {
-    x.reserve(n); v.reserve(n); omega.reserve(n); force.reserve(n); torque.reserve(n); radius.reserve(n);
-    mass.reserve(n); inv_mass.reserve(n); inv_inertia.reserve(n); id.reserve(n); material.reserve(n);
+    visit_entry_arrays([n](auto& a) { a.reserve(n); });
     ghost_owner.reserve(n - std::min(n, n_owned)); ghost_shift.reserve(n - std::min(n, n_owned));
   }
 
@@ -144,9 +157,52 @@ struct Particles {
   // Reorder the owned particles: new entry k is old entry order[k]. No ghosts allowed.
   void permute_owned(const std::vector<std::uint32_t>& order) {
     if (n_ghost() != 0) throw std::logic_error("Particles::permute_owned: remove ghosts first");
-    permute(x, order); permute(v, order); permute(omega, order); permute(force, order);
-    permute(torque, order); permute(radius, order); permute(mass, order); permute(inv_mass, order);
-    permute(inv_inertia, order); permute(id, order); permute(material, order); permute(external_force, order);
+    visit_owned_arrays([&order](auto& a) { permute(a, order); });
+  }
+
+  // Keep the owned entries with keep[i] != 0, in their order (a domain decomposition drops
+  // the particles it has sent away). No ghosts allowed.
+  void keep_owned(const std::vector<std::uint8_t>& keep) {
+    if (n_ghost() != 0) throw std::logic_error("Particles::keep_owned: remove ghosts first");
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < n_owned; ++i)
+      if (keep[i]) {
+        if (n != i) visit_owned_arrays([&](auto& a) { a[n] = a[i]; });
+        ++n;
+      }
+    n_owned = n;
+    visit_owned_arrays([n](auto& a) { a.resize(n); });
+  }
+
+  // Append `count` owned entries whose fields another process has sent; `read(a, k)` sets
+  // a[k] for each of the arrays in visit_owned_arrays' order. No ghosts allowed.
+  template <class Read>
+  void append_owned(std::size_t count, Read&& read) {
+    if (n_ghost() != 0) throw std::logic_error("Particles::append_owned: remove ghosts first");
+    const std::size_t n0 = n_owned;
+    visit_owned_arrays([&](auto& a) {
+      a.resize(n0 + count);
+      for (std::size_t k = 0; k < count; ++k) read(a, n0 + k);
+    });
+    n_owned = n0 + count;
+  }
+
+  // A ghost that copies an entry of another process (an MPI halo ghost) has no local owner.
+  static constexpr std::uint32_t kNoLocalOwner = 0xffffffffu;
+
+  // Append `count` ghosts whose per-entry fields another process has sent (force and torque
+  // start at zero); `read(a, k)` sets a[k]. ghost_owner is `owner` (kNoLocalOwner for a
+  // copy of another process's entry), ghost_shift zero: the halo refreshes them.
+  template <class Read>
+  void append_ghosts(std::size_t count, std::uint32_t owner, Read&& read) {
+    const std::size_t n0 = size();
+    visit_entry_arrays([&](auto& a) {
+      a.resize(n0 + count);
+      for (std::size_t k = 0; k < count; ++k) read(a, n0 + k);
+    });
+    for (std::size_t k = 0; k < count; ++k) force[n0 + k] = torque[n0 + k] = {};
+    ghost_owner.resize(ghost_owner.size() + count, owner);
+    ghost_shift.resize(ghost_shift.size() + count, Vec3{});
   }
 
  private:
@@ -171,8 +227,7 @@ struct Particles {
     for (std::size_t k = 0; k < order.size(); ++k) a[k] = scratch[order[k]];
   }
   void resize_entries(std::size_t n) {
-    x.resize(n); v.resize(n); omega.resize(n); force.resize(n); torque.resize(n); radius.resize(n);
-    mass.resize(n); inv_mass.resize(n); inv_inertia.resize(n); id.resize(n); material.resize(n);
+    visit_entry_arrays([n](auto& a) { a.resize(n); });
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -37,12 +38,13 @@ System::Kernel System::select_kernel(const Effects& e) {
   });
 }
 
-System::System(SystemConfig config, Particles particles)
-    : config_(std::move(config)), p_(std::move(particles)), materials_(config_.materials) {
-  if (p_.n_owned == 0) throw std::invalid_argument("System: no particles");
+System::System(SystemConfig config, Particles particles, std::shared_ptr<Halo> halo)
+    : config_(std::move(config)), p_(std::move(particles)), halo_(std::move(halo)), materials_(config_.materials) {
+  if (p_.n_owned == 0 && !halo_) throw std::invalid_argument("System: no particles");
   if (materials_.size() == 0) throw std::invalid_argument("System: no materials");
   p_.clear_ghosts();
-  double r_min = p_.radius[0], r_max = p_.radius[0];
+  double r_min = p_.n_owned ? p_.radius[0] : std::numeric_limits<double>::infinity();
+  double r_max = p_.n_owned ? p_.radius[0] : 0.0;
   for (std::size_t i = 0; i < p_.n_owned; ++i) {
     if (p_.material[i] >= materials_.size())
       throw std::invalid_argument("System: particle id " + std::to_string(p_.id[i]) + " has material index " +
@@ -51,7 +53,12 @@ System::System(SystemConfig config, Particles particles)
     r_min = std::min(r_min, p_.radius[i]);
     r_max = std::max(r_max, p_.radius[i]);
   }
-  {  // ids must be unique: the contact history is keyed by them
+  if (halo_) {  // every process takes the same time step and ghost range
+    r_min = halo_->min_over_ranks(r_min);
+    r_max = halo_->max_over_ranks(r_max);
+    if (!(r_max > 0.0)) throw std::invalid_argument("System: no particles on any process");
+  }
+  {  // ids must be unique: the contact history is keyed by them (checked per process)
     std::vector<std::uint32_t> ids(p_.id.begin(), p_.id.begin() + static_cast<std::ptrdiff_t>(p_.n_owned));
     std::sort(ids.begin(), ids.end());
     if (std::adjacent_find(ids.begin(), ids.end()) != ids.end())
@@ -78,11 +85,15 @@ System::System(SystemConfig config, Particles particles)
   if (!std::isfinite(config_.box.shear_rate))
     throw std::invalid_argument("System: shear rate " + num(config_.box.shear_rate) + " 1/s is not finite");
   p_.shear.velocity = config_.box.shear_rate * config_.box.length.z;  // the offset comes with the particles
+  if (halo_ && (config_.box.shear_rate != 0.0 || p_.shear.active()))
+    throw std::invalid_argument("System: Lees-Edwards shear is not available with a domain decomposition (run it "
+                                "on one process)");
 
   range_factor_ = range_factor(config_.effects);  // PairLaw::range_factor of the kernel's law (effects_law.hpp)
   skin_ = config_.skin_fraction * 2.0 * r_max;
   ghost_cut_ = range_factor_ * 2.0 * r_max + skin_;
   cell_ = ghost_cut_;
+  if (halo_) halo_->check_range(ghost_cut_);
   kernel_ = select_kernel<false>(config_.effects);
   record_kernel_ = select_kernel<true>(config_.effects);
   if (!config_.effects.rotation)
@@ -140,15 +151,21 @@ System System::restore(SystemConfig config, SystemState state) {
 
 void System::rebuild() {
   if (config_.effects.friction && rebuilds_ > 0) history_.stash(p_, nl_);
-  p_.clear_ghosts();
-  if (p_.shear.active()) {  // delta grows between rebuilds (no jump of the images), is wrapped here
-    const double lx = config_.box.length.x;
-    p_.shear.offset -= lx * std::floor(p_.shear.offset / lx);
+  if (halo_) {
+    halo_->migrate(p_, history_.stashed());  // wraps, moves particles and histories, drops ghosts
+  } else {
+    p_.clear_ghosts();
+    if (p_.shear.active()) {  // delta grows between rebuilds (no jump of the images), is wrapped here
+      const double lx = config_.box.length.x;
+      p_.shear.offset -= lx * std::floor(p_.shear.offset / lx);
+    }
+    config_.box.wrap_owned(p_);
   }
-  config_.box.wrap_owned(p_);
-  const CellGrid grid = neighbour_grid(config_.box, ghost_cut_, cell_);
+  const Subdomain sub = halo_ ? halo_->subdomain() : Subdomain{Vec3{}, config_.box.length};
+  const CellGrid grid = neighbour_grid(sub.lo, sub.hi, ghost_cut_, cell_);
   p_.permute_owned(cell_sort_order(p_, grid));
-  config_.box.make_ghosts(p_, ghost_cut_);
+  if (halo_) halo_->make_ghosts(p_, ghost_cut_);
+  else config_.box.make_ghosts(p_, ghost_cut_);
   nl_.build(p_, grid, range_factor_, skin_);
   if (config_.effects.friction) history_.restore(p_, nl_);
   displacement_bound_ = 0.0;
@@ -172,7 +189,8 @@ void System::pair_forces(std::vector<PairForce>* rec) {
   } else {
     kernel_(*this, nullptr);
   }
-  p_.fold_ghost_forces();
+  if (halo_) halo_->fold(p_);
+  else p_.fold_ghost_forces();
 }
 
 void System::seed_history(std::span<const std::uint32_t> id_a, std::span<const std::uint32_t> id_b,
@@ -187,9 +205,14 @@ void System::seed_history(std::span<const std::uint32_t> id_a, std::span<const s
   history_.seed(p_, nl_, id_a, id_b, displacement);
 }
 
+void System::refresh_ghosts() {
+  if (halo_) halo_->refresh(p_);
+  else p_.refresh_ghosts();
+}
+
 void System::refresh_forces() {
   // forces at the current state without advancing the tangential displacements
-  p_.refresh_ghosts();
+  refresh_ghosts();
   history_dt_ = 0.0;
   compute_forces(nullptr);
   history_dt_ = dt_;
@@ -248,23 +271,28 @@ void System::advance(std::vector<PairForce>* rec) {
   // Under shear max|v| is the largest peculiar speed |c| and two particles closer than
   // ghost_cut in z drift apart in x by at most |gamma_dot| (ghost_cut + 2 B_c) per unit
   // time (B_c: sum of dt max|c|), half of it counted per particle; see README (Lees-Edwards).
+  // With a halo every process rebuilds together: the bound takes the largest speed of all.
+  const double local_max_v2 = max_v2;
+  if (halo_) max_v2 = halo_->max_over_ranks(max_v2);
   displacement_bound_ += rate == 0.0 ? dt_ * std::sqrt(max_v2)
                                      : dt_ * (std::sqrt(max_v2) + std::abs(rate) * (0.5 * ghost_cut_ + displacement_bound_));
   if (displacement_bound_ > 0.5 * skin_) rebuild();
-  else p_.refresh_ghosts();
+  else refresh_ghosts();
   pair_forces(rec);
   // second half kick; the sum of all updated values is non-finite iff one of them is
+  // (a rebuild may have migrated particles: re-read the count and the arrays)
+  const std::size_t n_after = p_.n_owned;
   x = p_.x.data();
   v = p_.v.data();
   f = p_.force.data();
   inv_m = p_.inv_mass.data();
   double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n_after; ++i) {
     v[i] += (h * inv_m[i]) * f[i];
     sum += (v[i].x + v[i].y + v[i].z) + (x[i].x + x[i].y + x[i].z);
   }
   if (config_.effects.rotation)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n_after; ++i) {
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
       sum += p_.omega[i].x + p_.omega[i].y + p_.omega[i].z;
     }
@@ -273,7 +301,7 @@ void System::advance(std::vector<PairForce>* rec) {
   if (config_.check_finite && !std::isfinite(sum)) check_finite();
   // A particle crossing more than its radius in one step has skipped its contacts: the
   // state explodes (an unresolved dt or a heavy overlap), well before it turns non-finite.
-  if (config_.check_finite && dt_ * dt_ * max_v2 > max_step_ * max_step_) report_exploding();
+  if (config_.check_finite && dt_ * dt_ * local_max_v2 > max_step_ * max_step_) report_exploding();
 }
 
 void System::report_exploding() const {
@@ -307,7 +335,7 @@ double System::max_overlap_fraction() const {
       const double sum = p_.radius[i] + p_.radius[j];
       worst = std::max(worst, (sum - norm(p_.x[i] - p_.x[j])) / sum);
     }
-  return worst;
+  return halo_ ? halo_->max_over_ranks(worst) : worst;
 }
 
 std::size_t System::relax_overlaps(double v_cap, std::size_t max_steps, double overlap_tolerance) {

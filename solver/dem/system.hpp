@@ -4,11 +4,13 @@
 // force kernel instantiated for exactly that set.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "solver/dem/cohesion.hpp"
 #include "solver/dem/contact_history.hpp"
+#include "solver/dem/halo.hpp"
 #include "solver/dem/hertz_mindlin.hpp"
 #include "solver/dem/material.hpp"
 #include "solver/dem/neighbour_list.hpp"
@@ -61,7 +63,11 @@ struct SystemState {
 
 class System {
  public:
-  System(SystemConfig config, Particles particles);
+  // Without a halo the System owns the whole box and makes its periodic images itself.
+  // With one (a domain decomposition, halo.hpp) it owns the particles of its subdomain
+  // (possibly none) and every collective decision (time step, rebuilds, overlap relaxation)
+  // is reduced over the processes; Lees-Edwards shear is then refused.
+  System(SystemConfig config, Particles particles, std::shared_ptr<Halo> halo = nullptr);
 
   // The state to save for a bit-exact restart, and a System continuing from it: N steps,
   // save_state, restore, M steps equals N + M steps, bit for bit (tests/dem/restart_test).
@@ -96,8 +102,10 @@ class System {
   [[nodiscard]] std::uint64_t steps() const noexcept { return steps_; }
   [[nodiscard]] std::uint64_t rebuilds() const noexcept { return rebuilds_; }
   [[nodiscard]] double skin() const noexcept { return skin_; }
+  [[nodiscard]] double ghost_cut() const noexcept { return ghost_cut_; }
+  [[nodiscard]] const Halo* halo() const noexcept { return halo_.get(); }
   [[nodiscard]] double displacement_bound() const noexcept { return displacement_bound_; }
-  // Largest overlap / (r_i + r_j) over the listed pairs.
+  // Largest overlap / (r_i + r_j) over the listed pairs (of every process).
   [[nodiscard]] double max_overlap_fraction() const;
 
   // Start with the tangential histories of another run (id pairs, displacement from id_a
@@ -125,6 +133,7 @@ class System {
   static Kernel select_kernel(const Effects& e);
 
   void rebuild();
+  void refresh_ghosts();  // forward copy into the ghosts (the halo's, or the periodic images')
   void compute_forces(std::vector<PairForce>* rec);  // external + gravity + pairs
   void pair_forces(std::vector<PairForce>* rec);     // adds pair forces, folds ghosts
   void advance(std::vector<PairForce>* rec);
@@ -133,6 +142,7 @@ class System {
 
   SystemConfig config_;
   Particles p_;
+  std::shared_ptr<Halo> halo_;  // null: serial, the PeriodicBox makes the ghosts
   MaterialTable materials_;
   NeighbourList nl_;
   ContactHistory history_;

@@ -1,0 +1,77 @@
+#include "solver/parallel/decomposition.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace cgcm::parallel {
+
+std::array<int, 3> choose_grid(int processes, const Vec3& box) {
+  if (processes < 1) throw std::invalid_argument("choose_grid: need at least one process");
+  std::array<int, 3> best{processes, 1, 1};
+  double best_area = std::numeric_limits<double>::infinity();
+  for (int nx = 1; nx <= processes; ++nx) {
+    if (processes % nx) continue;
+    for (int ny = 1; ny <= processes / nx; ++ny) {
+      if ((processes / nx) % ny) continue;
+      const int nz = processes / nx / ny;
+      const double a = box.x / nx, b = box.y / ny, c = box.z / nz;
+      const double area = a * b + b * c + c * a;
+      if (area < best_area * (1.0 - 1e-12)) {
+        best_area = area;
+        best = {nx, ny, nz};
+      }
+    }
+  }
+  return best;
+}
+
+Decomposition::Decomposition(MPI_Comm comm, const Vec3& box, std::array<int, 3> grid) : box_(box) {
+  int n = 1;
+  MPI_Comm_size(comm, &n);
+  if (grid == std::array<int, 3>{0, 0, 0}) grid = choose_grid(n, box);
+  if (grid[0] < 1 || grid[1] < 1 || grid[2] < 1 || grid[0] * grid[1] * grid[2] != n)
+    throw std::invalid_argument("Decomposition: processor grid " + std::to_string(grid[0]) + " x " +
+                                std::to_string(grid[1]) + " x " + std::to_string(grid[2]) + " does not hold the " +
+                                std::to_string(n) + " processes");
+  grid_ = grid;
+  const int periodic[3] = {1, 1, 1};
+  // reorder = 0: rank r of comm stays rank r, so the ranks a user sees stay the ranks of comm
+  MPI_Cart_create(comm, 3, grid_.data(), periodic, 0, &cart_);
+  MPI_Comm_rank(cart_, &rank_);
+  MPI_Comm_size(cart_, &size_);
+  MPI_Cart_coords(cart_, rank_, 3, coords_.data());
+  for (int d = 0; d < 3; ++d) MPI_Cart_shift(cart_, d, 1, &neighbour_[d][0], &neighbour_[d][1]);
+  for (int d = 0; d < 3; ++d) {
+    sub_.lo[d] = plane(d, coords_[d]);
+    sub_.hi[d] = plane(d, coords_[d] + 1);
+  }
+}
+
+Decomposition::~Decomposition() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized && cart_ != MPI_COMM_NULL) MPI_Comm_free(&cart_);
+}
+
+double Decomposition::plane(int d, int k) const noexcept {
+  return k == grid_[d] ? box_[d] : box_[d] * k / grid_[d];
+}
+
+int Decomposition::owner_coord(int d, double x_d) const noexcept {
+  int c = static_cast<int>(std::floor(x_d * grid_[d] / box_[d]));
+  c = c < 0 ? 0 : (c >= grid_[d] ? grid_[d] - 1 : c);
+  // the estimate may sit one off a plane by round-off: settle it with the planes themselves
+  while (c > 0 && x_d < plane(d, c)) --c;
+  while (c + 1 < grid_[d] && x_d >= plane(d, c + 1)) ++c;
+  return c;
+}
+
+bool Decomposition::owns(const Vec3& x) const noexcept {
+  for (int d = 0; d < 3; ++d)
+    if (owner_coord(d, x[d]) != coords_[d]) return false;
+  return true;
+}
+
+}  // namespace cgcm::parallel

@@ -1,0 +1,314 @@
+#include "solver/parallel/mpi_halo.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <unordered_set>
+
+namespace cgcm::parallel {
+
+namespace {
+
+// Particle fields travel as doubles (ids and material indices are exact below 2^53).
+template <class T>
+constexpr std::size_t doubles_of = std::is_same_v<T, Vec3> ? 3 : 1;
+
+void put(std::vector<double>& b, const Vec3& v) { b.insert(b.end(), {v.x, v.y, v.z}); }
+void put(std::vector<double>& b, double v) { b.push_back(v); }
+void put(std::vector<double>& b, std::uint32_t v) { b.push_back(static_cast<double>(v)); }
+void get(const double*& q, Vec3& v) {
+  v = {q[0], q[1], q[2]};
+  q += 3;
+}
+void get(const double*& q, double& v) { v = *q++; }
+void get(const double*& q, std::uint32_t& v) { v = static_cast<std::uint32_t>(*q++); }
+
+// Doubles per particle of the arrays a visitor walks (visit_entry_arrays / visit_owned_arrays).
+template <class Visit>
+std::size_t record_width(Visit&& visit) {
+  std::size_t w = 0;
+  visit([&w](auto& a) { w += doubles_of<typename std::decay_t<decltype(a)>::value_type>; });
+  return w;
+}
+
+const char* axis_name(int d) { return d == 0 ? "x" : (d == 1 ? "y" : "z"); }
+
+constexpr int kTagCount = 7301, kTagData = 7302;
+
+}  // namespace
+
+MpiHalo::MpiHalo(std::shared_ptr<const Decomposition> decomposition, const dem::PeriodicBox& box)
+    : dec_(std::move(decomposition)), box_(box) {
+  if (!dec_) throw std::invalid_argument("MpiHalo: no decomposition");
+  for (int d = 0; d < 3; ++d)
+    if (dec_->box()[d] != box_.length[d])
+      throw std::invalid_argument("MpiHalo: the decomposition's box differs from the system's");
+}
+
+void MpiHalo::check_range(double ghost_cut) const {
+  for (int d = 0; d < 3; ++d) {
+    const int n = dec_->grid()[d];
+    const double length = box_.length[d];
+    if (n == 1) {
+      if (length < 2.0 * ghost_cut)
+        throw std::invalid_argument("MpiHalo: box length " + std::to_string(length) + " m along " + axis_name(d) +
+                                    " is below twice the ghost range " + std::to_string(ghost_cut) + " m");
+      continue;
+    }
+    for (int k = 0; k < n; ++k) {
+      const double width = dec_->plane(d, k + 1) - dec_->plane(d, k);
+      if (width < ghost_cut)
+        throw std::invalid_argument(
+            "MpiHalo: " + std::to_string(n) + " processes along " + axis_name(d) + " make subdomains " +
+            std::to_string(width) + " m wide, below the ghost range " + std::to_string(ghost_cut) +
+            " m (one halo exchange per face needs subdomains at least that wide): use at most " +
+            std::to_string(static_cast<long long>(length / ghost_cut)) + " processes along " + axis_name(d));
+    }
+  }
+}
+
+void MpiHalo::exchange(const std::vector<double>& out, int to, std::vector<double>& in, int from) {
+  long long n_out = static_cast<long long>(out.size()), n_in = 0;
+  MPI_Sendrecv(&n_out, 1, MPI_LONG_LONG, to, kTagCount, &n_in, 1, MPI_LONG_LONG, from, kTagCount, dec_->comm(),
+               MPI_STATUS_IGNORE);
+  in.resize(static_cast<std::size_t>(n_in));
+  MPI_Sendrecv(out.data(), static_cast<int>(n_out), MPI_DOUBLE, to, kTagData, in.data(), static_cast<int>(n_in),
+               MPI_DOUBLE, from, kTagData, dec_->comm(), MPI_STATUS_IGNORE);
+  traffic_.messages += 2;
+  traffic_.bytes += sizeof(long long) + out.size() * sizeof(double);
+}
+
+void MpiHalo::migrate(dem::Particles& p, dem::HistoryStore& history) {
+  // ids whose pairs may be listed by another process next: the ghosts of the last build
+  // and the particles about to leave
+  std::unordered_set<std::uint32_t> boundary(p.id.begin() + static_cast<std::ptrdiff_t>(p.n_owned), p.id.end());
+  p.clear_ghosts();
+  box_.wrap_owned(p);
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    if (!dec_->owns(p.x[i])) boundary.insert(p.id[i]);
+  if (!history.empty()) {
+    out_.clear();
+    for (const auto& [key, h] : history) {
+      const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xffffffffu);
+      if (!boundary.count(a) && !boundary.count(b)) continue;
+      put(out_, a);
+      put(out_, b);
+      put(out_, h);
+    }
+  } else {
+    out_.clear();
+  }
+  share_history(out_, history);
+  for (int d = 0; d < 3; ++d) migrate_axis(p, d);
+}
+
+void MpiHalo::share_history(std::vector<double> outgoing, dem::HistoryStore& history) {
+  // every process takes part, with or without entries: the sweep's messages pair up
+  std::vector<double> all = std::move(outgoing), in;
+  const std::size_t own = all.size();
+  for (int d = 0; d < 3; ++d) {
+    if (dec_->grid()[d] == 1) continue;
+    const int lo = dec_->neighbour(d, 0), hi = dec_->neighbour(d, 1);
+    const std::vector<double> sending = all;  // what this process knows before this axis
+    exchange(sending, lo, in, hi);
+    all.insert(all.end(), in.begin(), in.end());
+    if (hi != lo) {
+      exchange(sending, hi, in, lo);
+      all.insert(all.end(), in.begin(), in.end());
+    }
+    traffic_.history_sent += sending.size() / 5 * (hi != lo ? 2 : 1);
+  }
+  for (std::size_t k = own; k + 5 <= all.size(); k += 5) {
+    const auto a = static_cast<std::uint32_t>(all[k]), b = static_cast<std::uint32_t>(all[k + 1]);
+    history.emplace(dem::pair_key(a, b), Vec3{all[k + 2], all[k + 3], all[k + 4]});
+  }
+}
+
+void MpiHalo::migrate_axis(dem::Particles& p, int d) {
+  const int n = dec_->grid()[d];
+  if (n == 1) return;
+  const int c = dec_->coords()[d];
+  const int c_lo = (c + n - 1) % n, c_hi = (c + 1) % n;
+  std::vector<std::uint32_t> to_lo, to_hi;
+  std::vector<std::uint8_t> keep(p.n_owned, 1);
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const int oc = dec_->owner_coord(d, p.x[i][d]);
+    if (oc == c) continue;
+    keep[i] = 0;
+    if (oc == c_lo) to_lo.push_back(static_cast<std::uint32_t>(i));
+    else if (oc == c_hi) to_hi.push_back(static_cast<std::uint32_t>(i));
+    else
+      throw std::runtime_error("MpiHalo: particle id " + std::to_string(p.id[i]) + " moved across more than one " +
+                               "subdomain along " + axis_name(d) + " since the last rebuild (from grid coordinate " +
+                               std::to_string(c) + " to " + std::to_string(oc) + ")");
+  }
+  const auto pack = [&p](const std::vector<std::uint32_t>& list, std::vector<double>& out) {
+    out.clear();
+    p.visit_owned_arrays([&](auto& a) {
+      for (const std::uint32_t i : list) put(out, a[i]);
+    });
+  };
+  const std::size_t width = record_width([&p](auto&& f) { p.visit_owned_arrays(f); });
+  std::vector<std::vector<double>> received;
+  const int lo = dec_->neighbour(d, 0), hi = dec_->neighbour(d, 1);
+  if (lo == hi) {  // two processes along d: one neighbour on both sides
+    pack(to_lo, out_);
+    received.emplace_back();
+    exchange(out_, lo, received.back(), lo);
+  } else {
+    pack(to_lo, out_);
+    received.emplace_back();
+    exchange(out_, lo, received.back(), hi);
+    pack(to_hi, out_);
+    received.emplace_back();
+    exchange(out_, hi, received.back(), lo);
+  }
+  traffic_.migrated += to_lo.size() + to_hi.size();
+  p.keep_owned(keep);
+  for (const std::vector<double>& in : received) {
+    const std::size_t m = in.size() / width;
+    const double* q = in.data();
+    p.append_owned(m, [&q](auto& a, std::size_t k) { get(q, a[k]); });
+  }
+}
+
+void MpiHalo::make_ghosts(dem::Particles& p, double ghost_cut) {
+  if (p.n_ghost() != 0) throw std::logic_error("MpiHalo::make_ghosts: remove ghosts first");
+  const dem::Subdomain sub = dec_->subdomain();
+  const std::size_t width = record_width([&p](auto&& f) { p.visit_entry_arrays(f); });
+  swaps_.clear();
+  for (int d = 0; d < 3; ++d) {
+    const std::size_t n_src = p.size();  // owned + ghosts of the axes before (edges, corners)
+    const int n = dec_->grid()[d], c = dec_->coords()[d];
+    for (int dir = 0; dir < 2; ++dir) {
+      Swap s;
+      s.axis = d;
+      s.dir = dir;
+      s.send_to = dec_->neighbour(d, dir);
+      s.recv_from = dec_->neighbour(d, 1 - dir);
+      s.self = n == 1;
+      if (dir == 0 && c == 0) s.shift[d] = box_.length[d];       // across the periodic low face
+      if (dir == 1 && c == n - 1) s.shift[d] = -box_.length[d];  // across the periodic high face
+      for (std::size_t i = 0; i < n_src; ++i) {
+        const double xd = p.x[i][d];
+        if (dir == 0 ? xd < sub.lo[d] + ghost_cut : xd >= sub.hi[d] - ghost_cut)
+          s.send.push_back(static_cast<std::uint32_t>(i));
+      }
+      out_.clear();
+      p.visit_entry_arrays([&](auto& a) {
+        for (const std::uint32_t i : s.send) put(out_, a[i]);
+      });
+      for (std::size_t k = 0; k < s.send.size(); ++k)  // x is the first array: shift it
+        for (int e = 0; e < 3; ++e) out_[3 * k + e] += s.shift[e];
+      if (s.self) in_.swap(out_);
+      else exchange(out_, s.send_to, in_, s.recv_from);
+      s.recv_first = p.size();
+      s.recv_count = in_.size() / width;
+      const double* q = in_.data();
+      p.append_ghosts(s.recv_count, dem::Particles::kNoLocalOwner, [&q](auto& a, std::size_t k) { get(q, a[k]); });
+      swaps_.push_back(std::move(s));
+    }
+  }
+  traffic_.ghosts = p.n_ghost();
+  traffic_.remote_ghosts = 0;
+  for (const Swap& s : swaps_)
+    if (!s.self) traffic_.remote_ghosts += s.recv_count;
+}
+
+void MpiHalo::refresh(dem::Particles& p) {
+  for (const Swap& s : swaps_) {
+    const std::size_t n = s.send.size();
+    if (s.self) {
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t i = s.send[k];
+        const std::size_t g = s.recv_first + k;
+        p.x[g] = p.x[i] + s.shift;
+        p.v[g] = p.v[i];
+        p.omega[g] = p.omega[i];
+      }
+      continue;
+    }
+    out_.resize(9 * n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t i = s.send[k];
+      const Vec3 xs = p.x[i] + s.shift;
+      double* o = out_.data() + 9 * k;
+      o[0] = xs.x, o[1] = xs.y, o[2] = xs.z;
+      o[3] = p.v[i].x, o[4] = p.v[i].y, o[5] = p.v[i].z;
+      o[6] = p.omega[i].x, o[7] = p.omega[i].y, o[8] = p.omega[i].z;
+    }
+    in_.resize(9 * s.recv_count);
+    MPI_Sendrecv(out_.data(), static_cast<int>(out_.size()), MPI_DOUBLE, s.send_to, kTagData, in_.data(),
+                 static_cast<int>(in_.size()), MPI_DOUBLE, s.recv_from, kTagData, dec_->comm(), MPI_STATUS_IGNORE);
+    ++traffic_.messages;
+    traffic_.bytes += out_.size() * sizeof(double);
+    for (std::size_t k = 0; k < s.recv_count; ++k) {
+      const double* q = in_.data() + 9 * k;
+      const std::size_t g = s.recv_first + k;
+      p.x[g] = {q[0], q[1], q[2]};
+      p.v[g] = {q[3], q[4], q[5]};
+      p.omega[g] = {q[6], q[7], q[8]};
+    }
+  }
+}
+
+void MpiHalo::fold(dem::Particles& p) {
+  for (auto it = swaps_.rbegin(); it != swaps_.rend(); ++it) {
+    const Swap& s = *it;
+    if (s.self) {
+      for (std::size_t k = 0; k < s.send.size(); ++k) {
+        const std::size_t g = s.recv_first + k;
+        p.force[s.send[k]] += p.force[g];
+        p.torque[s.send[k]] += p.torque[g];
+        p.force[g] = p.torque[g] = {};
+      }
+      continue;
+    }
+    out_.resize(6 * s.recv_count);
+    for (std::size_t k = 0; k < s.recv_count; ++k) {
+      const std::size_t g = s.recv_first + k;
+      double* o = out_.data() + 6 * k;
+      o[0] = p.force[g].x, o[1] = p.force[g].y, o[2] = p.force[g].z;
+      o[3] = p.torque[g].x, o[4] = p.torque[g].y, o[5] = p.torque[g].z;
+      p.force[g] = p.torque[g] = {};
+    }
+    in_.resize(6 * s.send.size());
+    MPI_Sendrecv(out_.data(), static_cast<int>(out_.size()), MPI_DOUBLE, s.recv_from, kTagData, in_.data(),
+                 static_cast<int>(in_.size()), MPI_DOUBLE, s.send_to, kTagData, dec_->comm(), MPI_STATUS_IGNORE);
+    ++traffic_.messages;
+    traffic_.bytes += out_.size() * sizeof(double);
+    for (std::size_t k = 0; k < s.send.size(); ++k) {
+      const double* q = in_.data() + 6 * k;
+      p.force[s.send[k]] += Vec3{q[0], q[1], q[2]};
+      p.torque[s.send[k]] += Vec3{q[3], q[4], q[5]};
+    }
+  }
+}
+
+double MpiHalo::max_over_ranks(double v) const {
+  double r = v;
+  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, dec_->comm());
+  return r;
+}
+
+double MpiHalo::min_over_ranks(double v) const {
+  double r = v;
+  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MIN, dec_->comm());
+  return r;
+}
+
+double MpiHalo::sum_over_ranks(double v) const {
+  double r = v;
+  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_SUM, dec_->comm());
+  return r;
+}
+
+void keep_owned(dem::Particles& p, const Decomposition& dec, const dem::PeriodicBox& box) {
+  p.clear_ghosts();
+  box.wrap_owned(p);
+  std::vector<std::uint8_t> keep(p.n_owned);
+  for (std::size_t i = 0; i < p.n_owned; ++i) keep[i] = dec.owns(p.x[i]) ? 1 : 0;
+  p.keep_owned(keep);
+}
+
+}  // namespace cgcm::parallel

@@ -1,0 +1,81 @@
+#pragma once
+// The DEM halo of a domain decomposition (dem::Halo over MPI), in LAMMPS' comm-brick
+// pattern: six swaps, x low/high, then y, then z. A swap sends the entries within ghost_cut
+// of one face (owned ones and the ghosts of the axes before, which makes the edge and corner
+// ghosts) to the neighbour across it, shifted by a box length where the face is the
+// periodic one; a process that is its own neighbour along an axis makes its periodic images
+// the same way, without a message. Forward copies go through the swaps in order (a relayed
+// ghost is fresh before it is sent on), reverse force sums in reverse order.
+//
+// Migration (at a rebuild): along each axis an owned particle outside the process's slab
+// goes to the neighbour whose slab holds it (particles move less than skin/2 between
+// rebuilds, and a slab is at least ghost_cut > skin wide, so one hop per axis suffices;
+// more is an error). Contact histories: the rank that lists a pair next is the new owner of
+// one of its two particles, within one hop of every process that could have listed it, so
+// the stashed entries of pairs with a ghost or a departing particle are sent to every
+// neighbour, in the same three-axis sweep (which reaches the diagonal neighbours too).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "solver/dem/halo.hpp"
+#include "solver/dem/periodic_box.hpp"
+#include "solver/parallel/decomposition.hpp"
+
+namespace cgcm::parallel {
+
+// What one process sent since the last reset (the inputs of the scaling model).
+struct HaloTraffic {
+  std::uint64_t messages = 0;      // point-to-point messages sent (counts included)
+  std::uint64_t bytes = 0;         // payload bytes sent
+  std::uint64_t migrated = 0;      // particles sent to another process
+  std::uint64_t history_sent = 0;  // history entries sent
+  std::uint64_t ghosts = 0;        // ghost entries of the last build (remote and periodic)
+  std::uint64_t remote_ghosts = 0; // of which copies of another process's entries
+};
+
+class MpiHalo final : public dem::Halo {
+ public:
+  // Lees-Edwards shear is not supported (dem::System refuses it with a halo).
+  MpiHalo(std::shared_ptr<const Decomposition> decomposition, const dem::PeriodicBox& box);
+
+  [[nodiscard]] dem::Subdomain subdomain() const override { return dec_->subdomain(); }
+  void check_range(double ghost_cut) const override;
+  void migrate(dem::Particles& p, dem::HistoryStore& history) override;
+  void make_ghosts(dem::Particles& p, double ghost_cut) override;
+  void refresh(dem::Particles& p) override;
+  void fold(dem::Particles& p) override;
+  [[nodiscard]] double max_over_ranks(double v) const override;
+  [[nodiscard]] double min_over_ranks(double v) const override;
+  [[nodiscard]] double sum_over_ranks(double v) const override;
+
+  [[nodiscard]] const Decomposition& decomposition() const noexcept { return *dec_; }
+  [[nodiscard]] const HaloTraffic& traffic() const noexcept { return traffic_; }
+  void reset_traffic() noexcept { traffic_ = HaloTraffic{}; }
+
+ private:
+  struct Swap {
+    int axis = 0, dir = 0;           // dir 0: send across the low face, 1: across the high face
+    int send_to = 0, recv_from = 0;  // ranks
+    bool self = false;               // this process is its own neighbour along the axis
+    Vec3 shift{};                    // added to the positions sent (a box length across the periodic face)
+    std::vector<std::uint32_t> send;  // entries sent
+    std::size_t recv_first = 0, recv_count = 0;  // ghost entries received
+  };
+  // One message each way: send `out` to `to`, receive from `from` into `in` (counts first).
+  void exchange(const std::vector<double>& out, int to, std::vector<double>& in, int from);
+  void migrate_axis(dem::Particles& p, int d);
+  void share_history(std::vector<double> outgoing, dem::HistoryStore& history);
+
+  std::shared_ptr<const Decomposition> dec_;
+  dem::PeriodicBox box_;
+  std::vector<Swap> swaps_;
+  std::vector<double> out_, in_;
+  HaloTraffic traffic_;
+};
+
+// Keep, of a list of particles every process holds (a scene's initial state), those this
+// process owns (positions wrapped into the box first). The System then migrates them.
+void keep_owned(dem::Particles& p, const Decomposition& dec, const dem::PeriodicBox& box);
+
+}  // namespace cgcm::parallel

@@ -1,0 +1,4 @@
+# Domain decomposition (issue 15): each body runs at 1, 2, 3 and 4 ranks (oversubscribed on
+# a 2-core machine; 4 ranks make a 1 x 2 x 2 grid, with edge ghosts); label mpi, in the
+# default test set.
+cgcm_add_mpi_gtest(parallel_halo_test RANKS 1 2 3 4 SOURCES halo_test.cpp LIBS cgcm_parallel TIMEOUT 300)
