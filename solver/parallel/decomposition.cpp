@@ -7,7 +7,7 @@
 
 namespace cgcm::parallel {
 
-std::array<int, 3> choose_grid(int processes, const Vec3& box) {
+std::array<int, 3> choose_grid(int processes, const Vec3& box, std::array<int, 3> cells) {
   if (processes < 1) throw std::invalid_argument("choose_grid: need at least one process");
   std::array<int, 3> best{processes, 1, 1};
   double best_area = std::numeric_limits<double>::infinity();
@@ -16,6 +16,8 @@ std::array<int, 3> choose_grid(int processes, const Vec3& box) {
     for (int ny = 1; ny <= processes / nx; ++ny) {
       if ((processes / nx) % ny) continue;
       const int nz = processes / nx / ny;
+      if ((cells[0] > 0 && nx > cells[0]) || (cells[1] > 0 && ny > cells[1]) || (cells[2] > 0 && nz > cells[2]))
+        continue;
       const double a = box.x / nx, b = box.y / ny, c = box.z / nz;
       const double area = a * b + b * c + c * a;
       if (area < best_area * (1.0 - 1e-12)) {
@@ -24,13 +26,22 @@ std::array<int, 3> choose_grid(int processes, const Vec3& box) {
       }
     }
   }
+  if (best_area == std::numeric_limits<double>::infinity())
+    throw std::invalid_argument("choose_grid: " + std::to_string(processes) + " processes do not fit a grid of " +
+                                std::to_string(cells[0]) + " x " + std::to_string(cells[1]) + " x " +
+                                std::to_string(cells[2]) + " cells (at most one process per cell along each axis)");
   return best;
 }
 
-Decomposition::Decomposition(MPI_Comm comm, const Vec3& box, std::array<int, 3> grid) : box_(box) {
+Decomposition::Decomposition(MPI_Comm comm, const Vec3& box, std::array<int, 3> grid, std::array<int, 3> cells)
+    : box_(box), cells_(cells) {
   int n = 1;
   MPI_Comm_size(comm, &n);
-  if (grid == std::array<int, 3>{0, 0, 0}) grid = choose_grid(n, box);
+  if (grid == std::array<int, 3>{0, 0, 0}) grid = choose_grid(n, box, cells);
+  for (int d = 0; d < 3; ++d)
+    if (cells[d] < 0 || (cells[d] > 0 && grid[d] > cells[d]))
+      throw std::invalid_argument("Decomposition: " + std::to_string(grid[d]) + " processes along axis " +
+                                  std::to_string(d) + " but only " + std::to_string(cells[d]) + " gas cells");
   if (grid[0] < 1 || grid[1] < 1 || grid[2] < 1 || grid[0] * grid[1] * grid[2] != n)
     throw std::invalid_argument("Decomposition: processor grid " + std::to_string(grid[0]) + " x " +
                                 std::to_string(grid[1]) + " x " + std::to_string(grid[2]) + " does not hold the " +
@@ -56,7 +67,13 @@ Decomposition::~Decomposition() {
 }
 
 double Decomposition::plane(int d, int k) const noexcept {
-  return k == grid_[d] ? box_[d] : box_[d] * k / grid_[d];
+  if (k == grid_[d]) return box_[d];
+  if (cells_[d] == 0) return box_[d] * k / grid_[d];
+  return box_[d] * cell_plane(d, k) / cells_[d];
+}
+
+int Decomposition::cell_plane(int d, int k) const noexcept {
+  return static_cast<int>(static_cast<long long>(k) * cells_[d] / grid_[d]);
 }
 
 int Decomposition::owner_coord(int d, double x_d) const noexcept {

@@ -1,8 +1,10 @@
 #pragma once
 // A periodic Cartesian block decomposition of the box over MPI processes (MPI_Cart_create,
 // periodic on every axis): process (c_x, c_y, c_z) of an n_x x n_y x n_z grid owns
-// [c L / n, (c + 1) L / n) on each axis. The particles use it now; the gas cells are to
-// share it (one layout for both phases, so mapping stays local to a process).
+// [plane(c), plane(c + 1)) on each axis. With a gas grid of N_d cells along d the planes
+// lie on cell faces, plane(k) = m_k L / N_d with m_k = floor(k N_d / n_d), so that the
+// particles and the gas cells of a process are the same block (one layout for both
+// phases: mapping and interpolation stay local to a process); without one, plane(k) = k L / n_d.
 #include <mpi.h>
 
 #include <array>
@@ -15,13 +17,17 @@ namespace cgcm::parallel {
 // The processor grid for `processes` over a box of lengths `box` that minimises the area
 // of one subdomain's faces (so the halo volume; LAMMPS' procs2box does the same). Ties go
 // to the fewest cuts along x, then along y (a fluidized bed's z, along gravity, is cut first).
-[[nodiscard]] std::array<int, 3> choose_grid(int processes, const Vec3& box);
+// With cells given, no axis gets more processes than cells.
+[[nodiscard]] std::array<int, 3> choose_grid(int processes, const Vec3& box, std::array<int, 3> cells = {0, 0, 0});
 
 class Decomposition {
  public:
   // The processes of `comm` over `box`; grid {0, 0, 0} is chosen by choose_grid, otherwise
-  // its product must be the number of processes (std::invalid_argument otherwise).
-  Decomposition(MPI_Comm comm, const Vec3& box, std::array<int, 3> grid = {0, 0, 0});
+  // its product must be the number of processes. cells: the gas grid whose faces carry the
+  // cut planes ({0, 0, 0}: none). std::invalid_argument for a grid that does not hold the
+  // processes or puts more processes than cells on an axis.
+  Decomposition(MPI_Comm comm, const Vec3& box, std::array<int, 3> grid = {0, 0, 0},
+                std::array<int, 3> cells = {0, 0, 0});
   ~Decomposition();
   Decomposition(const Decomposition&) = delete;
   Decomposition& operator=(const Decomposition&) = delete;
@@ -38,6 +44,13 @@ class Decomposition {
   // Cut plane k along axis d, k L_d / n_d: the one expression every process uses, so a
   // position belongs to exactly one process.
   [[nodiscard]] double plane(int d, int k) const noexcept;
+  // With a gas grid: the first cell of grid coordinate k along d (k = n_d: N_d), and the
+  // cells [first, last) of this process along d.
+  [[nodiscard]] int cell_plane(int d, int k) const noexcept;
+  [[nodiscard]] std::array<int, 2> cell_range(int d) const noexcept {
+    return {cell_plane(d, coords_[d]), cell_plane(d, coords_[d] + 1)};
+  }
+  [[nodiscard]] const std::array<int, 3>& cells() const noexcept { return cells_; }
   // The grid coordinate along d that owns coordinate x_d of a position inside the box.
   [[nodiscard]] int owner_coord(int d, double x_d) const noexcept;
   [[nodiscard]] dem::Subdomain subdomain() const noexcept { return sub_; }
@@ -47,7 +60,7 @@ class Decomposition {
   MPI_Comm cart_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1;
   Vec3 box_;
-  std::array<int, 3> grid_{1, 1, 1}, coords_{0, 0, 0};
+  std::array<int, 3> grid_{1, 1, 1}, coords_{0, 0, 0}, cells_{0, 0, 0};
   int neighbour_[3][2] = {};
   dem::Subdomain sub_;
 };

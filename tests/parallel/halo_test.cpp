@@ -188,6 +188,25 @@ TEST(Decomposition, EveryPositionHasExactlyOneOwner) {
   EXPECT_EQ(total, long{n} * n * n + 3);
 }
 
+// With a gas grid the cut planes lie on cell faces and every cell has exactly one owner.
+TEST(Decomposition, PlanesOnGasCellFacesShareTheCells) {
+  const std::array<int, 3> cells{5, 7, 11};
+  const Vec3 box{5 * 0.3, 7 * 0.3, 11 * 0.3};
+  const Decomposition dec(MPI_COMM_WORLD, box, {0, 0, 0}, cells);
+  long mine = 1, total = 0;
+  for (int d = 0; d < 3; ++d) {
+    const auto [first, last] = dec.cell_range(d);
+    EXPECT_LT(first, last);
+    mine *= last - first;
+    EXPECT_DOUBLE_EQ(dec.subdomain().lo[d], first * 0.3);
+    EXPECT_DOUBLE_EQ(dec.subdomain().hi[d], last * 0.3);
+  }
+  MPI_Allreduce(&mine, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(total, 5L * 7 * 11);
+  EXPECT_THROW((void)choose_grid(4, box, {1, 1, 3}), std::invalid_argument);
+  EXPECT_EQ(choose_grid(4, {1, 1, 1}, {1, 8, 8}), (std::array<int, 3>{1, 2, 2}));
+}
+
 TEST(Decomposition, AGridThatDoesNotHoldTheProcessesIsAClearError) {
   const int n = world_size();
   EXPECT_THROW(Decomposition(MPI_COMM_WORLD, {1, 1, 1}, {n + 1, 1, 1}), std::invalid_argument);
