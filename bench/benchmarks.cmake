@@ -2,4 +2,4 @@
 cgcm_add_benchmark(bench_closures SOURCES closures_bench.cpp LIBS cgcm_closures)
 cgcm_add_benchmark(dem_granular_gas SOURCES dem_granular_gas.cpp LIBS cgcm_dem)
 cgcm_add_benchmark(bench_gas_step SOURCES gas_step_bench.cpp LIBS cgcm_coupling)
-cgcm_add_benchmark(dem_gas_scene SOURCES dem_gas_scene.cpp LIBS cgcm_dem)
+cgcm_add_bench_program(dem_gas_scene SOURCES dem_gas_scene.cpp LIBS cgcm_parallel)

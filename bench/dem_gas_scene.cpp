@@ -1,8 +1,10 @@
 // The LIGGGHTS comparison scene (bench/liggghts/gas.in) run by cgcm, as a plain program so
 // that bench/liggghts/compare.py can alternate the two codes run by run.
-//   dem_gas_scene <n_side> <phi> <dt> <skin [m]> <blocks of 250 steps>
+//   [mpiexec -n N] dem_gas_scene <n_side> <phi> <dt> <skin [m]> <blocks of 250 steps> [halo]
 // Simple-cubic start, velocities uniform per component with 3D rms 0.2 m/s, re-drawn
-// before every timed block; prints the timed loop as "Loop time of <s> ..." like LIGGGHTS.
+// before every timed block; prints the timed loop as "Loop time of <s> on N procs ..." like
+// LIGGGHTS. Under mpiexec with N > 1 (or with `halo` at N = 1, to price the halo itself)
+// the box is split by parallel::Decomposition and the System runs with an MpiHalo.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +12,14 @@
 #include <numbers>
 #include <random>
 
+#include <mpi.h>
+
+#include <memory>
+#include <string>
+
 #include "solver/dem/system.hpp"
+#include "solver/parallel/decomposition.hpp"
+#include "solver/parallel/mpi_halo.hpp"
 
 using namespace cgcm::dem;
 
@@ -22,10 +31,16 @@ void uniform_velocities(Particles& p, std::mt19937_64& rng) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 6) {
-    std::fprintf(stderr, "usage: %s n_side phi dt skin blocks\n", argv[0]);
+  MPI_Init(&argc, &argv);
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (argc != 6 && !(argc == 7 && std::string(argv[6]) == "halo")) {
+    if (rank == 0) std::fprintf(stderr, "usage: %s n_side phi dt skin blocks [halo]\n", argv[0]);
+    MPI_Finalize();
     return 2;
   }
+  const bool use_halo = ranks > 1 || argc == 7;
   const std::size_t ns = std::strtoul(argv[1], nullptr, 10);
   const double phi = std::atof(argv[2]), dt = std::atof(argv[3]), skin = std::atof(argv[4]);
   const int blocks = std::atoi(argv[5]);
@@ -45,20 +60,39 @@ int main(int argc, char** argv) {
       for (std::size_t x = 0; x < ns; ++x)
         p.add({(static_cast<double>(x) + 0.5) * a, (static_cast<double>(y) + 0.5) * a, (static_cast<double>(z) + 0.5) * a},
               {}, 0.5 * d, rho, 0, id++);
-  std::mt19937_64 rng(2024);
+  std::mt19937_64 rng(2024 + static_cast<std::uint64_t>(rank));  // per rank: the same statistics
   uniform_velocities(p, rng);
-  System s(c, std::move(p));
+  std::shared_ptr<cgcm::parallel::MpiHalo> halo;
+  if (use_halo) {
+    auto dec = std::make_shared<const cgcm::parallel::Decomposition>(MPI_COMM_WORLD, c.box.length);
+    cgcm::parallel::keep_owned(p, *dec, c.box);
+    halo = std::make_shared<cgcm::parallel::MpiHalo>(dec, c.box);
+  }
+  System s(c, std::move(p), halo);
   s.run(200);
   double loop = 0.0;
   for (int b = 0; b < blocks; ++b) {
     uniform_velocities(s.particles(), rng);
+    MPI_Barrier(MPI_COMM_WORLD);
     const auto t0 = std::chrono::steady_clock::now();
     s.run(250);
+    MPI_Barrier(MPI_COMM_WORLD);
     loop += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  const double n = static_cast<double>(s.particles().n_owned);
-  std::printf("Loop time of %.6f on 1 procs for %d steps with %zu atoms\n", loop, 250 * blocks, s.particles().n_owned);
-  std::printf("particle-steps/s %.4e  pairs/atom %.3f  rebuild every %.1f steps\n", n * 250 * blocks / loop,
-              static_cast<double>(s.neighbours().n_pairs()) / n, static_cast<double>(s.steps()) / static_cast<double>(s.rebuilds()));
+  double local[3] = {static_cast<double>(s.particles().n_owned), static_cast<double>(s.neighbours().n_pairs()),
+                     static_cast<double>(s.particles().n_ghost())};
+  double total[3] = {}, max_owned = 0.0;
+  MPI_Reduce(local, total, 3, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+  MPI_Reduce(local, &max_owned, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+  if (rank == 0) {
+    const double n = total[0];
+    std::printf("Loop time of %.6f on %d procs for %d steps with %.0f atoms\n", loop, ranks, 250 * blocks, n);
+    std::printf("particle-steps/s %.4e  pairs/atom %.3f  rebuild every %.1f steps  ghosts/atom %.3f  "
+                "max/mean owned %.3f%s\n",
+                n * 250 * blocks / loop, total[1] / n,
+                static_cast<double>(s.steps()) / static_cast<double>(s.rebuilds()), total[2] / n,
+                max_owned / (n / ranks), use_halo ? "  (MpiHalo)" : "");
+  }
+  MPI_Finalize();
   return 0;
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Side-by-side throughput of cgcm's DEM and LIGGGHTS 3.8 on the same periodic granular gas.
 
-Runs bench/liggghts/gas.in with `liggghts` and the same scene with build/bench/dem_gas_scene,
+Runs bench/liggghts/gas.in with `liggghts` and the same scene with build/bench/programs/dem_gas_scene,
 alternating the two codes run by run (the machine is shared and noisy), and reports the
 median particle-steps/s of each, their ratio, and the peak resident memory (/usr/bin/time).
 LIGGGHTS is installed by `apt-get install -y liggghts`; on Debian 12 that removes
@@ -42,7 +42,7 @@ def main():
     ap.add_argument("--dt", type=float, default=7.52e-7)  # cgcm's recommended step at 1 m/s
     ap.add_argument("--skin", type=float, default=0.3 * D)
     a = ap.parse_args()
-    cgcm = os.path.join(os.path.abspath(a.build), "bench", "bin", "dem_gas_scene")
+    cgcm = os.path.join(os.path.abspath(a.build), "bench", "programs", "dem_gas_scene")
     work = tempfile.mkdtemp(prefix="dem-vs-liggghts-")
     print(f"{'phi':>4} {'N':>7} {'cgcm p-steps/s':>15} {'LIGGGHTS':>12} {'ratio':>6} {'RSS cgcm MB':>11} {'RSS LIGGGHTS MB':>15}")
     for phi in a.phi:
