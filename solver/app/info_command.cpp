@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 
+#include "solver/app/decomposition_info.hpp"
 #include "solver/app/scene_info.hpp"
 #include "solver/physics/characteristic_scales.hpp"
 #include "solver/scene/scene_error.hpp"
@@ -107,7 +108,12 @@ void register_info_command(CLI::App& app) {
   cmd->add_option("scene", *scene_file, "scene file (TOML)");
   cmd->add_option("--set", *overrides, "override a scene key: table.key=value (repeatable)");
   cmd->add_flag("--json", *json, "machine-readable output");
-  cmd->callback([json, scene_file, overrides] {
+  auto ranks = std::make_shared<int>(0);
+  cmd->add_option("--ranks", *ranks,
+                  "with SCENE: how N MPI processes would split it (processor grid, per-rank particles, ghosts, "
+                  "gas cells, halo messages and bytes per step)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([json, scene_file, overrides, ranks] {
     if (scene_file->empty()) {
       std::cout << (*json ? table1_json().dump(2) + "\n" : table1_text());
       return;
@@ -117,7 +123,14 @@ void register_info_command(CLI::App& app) {
     // valid key by key can still have no solution there, and the message must say which file.
     std::string report;
     try {
-      report = *json ? scene_info_json(s).dump(2) + "\n" : scene_info_text(s);
+      if (*json) {
+        nlohmann::json j = scene_info_json(s);
+        if (*ranks > 0) j["decomposition"] = decomposition_json(s, *ranks);
+        report = j.dump(2) + "\n";
+      } else {
+        report = scene_info_text(s);
+        if (*ranks > 0) report += decomposition_text(decomposition_json(s, *ranks));
+      }
     } catch (const scene::SceneError&) {
       throw;
     } catch (const std::exception& e) {

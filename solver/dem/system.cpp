@@ -90,8 +90,8 @@ System::System(SystemConfig config, Particles particles, std::shared_ptr<Halo> h
                                 "on one process)");
 
   range_factor_ = range_factor(config_.effects);  // PairLaw::range_factor of the kernel's law (effects_law.hpp)
-  skin_ = config_.skin_fraction * 2.0 * r_max;
-  ghost_cut_ = range_factor_ * 2.0 * r_max + skin_;
+  skin_ = skin_for(config_, r_max);
+  ghost_cut_ = ghost_range(config_, r_max);
   cell_ = ghost_cut_;
   if (halo_) halo_->check_range(ghost_cut_);
   kernel_ = select_kernel<false>(config_.effects);
@@ -101,6 +101,10 @@ System::System(SystemConfig config, Particles particles, std::shared_ptr<Halo> h
   rebuild();
   refresh_forces();
   check_finite();
+}
+
+double System::ghost_range(const SystemConfig& c, double r_max) noexcept {
+  return range_factor(c.effects) * 2.0 * r_max + skin_for(c, r_max);
 }
 
 SystemState System::save_state() const {

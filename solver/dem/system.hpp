@@ -75,6 +75,14 @@ class System {
   // when the dt or skin it derives differ from the saved ones (a different scene) or the
   // saved arrays are inconsistent; it performs no rebuild and no force evaluation.
   [[nodiscard]] SystemState save_state() const;
+
+  // The Verlet skin and the ghost range (neighbour range of the largest pair + skin) a
+  // System of this configuration uses with particles of radius up to r_max [m]: what a
+  // domain decomposition must cover with one exchange per face.
+  [[nodiscard]] static double skin_for(const SystemConfig& c, double r_max) noexcept {
+    return c.skin_fraction * 2.0 * r_max;
+  }
+  [[nodiscard]] static double ghost_range(const SystemConfig& c, double r_max) noexcept;
   [[nodiscard]] static System restore(SystemConfig config, SystemState state);
 
   // One velocity-Verlet step.

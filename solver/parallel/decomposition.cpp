@@ -72,8 +72,30 @@ double Decomposition::plane(int d, int k) const noexcept {
   return box_[d] * cell_plane(d, k) / cells_[d];
 }
 
-int Decomposition::cell_plane(int d, int k) const noexcept {
-  return static_cast<int>(static_cast<long long>(k) * cells_[d] / grid_[d]);
+int Decomposition::cell_plane(int d, int k) const noexcept { return first_cell(k, cells_[d], grid_[d]); }
+
+void check_subdomains(const std::array<int, 3>& grid, const Vec3& box, double ghost_cut, std::array<int, 3> cells) {
+  static const char* const axis[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d) {
+    const int n = grid[d];
+    if (n == 1) {
+      if (box[d] < 2.0 * ghost_cut)
+        throw std::invalid_argument("box length " + std::to_string(box[d]) + " m along " + axis[d] +
+                                    " is below twice the ghost range " + std::to_string(ghost_cut) + " m");
+      continue;
+    }
+    for (int k = 0; k < n; ++k) {
+      const double width = cells[d] > 0 ? box[d] * (first_cell(k + 1, cells[d], n) - first_cell(k, cells[d], n)) / cells[d]
+                                        : box[d] * (k + 1) / n - box[d] * k / n;
+      if (width < ghost_cut)
+        throw std::invalid_argument(std::to_string(n) + " processes along " + axis[d] + " make subdomains " +
+                                    std::to_string(width) + " m wide, below the ghost range " +
+                                    std::to_string(ghost_cut) +
+                                    " m (one halo exchange per face needs subdomains at least that wide): use at most " +
+                                    std::to_string(static_cast<long long>(box[d] / ghost_cut)) + " processes along " +
+                                    axis[d]);
+    }
+  }
 }
 
 int Decomposition::owner_coord(int d, double x_d) const noexcept {

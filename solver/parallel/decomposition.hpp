@@ -20,6 +20,18 @@ namespace cgcm::parallel {
 // With cells given, no axis gets more processes than cells.
 [[nodiscard]] std::array<int, 3> choose_grid(int processes, const Vec3& box, std::array<int, 3> cells = {0, 0, 0});
 
+// The first cell of grid coordinate k of n along an axis of `cells` gas cells (k = n: cells).
+[[nodiscard]] constexpr int first_cell(int k, int cells, int n) noexcept {
+  return static_cast<int>(static_cast<long long>(k) * cells / n);
+}
+
+// Throws std::invalid_argument (naming the axis, the sizes and the largest usable process
+// count) when a grid of processes over `box` cannot serve an interaction range ghost_cut with
+// one exchange per face: a subdomain narrower than ghost_cut, or (one process along an axis)
+// a box shorter than twice it. cells: as for Decomposition ({0, 0, 0}: even planes).
+void check_subdomains(const std::array<int, 3>& grid, const Vec3& box, double ghost_cut,
+                      std::array<int, 3> cells = {0, 0, 0});
+
 class Decomposition {
  public:
   // The processes of `comm` over `box`; grid {0, 0, 0} is chosen by choose_grid, otherwise

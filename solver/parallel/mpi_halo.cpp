@@ -46,24 +46,10 @@ MpiHalo::MpiHalo(std::shared_ptr<const Decomposition> decomposition, const dem::
 }
 
 void MpiHalo::check_range(double ghost_cut) const {
-  for (int d = 0; d < 3; ++d) {
-    const int n = dec_->grid()[d];
-    const double length = box_.length[d];
-    if (n == 1) {
-      if (length < 2.0 * ghost_cut)
-        throw std::invalid_argument("MpiHalo: box length " + std::to_string(length) + " m along " + axis_name(d) +
-                                    " is below twice the ghost range " + std::to_string(ghost_cut) + " m");
-      continue;
-    }
-    for (int k = 0; k < n; ++k) {
-      const double width = dec_->plane(d, k + 1) - dec_->plane(d, k);
-      if (width < ghost_cut)
-        throw std::invalid_argument(
-            "MpiHalo: " + std::to_string(n) + " processes along " + axis_name(d) + " make subdomains " +
-            std::to_string(width) + " m wide, below the ghost range " + std::to_string(ghost_cut) +
-            " m (one halo exchange per face needs subdomains at least that wide): use at most " +
-            std::to_string(static_cast<long long>(length / ghost_cut)) + " processes along " + axis_name(d));
-    }
+  try {
+    check_subdomains(dec_->grid(), box_.length, ghost_cut, dec_->cells());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("MpiHalo: ") + e.what());
   }
 }
 

@@ -1,4 +1,4 @@
-cgcm_add_gtest(test_app LABELS unit SOURCES test_closures_command.cpp test_info_command.cpp test_scene_info.cpp LIBS cgcm_app)
+cgcm_add_gtest(test_app LABELS unit SOURCES test_closures_command.cpp test_info_command.cpp test_scene_info.cpp test_decomposition_info.cpp LIBS cgcm_app)
 target_compile_definitions(test_app PRIVATE CGCM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The installed command itself: exit status and output of a user's first calls.
