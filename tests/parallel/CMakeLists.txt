@@ -2,3 +2,4 @@
 # a 2-core machine; 4 ranks make a 1 x 2 x 2 grid, with edge ghosts); label mpi, in the
 # default test set.
 cgcm_add_mpi_gtest(parallel_halo_test RANKS 1 2 3 4 SOURCES halo_test.cpp LIBS cgcm_parallel TIMEOUT 300)
+cgcm_add_mpi_gtest(parallel_hypre_pressure_test RANKS 1 2 3 4 SOURCES hypre_pressure_test.cpp LIBS cgcm_hypre_pressure TIMEOUT 300)

@@ -1,0 +1,158 @@
+// Pressure solve cost, serial FFT-preconditioned CG (gas::PressureSolver) against hypre
+// PCG + PFMG (parallel::HyprePressureSolver) at 1 rank and at all ranks of the run, on the
+// workstation scene's gas grid (8 x 8 x 32 cells: 24 x 24 x 96 d at 3 d cells) and the
+// paper's (80 x 80 x 320). Same c (smooth random, max/min = 10) and b (random, zero mean)
+// for every solver; p starts from zero each solve. Rows at 1 rank run on rank 0 alone
+// (the other ranks wait in a barrier) so that all rows come from one run and their ratios
+// share the machine's state. Times: setup = plans / matrix + PFMG hierarchy, solve = the
+// best of `reps` solves (seconds, maximum over ranks).
+//   mpiexec -n 2 build/bench/bin/bench_hypre_pressure [--small-only]
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "solver/gas/pressure_solver.hpp"
+#include "solver/parallel/decomposition.hpp"
+#include "solver/parallel/hypre_pressure.hpp"
+
+namespace {
+
+using namespace cgcm;
+
+gas::FaceField smooth_coefficient(const gas::Grid& g, double c_min, double ratio) {
+  gas::FaceField c = gas::make_face_field(g);
+  const double two_pi = 2.0 * std::numbers::pi;
+  for (int d = 0; d < 3; ++d)
+    for (int k = 0; k < g.n(2); ++k)
+      for (int j = 0; j < g.n(1); ++j)
+        for (int i = 0; i < g.n(0); ++i) {
+          const Vec3 x = g.node(d, i, j, k);
+          const double s = std::sin(two_pi * x[0] / g.length(0) + 0.4) * std::cos(two_pi * x[1] / g.length(1)) *
+                           std::sin(2.0 * two_pi * x[2] / g.length(2) + 0.3);  // in [-1, 1]
+          c[static_cast<std::size_t>(d)][g.index(i, j, k)] = c_min * std::pow(ratio, 0.5 * (1.0 + s));
+        }
+  return c;
+}
+
+std::vector<double> random_zero_mean(std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> nd;
+  std::vector<double> v(n);
+  double m = 0.0;
+  for (double& x : v) m += (x = nd(rng));
+  m /= static_cast<double>(n);
+  for (double& x : v) x -= m;
+  return v;
+}
+
+std::vector<double> block_of(const gas::Grid& g, const parallel::LocalBlock& blk, const std::vector<double>& f) {
+  std::vector<double> out(blk.cells());
+  for (int k = 0; k < blk.n[2]; ++k)
+    for (int j = 0; j < blk.n[1]; ++j)
+      for (int i = 0; i < blk.n[0]; ++i) out[blk.index(i, j, k)] = f[g.index(blk.lo[0] + i, blk.lo[1] + j, blk.lo[2] + k)];
+  return out;
+}
+
+struct Row {
+  const char* method;
+  int ranks;
+  int iterations;
+  double setup, solve;
+};
+
+Row run_serial(const gas::Grid& g, const gas::FaceField& c, const std::vector<double>& b, double rtol, int reps) {
+  const double t0 = MPI_Wtime();
+  gas::PressureSolver s(g, {rtol, 0.0, 1000});
+  const double setup = MPI_Wtime() - t0;
+  double best = std::numeric_limits<double>::infinity();
+  int it = 0;
+  std::vector<double> p(g.cells());
+  for (int r = 0; r < reps; ++r) {
+    std::fill(p.begin(), p.end(), 0.0);
+    const double t1 = MPI_Wtime();
+    it = s.solve(c, b, p).iterations;
+    best = std::min(best, MPI_Wtime() - t1);
+  }
+  return {"FFT-PCG (serial)", 1, it, setup, best};
+}
+
+Row run_hypre(MPI_Comm comm, const gas::Grid& g, const gas::FaceField& c, const std::vector<double>& b, double rtol,
+              int reps) {
+  const Vec3 box{g.length(0), g.length(1), g.length(2)};
+  const parallel::Decomposition dec(comm, box, {0, 0, 0}, g.dims());
+  const double t0 = MPI_Wtime();
+  parallel::HyprePressureSolver s(dec, g, {rtol, 0.0, 1000});
+  const double construct = MPI_Wtime() - t0;
+  const auto& blk = s.block();
+  const gas::FaceField c_local{block_of(g, blk, c[0]), block_of(g, blk, c[1]), block_of(g, blk, c[2])};
+  const std::vector<double> b_local = block_of(g, blk, b);
+  std::vector<double> p(blk.cells());
+  double setup = 0.0, best = std::numeric_limits<double>::infinity();
+  int it = 0;
+  for (int r = 0; r < reps; ++r) {
+    std::fill(p.begin(), p.end(), 0.0);
+    it = s.solve(c_local, b_local, p).iterations;
+    if (r == 0) setup = construct + s.last_timing().setup;  // later solves reuse the setup
+    best = std::min(best, s.last_timing().solve);
+  }
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  return {"hypre PCG+PFMG", ranks, it, setup, best};
+}
+
+void print(const gas::Grid& g, const Row& r, double serial_solve) {
+  std::printf("%4d x %3d x %3d  %-17s %5d %6d %11.4f %11.4f %9.2f\n", g.n(0), g.n(1), g.n(2), r.method, r.ranks,
+              r.iterations, r.setup, r.solve, r.solve / serial_solve);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const bool small_only = argc > 1 && std::strcmp(argv[1], "--small-only") == 0;
+  const double rtol = 1e-8;
+  const double h = 3.0 * 75e-6;  // 3 d cells, d = 75 um
+  if (rank == 0)
+    std::printf("rtol %.0e, c max/min = 10, p0 = 0; solve/FFT = solve time over the serial FFT-PCG's\n"
+                "        grid      method            ranks  iters   setup [s]   solve [s] solve/FFT\n",
+                rtol);
+  std::vector<std::array<int, 4>> cases{{8, 8, 32, 50}};
+  if (!small_only) cases.push_back({80, 80, 320, 3});
+  for (const auto& cs : cases) {
+    const gas::Grid g(cs[0], cs[1], cs[2], h);
+    const gas::FaceField c = smooth_coefficient(g, 1.0, 10.0);
+    const std::vector<double> b = random_zero_mean(g.cells(), 7);
+    const int reps = cs[3];
+    // rank 0 alone: the serial solver and hypre on one rank
+    Row serial{}, one{};
+    if (rank == 0) {
+      serial = run_serial(g, c, b, rtol, reps);
+      one = run_hypre(MPI_COMM_SELF, g, c, b, rtol, reps);
+      print(g, serial, serial.solve);
+      print(g, one, serial.solve);
+      std::fflush(stdout);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (size > 1) {
+      const Row all = run_hypre(MPI_COMM_WORLD, g, c, b, rtol, reps);
+      if (rank == 0) {
+        print(g, all, serial.solve);
+        std::printf("%28s hypre %d ranks / 1 rank: solve %.2f, setup %.2f\n", "", size, all.solve / one.solve,
+                    all.setup / one.setup);
+        std::fflush(stdout);
+      }
+    }
+  }
+  MPI_Finalize();
+  return 0;
+}
