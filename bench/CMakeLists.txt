@@ -20,3 +20,4 @@ function(cgcm_add_bench_program name)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/benchmarks.cmake)
+add_subdirectory(mpi)

@@ -13,6 +13,7 @@ packages=(
   libhdf5-dev              # snapshots, checkpoints
   libsundials-dev          # CVODE / KINSOL / ARKODE for the PTE and two-fluid ODE checks
   libopenmpi-dev openmpi-bin  # domain decomposition (mpi-labelled tests)
+  libhypre-dev             # distributed pressure solve (Struct PCG + PFMG) of the domain decomposition
   libgtest-dev libgmock-dev   # unit and physics tests
   libbenchmark-dev         # bench/
   libtoml11-dev            # scene files
