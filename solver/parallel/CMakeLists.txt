@@ -1,6 +1,8 @@
-# Domain decomposition over Open MPI (issue 15): the processor grid and the DEM halo
-# (migration, ghost swaps, reverse force sums, history hand-over).
+# Domain decomposition over Open MPI (issue 15): the processor grid, the DEM halo
+# (migration, ghost swaps, reverse force sums, history hand-over) and the gas blocks' ghost
+# layers (forward fill, reverse sum).
 add_library(cgcm_parallel STATIC
+  cell_halo.cpp
   decomposition.cpp
   mpi_halo.cpp)
 target_include_directories(cgcm_parallel PUBLIC ${PROJECT_SOURCE_DIR})
