@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "solver/app/mpi_launch.hpp"
 #include "solver/app/run_driver.hpp"
 #include "solver/scene/scene_reader.hpp"
 
@@ -36,6 +37,16 @@ void register_run_command(CLI::App& app) {
                   "of its hdf5/snapshot_*.h5: the particles at that time, springs from zero, fresh gas), with this "
                   "scene's physics (e.g. cohesion on after a warm-up); the changes are recorded");
   cmd->callback([a] {
+    if (const Launch l = mpi_launch(); l.processes > 1) {
+      if (l.rank == 0)
+        std::cerr << "cgcm: error: `cgcm run` was started as " << l.processes
+                  << " processes, but it does not run distributed yet: the domain decomposition covers the DEM "
+                     "and the pressure solve (solver/parallel/README.md), not yet the gas coupling and the "
+                     "output. Run it as one process; `cgcm info "
+                  << a->scene << " --ranks " << l.processes << "` shows how " << l.processes
+                  << " processes would split it.\n";
+      std::exit(kExitBadInput);
+    }
     const auto s = scene::read_scene(a->scene, a->overrides);
     const auto summary = run_scene(s, {a->out, a->force, !a->quiet, a->max_steps, a->resume, a->start_from});
     const std::string status = summary["status"];

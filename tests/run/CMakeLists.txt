@@ -19,3 +19,10 @@ add_test(NAME cli.run_exit_statuses
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_test.sh $<TARGET_FILE:cgcm> $<TARGET_FILE:cgcm-analyze>
                  ${_scene} ${CMAKE_CURRENT_BINARY_DIR}/exit_statuses)
 set_tests_properties(cli.run_exit_statuses PROPERTIES LABELS unit TIMEOUT 300)
+# Under mpirun, `cgcm run` refuses (it does not run distributed yet) instead of starting N
+# serial copies on one output directory: exit status 2, one message, nothing written.
+set(_mpi ${CMAKE_CURRENT_BINARY_DIR}/cli_mpirun)
+add_test(NAME cli.run_under_mpirun_refuses
+         COMMAND bash -c "rm -rf '${_mpi}'; out=$(${MPIEXEC_EXECUTABLE} -n 2 '$<TARGET_FILE:cgcm>' run '${_scene}' --out '${_mpi}' --quiet 2>&1); rc=$?; echo \"$out\"; test $rc -ne 0 && test $(grep -c 'does not run distributed yet' <<<\"$out\") -eq 1 && test ! -e '${_mpi}'")
+set_tests_properties(cli.run_under_mpirun_refuses PROPERTIES LABELS mpi PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
