@@ -2,12 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
+#include "solver/io/snapshot.hpp"
 #include "solver/parallel/decomposition.hpp"
+#include "solver/parallel/load_balance.hpp"
 #include "solver/scene/scene_reader.hpp"
 #include "solver/simulation/system_builder.hpp"
 
@@ -18,7 +21,46 @@ namespace {
 constexpr double kHaloDoublesPerGhostStep = 9.0 + 6.0;
 }  // namespace
 
-nlohmann::json decomposition_json(const scene::Scene& s, int ranks) {
+std::vector<std::filesystem::path> snapshot_files(const std::filesystem::path& from) {
+  if (!std::filesystem::is_directory(from)) return {from};
+  std::vector<std::filesystem::path> files;
+  const auto dir = from / "hdf5";
+  if (std::filesystem::is_directory(dir))
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".h5" && e.path().filename().string().rfind("snapshot_", 0) == 0)
+        files.push_back(e.path());
+  std::sort(files.begin(), files.end());  // zero-padded step numbers: name order is time order
+  if (files.empty()) throw std::invalid_argument(from.string() + ": no hdf5/snapshot_*.h5 in this run directory");
+  return files;
+}
+
+namespace {
+// The measured imbalance over the snapshots: max/mean per process with the even planes and
+// with the z planes balanced per snapshot (mean and largest over the snapshots).
+nlohmann::json measured_load(const std::vector<std::filesystem::path>& files, const std::array<int, 3>& grid,
+                             const Vec3& box, const std::array<int, 3>& cells, double ghost) {
+  const parallel::Planes even = parallel::even_planes(grid, box, cells);
+  double even_sum = 0, even_max = 0, bal_sum = 0, bal_max = 0;
+  std::vector<double> last_planes;
+  for (const auto& f : files) {
+    const io::Snapshot snap = io::read_snapshot(f);
+    const double e = parallel::load(even, snap.position).max_over_mean;
+    const parallel::Planes b = parallel::balanced_planes(even, box, cells, 2, snap.position, ghost);
+    const double q = parallel::load(b, snap.position).max_over_mean;
+    even_sum += e, bal_sum += q;
+    even_max = std::max(even_max, e), bal_max = std::max(bal_max, q);
+    last_planes = b.at[2];
+  }
+  const auto n = static_cast<double>(files.size());
+  for (double& z : last_planes) z /= box.z;
+  return {{"snapshots", files.size()},
+          {"even_planes", {{"max_over_mean_mean", even_sum / n}, {"max_over_mean_max", even_max}}},
+          {"z_balanced", {{"max_over_mean_mean", bal_sum / n}, {"max_over_mean_max", bal_max},
+                          {"last_planes_over_Lz", last_planes}}}};
+}
+}  // namespace
+
+nlohmann::json decomposition_json(const scene::Scene& s, int ranks, const std::vector<std::filesystem::path>& snapshots) {
   if (ranks < 1) throw std::invalid_argument("--ranks must be at least 1");
   const dem::SystemConfig config = simulation::make_system_config(s);
   const Vec3 box = config.box.length;
@@ -77,6 +119,7 @@ nlohmann::json decomposition_json(const scene::Scene& s, int ranks) {
                    {"messages_per_step", 4 * cut_axes},
                    {"allreduces_per_step", 1},
                    {"bytes_per_step", from_others * kHaloDoublesPerGhostStep * sizeof(double)}};
+  if (!snapshots.empty()) j["measured_load"] = measured_load(snapshots, grid, box, cells, ghost);
   if (s.effects.gas) {
     j["per_rank"]["gas_cells"] = block_cells;
     j["per_rank"]["gas_cell_count"] = static_cast<long long>(block_cells[0]) * block_cells[1] * block_cells[2];
@@ -105,6 +148,15 @@ std::string decomposition_text(const nlohmann::json& j) {
                    "(uniform phi; clusters make the load uneven)\n",
                    r["messages_per_step"].get<int>(), r["allreduces_per_step"].get<int>(),
                    r["bytes_per_step"].get<double>() / 1e3);
+  if (j.contains("measured_load")) {
+    const auto& m = j["measured_load"];
+    t += fmt::format("    measured     {} snapshots: largest / mean particles per rank {:.3g} (worst {:.3g}) with even "
+                     "planes, {:.3g} (worst {:.3g}) with the z planes balanced per snapshot\n",
+                     m["snapshots"].get<std::size_t>(), m["even_planes"]["max_over_mean_mean"].get<double>(),
+                     m["even_planes"]["max_over_mean_max"].get<double>(),
+                     m["z_balanced"]["max_over_mean_mean"].get<double>(),
+                     m["z_balanced"]["max_over_mean_max"].get<double>());
+  }
   return t;
 }
 

@@ -113,7 +113,11 @@ void register_info_command(CLI::App& app) {
                   "with SCENE: how N MPI processes would split it (processor grid, per-rank particles, ghosts, "
                   "gas cells, halo messages and bytes per step)")
       ->check(CLI::PositiveNumber);
-  cmd->callback([json, scene_file, overrides, ranks] {
+  auto from = std::make_shared<std::string>();
+  cmd->add_option("--from", *from,
+                  "with --ranks: measure the load imbalance on a run's snapshots (RUN_DIR or one snapshot .h5), "
+                  "with even cut planes and with the planes along z balanced");
+  cmd->callback([json, scene_file, overrides, ranks, from] {
     if (scene_file->empty()) {
       std::cout << (*json ? table1_json().dump(2) + "\n" : table1_text());
       return;
@@ -125,11 +129,13 @@ void register_info_command(CLI::App& app) {
     try {
       if (*json) {
         nlohmann::json j = scene_info_json(s);
-        if (*ranks > 0) j["decomposition"] = decomposition_json(s, *ranks);
+        if (*ranks > 0) j["decomposition"] = decomposition_json(s, *ranks, from->empty() ? std::vector<std::filesystem::path>{} : snapshot_files(*from));
         report = j.dump(2) + "\n";
       } else {
         report = scene_info_text(s);
-        if (*ranks > 0) report += decomposition_text(decomposition_json(s, *ranks));
+        if (*ranks > 0)
+          report += decomposition_text(decomposition_json(
+              s, *ranks, from->empty() ? std::vector<std::filesystem::path>{} : snapshot_files(*from)));
       }
     } catch (const scene::SceneError&) {
       throw;

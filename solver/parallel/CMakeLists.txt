@@ -4,6 +4,7 @@
 add_library(cgcm_parallel STATIC
   cell_halo.cpp
   decomposition.cpp
+  load_balance.cpp
   mpi_halo.cpp)
 target_include_directories(cgcm_parallel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cgcm_parallel PUBLIC cgcm_dem MPI::MPI_CXX)

@@ -26,3 +26,9 @@ add_test(NAME cli.run_under_mpirun_refuses
          COMMAND bash -c "rm -rf '${_mpi}'; out=$(${MPIEXEC_EXECUTABLE} -n 2 '$<TARGET_FILE:cgcm>' run '${_scene}' --out '${_mpi}' --quiet 2>&1); rc=$?; echo \"$out\"; test $rc -ne 0 && test $(grep -c 'does not run distributed yet' <<<\"$out\") -eq 1 && test ! -e '${_mpi}'")
 set_tests_properties(cli.run_under_mpirun_refuses PROPERTIES LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+# cgcm info --ranks N --from RUN: the imbalance measured on a run's snapshots (even and
+# z-balanced planes) is printed, and a directory without snapshots is a clear error.
+set(_lb ${CMAKE_CURRENT_BINARY_DIR}/cli_load)
+add_test(NAME cli.info_ranks_from_run
+         COMMAND bash -c "rm -rf '${_lb}' && '$<TARGET_FILE:cgcm>' run '${_scene}' --out '${_lb}' --set run.duration=5e-4 --set run.snapshot_interval=2.5e-4 --quiet >/dev/null && '$<TARGET_FILE:cgcm>' info '${_scene}' --ranks 4 --from '${_lb}' | grep -q 'measured     2 snapshots' && ! '$<TARGET_FILE:cgcm>' info '${_scene}' --ranks 4 --from '${CMAKE_CURRENT_BINARY_DIR}' 2>/dev/null")
+set_tests_properties(cli.info_ranks_from_run PROPERTIES LABELS unit)
