@@ -4,7 +4,11 @@
 // Simple-cubic start, velocities uniform per component with 3D rms 0.2 m/s, re-drawn
 // before every timed block; prints the timed loop as "Loop time of <s> on N procs ..." like
 // LIGGGHTS. Under mpiexec with N > 1 (or with `halo` at N = 1, to price the halo itself)
-// the box is split by parallel::Decomposition and the System runs with an MpiHalo.
+// the box is split by parallel::Decomposition and the System runs with an MpiHalo; then a
+// last line `halo {json}` gives the halo traffic of the timed blocks (MpiHalo::traffic(),
+// reset before them) per rank, mean and max over ranks, steps without a rebuild apart from
+// rebuild steps (bench/mpi/dem_model.py reads it).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,8 +18,11 @@
 
 #include <mpi.h>
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "solver/dem/system.hpp"
 #include "solver/parallel/decomposition.hpp"
@@ -70,12 +77,39 @@ int main(int argc, char** argv) {
   }
   System s(c, std::move(p), halo);
   s.run(200);
+  // Halo accounting of the timed blocks: the traffic of steps without a rebuild (the steady
+  // forward copy and reverse sum) apart from that of rebuild steps (migration, history
+  // sweep, ghost build, and the step's reverse sum), and the ghost counts of every build.
+  struct Account {
+    double plain_steps = 0, plain_messages = 0, plain_bytes = 0;
+    double rebuild_steps = 0, rebuild_messages = 0, rebuild_bytes = 0;
+    double ghosts = 0, remote_ghosts = 0, owned = 0;
+  } acc;
+  if (halo) halo->reset_traffic();
+  const std::uint64_t rebuilds0 = s.rebuilds();
   double loop = 0.0;
   for (int b = 0; b < blocks; ++b) {
     uniform_velocities(s.particles(), rng);
     MPI_Barrier(MPI_COMM_WORLD);
     const auto t0 = std::chrono::steady_clock::now();
-    s.run(250);
+    if (!halo) {
+      s.run(250);
+    } else {
+      for (int k = 0; k < 250; ++k) {
+        const std::uint64_t r0 = s.rebuilds(), m0 = halo->traffic().messages, y0 = halo->traffic().bytes;
+        s.step();
+        const double dm = static_cast<double>(halo->traffic().messages - m0);
+        const double dy = static_cast<double>(halo->traffic().bytes - y0);
+        if (s.rebuilds() == r0) {
+          acc.plain_steps += 1, acc.plain_messages += dm, acc.plain_bytes += dy;
+        } else {
+          acc.rebuild_steps += 1, acc.rebuild_messages += dm, acc.rebuild_bytes += dy;
+          acc.ghosts += static_cast<double>(halo->traffic().ghosts);
+          acc.remote_ghosts += static_cast<double>(halo->traffic().remote_ghosts);
+          acc.owned += static_cast<double>(s.particles().n_owned);
+        }
+      }
+    }
     MPI_Barrier(MPI_COMM_WORLD);
     loop += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -92,6 +126,53 @@ int main(int argc, char** argv) {
                 n * 250 * blocks / loop, total[1] / n,
                 static_cast<double>(s.steps()) / static_cast<double>(s.rebuilds()), total[2] / n,
                 max_owned / (n / ranks), use_halo ? "  (MpiHalo)" : "");
+  }
+  if (halo) {
+    const cgcm::parallel::HaloTraffic& t = halo->traffic();
+    const double steps = 250.0 * blocks, builds = std::max(acc.rebuild_steps, 1.0);
+    // per rank; the ghost and owned counts are means over the builds of the timed blocks
+    // (the *_last ones: the last build, when the lattice start has melted most)
+    const std::array<std::pair<const char*, double>, 16> terms{{
+        {"messages_per_step", static_cast<double>(t.messages) / steps},
+        {"bytes_per_step", static_cast<double>(t.bytes) / steps},
+        {"messages_per_plain_step", acc.plain_messages / std::max(acc.plain_steps, 1.0)},
+        {"bytes_per_plain_step", acc.plain_bytes / std::max(acc.plain_steps, 1.0)},
+        {"messages_per_rebuild_step", acc.rebuild_messages / builds},
+        {"bytes_per_rebuild_step", acc.rebuild_bytes / builds},
+        {"remote_ghosts", acc.remote_ghosts / builds},
+        {"ghosts", acc.ghosts / builds},
+        {"remote_ghosts_last", static_cast<double>(t.remote_ghosts)},
+        {"ghosts_last", static_cast<double>(t.ghosts)},
+        {"owned", acc.owned / builds},
+        {"owned_end", static_cast<double>(s.particles().n_owned)},
+        {"migrated_per_step", static_cast<double>(t.migrated) / steps},
+        {"migrated_per_rebuild", static_cast<double>(t.migrated) / builds},
+        {"history_sent_per_rebuild", static_cast<double>(t.history_sent) / builds},
+        {"pairs", static_cast<double>(s.neighbours().n_pairs())},
+    }};
+    std::array<double, terms.size()> v{}, sum{}, max{};
+    for (std::size_t k = 0; k < terms.size(); ++k) v[k] = terms[k].second;
+    MPI_Reduce(v.data(), sum.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+    MPI_Reduce(v.data(), max.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+    if (rank == 0) {
+      const auto& g = halo->decomposition().grid();
+      std::string j = "{\"ranks\": " + std::to_string(ranks) + ", \"grid\": [" + std::to_string(g[0]) + ", " +
+                      std::to_string(g[1]) + ", " + std::to_string(g[2]) + "], \"steps\": " +
+                      std::to_string(250 * blocks) + ", \"rebuilds\": " + std::to_string(s.rebuilds() - rebuilds0);
+      char buf[96];
+      std::snprintf(buf, sizeof buf, ", \"ghost_cut_m\": %.6g", s.ghost_cut());
+      j += buf;
+      for (const char* which : {"mean", "max"}) {
+        j += std::string(", \"") + which + "\": {";
+        for (std::size_t k = 0; k < terms.size(); ++k) {
+          const double x = which[1] == 'e' ? sum[k] / ranks : max[k];
+          std::snprintf(buf, sizeof buf, "%s\"%s\": %.6g", k ? ", " : "", terms[k].first, x);
+          j += buf;
+        }
+        j += "}";
+      }
+      std::printf("halo %s}\n", j.c_str());
+    }
   }
   MPI_Finalize();
   return 0;
