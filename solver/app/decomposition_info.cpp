@@ -76,7 +76,7 @@ nlohmann::json decomposition_json(const scene::Scene& s, int ranks, const std::v
   try {
     grid = parallel::choose_grid(ranks, box, cells);
     j["grid"] = grid;
-    parallel::check_subdomains(grid, box, ghost, cells);
+    parallel::check_subdomains(parallel::even_planes(grid, box, cells), box, ghost);
   } catch (const std::invalid_argument& e) {
     j["error"] = e.what();
     return j;

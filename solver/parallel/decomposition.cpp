@@ -33,7 +33,8 @@ std::array<int, 3> choose_grid(int processes, const Vec3& box, std::array<int, 3
   return best;
 }
 
-Decomposition::Decomposition(MPI_Comm comm, const Vec3& box, std::array<int, 3> grid, std::array<int, 3> cells)
+Decomposition::Decomposition(MPI_Comm comm, const Vec3& box, std::array<int, 3> grid, std::array<int, 3> cells,
+                             const Planes* planes)
     : box_(box), cells_(cells) {
   int n = 1;
   MPI_Comm_size(comm, &n);
@@ -47,6 +48,8 @@ Decomposition::Decomposition(MPI_Comm comm, const Vec3& box, std::array<int, 3> 
                                 std::to_string(grid[1]) + " x " + std::to_string(grid[2]) + " does not hold the " +
                                 std::to_string(n) + " processes");
   grid_ = grid;
+  planes_ = planes ? *planes : even_planes(grid_, box_, cells_);
+  validate_planes();
   const int periodic[3] = {1, 1, 1};
   // reorder = 0: rank r of comm stays rank r, so the ranks a user sees stay the ranks of comm
   MPI_Cart_create(comm, 3, grid_.data(), periodic, 0, &cart_);
@@ -66,18 +69,31 @@ Decomposition::~Decomposition() {
   if (!finalized && cart_ != MPI_COMM_NULL) MPI_Comm_free(&cart_);
 }
 
-double Decomposition::plane(int d, int k) const noexcept {
-  if (k == grid_[d]) return box_[d];
-  if (cells_[d] == 0) return box_[d] * k / grid_[d];
-  return box_[d] * cell_plane(d, k) / cells_[d];
+void Decomposition::validate_planes() const {
+  for (int d = 0; d < 3; ++d) {
+    const auto& a = planes_.at[static_cast<std::size_t>(d)];
+    bool ok = a.size() == static_cast<std::size_t>(grid_[d]) + 1 && a.front() == 0.0 && a.back() == box_[d];
+    for (std::size_t k = 0; ok && k + 1 < a.size(); ++k) ok = a[k] < a[k + 1];
+    for (std::size_t k = 0; ok && cells_[d] > 0 && k < a.size(); ++k) {
+      const double c = a[k] / box_[d] * cells_[d];
+      ok = std::abs(c - std::round(c)) < 1e-9;
+    }
+    if (!ok)
+      throw std::invalid_argument("Decomposition: the cut planes along axis " + std::to_string(d) + " must rise from 0 to " +
+                                  std::to_string(box_[d]) + " m in " + std::to_string(grid_[d]) + " slabs" +
+                                  (cells_[d] > 0 ? ", on gas cell faces" : ""));
+  }
 }
 
-int Decomposition::cell_plane(int d, int k) const noexcept { return first_cell(k, cells_[d], grid_[d]); }
+int Decomposition::cell_plane(int d, int k) const noexcept {
+  return static_cast<int>(std::lround(plane(d, k) / box_[d] * cells_[d]));
+}
 
-void check_subdomains(const std::array<int, 3>& grid, const Vec3& box, double ghost_cut, std::array<int, 3> cells) {
+void check_subdomains(const Planes& planes, const Vec3& box, double ghost_cut) {
   static const char* const axis[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d) {
-    const int n = grid[d];
+    const auto& at = planes.at[static_cast<std::size_t>(d)];
+    const int n = static_cast<int>(at.size()) - 1;
     if (n == 1) {
       if (box[d] < 2.0 * ghost_cut)
         throw std::invalid_argument("box length " + std::to_string(box[d]) + " m along " + axis[d] +
@@ -85,8 +101,7 @@ void check_subdomains(const std::array<int, 3>& grid, const Vec3& box, double gh
       continue;
     }
     for (int k = 0; k < n; ++k) {
-      const double width = cells[d] > 0 ? box[d] * (first_cell(k + 1, cells[d], n) - first_cell(k, cells[d], n)) / cells[d]
-                                        : box[d] * (k + 1) / n - box[d] * k / n;
+      const double width = at[static_cast<std::size_t>(k) + 1] - at[static_cast<std::size_t>(k)];
       if (width < ghost_cut)
         throw std::invalid_argument(std::to_string(n) + " processes along " + axis[d] + " make subdomains " +
                                     std::to_string(width) + " m wide, below the ghost range " +
@@ -98,14 +113,7 @@ void check_subdomains(const std::array<int, 3>& grid, const Vec3& box, double gh
   }
 }
 
-int Decomposition::owner_coord(int d, double x_d) const noexcept {
-  int c = static_cast<int>(std::floor(x_d * grid_[d] / box_[d]));
-  c = c < 0 ? 0 : (c >= grid_[d] ? grid_[d] - 1 : c);
-  // the estimate may sit one off a plane by round-off: settle it with the planes themselves
-  while (c > 0 && x_d < plane(d, c)) --c;
-  while (c + 1 < grid_[d] && x_d >= plane(d, c + 1)) ++c;
-  return c;
-}
+int Decomposition::owner_coord(int d, double x_d) const noexcept { return planes_.owner(d, x_d); }
 
 bool Decomposition::owns(const Vec3& x) const noexcept {
   for (int d = 0; d < 3; ++d)

@@ -11,6 +11,7 @@
 
 #include "solver/dem/halo.hpp"
 #include "solver/math/vec3.hpp"
+#include "solver/parallel/load_balance.hpp"
 
 namespace cgcm::parallel {
 
@@ -26,20 +27,21 @@ namespace cgcm::parallel {
 }
 
 // Throws std::invalid_argument (naming the axis, the sizes and the largest usable process
-// count) when a grid of processes over `box` cannot serve an interaction range ghost_cut with
-// one exchange per face: a subdomain narrower than ghost_cut, or (one process along an axis)
-// a box shorter than twice it. cells: as for Decomposition ({0, 0, 0}: even planes).
-void check_subdomains(const std::array<int, 3>& grid, const Vec3& box, double ghost_cut,
-                      std::array<int, 3> cells = {0, 0, 0});
+// count) when the cut planes of a grid over `box` cannot serve an interaction range ghost_cut
+// with one exchange per face: a subdomain narrower than ghost_cut, or (one process along an
+// axis) a box shorter than twice it.
+void check_subdomains(const Planes& planes, const Vec3& box, double ghost_cut);
 
 class Decomposition {
  public:
   // The processes of `comm` over `box`; grid {0, 0, 0} is chosen by choose_grid, otherwise
   // its product must be the number of processes. cells: the gas grid whose faces carry the
-  // cut planes ({0, 0, 0}: none). std::invalid_argument for a grid that does not hold the
-  // processes or puts more processes than cells on an axis.
+  // cut planes ({0, 0, 0}: none). planes: other cut planes than the even ones (e.g.
+  // balanced_planes; every process must give the same), on the gas cell faces when cells
+  // are given. std::invalid_argument for a grid that does not hold the processes, more
+  // processes than cells on an axis, or planes that do not fit the grid and box.
   Decomposition(MPI_Comm comm, const Vec3& box, std::array<int, 3> grid = {0, 0, 0},
-                std::array<int, 3> cells = {0, 0, 0});
+                std::array<int, 3> cells = {0, 0, 0}, const Planes* planes = nullptr);
   ~Decomposition();
   Decomposition(const Decomposition&) = delete;
   Decomposition& operator=(const Decomposition&) = delete;
@@ -53,9 +55,10 @@ class Decomposition {
   // The rank of the neighbour below (dir 0) or above (dir 1) along axis d (periodic; this
   // process itself when the grid has one process along d).
   [[nodiscard]] int neighbour(int d, int dir) const noexcept { return neighbour_[d][dir]; }
-  // Cut plane k along axis d, k L_d / n_d: the one expression every process uses, so a
-  // position belongs to exactly one process.
-  [[nodiscard]] double plane(int d, int k) const noexcept;
+  // Cut plane k along axis d (k = 0 .. n_d): one table every process shares, so a position
+  // belongs to exactly one process.
+  [[nodiscard]] double plane(int d, int k) const noexcept { return planes_.at[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)]; }
+  [[nodiscard]] const Planes& planes() const noexcept { return planes_; }
   // With a gas grid: the first cell of grid coordinate k along d (k = n_d: N_d), and the
   // cells [first, last) of this process along d.
   [[nodiscard]] int cell_plane(int d, int k) const noexcept;
@@ -73,6 +76,8 @@ class Decomposition {
   int rank_ = 0, size_ = 1;
   Vec3 box_;
   std::array<int, 3> grid_{1, 1, 1}, coords_{0, 0, 0}, cells_{0, 0, 0};
+  Planes planes_;
+  void validate_planes() const;
   int neighbour_[3][2] = {};
   dem::Subdomain sub_;
 };

@@ -47,7 +47,7 @@ MpiHalo::MpiHalo(std::shared_ptr<const Decomposition> decomposition, const dem::
 
 void MpiHalo::check_range(double ghost_cut) const {
   try {
-    check_subdomains(dec_->grid(), box_.length, ghost_cut, dec_->cells());
+    check_subdomains(dec_->planes(), box_.length, ghost_cut);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("MpiHalo: ") + e.what());
   }

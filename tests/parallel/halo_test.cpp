@@ -119,9 +119,10 @@ struct Decomposed {
   std::unique_ptr<dem::System> system;
 };
 
-Decomposed decompose(const Scene& scene, std::array<int, 3> grid = {0, 0, 0}) {
+Decomposed decompose(const Scene& scene, std::array<int, 3> grid = {0, 0, 0}, const Planes* planes = nullptr) {
   Decomposed d;
-  d.dec = std::make_shared<const Decomposition>(MPI_COMM_WORLD, scene.config.box.length, grid);
+  d.dec = std::make_shared<const Decomposition>(MPI_COMM_WORLD, scene.config.box.length, grid,
+                                                std::array<int, 3>{0, 0, 0}, planes);
   d.halo = std::make_shared<MpiHalo>(d.dec, scene.config.box);
   dem::Particles mine = scene.particles;
   keep_owned(mine, *d.dec, scene.config.box);
@@ -257,9 +258,9 @@ TEST(Halo, MigrationConservesCountMassAndMomentum) {
 // differs: pairs across a rank face add their force to a ghost, folded later): positions
 // within 1e-12 of the box, velocities and spins within 1e-9 of their rms, with several
 // rebuilds, migrations and contacts straddling rank faces on the way.
-void expect_serial_agreement(bool cohesive, std::array<int, 3> grid) {
+void expect_serial_agreement(bool cohesive, std::array<int, 3> grid, const Planes* planes = nullptr) {
   const Scene s = gas_scene(cohesive);
-  Decomposed d = decompose(s, grid);
+  Decomposed d = decompose(s, grid, planes);
   dem::System serial(s.config, s.particles);
   for (int block = 0; block < 4; ++block) {
     d.system->run(25);
@@ -306,6 +307,19 @@ TEST(Halo, AgreesWithTheSerialRunOnEveryAxis) {
   expect_serial_agreement(true, {1, 1, world_size()});
   expect_serial_agreement(true, {1, world_size(), 1});
   if (world_size() == 4) expect_serial_agreement(false, {2, 2, 1});  // corners relayed x -> y
+}
+
+// Uneven cut planes (as a load balancer moves them): z slabs of widths growing like k^1.5.
+TEST(Halo, AgreesWithTheSerialRunWithUnevenPlanes) {
+  const int n = world_size();
+  const double lz = gas_scene(false).config.box.length.z;
+  Planes planes = even_planes({1, 1, n}, gas_scene(false).config.box.length, {0, 0, 0});
+  for (int k = 1; k < n; ++k) planes.at[2][static_cast<std::size_t>(k)] = lz * std::pow(double(k) / n, 1.5);
+  expect_serial_agreement(true, {1, 1, n}, &planes);
+  Planes bad = planes;
+  bad.at[2].back() = 0.5 * lz;  // does not end at L_z
+  EXPECT_THROW(Decomposition(MPI_COMM_WORLD, gas_scene(false).config.box.length, {1, 1, n}, {0, 0, 0}, &bad),
+               std::invalid_argument);
 }
 
 }  // namespace
