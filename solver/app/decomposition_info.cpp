@@ -100,14 +100,20 @@ nlohmann::json decomposition_json(const scene::Scene& s, int ranks, const std::v
   const auto volume = [](const std::array<double, 3>& w, const std::array<double, 3>& pad) {
     return (w[0] + pad[0]) * (w[1] + pad[1]) * (w[2] + pad[2]);
   };
-  std::array<double, 3> all{}, remote{};
-  for (int d = 0; d < 3; ++d) {
-    all[d] = 2.0 * ghost;
-    remote[d] = grid[d] > 1 ? 2.0 * ghost : 0.0;
-  }
+  std::array<double, 3> all{};
+  for (int d = 0; d < 3; ++d) all[d] = 2.0 * ghost;
   const double owned = density * volume(widest, {});
   const double ghosts = density * (volume(widest, all) - volume(widest, {}));
-  const double from_others = density * (volume(widest, remote) - volume(widest, {}));
+  // received from other ranks, in MpiHalo's swap order: the two slabs of a cut axis d span
+  // the block padded by the ghosts of the axes before it (periodic images included)
+  double from_others = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    if (grid[d] == 1) continue;
+    double slab = 2.0 * ghost;
+    for (int e = 0; e < 3; ++e)
+      if (e != d) slab *= widest[e] + (e < d ? 2.0 * ghost : 0.0);
+    from_others += density * slab;
+  }
   int cut_axes = 0;
   for (int d = 0; d < 3; ++d) cut_axes += grid[d] > 1 ? 1 : 0;
   j["subdomain_m"] = widest;
