@@ -93,7 +93,13 @@ def fraction_left(run_dir: Path, info: dict, state: str) -> float:
         return 1.0
     ck = (read_json(run_dir / "summary.json") or {}).get("checkpoint", {})
     duration = info["run"]["duration_s"]
-    return max(0.0, 1.0 - ck.get("time_s", 0.0) / duration) if duration > 0 else 1.0
+    if "time_s" in ck:
+        return max(0.0, 1.0 - ck["time_s"] / duration) if duration > 0 else 1.0
+    # killed outright (no summary): a checkpoint is written with every snapshot, so the last
+    # snapshot's step (in its zero-padded name) is where the run resumes
+    steps = [int(f.stem.split("_")[-1]) for f in (run_dir / "hdf5").glob("snapshot_*.h5") if f.stem.split("_")[-1].isdigit()]
+    total = info["run"].get("steps") or 0
+    return max(0.0, 1.0 - max(steps) / total) if steps and total > 0 else 1.0
 
 
 def log_line(log: Path, text: str) -> None:
