@@ -27,9 +27,13 @@ class ContactHistory {
   std::vector<Vec3> values;
   std::vector<std::uint8_t> active;
 
-  // Before a rebuild: move every non-zero entry into the id-keyed store.
+  // Before a rebuild: move every non-zero entry into the id-keyed store (sized once for
+  // the active entries: no rehash while it fills).
   void stash(const Particles& p, const NeighbourList& nl) {
     store_.clear();
+    std::size_t n_active = 0;
+    for (const std::uint8_t a : active) n_active += a != 0 ? 1u : 0u;
+    store_.reserve(n_active);
     const auto& first = nl.first();
     const auto& partner = nl.partner();
     for (std::size_t i = 0; i + 1 < first.size(); ++i)
@@ -41,21 +45,25 @@ class ContactHistory {
       }
   }
   // After a rebuild: one entry per new list entry, taken from the store where present.
+  // The store is released afterwards: its nodes and buckets are only needed during a
+  // rebuild (kept, they held ~56 B per active contact between rebuilds).
   void restore(const Particles& p, const NeighbourList& nl) {
     const auto& first = nl.first();
     const auto& partner = nl.partner();
-    values.assign(nl.n_pairs(), Vec3{});
-    active.assign(nl.n_pairs(), 0);
-    if (store_.empty()) return;
-    for (std::size_t i = 0; i + 1 < first.size(); ++i)
-      for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
-        const std::uint32_t a = p.id[i], b = p.id[partner[k]];
-        const auto it = store_.find(pair_key(a, b));
-        if (it != store_.end()) {
-          values[k] = a < b ? it->second : -it->second;
-          active[k] = 1;
+    const std::size_t n = nl.n_pairs();
+    values.assign(n, Vec3{});
+    active.assign(n, 0);
+    if (!store_.empty())
+      for (std::size_t i = 0; i + 1 < first.size(); ++i)
+        for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+          const std::uint32_t a = p.id[i], b = p.id[partner[k]];
+          const auto it = store_.find(pair_key(a, b));
+          if (it != store_.end()) {
+            values[k] = a < b ? it->second : -it->second;
+            active[k] = 1;
+          }
         }
-      }
+    HistoryStore().swap(store_);
   }
   // Histories given by id pairs (displacement oriented from id_a to id_b), e.g. from
   // another run's checkpoint, put into the current list; pairs not listed start at zero.

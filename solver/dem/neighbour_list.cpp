@@ -26,19 +26,20 @@ void NeighbourList::build(const Particles& p, const CellGrid& g, double range_fa
   if (n_own == 0) return;
   const std::size_t n_cells = g.size();
 
-  // owned: contiguous per cell (sorted); ghosts: counting sort into their own cell lists
-  owned_start_.assign(n_cells + 1, 0);
-  for (std::size_t i = 0; i < n_own; ++i) ++owned_start_[g.index(p.x[i]) + 1];
-  for (std::size_t c = 0; c < n_cells; ++c) owned_start_[c + 1] += owned_start_[c];
+  // owned: contiguous per cell (sorted); ghosts: counting sort into their own cell lists.
+  // Only the build needs them: locals, so that no per-cell array outlives it.
+  std::vector<std::uint32_t> owned_start(n_cells + 1, 0), ghost_start(n_cells + 1, 0);
+  std::vector<std::uint32_t> ghost_entries(n_all - n_own), fill;
+  for (std::size_t i = 0; i < n_own; ++i) ++owned_start[g.index(p.x[i]) + 1];
+  for (std::size_t c = 0; c < n_cells; ++c) owned_start[c + 1] += owned_start[c];
   for (std::size_t i = 1; i < n_own; ++i)
     if (g.index(p.x[i]) < g.index(p.x[i - 1]))
       throw std::logic_error("NeighbourList::build: owned particles are not in cell order");
-  ghost_start_.assign(n_cells + 1, 0);
-  for (std::size_t i = n_own; i < n_all; ++i) ++ghost_start_[g.index(p.x[i]) + 1];
-  for (std::size_t c = 0; c < n_cells; ++c) ghost_start_[c + 1] += ghost_start_[c];
-  ghost_entries_.resize(n_all - n_own);
-  fill_.assign(ghost_start_.begin(), ghost_start_.end() - 1);
-  for (std::size_t i = n_own; i < n_all; ++i) ghost_entries_[fill_[g.index(p.x[i])]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = n_own; i < n_all; ++i) ++ghost_start[g.index(p.x[i]) + 1];
+  for (std::size_t c = 0; c < n_cells; ++c) ghost_start[c + 1] += ghost_start[c];
+  fill.assign(ghost_start.begin(), ghost_start.end() - 1);
+  for (std::size_t i = n_own; i < n_all; ++i) ghost_entries[fill[g.index(p.x[i])]++] = static_cast<std::uint32_t>(i);
+  std::vector<std::uint32_t>().swap(fill);
 
   const Vec3* x = p.x.data();
   const double* rad = p.radius.data();
@@ -58,12 +59,12 @@ void NeighbourList::build(const Particles& p, const CellGrid& g, double range_fa
         for (int xx = std::max(cx - 1, 0); xx <= std::min(cx + 1, g.n[0] - 1); ++xx) {
           const std::size_t c = (static_cast<std::size_t>(z) * g.n[1] + y) * g.n[0] + xx;
           if (c > ci) {  // forward cell: every owned entry has j > i
-            for (std::uint32_t j = owned_start_[c]; j < owned_start_[c + 1]; ++j) consider(j);
+            for (std::uint32_t j = owned_start[c]; j < owned_start[c + 1]; ++j) consider(j);
           } else if (c == ci) {
-            for (std::uint32_t j = static_cast<std::uint32_t>(i) + 1; j < owned_start_[c + 1]; ++j) consider(j);
+            for (std::uint32_t j = static_cast<std::uint32_t>(i) + 1; j < owned_start[c + 1]; ++j) consider(j);
           }
-          for (std::uint32_t k = ghost_start_[c]; k < ghost_start_[c + 1]; ++k) {
-            const std::uint32_t j = ghost_entries_[k];
+          for (std::uint32_t k = ghost_start[c]; k < ghost_start[c + 1]; ++k) {
+            const std::uint32_t j = ghost_entries[k];
             if (p.id[j] > idi) consider(j);
           }
         }

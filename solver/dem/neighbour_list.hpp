@@ -50,8 +50,7 @@ class NeighbourList {
   [[nodiscard]] std::size_t n_pairs() const noexcept { return partner_.size(); }
 
  private:
-  std::vector<std::uint32_t> first_, partner_;
-  std::vector<std::uint32_t> owned_start_, ghost_start_, ghost_entries_, fill_;
+  std::vector<std::uint32_t> first_, partner_;  // the cell lists are build()'s locals, freed after it
 };
 
 // Order of the owned particles by grid cell: new[k] = old[order[k]].

@@ -155,9 +155,13 @@ struct Particles {
   }
 
   // Reorder the owned particles: new entry k is old entry order[k]. No ghosts allowed.
+  // In place (cycle by cycle), so that no copy of the arrays is made or kept: the only
+  // scratch is one byte per owned particle, freed on return.
   void permute_owned(const std::vector<std::uint32_t>& order) {
     if (n_ghost() != 0) throw std::logic_error("Particles::permute_owned: remove ghosts first");
-    visit_owned_arrays([&order](auto& a) { permute(a, order); });
+    if (order.size() != n_owned) throw std::invalid_argument("Particles::permute_owned: one index per owned particle");
+    std::vector<std::uint8_t> done(order.size());
+    visit_owned_arrays([&](auto& a) { permute(a, order, done); });
   }
 
   // Keep the owned entries with keep[i] != 0, in their order (a domain decomposition drops
@@ -219,12 +223,29 @@ struct Particles {
       omega[n_owned + g] = omega[o];
     }
   }
-  // gather through a scratch copy so that `a` keeps its capacity (ghosts follow)
+  // a[k] = old a[order[k]] in place, following each cycle of the permutation once: every
+  // element is read once and written once, into the slot just read (in cache); `done`
+  // (one byte per element, any content on entry) marks the slots already written. `order`
+  // must be a permutation of [0, n) (cell_sort_order's is); anything else throws.
+  // `a` keeps its capacity (ghosts follow).
   template <class T>
-  static void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
-    thread_local std::vector<T> scratch;
-    scratch.assign(a.begin(), a.end());
-    for (std::size_t k = 0; k < order.size(); ++k) a[k] = scratch[order[k]];
+  static void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<std::uint8_t>& done) {
+    const std::size_t n = order.size();
+    std::fill(done.begin(), done.end(), std::uint8_t{0});
+    for (std::size_t start = 0; start < n; ++start) {
+      if (done[start]) continue;
+      const T first = a[start];
+      std::size_t k = start;
+      for (;;) {
+        done[k] = 1;
+        const std::size_t src = order[k];
+        if (src == start) break;
+        if (src >= n || done[src]) throw std::invalid_argument("Particles::permute_owned: order is not a permutation");
+        a[k] = a[src];
+        k = src;
+      }
+      a[k] = first;
+    }
   }
   void resize_entries(std::size_t n) {
     visit_entry_arrays([n](auto& a) { a.resize(n); });
