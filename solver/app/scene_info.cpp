@@ -12,6 +12,7 @@
 #include "solver/dem/time_step.hpp"
 #include "solver/physics/characteristic_scales.hpp"
 #include "solver/physics/modified_cohesion.hpp"
+#include "solver/coupling/defaults.hpp"
 #include "solver/simulation/initial_particles.hpp"
 #include "solver/scene/scene_reader.hpp"
 #include "solver/simulation/system_builder.hpp"
@@ -180,6 +181,18 @@ nlohmann::json scene_info_json(const scene::Scene& s) {
   const double g_used = add_characteristic(j, s);
   if (s.shear.rate != 0.0) j["shear"] = shear_info(s, pc.phi, g_used);
   const double steps = add_time_step(j, s);
+  if (s.effects.gas) {
+    const double cfl = j["characteristic"]["v_t"].get<double>() * s.gas.dem_steps_per_gas_step *
+                       j["time_step"]["dt"].get<double>() / s.gas.cell_size;
+    j["gas"]["cfl_at_v_t"] = cfl;
+    if (cfl > coupling::kWarnGasCflAtTerminalVelocity)
+      j["warnings"].push_back(fmt::format(
+          "the gas CFL number at v_t is {:.3g} with {} DEM steps per gas step (above {:g}): clusters drive the gas "
+          "at several v_t, and a run whose gas CFL passes 1 stops as diverged; [gas] coupling_interval = {} halves "
+          "the threshold",
+          cfl, s.gas.dem_steps_per_gas_step, coupling::kWarnGasCflAtTerminalVelocity,
+          std::max(1, static_cast<int>(s.gas.dem_steps_per_gas_step * 0.5 * coupling::kWarnGasCflAtTerminalVelocity / cfl))));
+  }
   j["run"] = run_info(j, s, pc, steps);
   return j;
 }
@@ -206,9 +219,10 @@ std::string scene_info_text(const scene::Scene& s) {
                    s.effects.rotation ? "on" : "off", j["effects"]["cohesion"].get<std::string>(),
                    s.effects.gas ? "on" : "off");
   if (j.contains("gas"))
-    t += fmt::format("  gas grid       {} cells of {:g} d, {} drag, {} DEM steps per gas step\n",
+    t += fmt::format("  gas grid       {} cells of {:g} d, {} drag, {} DEM steps per gas step (gas CFL at v_t {:.3g})\n",
                      j["gas"]["cell_count"].get<long long>(), j["gas"]["cell_size_d"].get<double>(),
-                     j["gas"]["drag"].get<std::string>(), s.gas.dem_steps_per_gas_step);
+                     j["gas"]["drag"].get<std::string>(), s.gas.dem_steps_per_gas_step,
+                     j["gas"]["cfl_at_v_t"].get<double>());
   const auto& c = j["characteristic"];
   t += fmt::format(
       "  Table 1        tau_p^St = {:.4g} s, v_t = {:.4g} m/s, Fr_p = {:.4g}, Re_p = {:.4g}, St_p = {:.4g}{}\n",

@@ -11,4 +11,12 @@ namespace cgcm::coupling {
 // DEM's default soft Young's modulus).
 inline constexpr int kDefaultDemStepsPerGasStep = 50;
 
+// The gas CFL number of a coupled scene at the terminal velocity, v_t dt_gas / h (dt_gas = the
+// coupling interval times the DEM step), above which `cgcm info` warns and suggests an
+// interval that halves it. Interstitial gas speeds in clusters reach several v_t: the
+// workstation Fr_p = 799 case (d = 300 um) ran at 0.26 with the default interval and diverged
+// at 11 tau_p^St when the gas CFL passed 1 (about 4 v_t); the Fr_p = 286 and Beetstra cases
+// (d = 145-150 um, 0.11) ran the quick profile's 30 tau_p^St; the d = 75 um cases run at 0.04.
+inline constexpr double kWarnGasCflAtTerminalVelocity = 0.15;
+
 }  // namespace cgcm::coupling
