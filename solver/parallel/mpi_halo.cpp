@@ -72,19 +72,15 @@ void MpiHalo::migrate(dem::Particles& p, dem::HistoryStore& history) {
   box_.wrap_owned(p);
   for (std::size_t i = 0; i < p.n_owned; ++i)
     if (!dec_->owns(p.x[i])) boundary.insert(p.id[i]);
-  if (!history.empty()) {
-    out_.clear();
-    for (const auto& [key, h] : history) {
-      const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xffffffffu);
-      if (!boundary.count(a) && !boundary.count(b)) continue;
-      put(out_, a);
-      put(out_, b);
-      put(out_, h);
-    }
-  } else {
-    out_.clear();
+  std::vector<double> outgoing;  // (id_a, id_b, displacement) of the pairs another process may list
+  for (const auto& [key, h] : history) {
+    const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xffffffffu);
+    if (!boundary.count(a) && !boundary.count(b)) continue;
+    put(outgoing, a);
+    put(outgoing, b);
+    put(outgoing, h);
   }
-  share_history(out_, history);
+  share_history(std::move(outgoing), history);
   for (int d = 0; d < 3; ++d) migrate_axis(p, d);
 }
 
