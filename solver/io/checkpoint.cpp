@@ -14,53 +14,104 @@ namespace fs = std::filesystem;
 using cgcm::Vec3;
 
 namespace {
-template <class T>
-std::vector<T> head(const std::vector<T>& a, std::size_t n) {
-  return std::vector<T>(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(n));
-}
 bool is_zero(const Vec3& h) { return h.x == 0.0 && h.y == 0.0 && h.z == 0.0; }
 }  // namespace
 
-Checkpoint make_checkpoint(const dem::System& system, RunInfo run) {
+CheckpointData checkpoint_data(const dem::System& system, const RunInfo& run, const Checkpoint::Gas* gas) {
   const dem::Particles& p = system.particles();
   const std::size_t n = p.n_owned;
+  CheckpointData d;
+  d.run = &run;
+  d.time = system.time();
+  d.dt = system.dt();
+  d.skin = system.skin();
+  d.step = system.steps();
+  d.rebuilds = system.rebuilds();
+  d.displacement_bound = system.displacement_bound();
+  d.box_length = system.box().length;
+  d.shear = p.shear;
+  d.n_owned = n;
+  d.x = std::span(p.x.data(), n), d.v = std::span(p.v.data(), n), d.omega = std::span(p.omega.data(), n);
+  d.force = std::span(p.force.data(), n), d.torque = std::span(p.torque.data(), n);
+  d.external_force = std::span(p.external_force.data(), n);
+  d.radius = std::span(p.radius.data(), n), d.mass = std::span(p.mass.data(), n);
+  d.inv_mass = std::span(p.inv_mass.data(), n), d.inv_inertia = std::span(p.inv_inertia.data(), n);
+  d.id = std::span(p.id.data(), n), d.material = std::span(p.material.data(), n);
+  d.ghost_owner = p.ghost_owner;
+  d.ghost_shift = p.ghost_shift;
+  d.nl_first = system.neighbours().first();
+  d.nl_partner = system.neighbours().partner();
+  d.history_values = system.history().values;
+  d.history_active = system.history().active;
+  d.gas = gas;
+  const bool flags = d.history_active.size() == d.history_values.size();
+  if (d.history_values.size() == d.nl_partner.size())  // empty when friction is off
+    for (std::size_t i = 0; i + 1 < d.nl_first.size(); ++i)
+      for (std::uint32_t k = d.nl_first[i]; k < d.nl_first[i + 1]; ++k) {
+        const Vec3& h = d.history_values[k];
+        // the DEM stashes the entries flagged active (a new contact may be active with a zero value)
+        if (flags ? d.history_active[k] == 0 : is_zero(h)) continue;
+        const std::uint32_t a = p.id[i], b = p.id[d.nl_partner[k]];
+        d.history_id_a.push_back(a < b ? a : b);
+        d.history_id_b.push_back(a < b ? b : a);
+        d.history_displacement.push_back(a < b ? h : -h);
+      }
+  return d;
+}
+
+Checkpoint make_checkpoint(const dem::System& system, RunInfo run) {
+  const CheckpointData d = checkpoint_data(system, run);
+  const auto vec = [](auto span) { return std::vector<typename decltype(span)::value_type>(span.begin(), span.end()); };
   Checkpoint c;
   c.run = std::move(run);
   c.cgcm_version = cgcm_version();
-  c.time = system.time();
-  c.dt = system.dt();
-  c.skin = system.skin();
-  c.step = system.steps();
-  c.rebuilds = system.rebuilds();
-  c.displacement_bound = system.displacement_bound();
-  c.box_length = system.box().length;
+  c.time = d.time;
+  c.dt = d.dt;
+  c.skin = d.skin;
+  c.step = d.step;
+  c.rebuilds = d.rebuilds;
+  c.displacement_bound = d.displacement_bound;
+  c.box_length = d.box_length;
   dem::Particles& q = c.particles;
-  q.x = head(p.x, n); q.v = head(p.v, n); q.omega = head(p.omega, n); q.force = head(p.force, n);
-  q.torque = head(p.torque, n); q.radius = head(p.radius, n); q.mass = head(p.mass, n);
-  q.inv_mass = head(p.inv_mass, n); q.inv_inertia = head(p.inv_inertia, n); q.id = head(p.id, n);
-  q.material = head(p.material, n); q.external_force = head(p.external_force, n);
-  q.n_owned = n;
-  q.shear = p.shear;
-  c.ghost_owner = p.ghost_owner;
-  c.ghost_shift = p.ghost_shift;
-  c.nl_first = system.neighbours().first();
-  c.nl_partner = system.neighbours().partner();
-  c.history_values = system.history().values;
-  c.history_active = system.history().active;
-  const bool flags = c.history_active.size() == c.history_values.size();
-  if (c.history_values.size() == c.nl_partner.size())  // empty when friction is off
-    for (std::size_t i = 0; i + 1 < c.nl_first.size(); ++i)
-      for (std::uint32_t k = c.nl_first[i]; k < c.nl_first[i + 1]; ++k) {
-        const Vec3& h = c.history_values[k];
-        // the DEM stashes the entries flagged active (a new contact may be active with a zero value)
-        if (flags ? c.history_active[k] == 0 : is_zero(h)) continue;
-        const std::uint32_t a = p.id[i], b = p.id[c.nl_partner[k]];
-        c.history_id_a.push_back(a < b ? a : b);
-        c.history_id_b.push_back(a < b ? b : a);
-        c.history_displacement.push_back(a < b ? h : -h);
-      }
+  q.x = vec(d.x); q.v = vec(d.v); q.omega = vec(d.omega); q.force = vec(d.force); q.torque = vec(d.torque);
+  q.radius = vec(d.radius); q.mass = vec(d.mass); q.inv_mass = vec(d.inv_mass); q.inv_inertia = vec(d.inv_inertia);
+  q.id = vec(d.id); q.material = vec(d.material); q.external_force = vec(d.external_force);
+  q.n_owned = d.n_owned;
+  q.shear = d.shear;
+  c.ghost_owner = vec(d.ghost_owner);
+  c.ghost_shift = vec(d.ghost_shift);
+  c.nl_first = vec(d.nl_first);
+  c.nl_partner = vec(d.nl_partner);
+  c.history_values = vec(d.history_values);
+  c.history_active = vec(d.history_active);
+  c.history_id_a = d.history_id_a;
+  c.history_id_b = d.history_id_b;
+  c.history_displacement = d.history_displacement;
   return c;
 }
+
+namespace {
+// A Checkpoint's arrays as the writer's view.
+CheckpointData data_of(const Checkpoint& c) {
+  const dem::Particles& p = c.particles;
+  CheckpointData d;
+  d.run = &c.run;
+  d.time = c.time, d.dt = c.dt, d.skin = c.skin, d.step = c.step, d.rebuilds = c.rebuilds;
+  d.box_length = c.box_length;
+  d.displacement_bound = c.displacement_bound;
+  d.shear = p.shear;
+  d.n_owned = p.n_owned;
+  d.x = p.x, d.v = p.v, d.omega = p.omega, d.force = p.force, d.torque = p.torque, d.external_force = p.external_force;
+  d.radius = p.radius, d.mass = p.mass, d.inv_mass = p.inv_mass, d.inv_inertia = p.inv_inertia;
+  d.id = p.id, d.material = p.material;
+  d.ghost_owner = c.ghost_owner, d.ghost_shift = c.ghost_shift;
+  d.nl_first = c.nl_first, d.nl_partner = c.nl_partner;
+  d.history_values = c.history_values, d.history_active = c.history_active;
+  d.history_id_a = c.history_id_a, d.history_id_b = c.history_id_b, d.history_displacement = c.history_displacement;
+  d.gas = c.gas ? &*c.gas : nullptr;
+  return d;
+}
+}  // namespace
 
 dem::Particles particles_with_ghosts(const Checkpoint& c) {
   dem::Particles p = c.particles;
@@ -99,12 +150,11 @@ fs::path checkpoint_path(const fs::path& dir) { return dir / "checkpoint.h5"; }
 namespace {
 
 // The writer's preconditions, all checked before anything is written.
-void check_sizes(const Checkpoint& c) {
-  const dem::Particles& p = c.particles;
-  const std::size_t n = p.n_owned;
-  for (const std::size_t k : {p.x.size(), p.v.size(), p.omega.size(), p.force.size(), p.torque.size(), p.radius.size(),
-                              p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(), p.id.size(), p.material.size(),
-                              p.external_force.size()})
+void check_sizes(const CheckpointData& c) {
+  const std::size_t n = c.n_owned;
+  for (const std::size_t k : {c.x.size(), c.v.size(), c.omega.size(), c.force.size(), c.torque.size(), c.radius.size(),
+                              c.mass.size(), c.inv_mass.size(), c.inv_inertia.size(), c.id.size(), c.material.size(),
+                              c.external_force.size()})
     if (k != n) throw std::invalid_argument("write_checkpoint: particle arrays must hold exactly n_owned entries");
   if (c.ghost_owner.size() != c.ghost_shift.size()) throw std::invalid_argument("write_checkpoint: ghost arrays differ");
   if (c.history_active.size() != c.history_values.size())
@@ -123,22 +173,22 @@ void check_sizes(const Checkpoint& c) {
 // version: creation order is part of the byte layout (README, "HDF5 checkpoints"), which
 // is why the root attributes are not written through a header shared with snapshots.
 
-void write_root_attributes(const h5::Node& root, const Checkpoint& c) {
-  write_identity(root, checkpoint_format, checkpoint_format_version, c.run);
+void write_root_attributes(const h5::Node& root, const CheckpointData& c) {
+  write_identity(root, checkpoint_format, checkpoint_format_version, *c.run);
   h5::write_attr(root, "time", c.time);
   h5::write_attr(root, "dt", c.dt);
   h5::write_attr(root, "skin", c.skin);
   h5::write_attr(root, "step", c.step);
   h5::write_attr(root, "rebuilds", c.rebuilds);
   if (c.displacement_bound) h5::write_attr(root, "displacement_bound", *c.displacement_bound);
-  if (c.particles.shear.active()) {  // Lees-Edwards images: offset delta and streaming speed gamma_dot L_z
-    h5::write_attr(root, "shear_offset", c.particles.shear.offset);
-    h5::write_attr(root, "shear_velocity", c.particles.shear.velocity);
+  if (c.shear.active()) {  // Lees-Edwards images: offset delta and streaming speed gamma_dot L_z
+    h5::write_attr(root, "shear_offset", c.shear.offset);
+    h5::write_attr(root, "shear_velocity", c.shear.velocity);
   }
   write_box_length(root, c.box_length);
 }
 
-void write_particles(const h5::Node& root, const dem::Particles& p) {
+void write_particles(const h5::Node& root, const CheckpointData& p) {
   const std::size_t n = p.n_owned;
   h5::Node g = h5::create_group(root, "particles");
   h5::write_attr(g, "count", std::uint64_t{n});
@@ -157,7 +207,7 @@ void write_particles(const h5::Node& root, const dem::Particles& p) {
 }
 
 // /ghosts, /neighbour_list and /contact_history: the DEM's state of its last rebuild.
-void write_pair_state(const h5::Node& root, const Checkpoint& c) {
+void write_pair_state(const h5::Node& root, const CheckpointData& c) {
   {
     h5::Node g = h5::create_group(root, "ghosts");
     h5::write_dataset<std::uint32_t>(g, "owner", c.ghost_owner, {c.ghost_owner.size()});
@@ -290,19 +340,24 @@ Checkpoint::Gas read_gas(const h5::Node& root) {
 
 }  // namespace
 
-void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOptions& options) {
+void write_checkpoint(const fs::path& file, const CheckpointData& c, const WriteOptions& options) {
+  if (c.run == nullptr) throw std::invalid_argument("write_checkpoint: no run identity");
   check_sizes(c);
   h5::QuietErrors quiet;
-  check_may_overwrite(file, c.run.run_id, options.overwrite_foreign);
+  check_may_overwrite(file, c.run->run_id, options.overwrite_foreign);
   write_atomically(file, [&](const fs::path& tmp) {
     h5::Node root = h5::create_file(tmp);
     root.file = file;  // errors name the file the user asked for
     write_root_attributes(root, c);
-    write_particles(root, c.particles);
+    write_particles(root, c);
     write_pair_state(root, c);
     if (c.gas) write_gas(root, *c.gas);
     h5::close_file(root);
   }, options.durable);
+}
+
+void write_checkpoint(const fs::path& file, const Checkpoint& c, const WriteOptions& options) {
+  write_checkpoint(file, data_of(c), options);
 }
 
 Checkpoint read_checkpoint(const fs::path& file) {

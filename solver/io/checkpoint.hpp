@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,35 @@ struct Checkpoint {
 [[nodiscard]] dem::Particles particles_with_ghosts(const Checkpoint& checkpoint);
 
 [[nodiscard]] Checkpoint make_checkpoint(const dem::System& system, RunInfo run);
+
+// What write_checkpoint writes: views of the arrays, either a Checkpoint's own or a running
+// System's (so that a run's checkpoint copies none of its state: at ~10^5 particles the copy
+// was a sixth of the run's peak memory), and the scalars. The keyed histories are derived,
+// so they are owned here.
+struct CheckpointData {
+  const RunInfo* run = nullptr;
+  double time = 0.0, dt = 0.0, skin = 0.0;
+  std::uint64_t step = 0, rebuilds = 0;
+  cgcm::Vec3 box_length{};
+  std::optional<double> displacement_bound;
+  dem::ShearImages shear;
+  std::size_t n_owned = 0;
+  std::span<const cgcm::Vec3> x, v, omega, force, torque, external_force;
+  std::span<const double> radius, mass, inv_mass, inv_inertia;
+  std::span<const std::uint32_t> id, material;
+  std::span<const std::uint32_t> ghost_owner;
+  std::span<const cgcm::Vec3> ghost_shift;
+  std::span<const std::uint32_t> nl_first, nl_partner;
+  std::span<const cgcm::Vec3> history_values;
+  std::span<const std::uint8_t> history_active;
+  std::vector<std::uint32_t> history_id_a, history_id_b;
+  std::vector<cgcm::Vec3> history_displacement;
+  const Checkpoint::Gas* gas = nullptr;
+};
+// The checkpoint of a running System (its arrays viewed, not copied) with the given gas state.
+[[nodiscard]] CheckpointData checkpoint_data(const dem::System& system, const RunInfo& run,
+                                             const Checkpoint::Gas* gas = nullptr);
+void write_checkpoint(const std::filesystem::path& file, const CheckpointData& data, const WriteOptions& options = {});
 
 // The DEM state of a checkpoint, for dem::System::restore (bit-exact restart). Throws
 // IoError when the checkpoint lacks the displacement bound (older files).

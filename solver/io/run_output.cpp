@@ -49,9 +49,9 @@ RunOutput::Written RunOutput::snapshot(const dem::System& system, std::span<cons
 fs::path RunOutput::checkpoint(const dem::System& system, std::optional<Checkpoint::Gas> gas,
                               std::optional<bool> durable) {
   const fs::path file = checkpoint_file();
-  Checkpoint ck = make_checkpoint(system, run_);
-  ck.gas = std::move(gas);
-  write_checkpoint(file, ck, {options_.overwrite_foreign, durable.value_or(options_.durable)});
+  // written from views of the System's arrays (checkpoint_data): no copy of the state
+  write_checkpoint(file, checkpoint_data(system, run_, gas ? &*gas : nullptr),
+                   {options_.overwrite_foreign, durable.value_or(options_.durable)});
   return file;
 }
 

@@ -3,6 +3,8 @@
 // agrees with ContactHistory::find; truncated / wrong-kind files give clear errors.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <filesystem>
 
 #include "solver/io/checkpoint.hpp"
@@ -129,6 +131,25 @@ TEST(Checkpoint, GhostEntriesAreRecreatedBitForBit) {
   EXPECT_TRUE(bitwise_equal(q.external_force, p.external_force));
   EXPECT_TRUE(bitwise_equal(q.ghost_owner, p.ghost_owner));
   EXPECT_TRUE(bitwise_equal(q.ghost_shift, p.ghost_shift));
+}
+
+// A run writes its checkpoint from views of the System's arrays (checkpoint_data): the
+// file holds the same bytes as one written from a copy (make_checkpoint).
+TEST(Checkpoint, WrittenFromTheSystemsArraysEqualsTheCopy) {
+  const fs::path dir = testing::scratch_dir();
+  std::vector<dem::PairForce> pairs;
+  const dem::System s = testing::sample_system(pairs, 60);
+  const RunInfo run{"run-A", "scene", "h"};
+  write_checkpoint(dir / "copy.h5", make_checkpoint(s, run));
+  write_checkpoint(dir / "view.h5", checkpoint_data(s, run));
+  const auto bytes = [](const fs::path& f) {
+    std::string data(static_cast<std::size_t>(fs::file_size(f)), '\0');
+    std::ifstream(f, std::ios::binary).read(data.data(), static_cast<std::streamsize>(data.size()));
+    return data;
+  };
+  const std::string a = bytes(dir / "copy.h5"), b = bytes(dir / "view.h5");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b) << "the two files differ (" << a.size() << " and " << b.size() << " bytes)";
 }
 
 TEST(Checkpoint, FrictionlessSystemHasNoHistory) {
