@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "solver/gas/pressure_solver.hpp"
+#include "tests/gas/random_fields.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/hypre_pressure.hpp"
 
@@ -41,24 +42,7 @@ gas::FaceField smooth_coefficient(const gas::Grid& g, double c_min, double ratio
   return c;
 }
 
-std::vector<double> random_zero_mean(std::size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> nd;
-  std::vector<double> v(n);
-  double m = 0.0;
-  for (double& x : v) m += (x = nd(rng));
-  m /= static_cast<double>(n);
-  for (double& x : v) x -= m;
-  return v;
-}
-
-std::vector<double> block_of(const gas::Grid& g, const parallel::LocalBlock& blk, const std::vector<double>& f) {
-  std::vector<double> out(blk.cells());
-  for (int k = 0; k < blk.n[2]; ++k)
-    for (int j = 0; j < blk.n[1]; ++j)
-      for (int i = 0; i < blk.n[0]; ++i) out[blk.index(i, j, k)] = f[g.index(blk.lo[0] + i, blk.lo[1] + j, blk.lo[2] + k)];
-  return out;
-}
+using cgcm::gas::testing::random_zero_mean;
 
 struct Row {
   const char* method;
@@ -91,8 +75,8 @@ Row run_hypre(MPI_Comm comm, const gas::Grid& g, const gas::FaceField& c, const 
   parallel::HyprePressureSolver s(dec, g, {rtol, 0.0, 1000});
   const double construct = MPI_Wtime() - t0;
   const auto& blk = s.block();
-  const gas::FaceField c_local{block_of(g, blk, c[0]), block_of(g, blk, c[1]), block_of(g, blk, c[2])};
-  const std::vector<double> b_local = block_of(g, blk, b);
+  const gas::FaceField c_local = blk.extract(g, c);
+  const std::vector<double> b_local = blk.extract(g, b);
   std::vector<double> p(blk.cells());
   double setup = 0.0, best = std::numeric_limits<double>::infinity();
   int it = 0;

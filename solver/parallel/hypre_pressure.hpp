@@ -57,6 +57,17 @@ struct LocalBlock {
   [[nodiscard]] bool contains(int i, int j, int k) const noexcept {
     return i >= lo[0] && i < lo[0] + n[0] && j >= lo[1] && j < lo[1] + n[1] && k >= lo[2] && k < lo[2] + n[2];
   }
+  // This block's cells of a field over the whole grid (x-fastest), in the block's own order.
+  [[nodiscard]] std::vector<double> extract(const gas::Grid& global, std::span<const double> field) const {
+    std::vector<double> out(cells());
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) out[index(i, j, k)] = field[global.index(lo[0] + i, lo[1] + j, lo[2] + k)];
+    return out;
+  }
+  [[nodiscard]] gas::FaceField extract(const gas::Grid& global, const gas::FaceField& field) const {
+    return {extract(global, field[0]), extract(global, field[1]), extract(global, field[2])};
+  }
 };
 
 // Wall-clock seconds of the last solve() or apply(), maximum over ranks.

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "solver/gas/pressure_solver.hpp"
+#include "tests/gas/random_fields.hpp"
 
 namespace cgcm::gas {
 namespace {
@@ -25,16 +26,7 @@ FaceField smooth_coefficient(const Grid& g, double cmin, double cmax) {
   return c;
 }
 
-std::vector<double> random_zero_mean(std::size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> nd;
-  std::vector<double> p(n);
-  double m = 0;
-  for (double& v : p) m += (v = nd(rng));
-  m /= static_cast<double>(n);
-  for (double& v : p) v -= m;
-  return p;
-}
+using testing::random_zero_mean;
 
 double rel_err(const std::vector<double>& a, const std::vector<double>& b) {
   double num = 0, den = 0;

@@ -28,6 +28,19 @@ int world_size() {
   return n;
 }
 
+// Every rank's values, concatenated in rank order, on every rank.
+std::vector<double> allgather(const std::vector<double>& mine) {
+  const int n = world_size();
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(n), offsets(n, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (int r = 1; r < n; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> all(static_cast<std::size_t>(offsets[n - 1] + counts[n - 1]));
+  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+                 MPI_COMM_WORLD);
+  return all;
+}
+
 struct State {
   Vec3 x, v, omega;
 };
@@ -38,14 +51,7 @@ std::map<std::uint32_t, State> gather(const dem::Particles& p) {
   for (std::size_t i = 0; i < p.n_owned; ++i)
     mine.insert(mine.end(), {static_cast<double>(p.id[i]), p.x[i].x, p.x[i].y, p.x[i].z, p.v[i].x, p.v[i].y,
                              p.v[i].z, p.omega[i].x, p.omega[i].y, p.omega[i].z});
-  const int n = world_size();
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(n), offsets(n, 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (int r = 1; r < n; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(static_cast<std::size_t>(offsets[n - 1] + counts[n - 1]));
-  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-                 MPI_COMM_WORLD);
+  const std::vector<double> all = allgather(mine);
   std::map<std::uint32_t, State> out;
   for (std::size_t k = 0; k + 10 <= all.size(); k += 10) {
     const auto id = static_cast<std::uint32_t>(all[k]);
@@ -75,14 +81,7 @@ std::map<std::uint64_t, Vec3> gather_history(const dem::System& s, const Decompo
       if (dec && j >= p.n_owned && !dec->owns(s.box().wrap(p.x[j]))) ++straddling;
     }
   MPI_Allreduce(&straddling, remote, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
-  const int n = world_size();
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(n), offsets(n, 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (int r = 1; r < n; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(static_cast<std::size_t>(offsets[n - 1] + counts[n - 1]));
-  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-                 MPI_COMM_WORLD);
+  const std::vector<double> all = allgather(mine);
   std::map<std::uint64_t, Vec3> out;
   for (std::size_t k = 0; k + 5 <= all.size(); k += 5)
     out[dem::pair_key(static_cast<std::uint32_t>(all[k]), static_cast<std::uint32_t>(all[k + 1]))] =

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "solver/gas/pressure_solver.hpp"
+#include "tests/gas/random_fields.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/hypre_pressure.hpp"
 
@@ -72,32 +73,9 @@ gas::FaceField smooth_random_coefficient(const gas::Grid& g, double c_min, doubl
   return c;
 }
 
-std::vector<double> random_zero_mean(std::size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> nd;
-  std::vector<double> v(n);
-  double m = 0.0;
-  for (double& x : v) m += (x = nd(rng));
-  m /= static_cast<double>(n);
-  for (double& x : v) x -= m;
-  return v;
-}
+using gas::testing::random_zero_mean;
 
-// This rank's block of a global field, and the inverse: the global field from every
-// rank's block (the blocks are disjoint, so a sum assembles it).
-std::vector<double> local_of(const gas::Grid& g, const LocalBlock& blk, const std::vector<double>& global) {
-  std::vector<double> out(blk.cells());
-  for (int k = 0; k < blk.n[2]; ++k)
-    for (int j = 0; j < blk.n[1]; ++j)
-      for (int i = 0; i < blk.n[0]; ++i)
-        out[blk.index(i, j, k)] = global[g.index(blk.lo[0] + i, blk.lo[1] + j, blk.lo[2] + k)];
-  return out;
-}
-
-gas::FaceField local_of(const gas::Grid& g, const LocalBlock& blk, const gas::FaceField& global) {
-  return {local_of(g, blk, global[0]), local_of(g, blk, global[1]), local_of(g, blk, global[2])};
-}
-
+// The global field from every rank's block (the blocks are disjoint, so a sum assembles it).
 std::vector<double> gather(const gas::Grid& g, const LocalBlock& blk, const std::vector<double>& local) {
   std::vector<double> mine(g.cells(), 0.0), all(g.cells(), 0.0);
   for (int k = 0; k < blk.n[2]; ++k)
@@ -150,7 +128,7 @@ Comparison solve_and_compare(const gas::Grid& g, std::array<int, 3> procs, doubl
   const auto st_serial = serial.solve(c, b, p_serial);
 
   std::vector<double> p_local(blk.cells(), 0.0);
-  const auto st = solver.solve(local_of(g, blk, c), local_of(g, blk, b), p_local);
+  const auto st = solver.solve(blk.extract(g, c), blk.extract(g, b), p_local);
   const std::vector<double> p = gather(g, blk, p_local);
 
   Comparison out;
@@ -206,7 +184,7 @@ TEST(HyprePressure, ApplyMatchesSerialOperator) {
   std::vector<double> y_serial(g.cells());
   serial.apply(c, x, y_serial);
   std::vector<double> y_local(blk.cells());
-  solver.apply(local_of(g, blk, c), local_of(g, blk, x), y_local);
+  solver.apply(blk.extract(g, c), blk.extract(g, x), y_local);
   const std::vector<double> y = gather(g, blk, y_local);
   const double err = max_all(max_abs_diff(y, y_serial) / max_abs(y_serial));
   int rank = 0;
@@ -250,10 +228,10 @@ TEST(HyprePressure, RemovesMeansAndReusesSetup) {
   std::vector<double> b(g.cells());
   serial.apply(c, p_exact, b);
   for (double& v : b) v += 7.0;
-  const gas::FaceField c_local = local_of(g, blk, c);
+  const gas::FaceField c_local = blk.extract(g, c);
 
   std::vector<double> p_local(blk.cells(), 3.0);
-  solver.solve(c_local, local_of(g, blk, b), p_local);
+  solver.solve(c_local, blk.extract(g, b), p_local);
   EXPECT_EQ(solver.setups(), 1);
   const std::vector<double> p = gather(g, blk, p_local);
   double m = 0.0;
@@ -262,7 +240,7 @@ TEST(HyprePressure, RemovesMeansAndReusesSetup) {
   EXPECT_LE(max_all(max_abs_diff(p, p_exact) / max_abs(p_exact)), 1e-7);
 
   // the same c again: no setup; the converged p as a warm start needs no iteration
-  const auto st = solver.solve(c_local, local_of(g, blk, b), p_local);
+  const auto st = solver.solve(c_local, blk.extract(g, b), p_local);
   EXPECT_EQ(solver.setups(), 1);
   EXPECT_EQ(st.iterations, 0);
 }
@@ -275,9 +253,9 @@ TEST(HyprePressure, RejectsNonPositiveCoefficientOnEveryRank) {
   HyprePressureSolver solver(dec, g);
   const LocalBlock& blk = solver.block();
   gas::FaceField c = gas::make_face_field(g, 1.0);
-  gas::FaceField c_local = local_of(g, blk, c);
+  gas::FaceField c_local = blk.extract(g, c);
   if (dec.rank() == dec.size() - 1) c_local[1][blk.cells() / 2] = 0.0;
-  const std::vector<double> b = local_of(g, blk, random_zero_mean(g.cells(), 41));
+  const std::vector<double> b = blk.extract(g, random_zero_mean(g.cells(), 41));
   std::vector<double> p(blk.cells(), 0.0), y(blk.cells());
   int threw = 0, threw_apply = 0;
   try {
@@ -295,7 +273,7 @@ TEST(HyprePressure, RejectsNonPositiveCoefficientOnEveryRank) {
   EXPECT_EQ(all[0], 1);
   EXPECT_EQ(all[1], 1);
 
-  c_local = local_of(g, blk, c);
+  c_local = blk.extract(g, c);
   const auto st = solver.solve(c_local, b, p);
   EXPECT_LE(max_all(st.residual / (solver.params().rtol * st.rhs_norm)), 1.0);
 }
