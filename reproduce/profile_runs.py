@@ -77,7 +77,7 @@ def run_state(run_dir: Path, info: dict, parent_dir: "StartPoint | None" = None)
         # duration); its last time may sit up to one coupling interval below the nominal end
         if same and summary.get("status") == "finished":
             return "done"
-        if not same and summary.get("status") == "finished":
+        if not same:  # another scene ran here (finished, diverged or stopped): --resume would refuse it
             return "replace"
     if (run_dir / "checkpoint.h5").is_file():
         return "resume"

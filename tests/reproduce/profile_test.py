@@ -139,6 +139,12 @@ r = profile(profile_file=changed)
 check(r.returncode == 0 and "run b                      ran" in r.stdout and "run a                      kept" in r.stdout,
       "a changed scene is rerun, the unchanged one kept")
 
+sb = json.loads((out / "runs" / "b" / "summary.json").read_text())  # a diverged run of another scene
+(out / "runs" / "b" / "summary.json").write_text(json.dumps({**sb, "status": "diverged", "scene": {**sb["scene"], "hash": "0"}}))
+r = profile("--dry-run", profile_file=changed)
+check(r.returncode == 0 and re.search(r"^  b .*\[replace\]", r.stdout, re.M) is not None,
+      "a diverged run of another scene is planned as 'replace' (its checkpoint cannot resume the new scene)")
+
 bad = work / "bad.toml"
 bad.write_text(changed.read_text().replace("warmup_tau_st = 0.02\nmesh_d", "warmup_tau = 0.02\nmesh_d"))
 r = profile("--dry-run", profile_file=bad)
