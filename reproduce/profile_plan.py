@@ -97,12 +97,44 @@ def set_args(run: dict) -> list[str]:
     return out
 
 
-def scene_info(cgcm: Path, run: dict) -> dict:
-    r = subprocess.run([str(cgcm), "info", str(run["scene_path"]), *set_args(run), "--json"],
-                       capture_output=True, text=True)
+def scene_info(cgcm: Path, run: dict, ranks: int = 1) -> dict:
+    """`cgcm info SCENE --set ... --json`: the scene, its cost estimate and, with ranks > 1,
+    its decomposition on that many processes (`--ranks`: "decomposition" in the object)."""
+    r = subprocess.run([str(cgcm), "info", str(run["scene_path"]), *set_args(run), "--json",
+                        *(["--ranks", str(ranks)] if ranks > 1 else [])], capture_output=True, text=True)
     if r.returncode != 0:
+        if ranks > 1:
+            raise ProfileError(f"run '{run['name']}': `cgcm info --ranks {ranks}` refused {run['scene_path']}:\n"
+                               f"{r.stderr.strip()}")
         raise ProfileError(f"run '{run['name']}': cgcm info failed:\n{r.stderr.strip()}")
     return json.loads(r.stdout)
+
+
+def decomposition_error(info: dict) -> str | None:
+    """Why `cgcm info --ranks N` cannot split the scene that way (its decomposition's "error":
+    too many processes for the gas grid along an axis, or subdomains thinner than the ghost
+    range, naming the axis and the largest usable count), None when it can."""
+    return info.get("decomposition", {}).get("error")
+
+
+def scene_infos(cgcm: Path, runs: list[dict], ranks: int = 1) -> dict:
+    """scene_info of every run; with ranks > 1, every run whose scene that many processes
+    cannot split is refused together, before anything runs."""
+    infos, refused = {}, []
+    for r in runs:
+        try:
+            infos[r["name"]] = scene_info(cgcm, r, ranks)
+        except ProfileError as e:
+            if ranks == 1:
+                raise
+            refused.append(str(e))
+            continue
+        if ranks > 1 and (why := decomposition_error(infos[r["name"]])) is not None:
+            refused.append(f"run '{r['name']}' ({r['scene_path']}): {why}")
+    if refused:
+        raise ProfileError(f"--ranks {ranks}: the decomposition refuses {len(refused)} of {len(runs)} runs "
+                           "(cgcm info SCENE --ranks N); nothing was run:\n  " + "\n  ".join(refused))
+    return infos
 
 
 def case_of(info: dict, scene_text: str) -> dict:

@@ -6,8 +6,11 @@ what each cost. Python standard library only.
 from __future__ import annotations
 
 import concurrent.futures as cf
+import functools
 import json
 import os
+import shlex
+import shutil
 import subprocess
 import time
 from pathlib import Path
@@ -107,7 +110,63 @@ def log_line(log: Path, text: str) -> None:
         f.write(text + "\n")
 
 
-def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict, parent_dir: StartPoint | None = None) -> dict:
+def launcher_words(launcher: str | None, slurm: bool = False) -> list[str]:
+    """The MPI launcher as words: --launcher, else $CGCM_MPIRUN, else `mpirun` (`srun` in a
+    Slurm batch script)."""
+    text = launcher or ("srun" if slurm else os.environ.get("CGCM_MPIRUN") or "mpirun")
+    words = shlex.split(text)
+    if not words:
+        raise ProfileError(f"launcher {text!r} is empty")
+    return words
+
+
+@functools.lru_cache(maxsize=None)
+def is_open_mpi(exe: str) -> bool:
+    """Whether the launcher is Open MPI's (`--version` says so): only its mpirun knows
+    --allow-run-as-root and --oversubscribe."""
+    try:
+        r = subprocess.run([exe, "--version"], capture_output=True, text=True, timeout=30)
+    except (OSError, subprocess.TimeoutExpired):
+        return False
+    return "Open MPI" in r.stdout + r.stderr or "OpenRTE" in r.stdout + r.stderr
+
+
+def usable_cores() -> int:
+    """The cores this process may run on (its affinity mask; os.cpu_count() where there is none)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
+
+
+def launch_prefix(ranks: int, launcher: str | None = None, *, slurm: bool = False,
+                  euid: int | None = None, cores: int | None = None) -> list[str]:
+    """What goes before `cgcm run` to start it as `ranks` processes: nothing for one (the
+    serial run, as without --ranks); `srun -n N`; `mpirun -np N` with, for Open MPI here,
+    --allow-run-as-root when this runs as root and --oversubscribe when N exceeds the cores
+    (not in a Slurm script: the allocation has the cores). A launcher holding "{ranks}" is
+    taken as it is, with N put in its place (e.g. CGCM_MPIRUN="mpiexec -n {ranks} --bind-to core")."""
+    if ranks <= 1 and launcher is None and not slurm:
+        return []
+    words = launcher_words(launcher, slurm)
+    if any("{ranks}" in w for w in words):
+        return [w.replace("{ranks}", str(ranks)) for w in words]
+    exe = shutil.which(words[0]) if not slurm else words[0]
+    if exe is None:
+        raise ProfileError(f"--ranks {ranks}: the launcher {words[0]!r} is not on PATH (set --launcher or CGCM_MPIRUN)")
+    if Path(words[0]).name == "srun":
+        return [*words, "-n", str(ranks)]
+    out = [*words, "-np", str(ranks)]
+    if not slurm and is_open_mpi(exe):
+        if (os.geteuid() if euid is None else euid) == 0:
+            out.append("--allow-run-as-root")
+        if ranks > (usable_cores() if cores is None else cores):
+            out.append("--oversubscribe")
+    return out
+
+
+def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict, parent_dir: StartPoint | None = None,
+                launch: list[str] | tuple = ()) -> dict:
     state = run_state(run_dir, info, parent_dir)
     book = run_dir.parent / f"{run['name']}.wall.json"  # wall time of every invocation
     walls = read_json(book) or {"invocations": []}
@@ -120,7 +179,7 @@ def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict, parent_dir: St
         walls = {"invocations": []}
     run_dir.parent.mkdir(parents=True, exist_ok=True)
     log = run_dir.parent / f"{run['name']}.log"
-    base = [str(cgcm), "run", str(run["scene_path"]), *set_args(run), "--out", str(run_dir), "--quiet"]
+    base = [*launch, str(cgcm), "run", str(run["scene_path"]), *set_args(run), "--out", str(run_dir), "--quiet"]
     fresh = base + ["--force"]
     if parent_dir is not None:
         if parent_dir.record() is None:
@@ -173,10 +232,15 @@ def check_parents_finished(runs: list[dict], parents: dict) -> None:
                                f"finished: add it to --only")
 
 
-def print_plan(name: str, path: Path, runs: list[dict], infos: dict, parents: dict, out: Path, jobs: int) -> None:
-    """Every run with its particles, steps, estimated core-hours and state, and the cost of what is left."""
+def print_plan(name: str, path: Path, runs: list[dict], infos: dict, parents: dict, out: Path, jobs: int,
+               ranks: int = 1) -> float:
+    """Every run with its particles, steps, estimated core-hours and state, and the cost of what
+    is left (returned, in core-hours). With ranks > 1 each run is on that many processes: its
+    line gives the decomposition, and the wall time is the ideal-scaling estimate, core-hours /
+    ranks (cgcm info's core-hours are those of one process)."""
+    on = f" on {ranks} ranks each" if ranks > 1 else ""
     print(f"== profile {name} ({path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}): {len(runs)} runs, "
-          f"{jobs} at a time, output {out}")
+          f"{jobs} at a time{on}, output {out}")
     total = 0.0
     for r in runs:
         i = infos[r["name"]]
@@ -189,11 +253,17 @@ def print_plan(name: str, path: Path, runs: list[dict], infos: dict, parents: di
         ch = i["characteristic"]
         hours = i["run"]["estimated_core_hours"]
         total += left * hours
+        split = ""
+        if ranks > 1:
+            g = i.get("decomposition", {}).get("grid", [])
+            split = f"  x {ranks} ranks ({' x '.join(map(str, g))}) ~{hours / ranks:.3g} h"
         print(f"  {r['name']:<22} {i['particles']['count_estimate']:>10.3g} particles  {i['run']['steps']:>9.3g} steps  "
-              f"Fr_p {ch['Fr_p']:6.1f}  Bo* {ch.get('Bo', 0.0):6.0f}  ~{hours:8.3g} core-h  [{state}]")
-    print(f"  estimated cost of what is left: {total:.3g} core-hours, ~{total / max(1, jobs):.3g} h of wall time "
-          f"(basis: cgcm info's {infos[runs[0]['name']]['run']['estimate']['basis']}; measured rates of "
+              f"Fr_p {ch['Fr_p']:6.1f}  Bo* {ch.get('Bo', 0.0):6.0f}  ~{hours:8.3g} core-h{split}  [{state}]")
+    scaling = f" on {ranks} ranks per run, the ideal-scaling estimate: core-hours / ranks" if ranks > 1 else ""
+    print(f"  estimated cost of what is left: {total:.3g} core-hours, ~{total / max(1, jobs) / ranks:.3g} h of wall time"
+          f"{scaling} (basis: cgcm info's {infos[runs[0]['name']]['run']['estimate']['basis']}; measured rates of "
           "finished runs are in their summary.json)")
+    return total
 
 
 def critical_path(runs: list[dict], infos: dict) -> dict:
@@ -211,7 +281,8 @@ def critical_path(runs: list[dict], infos: dict) -> dict:
     return {r["name"]: length(r["name"]) for r in runs}
 
 
-def run_all(cgcm: Path, runs: list[dict], infos: dict, parents: dict, out: Path, jobs: int) -> dict:
+def run_all(cgcm: Path, runs: list[dict], infos: dict, parents: dict, out: Path, jobs: int,
+            launch: list[str] | tuple = ()) -> dict:
     """Every run, `jobs` at a time, each started once the run it starts from has finished; of
     the runs that may start, the one heading the longest chain first (runs whose parent failed
     are not started; the failure is raised after the others finish)."""
@@ -229,7 +300,7 @@ def run_all(cgcm: Path, runs: list[dict], infos: dict, parents: dict, out: Path,
                     waiting.remove(r)
                 elif len(running) < jobs and (parent is None or parent in results or parent not in in_list):
                     running[ex.submit(execute_run, cgcm, r, out / "runs" / r["name"], infos[r["name"]],
-                                      parents[r["name"]])] = r
+                                      parents[r["name"]], launch)] = r
                     waiting.remove(r)
             if not running:
                 break

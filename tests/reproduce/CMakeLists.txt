@@ -5,6 +5,14 @@ add_test(NAME reproduce.profile_runner
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/profile_test.py ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/profile_runner)
 set_tests_properties(reproduce.profile_runner PROPERTIES LABELS unit TIMEOUT 300)
+# reproduce/profile.py --ranks N (the plan's ranks and wall time, a rank count the decomposition
+# refuses, the launch command through a fake mpirun) and --slurm DIR (the batch scripts of a small
+# profile and of the paper profile; their bodies run with fake srun / sbatch: fresh or --resume,
+# resubmission on "stopped" / "interrupted"). No real MPI run. ~15 s.
+add_test(NAME reproduce.profile_ranks_slurm
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/profile_ranks_test.py ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/profile_ranks_slurm)
+set_tests_properties(reproduce.profile_ranks_slurm PROPERTIES LABELS unit TIMEOUT 300)
 # gnuplot's PNG terminal and headless VTK rendering under xvfb-run, as `make reproduce` uses them.
 add_test(NAME reproduce.rendering_tools
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools_test.sh $<TARGET_FILE:cgcm>
