@@ -68,10 +68,15 @@ GasStepStats CfdDemStep::step(std::vector<dem::PairForce>* record_last) {
 }
 
 Vec3 CfdDemStep::total_momentum() const {
-  Vec3 m = gas_->momentum();
   const dem::Particles& p = dem_->particles();
+  const gas::Distribution* dist = gas_->distribution();
+  Vec3 m = dist ? Vec3{} : gas_->momentum();
   for (std::size_t i = 0; i < p.n_owned; ++i)
     for (int d = 0; d < 3; ++d) m[static_cast<std::size_t>(d)] += p.mass[i] * p.v[i][d];
+  if (dist) {
+    const Vec3 gas = gas_->momentum();
+    for (std::size_t d = 0; d < 3; ++d) m[d] = gas[d] + dist->sum(m[d]);
+  }
   return m;
 }
 

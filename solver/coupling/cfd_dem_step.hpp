@@ -52,7 +52,7 @@ class CfdDemStep {
   [[nodiscard]] double gas_dt() const noexcept { return dem_->dt() * n_sub_; }
   [[nodiscard]] int dem_steps_per_gas_step() const noexcept { return n_sub_; }
   [[nodiscard]] const CouplingCost& cost() const noexcept { return cost_; }
-  // Total momentum of the gas and the owned particles [kg m/s].
+  // Total momentum of the gas and the particles [kg m/s] (whole domain; collective on a block).
   [[nodiscard]] Vec3 total_momentum() const;
 
  private:

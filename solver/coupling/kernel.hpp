@@ -22,6 +22,8 @@
 #include <string_view>
 #include <vector>
 
+#include "solver/gas/cell_layout.hpp"
+#include "solver/gas/distribution.hpp"
 #include "solver/gas/grid.hpp"
 
 namespace cgcm::coupling {
@@ -136,15 +138,23 @@ struct Stencil3D {
 
 // ---- one weight evaluation per particle, shared by mapping and interpolation (issue 14) ----
 //
-// The coupling sweeps work on PADDED copies of the node lattice of each MAC location: one ghost
-// layer on each side, (nx + 2)(ny + 2)(nz + 2) nodes, padded node p = 0..n+1 standing for the
-// periodic node (p - 1) mod n. A particle's N nodes per direction (N = 3 tsc, 2 cic) are then
-// consecutive, p0 .. p0 + N - 1, with no wrap: the whole N^3 stencil is one base index plus
-// compile-time row offsets. Scattered fields are folded back onto the periodic lattice
-// (PaddedLayout::fold: interior + ghost partial sums, a different summation order than a
-// direct periodic scatter, so equal to round-off), gathered fields are copied out with their
-// ghosts first (PaddedLayout::fill).
+// The coupling sweeps work on PADDED copies of the node lattice of each MAC location, so that
+// a particle's N nodes per direction (N = 3 tsc, 2 cic) are consecutive, p0 .. p0 + N - 1, with
+// no wrap: the whole N^3 stencil is one base index plus compile-time row offsets.
+//   whole grid: one ghost layer on each side, (nx + 2)(ny + 2)(nz + 2) nodes, padded node
+//     p = 0..n+1 standing for the periodic node (p - 1) mod n; particles wrap into the box.
+//     Scattered fields are folded back onto the periodic lattice (interior + ghost partial
+//     sums, a different summation order than a direct periodic scatter, so equal to it to
+//     round-off), gathered fields are copied out with their ghosts first.
+//   block (domain decomposition, gas/distribution.hpp): the process's block of nodes with
+//     kBlockLayers ghost layers on each side, padded node p standing for global node
+//     lo + p - kBlockLayers, no wrap. Two layers reach every node of an owned particle: it
+//     may lie up to half the DEM skin outside its block between rebuilds (much less than half
+//     a cell), which moves its first node by at most one. Fold is the halo's reverse sum
+//     (SumBoundary), fill its forward copy (FillBoundary); fields outside are in the
+//     gas::CellLayout of the block.
 inline constexpr std::size_t kPaddedTail = 4;  // doubles after a padded lattice that a row of 4 lanes may touch
+inline constexpr int kBlockLayers = 2;
 
 class PaddedLayout {
  public:
@@ -157,28 +167,58 @@ class PaddedLayout {
       for (int p = 0; p < n + 2; ++p) wrap_[d][static_cast<std::size_t>(p)] = static_cast<std::size_t>((p - 1 + n) % n);
     }
   }
+  // The block of `cells` (a block CellLayout) padded by kBlockLayers, folded and filled by
+  // `halo` (a Distribution's lattice_halo(kBlockLayers), which must outlive this layout).
+  PaddedLayout(const gas::CellLayout& cells, gas::LatticeHalo* halo)
+      : n_(cells.cells()), px_(static_cast<std::size_t>(n_[0] + 2 * kBlockLayers)), sy_(px_),
+        sz_(px_ * static_cast<std::size_t>(n_[1] + 2 * kBlockLayers)), size_(sz_ * static_cast<std::size_t>(n_[2] + 2 * kBlockLayers)),
+        cells_(&cells), halo_(halo) {
+    for (std::size_t d = 0; d < 3; ++d) origin_[d] = cells.first_cell()[d] - kBlockLayers;
+  }
+  [[nodiscard]] bool is_block() const noexcept { return halo_ != nullptr; }
   [[nodiscard]] std::size_t size() const noexcept { return size_; }
   [[nodiscard]] std::size_t sy() const noexcept { return sy_; }
   [[nodiscard]] std::size_t sz() const noexcept { return sz_; }
   [[nodiscard]] std::array<std::size_t, 3> strides() const noexcept { return {1, sy_, sz_}; }
+  // Padded nodes along d.
+  [[nodiscard]] long extent(std::size_t d) const noexcept { return static_cast<long>(d == 0 ? px_ : d == 1 ? sz_ / sy_ : size_ / sz_); }
+  // Block: the padded index along d of global node `node` (may lie outside [0, extent)).
+  [[nodiscard]] long block_node(std::size_t d, long node) const noexcept { return node - origin_[d]; }
 
-  // out[c] = sum of the padded values of every padded node standing for c; `stride` fields
-  // interleaved per node (padded[stride p + k] -> out[k][c]).
+  // out[k][c] = the sum of the padded values standing for cell c; K fields interleaved per node
+  // (padded[K p + k] -> out[k][c]). Block: c in the CellLayout, owned cells set, ghosts 0, and
+  // `padded` itself is left summed into its owned nodes.
   template <std::size_t K>
-  void fold(const std::vector<double>& padded, const std::array<double*, K>& out) const {
+  void fold(std::vector<double>& padded, const std::array<double*, K>& out) const {
+    if (halo_ != nullptr) {
+      halo_->sum_into_owners(std::span<double>(padded.data(), K * size_), static_cast<int>(K));
+      for (double* o : out) std::fill(o, o + cells_->size(), 0.0);
+      for_each_owned([&](std::size_t p, std::size_t c) {
+        for (std::size_t k = 0; k < K; ++k) out[k][c] = padded[K * p + k];
+      });
+      return;
+    }
     const std::size_t nc = static_cast<std::size_t>(n_[0]) * static_cast<std::size_t>(n_[1]) * static_cast<std::size_t>(n_[2]);
     for (double* o : out) std::fill(o, o + nc, 0.0);
     for_each_node([&](std::size_t p, std::size_t c) {
       for (std::size_t k = 0; k < K; ++k) out[k][c] += padded[K * p + k];
     });
   }
-  // padded[K p + k] = in[k][c] for every padded node p standing for c (ghosts included).
+  // padded[K p + k] = in[k][c] for every padded node p standing for c (ghosts included; a
+  // block takes its ghosts from the neighbours, a collective call).
   template <std::size_t K>
   void fill(const std::array<const double*, K>& in, std::vector<double>& padded) const {
     padded.resize(K * size_ + kPaddedTail);
-    for_each_node([&](std::size_t p, std::size_t c) {
-      for (std::size_t k = 0; k < K; ++k) padded[K * p + k] = in[k][c];
-    });
+    if (halo_ != nullptr) {
+      for_each_owned([&](std::size_t p, std::size_t c) {
+        for (std::size_t k = 0; k < K; ++k) padded[K * p + k] = in[k][c];
+      });
+      halo_->fill_ghosts(std::span<double>(padded.data(), K * size_), static_cast<int>(K));
+    } else {
+      for_each_node([&](std::size_t p, std::size_t c) {
+        for (std::size_t k = 0; k < K; ++k) padded[K * p + k] = in[k][c];
+      });
+    }
     std::fill(padded.end() - kPaddedTail, padded.end(), 0.0);
   }
 
@@ -193,10 +233,24 @@ class PaddedLayout {
         for (std::size_t i = 0; i < px_; ++i, ++p) f(p, row + wrap_[0][i]);
       }
   }
+  // f(padded index, CellLayout index) for the block's owned cells
+  template <class F>
+  void for_each_owned(F&& f) const {
+    const std::size_t L = kBlockLayers;
+    for (int k = 0; k < n_[2]; ++k)
+      for (int j = 0; j < n_[1]; ++j) {
+        const std::size_t p0 = L + sy_ * (L + static_cast<std::size_t>(j)) + sz_ * (L + static_cast<std::size_t>(k));
+        const std::size_t c0 = cells_->index(0, j, k);
+        for (int i = 0; i < n_[0]; ++i) f(p0 + static_cast<std::size_t>(i), c0 + static_cast<std::size_t>(i));
+      }
+  }
 
   std::array<int, 3> n_;
   std::size_t px_, sy_, sz_, size_;
   std::array<std::vector<std::size_t>, 3> wrap_;
+  const gas::CellLayout* cells_ = nullptr;
+  gas::LatticeHalo* halo_ = nullptr;
+  std::array<long, 3> origin_{};
 };
 
 // A particle's weights: the 1-D weights on both node lattices of each direction (offset 0, the
@@ -223,34 +277,47 @@ namespace detail {
   const long r = i % n;
   return static_cast<std::size_t>(r < 0 ? r + n : r);
 }
-// stencil_1d(x, h, offset, n, kernel)'s weights for xi = x / h - offset; returns the padded
-// index of the first node (tsc: node i0 - 1 -> padded i0; cic: node i0 -> padded i0 + 1).
-inline std::size_t fill_axis(std::array<double, 3>& w, double xi, long n, MappingKernel kernel) noexcept {
+// stencil_1d(x, h, offset, n, kernel)'s weights for xi = x / h - offset; returns the global
+// index of the first node (tsc: i0 - 1, cic: i0), not wrapped.
+inline long fill_axis(std::array<double, 3>& w, double xi, MappingKernel kernel) noexcept {
   if (kernel == MappingKernel::tsc) {
     const long f = floor_long(xi + 0.5);
     const double t = xi - static_cast<double>(f);  // [-1/2, 1/2)
     w = {0.5 * (0.5 - t) * (0.5 - t), 0.75 - t * t, 0.5 * (0.5 + t) * (0.5 + t)};
-    return wrap(f, n);
+    return f - 1;
   }
   const long f = floor_long(xi);
   const double t = xi - static_cast<double>(f);  // [0, 1)
   w = {1.0 - t, t, 0.0};
-  return wrap(f, n) + 1;
+  return f;
 }
 }  // namespace detail
 
-inline void particle_stencil(ParticleStencil& p, const Grid& g, const PaddedLayout& pad, const Vec3& x,
+// The particle's weights and first padded nodes. Returns false (a block only) when a node lies
+// outside the padded block: the particle is farther from its block than the layout reaches.
+inline bool particle_stencil(ParticleStencil& p, const Grid& g, const PaddedLayout& pad, const Vec3& x,
                              MappingKernel kernel) noexcept {
   const std::array<std::size_t, 3> stride = pad.strides();
+  const long last = kernel == MappingKernel::tsc ? 2 : 1;
   std::array<std::size_t, 3> face{}, centre{};
+  bool inside = true;
   for (std::size_t d = 0; d < 3; ++d) {
     const long n = g.n(static_cast<int>(d));
     const double xi = x[d] / g.h();
-    face[d] = stride[d] * detail::fill_axis(p.face[d], xi, n, kernel);
-    centre[d] = stride[d] * detail::fill_axis(p.centre[d], xi - 0.5, n, kernel);
+    const long f0 = detail::fill_axis(p.face[d], xi, kernel), c0 = detail::fill_axis(p.centre[d], xi - 0.5, kernel);
+    if (pad.is_block()) {
+      const long fp = pad.block_node(d, f0), cp = pad.block_node(d, c0), e = pad.extent(d);
+      inside = inside && fp >= 0 && cp >= 0 && fp + last < e && cp + last < e;
+      face[d] = stride[d] * static_cast<std::size_t>(std::max(fp, 0L));
+      centre[d] = stride[d] * static_cast<std::size_t>(std::max(cp, 0L));
+    } else {  // padded index of the first node: node i -> padded (i mod n) + 1, tsc's node i0 - 1 -> i0 mod n
+      face[d] = stride[d] * (kernel == MappingKernel::tsc ? detail::wrap(f0 + 1, n) : detail::wrap(f0, n) + 1);
+      centre[d] = stride[d] * (kernel == MappingKernel::tsc ? detail::wrap(c0 + 1, n) : detail::wrap(c0, n) + 1);
+    }
   }
   p.base = {static_cast<std::uint32_t>(face[0] + centre[1] + centre[2]), static_cast<std::uint32_t>(centre[0] + face[1] + centre[2]),
             static_cast<std::uint32_t>(centre[0] + centre[1] + face[2]), static_cast<std::uint32_t>(centre[0] + centre[1] + centre[2])};
+  return inside;
 }
 
 // Scatter and gather on the N^3 padded nodes from f (the stencil's first node), rows sy, sz

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 namespace cgcm::coupling {
 
@@ -30,14 +31,24 @@ std::array<double, 2> gather_pair_at(const double* f, const ParticleStencil& s, 
 }
 }  // namespace
 
-TwoWayCoupling::TwoWayCoupling(const Grid& grid, CouplingParams params) : grid_(grid), params_(params), pad_(grid_) {
-  const std::size_t n = grid_.cells();
+TwoWayCoupling::TwoWayCoupling(const Grid& grid, CouplingParams params, std::shared_ptr<const gas::Distribution> dist)
+    : grid_(grid),
+      params_(params),
+      dist_(std::move(dist)),
+      layout_(dist_ ? dist_->layout(grid_) : gas::CellLayout(grid_)),
+      halo_(dist_ ? dist_->lattice_halo(kBlockLayers) : nullptr),
+      pad_(dist_ ? PaddedLayout(layout_, halo_.get()) : PaddedLayout(grid_)) {
+  const std::size_t n = layout_.size();
   fields_.eps_cell.assign(n, 1.0);
-  fields_.eps_face = make_face_field(grid_, 1.0);
-  fields_.drag_coefficient = make_face_field(grid_);
-  fields_.drag_source = make_face_field(grid_);
+  fields_.eps_face = make_face_field(layout_, 1.0);
+  fields_.drag_coefficient = make_face_field(layout_);
+  fields_.drag_source = make_face_field(layout_);
   phi_c_.assign(n, 0.0);
-  phi_f_ = make_face_field(grid_);
+  phi_f_ = make_face_field(layout_);
+}
+
+void TwoWayCoupling::require_whole_grid(const char* what) const {
+  if (dist_) throw std::logic_error(std::string("TwoWayCoupling::") + what + ": not available on a block of a decomposed grid");
 }
 
 // Three sweeps over the particles per coupling step, all with the weights the first one
@@ -47,7 +58,9 @@ TwoWayCoupling::TwoWayCoupling(const Grid& grid, CouplingParams params) : grid_(
 // hence two mapping sweeps. All three work on padded lattices (kernel.hpp).
 void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
   const Grid& g = grid_;
-  if (gas.grid().dims() != g.dims() || gas.grid().h() != g.h()) throw std::invalid_argument("TwoWayCoupling::map: grid mismatch");
+  if (gas.grid().dims() != g.dims() || gas.grid().h() != g.h() || gas.layout().size() != layout_.size() ||
+      gas.layout().first_cell() != layout_.first_cell())
+    throw std::invalid_argument("TwoWayCoupling::map: grid mismatch");
   const std::size_t np = p.size();
   if (p.v.size() != np || p.radius.size() != np || p.mass.size() != np)
     throw std::invalid_argument("TwoWayCoupling::map: particle arrays of different lengths");
@@ -71,9 +84,10 @@ void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
 template <int N>
 CGCM_SIMD_CLONES void TwoWayCoupling::map_solid(const ParticleView& p, const GasSolver& gas) {
   const Grid& g = grid_;
-  const std::size_t np = p.size(), n = g.cells(), sy = pad_.sy(), sz = pad_.sz();
+  const std::size_t np = p.size(), sy = pad_.sy(), sz = pad_.sz();
   const double inv_vc = 1.0 / g.cell_volume();
   for (auto& f : pad_one_) f.assign(pad_.size() + kPaddedTail, 0.0);
+  std::size_t outside = np;  // the first particle out of the block's reach
   const std::array<double*, 4> f{pad_one_[0].data(), pad_one_[1].data(), pad_one_[2].data(), pad_one_[3].data()};
   double vsum = 0.0, msum = 0.0;
   for (std::size_t i = 0; i < np; ++i) {
@@ -83,18 +97,33 @@ CGCM_SIMD_CLONES void TwoWayCoupling::map_solid(const ParticleView& p, const Gas
     msum += p.mass[i];
     const double q = vol_[i] * inv_vc;
     ParticleStencil& s = st_[i];
-    particle_stencil(s, g, pad_, p.x[i], params_.kernel);
+    if (!particle_stencil(s, g, pad_, p.x[i], params_.kernel)) {
+      outside = std::min(outside, i);
+      continue;
+    }
     scatter_at<N, kFaceX>(f[kFaceX], s, sy, sz, q);
     scatter_at<N, kFaceY>(f[kFaceY], s, sy, sz, q);
     scatter_at<N, kFaceZ>(f[kFaceZ], s, sy, sz, q);
     scatter_at<N, kCellCentre>(f[kCellCentre], s, sy, sz, q);
   }
+  if (dist_ && dist_->max(outside < np ? 1.0 : 0.0) > 0.0) {  // collective: every process throws
+    std::string where = "another process";
+    if (outside < np)
+      where = "x = (" + std::to_string(p.x[outside][0]) + ", " + std::to_string(p.x[outside][1]) + ", " +
+              std::to_string(p.x[outside][2]) + ") m";
+    throw std::runtime_error("TwoWayCoupling::map: a particle at " + where +
+                             " lies farther outside its process's block than the mapping's ghost layers reach "
+                             "(the DEM migrates particles at its rebuilds; a rebuild is overdue)");
+  }
   pad_.fold<1>(pad_one_[kCellCentre], {phi_c_.data()});
   for (int d = 0; d < 3; ++d) pad_.fold<1>(pad_one_[u(d)], {phi_f_[u(d)].data()});
+  if (dist_) {
+    vsum = dist_->sum(vsum);
+    msum = dist_->sum(msum);
+  }
   particle_volume_ = vsum;
-  for (std::size_t c = 0; c < n; ++c) fields_.eps_cell[c] = 1.0 - phi_c_[c];
-  for (int d = 0; d < 3; ++d)
-    for (std::size_t c = 0; c < n; ++c) fields_.eps_face[u(d)][c] = 1.0 - phi_f_[u(d)][c];
+  layout_.for_owned([&](std::size_t c) { fields_.eps_cell[c] = 1.0 - phi_c_[c]; });
+  for (int d = 0; d < 3; ++d) layout_.for_owned([&](std::size_t c) { fields_.eps_face[u(d)][c] = 1.0 - phi_f_[u(d)][c]; });
   const double rho_g = gas.params().gas.rho;
   fields_.mixture_density = rho_g * (1.0 - vsum / g.volume()) + msum / g.volume();
 }
@@ -104,7 +133,7 @@ CGCM_SIMD_CLONES void TwoWayCoupling::map_solid(const ParticleView& p, const Gas
 template <int N>
 CGCM_SIMD_CLONES void TwoWayCoupling::map_drag(const ParticleView& p, const GasSolver& gas) {
   const Grid& g = grid_;
-  const std::size_t np = p.size(), n = g.cells(), sy = pad_.sy(), sz = pad_.sz();
+  const std::size_t np = p.size(), sy = pad_.sy(), sz = pad_.sz();
   const double inv_vc = 1.0 / g.cell_volume();
   const auto& ug = gas.velocity();
   const double rho_g = gas.params().gas.rho, mu_g = gas.params().gas.mu;
@@ -139,7 +168,7 @@ CGCM_SIMD_CLONES void TwoWayCoupling::map_drag(const ParticleView& p, const GasS
   auto& S = fields_.drag_source;
   for (int d = 0; d < 3; ++d) {
     pad_.fold<2>(pad_pair_[u(d)], {K[u(d)].data(), S[u(d)].data()});
-    for (std::size_t c = 0; c < n; ++c) S[u(d)][c] += K[u(d)][c] * ug[u(d)][c];
+    layout_.for_owned([&](std::size_t c) { S[u(d)][c] += K[u(d)][c] * ug[u(d)][c]; });
   }
 }
 
@@ -150,11 +179,10 @@ void TwoWayCoupling::initialize(const ParticleView& p, GasSolver& gas) {
 
 void TwoWayCoupling::particle_forces(const GasSolver& gas, std::span<Vec3> force) const {
   if (force.size() != st_.size()) throw std::invalid_argument("TwoWayCoupling::particle_forces: force span has the wrong length");
-  const std::size_t n = grid_.cells();
   const auto& ug = gas.velocity();
-  std::vector<double> gp(n);
+  std::vector<double> gp(layout_.size());
   for (int d = 0; d < 3; ++d) {  // (grad p_g'', u_g) interleaved per padded node
-    for (std::size_t c = 0; c < n; ++c) gp[c] = gas.pressure_gradient(d, c);
+    layout_.for_owned([&](std::size_t c) { gp[c] = gas.pressure_gradient(d, c); });
     pad_.fill<2>({gp.data(), ug[u(d)].data()}, pad_pair_[u(d)]);
   }
   if (params_.kernel == MappingKernel::tsc) forces<3>(gas, force);
@@ -189,16 +217,19 @@ GasStepStats TwoWayCoupling::step(const ParticleView& p, GasSolver& gas, double 
 }
 
 Vec3 TwoWayCoupling::gas_velocity_at(const GasSolver& gas, const Vec3& x) const {
+  require_whole_grid("gas_velocity_at");
   Vec3 r{};
   for (int d = 0; d < 3; ++d) r[u(d)] = stencil(grid_, d, x, params_.kernel).gather(gas.velocity()[u(d)]);
   return r;
 }
 
 double TwoWayCoupling::void_fraction_at(const Vec3& x) const {
+  require_whole_grid("void_fraction_at");
   return 1.0 - stencil(grid_, kCellCentre, x, params_.kernel).gather(phi_c_);
 }
 
 Vec3 TwoWayCoupling::pressure_gradient_at(const GasSolver& gas, const Vec3& x) const {
+  require_whole_grid("pressure_gradient_at");
   Vec3 r{};
   for (int d = 0; d < 3; ++d) {
     const Stencil3D s = stencil(grid_, d, x, params_.kernel);
@@ -209,10 +240,10 @@ Vec3 TwoWayCoupling::pressure_gradient_at(const GasSolver& gas, const Vec3& x) c
   return r;
 }
 
-double TwoWayCoupling::mapped_solid_volume() const noexcept {
+double TwoWayCoupling::mapped_solid_volume() const {
   double s = 0.0;
-  for (double v : phi_c_) s += v;
-  return s * grid_.cell_volume();
+  layout_.for_owned([&](std::size_t c) { s += phi_c_[c]; });
+  return (dist_ ? dist_->sum(s) : s) * grid_.cell_volume();
 }
 
 }  // namespace cgcm::coupling

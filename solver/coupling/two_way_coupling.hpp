@@ -26,6 +26,13 @@
 // pressure-solver tolerance (as long as no eps hits the floor). This is the paper's
 // Phi_d = -sum_cell f_{g->p} / V_c, with the per-cell equality exact for the drag at
 // steady state and for the pressure force wherever grad p_g is uniform over the kernel.
+//
+// Domain decomposition (gas/distribution.hpp): with a Distribution each process maps its
+// owned particles into its block padded by kernel.hpp's kBlockLayers, the ghost layers are
+// summed into the neighbours' cells, and interpolation reads a padded copy whose ghosts
+// come from them; sums over particles (V_p, m for rho_bar) are global. The fields are then
+// in the gas's block layout, and the point interpolations below are not available.
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -49,7 +56,8 @@ struct CouplingParams {
 
 class TwoWayCoupling {
  public:
-  TwoWayCoupling(const Grid& grid, CouplingParams params = {});
+  // dist == nullptr: the whole periodic grid on this process; else the same Distribution as the gas's.
+  TwoWayCoupling(const Grid& grid, CouplingParams params = {}, std::shared_ptr<const gas::Distribution> dist = nullptr);
 
   // Particle -> grid at the current particle state and the current gas velocity (u^n);
   // fills fields() for the next GasSolver::step and stores what particle_forces needs.
@@ -64,7 +72,7 @@ class TwoWayCoupling {
   // map(), gas.step(dt, &fields()), particle_forces(): one coupled gas step.
   GasStepStats step(const ParticleView& p, GasSolver& gas, double dt, std::span<Vec3> force);
 
-  // ---- interpolation to any point (grid -> particle) ----
+  // ---- interpolation to any point (grid -> particle; the whole grid only) ----
   [[nodiscard]] Vec3 gas_velocity_at(const GasSolver& gas, const Vec3& x) const;
   // eps = 1 - phi interpolated from the cell-centred phi of the last map().
   [[nodiscard]] double void_fraction_at(const Vec3& x) const;
@@ -76,8 +84,8 @@ class TwoWayCoupling {
   [[nodiscard]] std::span<const double> particle_void_fractions() const noexcept { return eps_p_; }
   // Cell-centred phi of the last map() (unfloored).
   [[nodiscard]] const ScalarField& solid_fraction() const noexcept { return phi_c_; }
-  // sum_cells phi V_c and sum_i V_p of the last map() [m^3].
-  [[nodiscard]] double mapped_solid_volume() const noexcept;
+  // sum_cells phi V_c and sum_i V_p of the last map() [m^3] (whole domain).
+  [[nodiscard]] double mapped_solid_volume() const;
   [[nodiscard]] double particle_volume() const noexcept { return particle_volume_; }
 
   [[nodiscard]] const CouplingParams& params() const noexcept { return params_; }
@@ -89,8 +97,13 @@ class TwoWayCoupling {
   template <int N> CGCM_SIMD_CLONES void map_drag(const ParticleView& p, const GasSolver& gas);
   template <int N> CGCM_SIMD_CLONES void forces(const GasSolver& gas, std::span<Vec3> force) const;
 
+  void require_whole_grid(const char* what) const;
+
   Grid grid_;
   CouplingParams params_;
+  std::shared_ptr<const gas::Distribution> dist_;
+  gas::CellLayout layout_;
+  std::unique_ptr<gas::LatticeHalo> halo_;  // kBlockLayers (null on the whole grid)
   PhaseCoupling fields_;
   ScalarField phi_c_;
   FaceField phi_f_;

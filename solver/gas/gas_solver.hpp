@@ -33,8 +33,11 @@
 // the same eps). It is reached only in cells crowded beyond random close packing
 // (phi > 0.8 after smoothing); there the mapped volume is no longer conserved exactly,
 // and the mean of the continuity source is removed so the periodic problem stays solvable.
+#include <memory>
 #include <span>
 
+#include "solver/gas/cell_layout.hpp"
+#include "solver/gas/distribution.hpp"
 #include "solver/gas/grid.hpp"
 #include "solver/gas/pressure_solver.hpp"
 #include "solver/physics/drag.hpp"
@@ -54,6 +57,13 @@ struct GasParams {
   bool viscous = true;     // div tau_g
   PressureSolverParams pressure{};
 };
+
+// Domain decomposition (distribution.hpp): with a Distribution the solver holds one block of
+// the grid (CellLayout, one ghost layer) and the step is the same sequence of operations on
+// the owned cells, with a ghost fill before each stencil that reads past the block, a reverse
+// sum after the flux sweeps that write into ghosts, global reductions, and the
+// Distribution's pressure solver. Every field below is then in the block layout (a
+// PhaseCoupling's too); GasState holds the owned cells only, x fastest over the block.
 
 // What the particles impose on one gas step; filled by TwoWayCoupling::map (coupling.hpp).
 struct PhaseCoupling {
@@ -77,6 +87,7 @@ struct CflNumbers {
 // What a GasSolver needs to continue bit for bit (checkpoint / restart): the gas velocity,
 // pressure (the next solve's first guess), void fractions, the Adams-Bashforth history of
 // the explicit terms and the counters. Everything else is scratch rebuilt every step.
+// Arrays hold the owned cells, x fastest (the whole grid, or this process's block).
 struct GasState {
   FaceField u, eps_f, h_prev;
   ScalarField p, eps_c;
@@ -86,19 +97,24 @@ struct GasState {
 
 class GasSolver {
  public:
-  GasSolver(const Grid& grid, GasParams params);
+  // dist == nullptr: the whole periodic grid on this process.
+  GasSolver(const Grid& grid, GasParams params, std::shared_ptr<const Distribution> dist = nullptr);
   GasSolver(const GasSolver&) = delete;  // the pressure solver refers to grid_
   GasSolver& operator=(const GasSolver&) = delete;
 
+  // The whole grid, and where this process's fields live in it.
   [[nodiscard]] const Grid& grid() const noexcept { return grid_; }
+  [[nodiscard]] const CellLayout& layout() const noexcept { return layout_; }
+  [[nodiscard]] const Distribution* distribution() const noexcept { return dist_.get(); }
   [[nodiscard]] const GasParams& params() const noexcept { return params_; }
-  void set_pressure_params(const PressureSolverParams& p) { params_.pressure = p; solver_.set_params(p); }
+  void set_pressure_params(const PressureSolverParams& p) { params_.pressure = p; solver_->set_params(p); }
 
   [[nodiscard]] GasState save_state() const;
   // Throws std::invalid_argument when the arrays do not fit this grid.
   void restore(GasState state);
 
-  // Interstitial gas velocity u_g on the faces [m/s]; writable for initial conditions.
+  // Interstitial gas velocity u_g on the faces [m/s]; writable for initial conditions (on a
+  // block, call refresh_ghosts() after writing it).
   [[nodiscard]] FaceField& velocity() noexcept { return u_; }
   [[nodiscard]] const FaceField& velocity() const noexcept { return u_; }
   // Periodic pressure p_g'' at cell centres [Pa].
@@ -113,21 +129,24 @@ class GasSolver {
 
   // Set eps (cell centres and faces) without a continuity source, e.g. at start-up.
   void set_void_fraction(const ScalarField& eps_cell, const FaceField& eps_face);
+  // Ghost values of u, eps and p from the cells they stand for (a block; no-op on the whole grid).
+  void refresh_ghosts();
 
   // One gas step of length dt; coupling == nullptr: single phase with the current eps.
   GasStepStats step(double dt, const PhaseCoupling* coupling = nullptr);
 
-  // d p_g''/dx_d on the lower d-face of cell c [Pa/m].
+  // d p_g''/dx_d on the lower d-face of cell c [Pa/m] (c owned).
   [[nodiscard]] double pressure_gradient(int d, std::size_t c) const noexcept {
-    return (p_[c] - p_[grid_.lower(c, d)]) / grid_.h();
+    return (p_[c] - p_[layout_.lower(c, d)]) / grid_.h();
   }
-  // Total gas momentum sum_faces rho eps u V_c per component [kg m/s].
-  [[nodiscard]] Vec3 momentum() const noexcept;
-  // sum_faces (1/2) rho eps u^2 V_c [J].
-  [[nodiscard]] double kinetic_energy() const noexcept;
-  // max_c |div(eps u)| [1/s] at the current state.
-  [[nodiscard]] double max_divergence() const noexcept;
-  [[nodiscard]] CflNumbers cfl(double dt) const noexcept;
+  // Whole-domain values (collective on a block):
+  // total gas momentum sum_faces rho eps u V_c per component [kg m/s];
+  [[nodiscard]] Vec3 momentum() const;
+  // sum_faces (1/2) rho eps u^2 V_c [J];
+  [[nodiscard]] double kinetic_energy() const;
+  // max_c |div(eps u)| [1/s] at the current state;
+  [[nodiscard]] double max_divergence() const;
+  [[nodiscard]] CflNumbers cfl(double dt) const;
 
  private:
   void explicit_terms(FaceField& h) const;  // convection + viscous at the current state
@@ -139,11 +158,19 @@ class GasSolver {
                         double rho_bar);
   void continuity_source(double dt, const PhaseCoupling* coupling);
   void correct_velocity();
-  [[nodiscard]] double continuity_residual(double dt) const noexcept;
+  [[nodiscard]] double continuity_residual(double dt) const;
+  // halo operations on one field (no-ops on the whole grid)
+  void fill(std::vector<double>& f) const;
+  void fill(FaceField& f) const;
+  [[nodiscard]] double global_sum(double local) const { return dist_ ? dist_->sum(local) : local; }
+  [[nodiscard]] double global_max(double local) const { return dist_ ? dist_->max(local) : local; }
 
   Grid grid_;
+  CellLayout layout_;
+  std::shared_ptr<const Distribution> dist_;
+  std::unique_ptr<LatticeHalo> halo_;  // one ghost layer (null on the whole grid)
   GasParams params_;
-  PressureSolver solver_;
+  std::unique_ptr<PressureSolve> solver_;
   FaceField u_, eps_f_, h_prev_, coeff_, uhat_, a_;
   ScalarField p_, eps_c_, rhs_, deps_dt_;
   double rho_bar_;

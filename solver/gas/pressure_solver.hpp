@@ -32,7 +32,16 @@ struct PressureSolveStats {
   double rhs_norm = 0.0;          // ||b||_2
 };
 
-class PressureSolver {
+// The one step of the projection a GasSolver calls: the serial PressureSolver below, or a
+// distributed one on a block of the grid (distribution.hpp). Fields in the caller's layout.
+class PressureSolve {
+ public:
+  virtual ~PressureSolve() = default;
+  virtual PressureSolveStats solve(const FaceField& c, std::span<const double> b, std::span<double> p) = 0;
+  virtual void set_params(const PressureSolverParams& p) = 0;
+};
+
+class PressureSolver final : public PressureSolve {
  public:
   PressureSolver(const Grid& grid, PressureSolverParams params = {});
   ~PressureSolver();
@@ -45,13 +54,13 @@ class PressureSolver {
   // guess on entry (warm start) and the zero-mean solution on return. b is used after
   // its mean is removed (the periodic problem is solvable only for zero-mean b).
   // Throws std::runtime_error if max_iterations is reached.
-  PressureSolveStats solve(const FaceField& c, std::span<const double> b, std::span<double> p);
+  PressureSolveStats solve(const FaceField& c, std::span<const double> b, std::span<double> p) override;
 
   // y = L x (for tests and residual checks).
   void apply(const FaceField& c, std::span<const double> x, std::span<double> y) const;
 
   [[nodiscard]] const PressureSolverParams& params() const noexcept { return params_; }
-  void set_params(const PressureSolverParams& p) noexcept { params_ = p; }
+  void set_params(const PressureSolverParams& p) noexcept override { params_ = p; }
 
  private:
   void precondition(double c_mean, std::span<const double> r, std::span<double> z);

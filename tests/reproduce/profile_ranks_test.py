@@ -16,6 +16,7 @@ their arguments and write the summary.json a run would leave):
   submitted by its parent's job once that has finished, and starts from its checkpoint;
 - the paper profile writes its scripts and refuses to run here.
     profile_ranks_test.py BUILD_DIR WORK_DIR"""
+import importlib.util
 import json
 import math
 import os
@@ -32,8 +33,11 @@ root = here.parent.parent
 build, work = Path(sys.argv[1]).resolve(), Path(sys.argv[2]).resolve()
 shutil.rmtree(work, ignore_errors=True)
 work.mkdir(parents=True)
-sys.path.insert(0, str(root / "reproduce"))
-from profile_runs import launch_prefix  # noqa: E402
+sys.path.insert(0, str(root / "reproduce"))  # profile_runs imports its siblings
+_spec = importlib.util.spec_from_file_location("profile_runs", root / "reproduce" / "profile_runs.py")
+profile_runs = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(profile_runs)
+launch_prefix = profile_runs.launch_prefix
 
 failures = []
 
