@@ -21,3 +21,27 @@ target_include_directories(cgcm_hypre_pressure SYSTEM PUBLIC ${HYPRE_INCLUDE_DIR
 target_link_libraries(cgcm_hypre_pressure PUBLIC cgcm_parallel cgcm_gas ${HYPRE_LIBRARY} MPI::MPI_CXX)
 target_compile_features(cgcm_hypre_pressure PUBLIC cxx_std_20)
 cgcm_warnings(cgcm_hypre_pressure)
+
+# The gas phase on a block per process (gas::Distribution): ghost layers, reductions and the
+# hypre pressure solve behind the interface the gas and coupling libraries see.
+add_library(cgcm_parallel_gas STATIC gas_distribution.cpp)
+target_include_directories(cgcm_parallel_gas PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cgcm_parallel_gas PUBLIC cgcm_hypre_pressure cgcm_parallel cgcm_gas MPI::MPI_CXX)
+target_compile_features(cgcm_parallel_gas PUBLIC cxx_std_20)
+cgcm_warnings(cgcm_parallel_gas)
+
+# Parallel HDF5 snapshots and checkpoints of a decomposition (collective MPI-IO, one file
+# per snapshot in the serial layout, N -> M restart): kept apart from cgcm_parallel, which
+# needs neither HDF5 nor VTK.
+add_library(cgcm_parallel_io STATIC parallel_io.cpp)
+target_include_directories(cgcm_parallel_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cgcm_parallel_io PUBLIC cgcm_parallel cgcm_io MPI::MPI_C)
+target_compile_features(cgcm_parallel_io PUBLIC cxx_std_20)
+cgcm_warnings(cgcm_parallel_io)
+
+# A scene's Simulation over the decomposition (DEM with MpiHalo, gas with GasDistribution).
+add_library(cgcm_parallel_simulation STATIC distributed_simulation.cpp)
+target_include_directories(cgcm_parallel_simulation PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cgcm_parallel_simulation PUBLIC cgcm_parallel_gas cgcm_parallel cgcm_simulation MPI::MPI_CXX)
+target_compile_features(cgcm_parallel_simulation PUBLIC cxx_std_20)
+cgcm_warnings(cgcm_parallel_simulation)

@@ -17,8 +17,9 @@ Simulation::Simulation(const Scene& scene) : dem_(std::make_unique<dem::System>(
   if (scene.effects.gas) couple_gas(scene);
 }
 
-Simulation::Simulation(const Scene& scene, dem::System restored, std::optional<gas::GasState> gas_state)
-    : dem_(std::make_unique<dem::System>(std::move(restored))) {
+Simulation::Simulation(const Scene& scene, dem::System restored, std::optional<gas::GasState> gas_state,
+                       std::shared_ptr<const gas::Distribution> dist)
+    : dist_(std::move(dist)), dem_(std::make_unique<dem::System>(std::move(restored))) {
   if (!scene.effects.gas) return;
   couple_gas(scene);  // maps the particles into a fresh gas ...
   if (gas_state) gas_->restore(std::move(*gas_state));  // ... then puts the saved gas back, bit for bit
@@ -32,10 +33,10 @@ void Simulation::couple_gas(const Scene& scene) {
   gp.gas = {scene.gas.rho_g, scene.gas.mu_g};
   const auto& g = dem_->config().gravity;
   gp.gravity = {g.x, g.y, g.z};
-  gas_ = std::make_unique<gas::GasSolver>(grid, gp);
+  gas_ = std::make_unique<gas::GasSolver>(grid, gp, dist_);
   coupling::CouplingParams cp;
   cp.drag.model = scene.gas.drag == DragLawName::wen_yu ? physics::DragModel::wen_yu : physics::DragModel::beetstra;
-  coupling_ = std::make_unique<coupling::TwoWayCoupling>(grid, cp);
+  coupling_ = std::make_unique<coupling::TwoWayCoupling>(grid, cp, dist_);
   driver_ = std::make_unique<coupling::CfdDemStep>(*dem_, *gas_, *coupling_, scene.gas.dem_steps_per_gas_step);
 }
 
@@ -54,19 +55,20 @@ double Simulation::advance_time() const noexcept { return driver_ ? driver_->gas
 Simulation::GasOutput Simulation::gas_output() const {
   GasOutput out;
   if (!gas_) return out;
-  const gas::Grid& grid = gas_->grid();
-  out.n = {static_cast<std::size_t>(grid.n(0)), static_cast<std::size_t>(grid.n(1)),
-           static_cast<std::size_t>(grid.n(2))};
-  out.h = grid.h();
-  const std::size_t nc = grid.cells();
-  out.phi.assign(coupling_->solid_fraction().begin(), coupling_->solid_fraction().end());
-  out.p_g.assign(gas_->pressure().begin(), gas_->pressure().end());
-  out.u_g.resize(3 * nc);
+  const gas::CellLayout& l = gas_->layout();
+  for (std::size_t d = 0; d < 3; ++d) {
+    out.n[d] = static_cast<std::size_t>(l.cells()[d]);
+    out.first[d] = static_cast<std::size_t>(l.first_cell()[d]);
+  }
+  out.h = gas_->grid().h();
+  out.phi = l.pack(coupling_->solid_fraction());
+  out.p_g = l.pack(gas_->pressure());
+  out.u_g.reserve(3 * l.owned());
   const auto& u = gas_->velocity();
-  for (std::size_t c = 0; c < nc; ++c)
+  l.for_owned([&](std::size_t c) {
     for (int d = 0; d < 3; ++d)  // centre value: mean of the lower and upper d-faces
-      out.u_g[3 * c + static_cast<std::size_t>(d)] =
-          0.5 * (u[static_cast<std::size_t>(d)][c] + u[static_cast<std::size_t>(d)][grid.upper(c, d)]);
+      out.u_g.push_back(0.5 * (u[static_cast<std::size_t>(d)][c] + u[static_cast<std::size_t>(d)][l.upper(c, d)]));
+  });
   return out;
 }
 

@@ -22,8 +22,12 @@ class Simulation {
   explicit Simulation(const scene::Scene& scene);
   // From a given DEM system (restored from a checkpoint, or built from another run's
   // particles) and, for a gas-coupled scene, a saved gas state put back bit for bit, or
-  // (nullopt) a fresh gas mapped from the particles.
-  Simulation(const scene::Scene& scene, dem::System dem, std::optional<gas::GasState> gas_state);
+  // (nullopt) a fresh gas mapped from the particles. With a Distribution (domain
+  // decomposition, gas/distribution.hpp) the gas holds this process's block and `dem` must
+  // run with the matching halo (parallel::distribute builds both); every call is then
+  // collective.
+  Simulation(const scene::Scene& scene, dem::System dem, std::optional<gas::GasState> gas_state,
+             std::shared_ptr<const gas::Distribution> dist = nullptr);
 
   // One unit of time advance(); with `record`, its last DEM step records the pair forces.
   void advance(std::vector<dem::PairForce>* record = nullptr);
@@ -38,9 +42,10 @@ class Simulation {
   [[nodiscard]] const coupling::CfdDemStep* gas_driver() const noexcept { return driver_.get(); }
 
   // Cell-centred gas fields for output: phi (from the last mapping), u_g (face values
-  // averaged to centres), p_g'' (periodic part); x-fastest order.
+  // averaged to centres), p_g'' (periodic part); x-fastest over this process's cells (the
+  // whole grid, or its block: n cells from global cell `first`).
   struct GasOutput {
-    std::array<std::size_t, 3> n{};
+    std::array<std::size_t, 3> n{}, first{};
     double h = 0.0;
     std::vector<double> phi, u_g, p_g;
   };
@@ -49,6 +54,7 @@ class Simulation {
  private:
   void couple_gas(const scene::Scene& scene);
 
+  std::shared_ptr<const gas::Distribution> dist_;
   std::unique_ptr<dem::System> dem_;
   std::unique_ptr<gas::GasSolver> gas_;
   std::unique_ptr<coupling::TwoWayCoupling> coupling_;

@@ -4,5 +4,10 @@
 cgcm_add_mpi_gtest(parallel_halo_test RANKS 1 2 3 4 SOURCES halo_test.cpp LIBS cgcm_parallel TIMEOUT 300)
 cgcm_add_mpi_gtest(parallel_hypre_pressure_test RANKS 1 2 3 4 SOURCES hypre_pressure_test.cpp LIBS cgcm_hypre_pressure TIMEOUT 300)
 cgcm_add_mpi_gtest(parallel_cell_halo_test RANKS 1 2 3 4 SOURCES cell_halo_test.cpp LIBS cgcm_parallel cgcm_coupling TIMEOUT 120)
+cgcm_add_mpi_gtest(parallel_gas_block_test RANKS 1 2 3 4 SOURCES gas_block_test.cpp LIBS cgcm_parallel_gas cgcm_coupling TIMEOUT 300)
+# Parallel HDF5 snapshots and checkpoints (N -> M restart) at 1, 2 and 3 ranks
+cgcm_add_mpi_gtest(parallel_io_test RANKS 1 2 3 SOURCES parallel_io_test.cpp LIBS cgcm_parallel_io TIMEOUT 300)
+cgcm_add_mpi_gtest(parallel_simulation_test RANKS 1 2 3 4 SOURCES simulation_test.cpp LIBS cgcm_parallel_simulation TIMEOUT 300)
+target_compile_definitions(parallel_simulation_test PRIVATE CGCM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Load balance of a grid over a particle state (pure functions, no MPI needed)
 cgcm_add_gtest(parallel_load_balance_test LABELS unit SOURCES load_balance_test.cpp LIBS cgcm_parallel)

@@ -1,0 +1,44 @@
+#pragma once
+// A scene's Simulation over a domain decomposition (issue 15): the Decomposition of the box
+// (cut planes on the gas cell faces when the scene has a gas), the DEM on this process's
+// particles with an MpiHalo, and the gas and coupling on its block of cells with a
+// GasDistribution. Every process calls distribute() with the same scene; every call on the
+// result is collective.
+#include <array>
+#include <memory>
+#include <optional>
+
+#include <mpi.h>
+
+#include "solver/gas/gas_solver.hpp"
+#include "solver/parallel/decomposition.hpp"
+#include "solver/parallel/gas_distribution.hpp"
+#include "solver/parallel/mpi_halo.hpp"
+#include "solver/scene/scene.hpp"
+#include "solver/simulation/simulation.hpp"
+
+namespace cgcm::parallel {
+
+struct DistributedSimulation {
+  std::shared_ptr<const Decomposition> decomposition;
+  std::shared_ptr<MpiHalo> halo;
+  std::shared_ptr<const GasDistribution> gas;  // null for a scene without gas
+  std::unique_ptr<simulation::Simulation> simulation;
+};
+
+// The scene's initial state, split over the processes of comm: grid {0, 0, 0} is chosen by
+// choose_grid; planes: other cut planes than the even ones. The initial particles are built
+// on every process (simulation::build_system) and each keeps the ones it owns: start-up
+// costs O(N) memory per process once, the run O(N / P). std::invalid_argument (on every
+// process) for a decomposition that cannot serve the scene (subdomains thinner than the
+// ghost range, gas blocks thinner than the mapping's layers); SceneError for a bad scene.
+[[nodiscard]] DistributedSimulation distribute(const scene::Scene& scene, MPI_Comm comm, std::array<int, 3> grid = {0, 0, 0},
+                                               const Planes* planes = nullptr);
+
+// The same from a given DEM state of this process (its owned particles, e.g. read from a
+// checkpoint by parallel::read_checkpoint and turned into a System by restore_system) and
+// this process's block of a saved gas state (nullopt: a fresh gas mapped from the particles).
+[[nodiscard]] DistributedSimulation distribute(const scene::Scene& scene, std::shared_ptr<const Decomposition> dec,
+                                               dem::Particles owned, std::optional<gas::GasState> gas_state);
+
+}  // namespace cgcm::parallel

@@ -1,0 +1,137 @@
+// A scene's Simulation over the decomposition (parallel::distribute, issue 15), at 1, 2, 3
+// and 4 ranks: the gas-fluidized tiny scene of the profile tests (8 x 8 x 24 d, 4 x 4 x 12
+// gas cells, ~590 particles, friction and rotation) and a granular gas without gas, each
+// stepped serially on every rank and decomposed, compared by particle id and gas cell.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "solver/parallel/distributed_simulation.hpp"
+#include "solver/scene/scene_reader.hpp"
+#include "solver/simulation/simulation.hpp"
+
+namespace cgcm::parallel {
+namespace {
+
+std::vector<double> allgather(const std::vector<double>& mine) {
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(static_cast<std::size_t>(n)), offsets(static_cast<std::size_t>(n), 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (std::size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> all(static_cast<std::size_t>(offsets.back() + counts.back()));
+  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  return all;
+}
+
+double global_max(double v) {
+  double g = 0.0;
+  MPI_Allreduce(&v, &g, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return g;
+}
+
+struct Errors {
+  double x = 0.0, v = 0.0, omega = 0.0, u_g = 0.0, p_g = 0.0, phi = 0.0;
+  std::size_t particles = 0;
+};
+
+// Largest differences of the decomposed state from the serial one: positions relative to the
+// box height, velocities and spins to their rms, gas fields to their largest |value|.
+Errors compare(const simulation::Simulation& serial, const simulation::Simulation& dist) {
+  const dem::Particles& b = dist.dem().particles();
+  std::vector<double> mine;
+  for (std::size_t i = 0; i < b.n_owned; ++i)
+    mine.insert(mine.end(), {static_cast<double>(b.id[i]), b.x[i].x, b.x[i].y, b.x[i].z, b.v[i].x, b.v[i].y, b.v[i].z,
+                             b.omega[i].x, b.omega[i].y, b.omega[i].z});
+  const std::vector<double> all = allgather(mine);
+  const dem::Particles& s = serial.dem().particles();
+  std::map<std::uint32_t, std::size_t> at;
+  double v2 = 0.0, w2 = 0.0;
+  for (std::size_t i = 0; i < s.n_owned; ++i) {
+    at[s.id[i]] = i;
+    v2 += dot(s.v[i], s.v[i]);
+    w2 += dot(s.omega[i], s.omega[i]);
+  }
+  const double vrms = std::sqrt(v2 / static_cast<double>(s.n_owned)), wrms = std::sqrt(w2 / static_cast<double>(s.n_owned));
+  const dem::PeriodicBox& box = serial.dem().box();
+  Errors e;
+  e.particles = all.size() / 10;
+  for (std::size_t k = 0; k + 10 <= all.size(); k += 10) {
+    const std::size_t i = at.at(static_cast<std::uint32_t>(all[k]));
+    e.x = std::max(e.x, norm(box.minimum_image({all[k + 1], all[k + 2], all[k + 3]}, s.x[i])) / box.length[2]);
+    e.v = std::max(e.v, norm(Vec3{all[k + 4], all[k + 5], all[k + 6]} - s.v[i]) / vrms);
+    e.omega = std::max(e.omega, norm(Vec3{all[k + 7], all[k + 8], all[k + 9]} - s.omega[i]) / (wrms > 0.0 ? wrms : 1.0));
+  }
+  if (serial.has_gas()) {
+    const auto gs = serial.gas_output(), gd = dist.gas_output();
+    auto scale = [](const std::vector<double>& f) {
+      double m = 0.0;
+      for (double x : f) m = std::max(m, std::abs(x));
+      return m > 0.0 ? m : 1.0;
+    };
+    const double su = scale(gs.u_g), sp = scale(gs.p_g), sf = scale(gs.phi);
+    std::size_t c = 0;
+    for (std::size_t k = 0; k < gd.n[2]; ++k)
+      for (std::size_t j = 0; j < gd.n[1]; ++j)
+        for (std::size_t i = 0; i < gd.n[0]; ++i, ++c) {
+          const std::size_t g = (gd.first[0] + i) + gs.n[0] * ((gd.first[1] + j) + gs.n[1] * (gd.first[2] + k));
+          for (std::size_t d = 0; d < 3; ++d) e.u_g = std::max(e.u_g, std::abs(gd.u_g[3 * c + d] - gs.u_g[3 * g + d]) / su);
+          e.p_g = std::max(e.p_g, std::abs(gd.p_g[c] - gs.p_g[g]) / sp);
+          e.phi = std::max(e.phi, std::abs(gd.phi[c] - gs.phi[g]) / sf);
+        }
+  }
+  return {global_max(e.x), global_max(e.v), global_max(e.omega), global_max(e.u_g), global_max(e.p_g), global_max(e.phi),
+          e.particles};
+}
+
+// The scene's own pressure tolerance (1e-8) bounds the gas differences between the FFT-PCG and
+// hypre solves; the particles see them through the drag.
+TEST(DistributedSimulation, GasFluidizedSceneFollowsTheSerialRun) {
+  const scene::Scene scene = scene::read_scene(CGCM_SOURCE_DIR "/tests/reproduce/tiny_fluidization.toml");
+  simulation::Simulation serial(scene);
+  DistributedSimulation dist = distribute(scene, MPI_COMM_WORLD);
+  ASSERT_TRUE(dist.simulation->has_gas());
+  const int intervals = 40;
+  for (int k = 0; k < intervals; ++k) {
+    serial.advance();
+    dist.simulation->advance();
+  }
+  const Errors e = compare(serial, *dist.simulation);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("after %d intervals: |dx| %.2e of L_z, |dv| %.2e, |domega| %.2e of rms; |du_g| %.2e, |dp_g| %.2e, |dphi| %.2e\n",
+                intervals, e.x, e.v, e.omega, e.u_g, e.p_g, e.phi);
+  EXPECT_EQ(e.particles, serial.dem().particles().n_owned);
+  EXPECT_EQ(dist.simulation->dem().time(), serial.dem().time());
+  EXPECT_LT(e.x, 1e-10);
+  EXPECT_LT(e.v, 1e-6);
+  EXPECT_LT(e.omega, 1e-6);
+  EXPECT_LT(e.u_g, 1e-6);
+  EXPECT_LT(e.p_g, 1e-6);
+  EXPECT_LT(e.phi, 1e-10);
+}
+
+TEST(DistributedSimulation, DemOnlySceneFollowsTheSerialRun) {
+  const scene::Scene scene = scene::read_scene(CGCM_SOURCE_DIR "/reproduce/scenes/dem/granular_gas_phi0.3.toml");
+  simulation::Simulation serial(scene);
+  DistributedSimulation dist = distribute(scene, MPI_COMM_WORLD);
+  EXPECT_FALSE(dist.simulation->has_gas());
+  for (int k = 0; k < 100; ++k) {
+    serial.advance();
+    dist.simulation->advance();
+  }
+  const Errors e = compare(serial, *dist.simulation);
+  EXPECT_EQ(e.particles, serial.dem().particles().n_owned);
+  EXPECT_LT(e.x, 1e-13);
+  EXPECT_LT(e.v, 1e-10);
+  EXPECT_LT(e.omega, 1e-10);
+}
+
+}  // namespace
+}  // namespace cgcm::parallel
