@@ -10,7 +10,8 @@ packages=(
   libboost-dev             # Boost.Math headers: TOMS 748 root finding (solver/physics), Student t quantiles (figures/fit)
   libfftw3-dev             # FFT preconditioner of the gas pressure solver
   libvtk9-dev              # VTK XML writers for ParaView (.vtp/.vti); also python3-vtk9 for readback tests
-  libhdf5-dev              # snapshots, checkpoints
+  libhdf5-openmpi-dev      # snapshots, checkpoints: the one HDF5 cgcm links (Open MPI flavour), for the serial
+                           # writers and the collective MPI-IO ones of a decomposed run (never beside serial libhdf5)
   libsundials-dev          # CVODE / KINSOL / ARKODE for the PTE and two-fluid ODE checks
   libopenmpi-dev openmpi-bin  # domain decomposition (mpi-labelled tests)
   libhypre-dev             # distributed pressure solve (Struct PCG + PFMG) of the domain decomposition

@@ -5,3 +5,6 @@ cgcm_add_bench_program(bench_hypre_pressure SOURCES hypre_pressure_bench.cpp LIB
 # Ping-pong latency / bandwidth and allreduce time (inputs of bench/mpi/dem_model.py):
 #   mpiexec -n 2 build/bench/programs/bench_pingpong
 cgcm_add_bench_program(bench_pingpong SOURCES pingpong.cpp LIBS MPI::MPI_CXX)
+# Collective HDF5 snapshot/checkpoint writes and the N -> M read of a decomposed granular gas:
+#   mpiexec -n 2 build/bench/programs/bench_parallel_io [--nside 46] [--reps 5] [--dir DIR]
+cgcm_add_bench_program(bench_parallel_io SOURCES parallel_io_bench.cpp LIBS cgcm_parallel_io MPI::MPI_CXX)

@@ -102,7 +102,7 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, ContactHistor
       force[j] -= f;
       if constexpr (Record) {
         const std::uint32_t jo = j < n_own ? j : p.ghost_owner[j - n_own];
-        record->push_back(PairForce{static_cast<std::uint32_t>(i), jo, d, f, c.delta > 0.0});
+        record->push_back(PairForce{static_cast<std::uint32_t>(i), jo, d, f, c.delta > 0.0, j});
       }
     }
     force[i] += fi;

@@ -13,6 +13,11 @@ struct PairForce {
   Vec3 r_ij{};           // x_i - x_j (centre to centre, minimum image)
   Vec3 f_ij{};           // total force on i from j (normal + tangential + cohesion); j gets -f_ij
   bool in_contact = false;  // overlapping (false: cohesion across a gap only)
+  // The partner's entry, owned or ghost (j itself for an owned partner). A ghost carries its
+  // owner's id and radius, so these name the partner also when it is a copy of another
+  // process's particle (a domain decomposition), which has no owned entry here (j is then
+  // Particles::kNoLocalOwner).
+  std::uint32_t j_entry = 0;
 };
 
 }  // namespace cgcm::dem

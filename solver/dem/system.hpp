@@ -122,6 +122,13 @@ class System {
   void seed_history(std::span<const std::uint32_t> id_a, std::span<const std::uint32_t> id_b,
                     std::span<const Vec3> displacement);
 
+  // Continue the clock of the run a state comes from (a restart that rebuilds instead of
+  // restoring the neighbour list: parallel::restore_system, on any number of processes).
+  void resume_clock(double time, std::uint64_t steps) noexcept {
+    time_ = time;
+    steps_ = steps;
+  }
+
   // Recompute forces at the current state (e.g. after editing velocities or
   // external_force outside step()); step() keeps them up to date otherwise. Does not
   // advance the tangential displacements.

@@ -7,6 +7,7 @@
 #include "solver/io/error.hpp"
 #include "solver/io/hdf5_handles.hpp"
 #include "solver/io/hdf5_identity.hpp"
+#include "solver/io/hdf5_layout.hpp"
 
 namespace cgcm::io {
 
@@ -126,6 +127,12 @@ dem::Particles particles_with_ghosts(const Checkpoint& c) {
 }
 
 dem::SystemState system_state(const Checkpoint& c) {
+  if (c.processes)
+    throw IoError(fs::path{}, checkpoint_processes,
+                  "checkpoint written by " + std::to_string(*c.processes) +
+                      " processes of a domain decomposition: it holds no neighbour list or ghosts to restore bit for "
+                      "bit; its particles and keyed contact histories restart through a rebuild "
+                      "(parallel::read_checkpoint, parallel::restore_system)");
   if (!c.displacement_bound)
     throw IoError(fs::path{}, "displacement_bound",
                   "checkpoint has no displacement_bound (written before bit-exact restart existed): cannot restore "
@@ -147,10 +154,10 @@ dem::SystemState system_state(const Checkpoint& c) {
 
 fs::path checkpoint_path(const fs::path& dir) { return dir / "checkpoint.h5"; }
 
-namespace {
+namespace layout {
 
 // The writer's preconditions, all checked before anything is written.
-void check_sizes(const CheckpointData& c) {
+void check(const CheckpointData& c) {
   const std::size_t n = c.n_owned;
   for (const std::size_t k : {c.x.size(), c.v.size(), c.omega.size(), c.force.size(), c.torque.size(), c.radius.size(),
                               c.mass.size(), c.inv_mass.size(), c.inv_inertia.size(), c.id.size(), c.material.size(),
@@ -173,7 +180,7 @@ void check_sizes(const CheckpointData& c) {
 // version: creation order is part of the byte layout (README, "HDF5 checkpoints"), which
 // is why the root attributes are not written through a header shared with snapshots.
 
-void write_root_attributes(const h5::Node& root, const CheckpointData& c) {
+void write_checkpoint_root(const h5::Node& root, const CheckpointData& c, const std::uint64_t* processes) {
   write_identity(root, checkpoint_format, checkpoint_format_version, *c.run);
   h5::write_attr(root, "time", c.time);
   h5::write_attr(root, "dt", c.dt);
@@ -186,91 +193,75 @@ void write_root_attributes(const h5::Node& root, const CheckpointData& c) {
     h5::write_attr(root, "shear_velocity", c.shear.velocity);
   }
   write_box_length(root, c.box_length);
+  if (processes) h5::write_attr(root, checkpoint_processes, *processes);
 }
 
-void write_particles(const h5::Node& root, const CheckpointData& p) {
-  const std::size_t n = p.n_owned;
+void write_checkpoint_particles(const h5::Node& root, const CheckpointData& p, const Rows& rows) {
   h5::Node g = h5::create_group(root, "particles");
-  h5::write_attr(g, "count", std::uint64_t{n});
-  h5::write_vec3(g, "x", p.x, "m");
-  h5::write_vec3(g, "v", p.v, "m/s");
-  h5::write_vec3(g, "omega", p.omega, "1/s");
-  h5::write_vec3(g, "force", p.force, "N");
-  h5::write_vec3(g, "torque", p.torque, "N m");
-  h5::write_vec3(g, "external_force", p.external_force, "N");
-  h5::write_dataset<double>(g, "radius", p.radius, {n}, "m");
-  h5::write_dataset<double>(g, "mass", p.mass, {n}, "kg");
-  h5::write_dataset<double>(g, "inv_mass", p.inv_mass, {n}, "1/kg");
-  h5::write_dataset<double>(g, "inv_inertia", p.inv_inertia, {n}, "1/(kg m^2)");
-  h5::write_dataset<std::uint32_t>(g, "id", p.id, {n});
-  h5::write_dataset<std::uint32_t>(g, "material", p.material, {n});
+  h5::write_attr(g, "count", std::uint64_t{rows.total});
+  h5::write_vec3(g, "x", p.x, "m", rows);
+  h5::write_vec3(g, "v", p.v, "m/s", rows);
+  h5::write_vec3(g, "omega", p.omega, "1/s", rows);
+  h5::write_vec3(g, "force", p.force, "N", rows);
+  h5::write_vec3(g, "torque", p.torque, "N m", rows);
+  h5::write_vec3(g, "external_force", p.external_force, "N", rows);
+  h5::write_dataset<double>(g, "radius", p.radius, rows.part(), "m");
+  h5::write_dataset<double>(g, "mass", p.mass, rows.part(), "kg");
+  h5::write_dataset<double>(g, "inv_mass", p.inv_mass, rows.part(), "1/kg");
+  h5::write_dataset<double>(g, "inv_inertia", p.inv_inertia, rows.part(), "1/(kg m^2)");
+  h5::write_dataset<std::uint32_t>(g, "id", p.id, rows.part());
+  h5::write_dataset<std::uint32_t>(g, "material", p.material, rows.part());
+}
+
+PairStateRows PairStateRows::all(const CheckpointData& c) noexcept {
+  return {Rows::all(c.ghost_owner.size()), Rows::all(c.nl_first.size()), Rows::all(c.nl_partner.size()),
+          Rows::all(c.history_values.size()), Rows::all(c.history_id_a.size())};
 }
 
 // /ghosts, /neighbour_list and /contact_history: the DEM's state of its last rebuild.
-void write_pair_state(const h5::Node& root, const CheckpointData& c) {
+void write_pair_state(const h5::Node& root, const CheckpointData& c, const PairStateRows& rows) {
   {
     h5::Node g = h5::create_group(root, "ghosts");
-    h5::write_dataset<std::uint32_t>(g, "owner", c.ghost_owner, {c.ghost_owner.size()});
-    h5::write_vec3(g, "shift", c.ghost_shift, "m");
+    h5::write_dataset<std::uint32_t>(g, "owner", c.ghost_owner, rows.ghosts.part());
+    h5::write_vec3(g, "shift", c.ghost_shift, "m", rows.ghosts);
   }
   {
     h5::Node g = h5::create_group(root, "neighbour_list");
-    h5::write_dataset<std::uint32_t>(g, "first", c.nl_first, {c.nl_first.size()});
-    h5::write_dataset<std::uint32_t>(g, "partner", c.nl_partner, {c.nl_partner.size()});
+    h5::write_dataset<std::uint32_t>(g, "first", c.nl_first, rows.first.part());
+    h5::write_dataset<std::uint32_t>(g, "partner", c.nl_partner, rows.partner.part());
   }
   h5::Node g = h5::create_group(root, "contact_history");
-  h5::write_vec3(g, "values", c.history_values, "m");
-  h5::write_dataset<std::uint8_t>(g, "active", c.history_active, {c.history_active.size()});
-  h5::write_dataset<std::uint32_t>(g, "id_a", c.history_id_a, {c.history_id_a.size()});
-  h5::write_dataset<std::uint32_t>(g, "id_b", c.history_id_b, {c.history_id_b.size()});
-  h5::write_vec3(g, "displacement", c.history_displacement, "m");
+  h5::write_vec3(g, "values", c.history_values, "m", rows.history);
+  h5::write_dataset<std::uint8_t>(g, "active", c.history_active, rows.history.part());
+  h5::write_dataset<std::uint32_t>(g, "id_a", c.history_id_a, rows.keyed.part());
+  h5::write_dataset<std::uint32_t>(g, "id_b", c.history_id_b, rows.keyed.part());
+  h5::write_vec3(g, "displacement", c.history_displacement, "m", rows.keyed);
 }
 
-void write_gas(const h5::Node& root, const Checkpoint::Gas& gs) {
-  const hsize_t nc = gs.n_cells;
+void write_checkpoint_gas(const h5::Node& root, const Checkpoint::Gas& gs, const CellPart& cells) {
+  const std::uint64_t nc = cells.cells[0] * cells.cells[1] * cells.cells[2];
   h5::Node g = h5::create_group(root, "gas");
-  h5::write_attr(g, "n_cells", gs.n_cells);
+  h5::write_attr(g, "n_cells", nc);
   h5::write_attr(g, "rho_bar", gs.rho_bar);
   h5::write_attr(g, "dt_prev", gs.dt_prev);
   h5::write_attr(g, "time", gs.time);
   h5::write_attr(g, "steps", gs.steps);
-  h5::write_dataset<double>(g, "u", gs.u, {3, nc}, "m/s");
-  h5::write_dataset<double>(g, "eps_face", gs.eps_face, {3, nc}, "1");
-  h5::write_dataset<double>(g, "h_prev", gs.h_prev, {3, nc}, "N/m^3");
-  h5::write_dataset<double>(g, "p", gs.p, {nc}, "Pa");
-  h5::write_dataset<double>(g, "eps_cell", gs.eps_cell, {nc}, "1");
+  h5::write_dataset<double>(g, "u", gs.u, cells.flat(3), "m/s");
+  h5::write_dataset<double>(g, "eps_face", gs.eps_face, cells.flat(3), "1");
+  h5::write_dataset<double>(g, "h_prev", gs.h_prev, cells.flat(3), "N/m^3");
+  h5::write_dataset<double>(g, "p", gs.p, cells.flat(1), "Pa");
+  h5::write_dataset<double>(g, "eps_cell", gs.eps_cell, cells.flat(1), "1");
 }
 
-// The checkpoint-only root attributes (read_header has the common ones).
-void read_root_attributes(const h5::Node& root, Checkpoint& c) {
-  c.skin = h5::read_attr_double(root, "skin");
-  c.rebuilds = h5::read_attr_u64(root, "rebuilds");
-  if (h5::has_attr(root, "displacement_bound")) c.displacement_bound = h5::read_attr_double(root, "displacement_bound");
-  if (h5::has_attr(root, "shear_offset")) {
-    c.particles.shear.offset = h5::read_attr_double(root, "shear_offset");
-    c.particles.shear.velocity = h5::read_attr_double(root, "shear_velocity");
-  }
-}
+}  // namespace layout
+
+namespace {
 
 // /particles; returns N, the number of owned particles.
 long long read_particles(const h5::Node& root, dem::Particles& p) {
-  h5::Node g = h5::open_group(root, "particles");
-  std::vector<hsize_t> dims;
-  p.id = h5::read_dataset<std::uint32_t>(g, "id", {-1}, &dims);
-  const auto n = static_cast<long long>(dims[0]);
-  p.material = h5::read_dataset<std::uint32_t>(g, "material", {n});
-  p.radius = h5::read_dataset<double>(g, "radius", {n});
-  p.mass = h5::read_dataset<double>(g, "mass", {n});
-  p.inv_mass = h5::read_dataset<double>(g, "inv_mass", {n});
-  p.inv_inertia = h5::read_dataset<double>(g, "inv_inertia", {n});
-  p.x = h5::read_vec3(g, "x", n);
-  p.v = h5::read_vec3(g, "v", n);
-  p.omega = h5::read_vec3(g, "omega", n);
-  p.force = h5::read_vec3(g, "force", n);
-  p.torque = h5::read_vec3(g, "torque", n);
-  p.external_force = h5::read_vec3(g, "external_force", n);
-  p.n_owned = static_cast<std::size_t>(n);
-  return n;
+  const std::uint64_t n = layout::checkpoint_particle_count(root);
+  layout::read_checkpoint_particles(root, p, h5::Rows::all(n));
+  return static_cast<long long>(n);
 }
 
 // /ghosts, owners < n; returns G, the number of ghost images.
@@ -309,49 +300,110 @@ long long read_neighbour_list(const h5::Node& root, Checkpoint& c, long long n, 
 // /contact_history: values and flags per list entry (np of them, or none without friction).
 void read_contact_history(const h5::Node& root, Checkpoint& c, long long np) {
   h5::Node g = h5::open_group(root, "contact_history");
-  std::vector<hsize_t> dims;
   c.history_values = h5::read_vec3(g, "values", -1);
   if (!c.history_values.empty() && static_cast<long long>(c.history_values.size()) != np)
     throw IoError(root.file, "/contact_history/values", std::to_string(c.history_values.size()) +
                                                             " entries for " + std::to_string(np) + " neighbour-list pairs");
   c.history_active = h5::read_dataset<std::uint8_t>(g, "active", {static_cast<long long>(c.history_values.size())});
-  c.history_id_a = h5::read_dataset<std::uint32_t>(g, "id_a", {-1}, &dims);
-  const auto k = static_cast<long long>(dims[0]);
-  c.history_id_b = h5::read_dataset<std::uint32_t>(g, "id_b", {k});
-  c.history_displacement = h5::read_vec3(g, "displacement", k);
-}
-
-Checkpoint::Gas read_gas(const h5::Node& root) {
-  h5::Node g = h5::open_group(root, "gas");
-  Checkpoint::Gas gs;
-  gs.n_cells = h5::read_attr_u64(g, "n_cells");
-  const auto nc = static_cast<long long>(gs.n_cells);
-  gs.rho_bar = h5::read_attr_double(g, "rho_bar");
-  gs.dt_prev = h5::read_attr_double(g, "dt_prev");
-  gs.time = h5::read_attr_double(g, "time");
-  gs.steps = h5::read_attr_u64(g, "steps");
-  gs.u = h5::read_dataset<double>(g, "u", {3, nc});
-  gs.eps_face = h5::read_dataset<double>(g, "eps_face", {3, nc});
-  gs.h_prev = h5::read_dataset<double>(g, "h_prev", {3, nc});
-  gs.p = h5::read_dataset<double>(g, "p", {nc});
-  gs.eps_cell = h5::read_dataset<double>(g, "eps_cell", {nc});
-  return gs;
+  layout::read_keyed_history(root, c, h5::Rows::all(layout::checkpoint_keyed_count(root)));
 }
 
 }  // namespace
 
+namespace layout {
+
+void read_checkpoint_root(const h5::Node& root, Checkpoint& c) {
+  c.skin = h5::read_attr_double(root, "skin");
+  c.rebuilds = h5::read_attr_u64(root, "rebuilds");
+  if (h5::has_attr(root, "displacement_bound")) c.displacement_bound = h5::read_attr_double(root, "displacement_bound");
+  if (h5::has_attr(root, "shear_offset")) {
+    c.particles.shear.offset = h5::read_attr_double(root, "shear_offset");
+    c.particles.shear.velocity = h5::read_attr_double(root, "shear_velocity");
+  }
+  if (h5::has_attr(root, checkpoint_processes)) c.processes = h5::read_attr_u64(root, checkpoint_processes);
+}
+
+std::uint64_t checkpoint_particle_count(const h5::Node& root) {
+  h5::Node g = h5::open_group(root, "particles");
+  const std::vector<hsize_t> dims = h5::dataset_shape(g, "id");
+  if (dims.size() != 1) throw IoError(root.file, "/particles/id", "is not one-dimensional");
+  return dims[0];
+}
+
+std::uint64_t checkpoint_keyed_count(const h5::Node& root) {
+  h5::Node g = h5::open_group(root, "contact_history");
+  const std::vector<hsize_t> dims = h5::dataset_shape(g, "id_a");
+  if (dims.size() != 1) throw IoError(root.file, "/contact_history/id_a", "is not one-dimensional");
+  return dims[0];
+}
+
+void read_checkpoint_particles(const h5::Node& root, dem::Particles& p, const Rows& rows) {
+  h5::Node g = h5::open_group(root, "particles");
+  const auto n = static_cast<long long>(rows.total);
+  const h5::Part part = rows.part();
+  p.id = h5::read_dataset<std::uint32_t>(g, "id", {n}, nullptr, &part);
+  p.material = h5::read_dataset<std::uint32_t>(g, "material", {n}, nullptr, &part);
+  p.radius = h5::read_dataset<double>(g, "radius", {n}, nullptr, &part);
+  p.mass = h5::read_dataset<double>(g, "mass", {n}, nullptr, &part);
+  p.inv_mass = h5::read_dataset<double>(g, "inv_mass", {n}, nullptr, &part);
+  p.inv_inertia = h5::read_dataset<double>(g, "inv_inertia", {n}, nullptr, &part);
+  p.x = h5::read_vec3(g, "x", rows);
+  p.v = h5::read_vec3(g, "v", rows);
+  p.omega = h5::read_vec3(g, "omega", rows);
+  p.force = h5::read_vec3(g, "force", rows);
+  p.torque = h5::read_vec3(g, "torque", rows);
+  p.external_force = h5::read_vec3(g, "external_force", rows);
+  p.n_owned = static_cast<std::size_t>(rows.count);
+}
+
+void read_keyed_history(const h5::Node& root, Checkpoint& c, const Rows& rows) {
+  h5::Node g = h5::open_group(root, "contact_history");
+  const auto k = static_cast<long long>(rows.total);
+  const h5::Part part = rows.part();
+  c.history_id_a = h5::read_dataset<std::uint32_t>(g, "id_a", {k}, nullptr, &part);
+  c.history_id_b = h5::read_dataset<std::uint32_t>(g, "id_b", {k}, nullptr, &part);
+  c.history_displacement = h5::read_vec3(g, "displacement", rows);
+}
+
+Checkpoint::Gas read_checkpoint_gas(const h5::Node& root, const CellPart* cells) {
+  h5::Node g = h5::open_group(root, "gas");
+  Checkpoint::Gas gs;
+  gs.n_cells = h5::read_attr_u64(g, "n_cells");
+  const auto nc = static_cast<long long>(gs.n_cells);
+  if (cells && cells->cells[0] * cells->cells[1] * cells->cells[2] != gs.n_cells)
+    throw IoError(root.file, "/gas attribute 'n_cells'",
+                  std::to_string(gs.n_cells) + " cells, the grid read into has " +
+                      std::to_string(cells->cells[0]) + " x " + std::to_string(cells->cells[1]) + " x " +
+                      std::to_string(cells->cells[2]));
+  gs.rho_bar = h5::read_attr_double(g, "rho_bar");
+  gs.dt_prev = h5::read_attr_double(g, "dt_prev");
+  gs.time = h5::read_attr_double(g, "time");
+  gs.steps = h5::read_attr_u64(g, "steps");
+  const h5::Part faces = cells ? cells->flat(3) : h5::Part::all({3, gs.n_cells});
+  const h5::Part scalars = cells ? cells->flat(1) : h5::Part::all({gs.n_cells});
+  gs.u = h5::read_dataset<double>(g, "u", {3, nc}, nullptr, &faces);
+  gs.eps_face = h5::read_dataset<double>(g, "eps_face", {3, nc}, nullptr, &faces);
+  gs.h_prev = h5::read_dataset<double>(g, "h_prev", {3, nc}, nullptr, &faces);
+  gs.p = h5::read_dataset<double>(g, "p", {nc}, nullptr, &scalars);
+  gs.eps_cell = h5::read_dataset<double>(g, "eps_cell", {nc}, nullptr, &scalars);
+  if (cells) gs.n_cells = cells->block_cells();
+  return gs;
+}
+
+}  // namespace layout
+
 void write_checkpoint(const fs::path& file, const CheckpointData& c, const WriteOptions& options) {
   if (c.run == nullptr) throw std::invalid_argument("write_checkpoint: no run identity");
-  check_sizes(c);
+  layout::check(c);
   h5::QuietErrors quiet;
   check_may_overwrite(file, c.run->run_id, options.overwrite_foreign);
   write_atomically(file, [&](const fs::path& tmp) {
     h5::Node root = h5::create_file(tmp);
     root.file = file;  // errors name the file the user asked for
-    write_root_attributes(root, c);
-    write_particles(root, c);
-    write_pair_state(root, c);
-    if (c.gas) write_gas(root, *c.gas);
+    layout::write_checkpoint_root(root, c);
+    layout::write_checkpoint_particles(root, c, h5::Rows::all(c.n_owned));
+    layout::write_pair_state(root, c, layout::PairStateRows::all(c));
+    if (c.gas) layout::write_checkpoint_gas(root, *c.gas, layout::CellPart::all({c.gas->n_cells, 1, 1}));
     h5::close_file(root);
   }, options.durable);
 }
@@ -371,12 +423,12 @@ Checkpoint read_checkpoint(const fs::path& file) {
   c.dt = header.dt;
   c.step = header.step;
   c.box_length = header.box_length;
-  read_root_attributes(root, c);
+  layout::read_checkpoint_root(root, c);
   const long long n = read_particles(root, c.particles);
   const long long ng = read_ghosts(root, c, n);
   const long long np = read_neighbour_list(root, c, n, ng);
   read_contact_history(root, c, np);
-  if (h5::has_link(root, "gas")) c.gas = read_gas(root);
+  if (h5::has_link(root, "gas")) c.gas = layout::read_checkpoint_gas(root, nullptr);
   return c;
 }
 

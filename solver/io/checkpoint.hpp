@@ -17,6 +17,11 @@ namespace cgcm::io {
 
 inline constexpr const char* checkpoint_format = "cgcm-checkpoint";
 inline constexpr std::uint64_t checkpoint_format_version = 1;
+// Root attribute (uint64) of a checkpoint written by the processes of a domain decomposition
+// together (solver/parallel/parallel_io.hpp): how many. Such a file holds the serial layout
+// with the per-process state left empty (ghosts, neighbour list, per-entry history), so it
+// restarts through a rebuild (parallel::restore_system), never through system_state().
+inline constexpr const char* checkpoint_processes = "processes";
 
 struct Checkpoint {
   RunInfo run;
@@ -46,6 +51,9 @@ struct Checkpoint {
   // (rebuild when > skin/2), System::displacement_bound(). Optional only so that files
   // written before it existed still read; system_state() requires it.
   std::optional<double> displacement_bound;
+  // Written by this many processes of a domain decomposition (root attribute
+  // checkpoint_processes); nullopt for a serial run's checkpoint.
+  std::optional<std::uint64_t> processes;
   // Gas-coupled runs: the gas solver's state (gas::GasState flattened; io does not depend
   // on the gas library). Face fields store component d at [d * n_cells + c].
   struct Gas {
@@ -95,7 +103,8 @@ struct CheckpointData {
 void write_checkpoint(const std::filesystem::path& file, const CheckpointData& data, const WriteOptions& options = {});
 
 // The DEM state of a checkpoint, for dem::System::restore (bit-exact restart). Throws
-// IoError when the checkpoint lacks the displacement bound (older files).
+// IoError when the checkpoint lacks the displacement bound (older files) or was written by
+// the processes of a domain decomposition (processes: no neighbour list or ghosts to restore).
 [[nodiscard]] dem::SystemState system_state(const Checkpoint& checkpoint);
 
 // DIR/checkpoint.h5 (one per run, replaced atomically: the previous one stays valid

@@ -56,8 +56,44 @@ std::string shape_text(const std::vector<long long>& d) {
   return s + (d.size() == 1 ? ",)" : ")");
 }
 
-Node make_node(hid_t id, herr_t (*close)(hid_t), const fs::path& file, std::string path) {
-  return Node{Handle(id, close), file, std::move(path)};
+Node make_node(hid_t id, herr_t (*close)(hid_t), const fs::path& file, std::string path,
+               const Shared* shared = nullptr) {
+  return Node{Handle(id, close), file, std::move(path), shared};
+}
+
+hid_t transfer_of(const Node& n) noexcept { return n.shared ? n.shared->transfer() : H5P_DEFAULT; }
+
+// The outcome of a data transfer: with other processes sharing the file, every one learns
+// whether all succeeded, and each throws when one did not.
+void settle(const Node& n, const std::string& obj, bool ok, const std::string& what) {
+  if (n.shared && !n.shared->all(ok) && ok) throw IoError(n.file, obj, what + ": failed on another process");
+  if (!ok) fail(n.file, obj, what);
+}
+
+// A dataspace of `dims` with `part` selected (all of it when part is null or whole).
+Handle file_space(const fs::path& file, const std::string& obj, const std::vector<hsize_t>& dims, const Part* part) {
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  if (!space.valid()) fail(file, obj, "cannot create dataspace");
+  if (part == nullptr || part->whole) return space;
+  if (part->dims != dims) throw IoError(file, obj, "a part of shape " + shape_text(part->dims) + " of a dataset of shape " + shape_text(dims));
+  if (H5Sselect_none(space.get()) < 0) fail(file, obj, "cannot select");
+  for (const Part::Slab& s : part->slabs) {
+    const auto has_zero = std::find(s.count.begin(), s.count.end(), hsize_t{0}) != s.count.end() ||
+                          std::find(s.block.begin(), s.block.end(), hsize_t{0}) != s.block.end();
+    if (has_zero) continue;
+    if (H5Sselect_hyperslab(space.get(), H5S_SELECT_OR, s.start.data(), s.stride.data(), s.count.data(),
+                            s.block.data()) < 0)
+      fail(file, obj, "cannot select a hyperslab");
+  }
+  return space;
+}
+
+// The memory side of a transfer of n values (a process may hold none of a shared dataset).
+Handle memory_space(const fs::path& file, const std::string& obj, hsize_t n) {
+  const hsize_t extent = std::max<hsize_t>(n, 1);
+  Handle space(H5Screate_simple(1, &extent, nullptr), H5Sclose);
+  if (!space.valid() || (n == 0 && H5Sselect_none(space.get()) < 0)) fail(file, obj, "cannot create dataspace");
+  return space;
 }
 
 struct WalkState {
@@ -83,7 +119,58 @@ std::string last_error() {
   return st.innermost;
 }
 
-Node create_file(const fs::path& file) {
+Part Part::all(std::vector<hsize_t> dims) {
+  Part p;
+  p.dims = std::move(dims);
+  p.whole = true;
+  return p;
+}
+
+Part Part::rows(std::vector<hsize_t> dims, hsize_t first, hsize_t n) {
+  Part p;
+  p.dims = std::move(dims);
+  if (n == 0) return p;
+  Slab s;
+  s.start.assign(p.dims.size(), 0);
+  s.stride.assign(p.dims.size(), 1);
+  s.block.assign(p.dims.size(), 1);
+  s.count = p.dims;
+  s.start[0] = first;
+  s.count[0] = n;
+  p.slabs.push_back(std::move(s));
+  return p;
+}
+
+hsize_t Part::size() const {
+  if (whole) {
+    hsize_t n = 1;
+    for (const hsize_t d : dims) n *= d;
+    return n;
+  }
+  hsize_t n = 0;
+  for (const Slab& s : slabs) {
+    hsize_t m = 1;
+    for (std::size_t k = 0; k < s.count.size(); ++k) m *= s.count[k] * s.block[k];
+    n += m;
+  }
+  return n;
+}
+
+Rows Rows::share(hsize_t total, int index, int blocks) noexcept {
+  const auto b = static_cast<hsize_t>(blocks), i = static_cast<hsize_t>(index);
+  const hsize_t first = total / b * i + std::min(i, total % b);
+  const hsize_t count = total / b + (i < total % b ? 1 : 0);
+  return {first, count, total};
+}
+
+Part Rows::part(const std::vector<hsize_t>& rest) const {
+  std::vector<hsize_t> dims{total};
+  dims.insert(dims.end(), rest.begin(), rest.end());
+  if (first == 0 && count == total) return Part::all(std::move(dims));
+  return Part::rows(std::move(dims), first, count);
+}
+
+Handle file_access(const fs::path& file) {
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   // strong close: closing the file closes every object still open in it
   if (!fapl.valid() || H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0) fail(file, "", "cannot set up file access");
@@ -93,6 +180,11 @@ Node create_file(const fs::path& file) {
   // The library's default (earliest) format has no metadata checksums at all. Readable
   // by HDF5 >= 1.10 (Debian 12 ships 1.10.8).
   if (H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110) < 0) fail(file, "", "cannot set up file access");
+  return fapl;
+}
+
+Node create_file(const fs::path& file) {
+  Handle fapl = file_access(file);
   // Built in memory (the core driver) and written to disk by the flush in close_file. With
   // HDF5 1.10's default sec2 driver, a write that fails (a full disk, a file-size limit)
   // leaves a file that cannot be closed and crashes the process at exit (H5F__close_cb);
@@ -102,19 +194,23 @@ Node create_file(const fs::path& file) {
   // checksum.)
   if (H5Pset_fapl_core(fapl.get(), std::size_t{1} << 20, /*backing_store=*/1) < 0)
     fail(file, "", "cannot set up file access");
+  return create_file(file, fapl);
+}
+
+Node create_file(const fs::path& file, const Handle& fapl) {
   const hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
   if (f < 0) fail(file, "", "cannot create HDF5 file");
   return make_node(f, H5Fclose, file, "/");
 }
 
-Node open_file(const fs::path& file) {
+Node open_file(const fs::path& file, hid_t fapl) {
   std::error_code ec;
   if (!fs::exists(file, ec)) throw IoError(file, "", "no such file");
   if (!fs::is_regular_file(file, ec)) throw IoError(file, "", "not a regular file");
   const htri_t is = H5Fis_hdf5(file.c_str());
   if (is == 0) throw IoError(file, "", "not an HDF5 file (no HDF5 signature)");
   if (is < 0) fail(file, "", "cannot be read as HDF5 (truncated or corrupt?)");
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, fapl);
   if (f < 0) fail(file, "", "cannot open HDF5 file: truncated or corrupt");
   return make_node(f, H5Fclose, file, "/");
 }
@@ -129,7 +225,7 @@ Node create_group(const Node& parent, std::string_view name) {
   const std::string n(name);
   const hid_t g = H5Gcreate2(parent.id(), n.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) fail(parent.file, parent.child(name), "cannot create group");
-  return make_node(g, H5Gclose, parent.file, parent.child(name));
+  return make_node(g, H5Gclose, parent.file, parent.child(name), parent.shared);
 }
 
 bool has_link(const Node& parent, std::string_view name) {
@@ -144,7 +240,7 @@ Node open_group(const Node& parent, std::string_view name) {
   if (!has_link(parent, name)) throw IoError(parent.file, parent.child(name), "missing group");
   const hid_t g = H5Gopen2(parent.id(), n.c_str(), H5P_DEFAULT);
   if (g < 0) fail(parent.file, parent.child(name), "cannot open group (corrupt file?)");
-  return make_node(g, H5Gclose, parent.file, parent.child(name));
+  return make_node(g, H5Gclose, parent.file, parent.child(name), parent.shared);
 }
 
 std::vector<std::string> link_names(const Node& group, std::string_view what) {
@@ -165,25 +261,30 @@ std::vector<std::string> link_names(const Node& group, std::string_view what) {
 
 Node open_dataset(const Node& parent, std::string_view name) {
   const std::string n(name);
-  Node d{Handle(H5Dopen2(parent.id(), n.c_str(), H5P_DEFAULT), H5Dclose), parent.file, parent.child(name)};
+  Node d{Handle(H5Dopen2(parent.id(), n.c_str(), H5P_DEFAULT), H5Dclose), parent.file, parent.child(name),
+         parent.shared};
   if (!d.handle.valid()) throw IoError(parent.file, d.path, "cannot open dataset (corrupt file?): " + last_error());
   return d;
 }
 
+namespace {
+
 template <class T>
-void write_dataset(const Node& parent, std::string_view name, std::span<const T> data, const std::vector<hsize_t>& dims,
-                   std::string_view units) {
+void write_dataset_impl(const Node& parent, std::string_view name, std::span<const T> data,
+                        const std::vector<hsize_t>& dims, const Part* part, std::string_view units) {
   const std::string obj = parent.child(name);
   hsize_t count = 1;
   for (const hsize_t d : dims) count *= d;
-  if (count != data.size())
-    throw IoError(parent.file, obj, std::to_string(data.size()) + " values do not fill shape " + shape_text(dims));
-  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
-  if (!space.valid()) fail(parent.file, obj, "cannot create dataspace");
+  const hsize_t mine = part ? part->size() : count;
+  if (mine != data.size())
+    throw IoError(parent.file, obj, std::to_string(data.size()) + " values do not fill " +
+                                        (part && !part->whole ? "this process's part of " : "") + "shape " + shape_text(dims));
+  Handle space = file_space(parent.file, obj, dims, part);
   const std::string n(name);
   // Chunked with a Fletcher-32 checksum on the data (a flipped bit in a checkpoint is an
   // error, not a silently different restart); chunks of at most ~1 MiB. Empty datasets
-  // (no contacts) stay contiguous: a chunk cannot be larger than a fixed extent.
+  // (no contacts) stay contiguous: a chunk cannot be larger than a fixed extent. The
+  // chunks follow from the whole shape only, so a file written in parts is laid out alike.
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   if (!dcpl.valid()) fail(parent.file, obj, "cannot create dataset properties");
   if (count > 0) {
@@ -199,17 +300,38 @@ void write_dataset(const Node& parent, std::string_view name, std::span<const T>
   Handle ds(H5Dcreate2(parent.id(), n.c_str(), Traits<T>::file(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
             H5Dclose);
   if (!ds.valid()) fail(parent.file, obj, "cannot create dataset");
-  if (count > 0 && H5Dwrite(ds.get(), Traits<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
-    fail(parent.file, obj, "cannot write dataset");
+  // Every process sharing the file takes part in the (collective) write, with or without values.
+  if (count > 0) {
+    const bool all = part == nullptr || part->whole;
+    Handle mem = all ? Handle() : memory_space(parent.file, obj, mine);
+    settle(parent, obj,
+           H5Dwrite(ds.get(), Traits<T>::mem(), all ? H5S_ALL : mem.get(), all ? H5S_ALL : space.get(),
+                    transfer_of(parent), data.data()) >= 0,
+           "cannot write dataset");
+  }
   if (!units.empty()) {
-    Node dn{std::move(ds), parent.file, obj};
+    Node dn{std::move(ds), parent.file, obj, parent.shared};
     write_attr(dn, "units", units);
   }
 }
 
+}  // namespace
+
+template <class T>
+void write_dataset(const Node& parent, std::string_view name, std::span<const T> data, const std::vector<hsize_t>& dims,
+                   std::string_view units) {
+  write_dataset_impl(parent, name, data, dims, nullptr, units);
+}
+
+template <class T>
+void write_dataset(const Node& parent, std::string_view name, std::span<const T> data, const Part& part,
+                   std::string_view units) {
+  write_dataset_impl(parent, name, data, part.dims, &part, units);
+}
+
 template <class T>
 std::vector<T> read_dataset(const Node& parent, std::string_view name, const std::vector<long long>& expected_dims,
-                            std::vector<hsize_t>* dims_out) {
+                            std::vector<hsize_t>* dims_out, const Part* part) {
   const std::string obj = parent.child(name);
   const std::string n(name);
   if (!has_link(parent, name)) throw IoError(parent.file, obj, "missing dataset");
@@ -233,21 +355,35 @@ std::vector<T> read_dataset(const Node& parent, std::string_view name, const std
   if (!ok) throw IoError(parent.file, obj, "shape " + shape_text(dims) + ", expected " + shape_text(expected_dims));
   hsize_t count = 1;
   for (const hsize_t d : dims) count *= d;
-  std::vector<T> out(count);
-  if (count > 0 && H5Dread(ds.get(), Traits<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    fail(parent.file, obj, "cannot read dataset data (truncated or corrupt file?)");
+  const bool all = part == nullptr || part->whole;
+  if (!all && part->dims != dims)
+    throw IoError(parent.file, obj, "shape " + shape_text(dims) + ", a part of shape " + shape_text(part->dims) + " asked for");
+  std::vector<T> out(all ? count : part->size());
+  if (count > 0) {
+    // every process sharing the file takes part in the (collective) read, with or without values
+    Handle selected = all ? Handle() : file_space(parent.file, obj, dims, part);
+    Handle mem = all ? Handle() : memory_space(parent.file, obj, out.size());
+    settle(parent, obj,
+           H5Dread(ds.get(), Traits<T>::mem(), all ? H5S_ALL : mem.get(), all ? H5S_ALL : selected.get(),
+                   transfer_of(parent), out.data()) >= 0,
+           "cannot read dataset data (truncated or corrupt file?)");
+  }
   if (dims_out) *dims_out = dims;
   return out;
 }
 
+template void write_dataset<double>(const Node&, std::string_view, std::span<const double>, const Part&, std::string_view);
+template void write_dataset<std::uint32_t>(const Node&, std::string_view, std::span<const std::uint32_t>, const Part&, std::string_view);
+template void write_dataset<std::uint64_t>(const Node&, std::string_view, std::span<const std::uint64_t>, const Part&, std::string_view);
+template void write_dataset<std::uint8_t>(const Node&, std::string_view, std::span<const std::uint8_t>, const Part&, std::string_view);
 template void write_dataset<double>(const Node&, std::string_view, std::span<const double>, const std::vector<hsize_t>&, std::string_view);
 template void write_dataset<std::uint32_t>(const Node&, std::string_view, std::span<const std::uint32_t>, const std::vector<hsize_t>&, std::string_view);
 template void write_dataset<std::uint64_t>(const Node&, std::string_view, std::span<const std::uint64_t>, const std::vector<hsize_t>&, std::string_view);
 template void write_dataset<std::uint8_t>(const Node&, std::string_view, std::span<const std::uint8_t>, const std::vector<hsize_t>&, std::string_view);
-template std::vector<double> read_dataset<double>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*);
-template std::vector<std::uint32_t> read_dataset<std::uint32_t>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*);
-template std::vector<std::uint64_t> read_dataset<std::uint64_t>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*);
-template std::vector<std::uint8_t> read_dataset<std::uint8_t>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*);
+template std::vector<double> read_dataset<double>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*, const Part*);
+template std::vector<std::uint32_t> read_dataset<std::uint32_t>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*, const Part*);
+template std::vector<std::uint64_t> read_dataset<std::uint64_t>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*, const Part*);
+template std::vector<std::uint8_t> read_dataset<std::uint8_t>(const Node&, std::string_view, const std::vector<long long>&, std::vector<hsize_t>*, const Part*);
 
 std::vector<hsize_t> dataset_shape(const Node& parent, std::string_view name) {
   const std::string obj = parent.child(name);
@@ -264,21 +400,39 @@ std::vector<hsize_t> dataset_shape(const Node& parent, std::string_view name) {
   return dims;
 }
 
-void write_vec3(const Node& parent, std::string_view name, std::span<const cgcm::Vec3> data, std::string_view units) {
+namespace {
+std::vector<double> flatten(std::span<const cgcm::Vec3> data) {
   std::vector<double> flat(3 * data.size());
   for (std::size_t i = 0; i < data.size(); ++i) {
     flat[3 * i] = data[i].x;
     flat[3 * i + 1] = data[i].y;
     flat[3 * i + 2] = data[i].z;
   }
-  write_dataset<double>(parent, name, flat, {data.size(), 3}, units);
+  return flat;
 }
-
-std::vector<cgcm::Vec3> read_vec3(const Node& parent, std::string_view name, long long n) {
-  const std::vector<double> flat = read_dataset<double>(parent, name, {n, 3});
+std::vector<cgcm::Vec3> unflatten(const std::vector<double>& flat) {
   std::vector<cgcm::Vec3> out(flat.size() / 3);
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
   return out;
+}
+}  // namespace
+
+void write_vec3(const Node& parent, std::string_view name, std::span<const cgcm::Vec3> data, std::string_view units) {
+  write_dataset<double>(parent, name, flatten(data), {data.size(), 3}, units);
+}
+
+void write_vec3(const Node& parent, std::string_view name, std::span<const cgcm::Vec3> data, std::string_view units,
+                const Rows& rows) {
+  write_dataset<double>(parent, name, flatten(data), rows.part({3}), units);
+}
+
+std::vector<cgcm::Vec3> read_vec3(const Node& parent, std::string_view name, long long n) {
+  return unflatten(read_dataset<double>(parent, name, {n, 3}));
+}
+
+std::vector<cgcm::Vec3> read_vec3(const Node& parent, std::string_view name, const Rows& rows) {
+  const Part part = rows.part({3});
+  return unflatten(read_dataset<double>(parent, name, {static_cast<long long>(rows.total), 3}, nullptr, &part));
 }
 
 }  // namespace cgcm::io::h5

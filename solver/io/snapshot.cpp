@@ -10,6 +10,7 @@
 #include "solver/io/error.hpp"
 #include "solver/io/hdf5_handles.hpp"
 #include "solver/io/hdf5_identity.hpp"
+#include "solver/io/hdf5_layout.hpp"
 
 namespace cgcm::io {
 
@@ -22,18 +23,20 @@ ContactList make_contact_list(const dem::Particles& p, std::span<const dem::Pair
   c.id_i.reserve(m); c.id_j.reserve(m); c.branch.reserve(m); c.force_normal.reserve(m);
   c.force_tangential.reserve(m); c.overlap.reserve(m); c.in_contact.reserve(m);
   for (const dem::PairForce& pf : pairs) {
-    if (pf.i >= p.n_owned || pf.j >= p.n_owned)
-      throw std::out_of_range("make_contact_list: pair (" + std::to_string(pf.i) + ", " + std::to_string(pf.j) +
-                              ") refers past the owned particles");
+    // the partner through its entry: a ghost carries its owner's id and radius, also a copy
+    // of another process's particle (a domain decomposition), which has no owner entry here
+    if (pf.i >= p.n_owned || pf.j_entry >= p.size())
+      throw std::out_of_range("make_contact_list: pair (" + std::to_string(pf.i) + ", entry " +
+                              std::to_string(pf.j_entry) + ") refers past the particles");
     const double dist = cgcm::norm(pf.r_ij);
     const Vec3 n = dist > 0.0 ? (1.0 / dist) * pf.r_ij : Vec3{};
     const Vec3 fn = cgcm::dot(pf.f_ij, n) * n;
     c.id_i.push_back(p.id[pf.i]);
-    c.id_j.push_back(p.id[pf.j]);
+    c.id_j.push_back(p.id[pf.j_entry]);
     c.branch.push_back(pf.r_ij);
     c.force_normal.push_back(fn);
     c.force_tangential.push_back(pf.f_ij - fn);
-    c.overlap.push_back(p.radius[pf.i] + p.radius[pf.j] - dist);
+    c.overlap.push_back(p.radius[pf.i] + p.radius[pf.j_entry] - dist);
     c.in_contact.push_back(pf.in_contact ? 1 : 0);
   }
   return c;
@@ -106,7 +109,9 @@ bool unique_ascending(const std::vector<std::uint32_t>& id) {
   return std::is_sorted(id.begin(), id.end()) && std::adjacent_find(id.begin(), id.end()) == id.end();
 }
 
-void check_sizes(const Snapshot& s) {
+}  // namespace
+
+void layout::check(const Snapshot& s) {
   const std::size_t n = s.id.size();
   const auto same = [&](std::size_t k, const char* what) {
     if (k != n)
@@ -125,52 +130,7 @@ void check_sizes(const Snapshot& s) {
     if (k != m) throw std::invalid_argument("write_snapshot: contact list arrays differ in length");
 }
 
-std::vector<hsize_t> field_dims(const CellGrid& g, int components) {
-  std::vector<hsize_t> d{g.n[2], g.n[1], g.n[0]};
-  if (components == 3) d.push_back(3);
-  return d;
-}
-
-// The writers below create groups and attributes in the order of the format's first
-// version: creation order is part of the byte layout (README, "HDF5 snapshots").
-
-void write_particles(const h5::Node& root, const Snapshot& s) {
-  h5::Node g = h5::create_group(root, "particles");
-  const hsize_t n = s.id.size();
-  h5::write_attr(g, "count", std::uint64_t{n});
-  h5::write_dataset<std::uint32_t>(g, "id", s.id, {n});
-  h5::write_dataset<std::uint32_t>(g, "material", s.material, {n});
-  h5::write_dataset<double>(g, "radius", s.radius, {n}, "m");
-  h5::write_dataset<double>(g, "mass", s.mass, {n}, "kg");
-  h5::write_vec3(g, "position", s.position, "m");
-  h5::write_vec3(g, "velocity", s.velocity, "m/s");
-  h5::write_vec3(g, "angular_velocity", s.angular_velocity, "1/s");
-  h5::write_vec3(g, "force", s.force, "N");
-}
-
-void write_contacts(const h5::Node& root, const ContactList& c) {
-  h5::Node g = h5::create_group(root, "contacts");
-  const hsize_t m = c.size();
-  h5::write_attr(g, "count", std::uint64_t{m});
-  h5::write_dataset<std::uint32_t>(g, "id_i", c.id_i, {m});
-  h5::write_dataset<std::uint32_t>(g, "id_j", c.id_j, {m});
-  h5::write_vec3(g, "branch", c.branch, "m");
-  h5::write_vec3(g, "force_normal", c.force_normal, "N");
-  h5::write_vec3(g, "force_tangential", c.force_tangential, "N");
-  h5::write_dataset<double>(g, "overlap", c.overlap, {m}, "m");
-  h5::write_dataset<std::uint8_t>(g, "in_contact", c.in_contact, {m});
-}
-
-void write_gas(const h5::Node& root, const GasFields& gas) {
-  h5::Node g = h5::create_group(root, "gas");
-  const CellGrid& grid = gas.grid;
-  const std::uint64_t cells[3] = {grid.n[0], grid.n[1], grid.n[2]};
-  h5::write_attr(g, "cells", std::span<const std::uint64_t>(cells));
-  h5::write_attr(g, "origin", std::span<const double>(grid.origin));
-  h5::write_attr(g, "spacing", std::span<const double>(grid.spacing));
-  for (const CellField& f : gas.fields)
-    h5::write_dataset<double>(g, f.name, f.values, field_dims(grid, f.components), f.units);
-}
+namespace {
 
 void write_shear(const h5::Node& root, const ShearRecord& r) {
   h5::Node g = h5::create_group(root, "shear");
@@ -274,8 +234,93 @@ ShearRecord read_shear(const h5::Node& root) {
 
 }  // namespace
 
+namespace layout {
+
+// The writers below create groups and attributes in the order of the format's first
+// version: creation order is part of the byte layout (README, "HDF5 snapshots").
+
+void write_snapshot_root(const h5::Node& root, const Snapshot& s) {
+  write_identity(root, snapshot_format, snapshot_format_version, s.run);
+  h5::write_attr(root, "time", s.time);
+  h5::write_attr(root, "dt", s.dt);
+  h5::write_attr(root, "step", s.step);
+  write_box_length(root, s.box_length);
+}
+
+void write_snapshot_particles(const h5::Node& root, const Snapshot& s, const Rows& rows) {
+  h5::Node g = h5::create_group(root, "particles");
+  h5::write_attr(g, "count", std::uint64_t{rows.total});
+  h5::write_dataset<std::uint32_t>(g, "id", s.id, rows.part());
+  h5::write_dataset<std::uint32_t>(g, "material", s.material, rows.part());
+  h5::write_dataset<double>(g, "radius", s.radius, rows.part(), "m");
+  h5::write_dataset<double>(g, "mass", s.mass, rows.part(), "kg");
+  h5::write_vec3(g, "position", s.position, "m", rows);
+  h5::write_vec3(g, "velocity", s.velocity, "m/s", rows);
+  h5::write_vec3(g, "angular_velocity", s.angular_velocity, "1/s", rows);
+  h5::write_vec3(g, "force", s.force, "N", rows);
+}
+
+void write_contacts(const h5::Node& root, const ContactList& c, const Rows& rows) {
+  h5::Node g = h5::create_group(root, "contacts");
+  h5::write_attr(g, "count", std::uint64_t{rows.total});
+  h5::write_dataset<std::uint32_t>(g, "id_i", c.id_i, rows.part());
+  h5::write_dataset<std::uint32_t>(g, "id_j", c.id_j, rows.part());
+  h5::write_vec3(g, "branch", c.branch, "m", rows);
+  h5::write_vec3(g, "force_normal", c.force_normal, "N", rows);
+  h5::write_vec3(g, "force_tangential", c.force_tangential, "N", rows);
+  h5::write_dataset<double>(g, "overlap", c.overlap, rows.part(), "m");
+  h5::write_dataset<std::uint8_t>(g, "in_contact", c.in_contact, rows.part());
+}
+
+void write_gas_fields(const h5::Node& root, const CellGrid& grid, std::span<const FieldView> fields,
+                      const CellPart& cells) {
+  h5::Node g = h5::create_group(root, "gas");
+  const std::uint64_t n[3] = {grid.n[0], grid.n[1], grid.n[2]};
+  h5::write_attr(g, "cells", std::span<const std::uint64_t>(n));
+  h5::write_attr(g, "origin", std::span<const double>(grid.origin));
+  h5::write_attr(g, "spacing", std::span<const double>(grid.spacing));
+  for (const FieldView& f : fields) h5::write_dataset<double>(g, f.name, f.values, cells.field(f.components), f.units);
+}
+
+h5::Part CellPart::field(int components) const {
+  std::vector<hsize_t> dims{cells[2], cells[1], cells[0]};
+  if (components == 3) dims.push_back(3);
+  if (whole()) return h5::Part::all(std::move(dims));
+  h5::Part p;
+  p.dims = dims;
+  h5::Part::Slab s;
+  s.start = {lo[2], lo[1], lo[0]};
+  s.count = {n[2], n[1], n[0]};
+  if (components == 3) s.start.push_back(0), s.count.push_back(3);
+  s.stride.assign(dims.size(), 1);
+  s.block.assign(dims.size(), 1);
+  p.slabs.push_back(std::move(s));
+  return p;
+}
+
+h5::Part CellPart::flat(std::size_t rows) const {
+  const hsize_t total = cells[0] * cells[1] * cells[2];
+  const bool one = rows == 1;
+  std::vector<hsize_t> dims = one ? std::vector<hsize_t>{total} : std::vector<hsize_t>{rows, total};
+  if (whole()) return h5::Part::all(std::move(dims));
+  h5::Part p;
+  p.dims = dims;
+  // one regular hyperslab per z layer of the block: n_y runs of n_x cells, nx apart (and
+  // every row)
+  for (std::size_t k = lo[2]; k < lo[2] + n[2]; ++k) {
+    const hsize_t first = lo[0] + cells[0] * (lo[1] + cells[1] * k);
+    h5::Part::Slab s;
+    if (one) s = {{first}, {cells[0]}, {n[1]}, {n[0]}};
+    else s = {{0, first}, {1, cells[0]}, {rows, n[1]}, {1, n[0]}};
+    p.slabs.push_back(std::move(s));
+  }
+  return p;
+}
+
+}  // namespace layout
+
 void write_snapshot(const fs::path& file, const Snapshot& s, const WriteOptions& options) {
-  check_sizes(s);
+  layout::check(s);
   if (s.gas) {
     std::vector<FieldView> views;
     for (const CellField& f : s.gas->fields) views.push_back(f.view());
@@ -286,14 +331,14 @@ void write_snapshot(const fs::path& file, const Snapshot& s, const WriteOptions&
   write_atomically(file, [&](const fs::path& tmp) {
     h5::Node root = h5::create_file(tmp);
     root.file = file;  // errors name the file the user asked for
-    write_identity(root, snapshot_format, snapshot_format_version, s.run);
-    h5::write_attr(root, "time", s.time);
-    h5::write_attr(root, "dt", s.dt);
-    h5::write_attr(root, "step", s.step);
-    write_box_length(root, s.box_length);
-    write_particles(root, s);
-    write_contacts(root, s.contacts);
-    if (s.gas) write_gas(root, *s.gas);
+    layout::write_snapshot_root(root, s);
+    layout::write_snapshot_particles(root, s, h5::Rows::all(s.id.size()));
+    layout::write_contacts(root, s.contacts, h5::Rows::all(s.contacts.size()));
+    if (s.gas) {
+      std::vector<FieldView> views;
+      for (const CellField& f : s.gas->fields) views.push_back(f.view());
+      layout::write_gas_fields(root, s.gas->grid, views, layout::CellPart::all(s.gas->grid.n));
+    }
     if (s.shear) write_shear(root, *s.shear);
     h5::close_file(root);
   }, options.durable);

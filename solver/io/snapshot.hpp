@@ -74,7 +74,8 @@ struct WriteOptions {
 };
 
 // The contact list of pairs recorded by System::step_and_record (pairs index the current
-// entries of `particles`). Orientation as recorded (force on i from j).
+// entries of `particles`; a partner that is a ghost, also a halo copy of another process's
+// particle, is named by its entry). Orientation as recorded (force on i from j).
 [[nodiscard]] ContactList make_contact_list(const dem::Particles& particles, std::span<const dem::PairForce> pairs);
 
 // The shear record of the system after step_and_record(pairs).

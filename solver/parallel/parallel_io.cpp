@@ -1,0 +1,679 @@
+#include "solver/parallel/parallel_io.hpp"
+
+#include <hdf5.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <bit>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <initializer_list>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <unordered_map>
+#include <utility>
+
+#include "solver/dem/periodic_box.hpp"
+#include "solver/io/atomic_file.hpp"
+#include "solver/io/error.hpp"
+#include "solver/io/hdf5_handles.hpp"
+#include "solver/io/hdf5_identity.hpp"
+#include "solver/io/hdf5_layout.hpp"
+#include "solver/io/run_info.hpp"
+
+namespace cgcm::parallel {
+
+namespace fs = std::filesystem;
+namespace h5 = io::h5;
+namespace layout = io::layout;
+using h5::Rows;
+
+namespace {
+
+// ---- failing together
+
+enum class Kind : int { io = 0, argument = 1, other = 2 };
+
+void bcast_string(MPI_Comm comm, std::string& s, int root) {
+  unsigned long long n = s.size();
+  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, root, comm);
+  s.resize(n);
+  if (n > 0) MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, root, comm);
+}
+
+// Runs `step` on every process, then agrees on its outcome: if it threw on any process,
+// it throws on every one, the lowest failing rank's exception (rethrown there, rebuilt with
+// the same type and message elsewhere). `step` may throw on some processes only as long as
+// it makes no collective call after the point where it may throw; HDF5 calls on a shared
+// file qualify (their metadata is every process's, and data transfers agree among
+// themselves through h5::Shared).
+template <class Step>
+void together(MPI_Comm comm, Step&& step) {
+  std::exception_ptr error;
+  Kind kind = Kind::other;
+  std::string file, object, message;
+  try {
+    step();
+  } catch (const io::IoError& e) {
+    error = std::current_exception();
+    kind = Kind::io;
+    file = e.file().string();
+    object = e.object();
+    message = e.what();
+  } catch (const std::invalid_argument& e) {
+    error = std::current_exception();
+    kind = Kind::argument;
+    message = e.what();
+  } catch (const std::exception& e) {
+    error = std::current_exception();
+    message = e.what();
+  }
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  int failed = error ? rank : INT_MAX, lowest = INT_MAX;
+  MPI_Allreduce(&failed, &lowest, 1, MPI_INT, MPI_MIN, comm);
+  if (lowest == INT_MAX) return;
+  int k = static_cast<int>(kind);
+  MPI_Bcast(&k, 1, MPI_INT, lowest, comm);
+  bcast_string(comm, file, lowest);
+  bcast_string(comm, object, lowest);
+  bcast_string(comm, message, lowest);
+  if (rank == lowest) std::rethrow_exception(error);
+  switch (static_cast<Kind>(k)) {
+    case Kind::io: {  // IoError composes "file: object: what"; rebuild the same one from its parts
+      std::string prefix = file;
+      if (!object.empty()) prefix += ": " + object;
+      prefix += ": ";
+      throw io::IoError(file, object, message.starts_with(prefix) ? message.substr(prefix.size()) : message);
+    }
+    case Kind::argument: throw std::invalid_argument(message);
+    case Kind::other: break;
+  }
+  throw std::runtime_error(message);
+}
+
+// Every process's `mine` must be rank 0's; the processes whose text differs throw
+// std::invalid_argument naming `what` (so every process does, through together).
+void check_same(MPI_Comm comm, const std::string& mine, const std::string& what) {
+  std::string zero = mine;
+  bcast_string(comm, zero, 0);
+  together(comm, [&] {
+    if (zero != mine) {
+      int rank = 0;
+      MPI_Comm_rank(comm, &rank);
+      throw std::invalid_argument(what + " on rank " + std::to_string(rank) + " differ from rank 0's");
+    }
+  });
+}
+
+std::string bits(double v) { return std::to_string(std::bit_cast<std::uint64_t>(v)); }
+std::string bits(const Vec3& v) {
+  std::string t = bits(v.x);
+  return t.append(",").append(bits(v.y)).append(",").append(bits(v.z));
+}
+
+// ---- moving rows between processes
+
+struct Received {
+  std::vector<double> rows;  // width doubles each, by source rank, each source's in the order sent
+  std::vector<int> from;     // the source rank of each row
+};
+
+// Row k of `rows` (width doubles from k * width) goes to process dest[k].
+Received exchange(MPI_Comm comm, const std::vector<int>& dest, const std::vector<double>& rows, std::size_t width) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const auto ns = static_cast<std::size_t>(size);
+  std::vector<long long> send(ns, 0), recv(ns, 0);
+  for (const int d : dest) send[static_cast<std::size_t>(d)] += static_cast<long long>(width);
+  MPI_Alltoall(send.data(), 1, MPI_LONG_LONG, recv.data(), 1, MPI_LONG_LONG, comm);
+  // MPI counts and displacements are int: refuse more than 2^31 - 1 values each way
+  const long long out_total = std::accumulate(send.begin(), send.end(), 0LL);
+  const long long in_total = std::accumulate(recv.begin(), recv.end(), 0LL);
+  together(comm, [&] {
+    if (out_total > INT_MAX || in_total > INT_MAX)
+      throw std::invalid_argument("parallel I/O: more than 2^31 values to move between two processes at once");
+  });
+  std::vector<int> sc(ns), rc(ns), sd(ns, 0), rd(ns, 0);
+  for (std::size_t r = 0; r < ns; ++r) {
+    sc[r] = static_cast<int>(send[r]);
+    rc[r] = static_cast<int>(recv[r]);
+    if (r > 0) sd[r] = sd[r - 1] + sc[r - 1], rd[r] = rd[r - 1] + rc[r - 1];
+  }
+  std::vector<double> out(rows.size());
+  std::vector<int> at = sd;
+  for (std::size_t k = 0; k < dest.size(); ++k) {
+    auto& a = at[static_cast<std::size_t>(dest[k])];
+    std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>(k * width), width, out.begin() + a);
+    a += static_cast<int>(width);
+  }
+  Received got;
+  got.rows.resize(static_cast<std::size_t>(in_total));
+  MPI_Alltoallv(out.data(), sc.data(), sd.data(), MPI_DOUBLE, got.rows.data(), rc.data(), rd.data(), MPI_DOUBLE, comm);
+  for (std::size_t r = 0; r < ns; ++r) got.from.insert(got.from.end(), static_cast<std::size_t>(rc[r]) / width, static_cast<int>(r));
+  return got;
+}
+
+// The rows [first, first + count) of `total` this process writes when the processes write
+// their counts one after the other in rank order.
+Rows rows_in_rank_order(MPI_Comm comm, std::size_t count) {
+  unsigned long long c = count, first = 0, total = 0;
+  MPI_Exscan(&c, &first, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  MPI_Allreduce(&c, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0) first = 0;  // MPI_Exscan leaves rank 0's undefined
+  return {first, count, total};
+}
+
+// Particle ids split into equal ranges over the processes: the process that sorts and
+// writes the rows of an id (so the rows of the processes in rank order are sorted by id).
+struct IdRanges {
+  std::uint64_t max_id = 0;
+  int size = 1;
+  [[nodiscard]] int of(std::uint32_t id) const noexcept {
+    return static_cast<int>(static_cast<std::uint64_t>(id) * static_cast<std::uint64_t>(size) / (max_id + 1));
+  }
+};
+IdRanges id_ranges(MPI_Comm comm, std::span<const std::uint32_t> ids) {
+  unsigned long long mine = 0, max = 0;
+  for (const std::uint32_t id : ids) mine = std::max<unsigned long long>(mine, id);
+  MPI_Allreduce(&mine, &max, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, comm);
+  IdRanges r;
+  r.max_id = max;
+  MPI_Comm_size(comm, &r.size);
+  return r;
+}
+
+// The order that sorts `ids`; std::invalid_argument naming the first id met twice.
+std::vector<std::size_t> sorted_unique(const std::vector<std::uint32_t>& ids, const char* what) {
+  std::vector<std::size_t> order(ids.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (ids[order[k]] == ids[order[k - 1]])
+      throw std::invalid_argument(std::string(what) + ": particle id " + std::to_string(ids[order[k]]) +
+                                  " is held by two processes");
+  return order;
+}
+
+// ---- a file shared by the processes
+
+class Collective final : public h5::Shared {
+ public:
+  Collective(MPI_Comm comm, const fs::path& file) : comm_(comm), dxpl_(H5Pcreate(H5P_DATASET_XFER), H5Pclose) {
+    if (!dxpl_.valid() || H5Pset_dxpl_mpio(dxpl_.get(), H5FD_MPIO_COLLECTIVE) < 0)
+      throw io::IoError(file, "", "cannot set up collective transfers: " + h5::last_error());
+  }
+  [[nodiscard]] hid_t transfer() const noexcept override { return dxpl_.get(); }
+  [[nodiscard]] bool all(bool ok) const override {
+    int mine = ok ? 1 : 0, every = 0;
+    MPI_Allreduce(&mine, &every, 1, MPI_INT, MPI_MIN, comm_);
+    return every == 1;
+  }
+
+ private:
+  MPI_Comm comm_;
+  h5::Handle dxpl_;
+};
+
+// The cgcm file access properties (h5::file_access) on the MPI-IO driver; metadata read and
+// written collectively (one process reads it and broadcasts it, instead of every one).
+h5::Handle mpio_access(const fs::path& file, MPI_Comm comm) {
+  h5::Handle fapl = h5::file_access(file);
+  if (H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL) < 0 || H5Pset_all_coll_metadata_ops(fapl.get(), true) < 0 ||
+      H5Pset_coll_metadata_write(fapl.get(), true) < 0)
+    throw io::IoError(file, "", "cannot set up MPI-IO file access: " + h5::last_error());
+  return fapl;
+}
+
+// Writes `file` from every process, atomically: NAME.tmp created together and filled by
+// write(root), closed by every process, then renamed onto NAME by rank 0 (the agreement on
+// the close is the barrier). The other-run check, the directory and the temporary's
+// clean-up are rank 0's.
+template <class Write>
+void write_shared(MPI_Comm comm, const fs::path& file, const std::string& run_id, const io::WriteOptions& options,
+                  Write&& write) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const fs::path tmp = io::temp_path(file);
+  together(comm, [&] {
+    if (rank != 0) return;
+    io::check_may_overwrite(file, run_id, options.overwrite_foreign);
+    std::error_code ec;
+    if (file.has_parent_path()) {
+      fs::create_directories(file.parent_path(), ec);
+      if (ec) throw io::IoError(file, "", "cannot create directory " + file.parent_path().string() + ": " + ec.message());
+    }
+    fs::remove(tmp, ec);  // a stale temporary of an interrupted write
+  });
+  try {
+    together(comm, [&] {
+      const Collective shared(comm, file);
+      h5::Node root = h5::create_file(tmp, mpio_access(file, comm));
+      root.file = file;  // errors name the file the user asked for
+      root.shared = &shared;
+      write(static_cast<const h5::Node&>(root));
+      h5::close_file(root);
+    });
+    together(comm, [&] {
+      if (rank == 0) io::commit_file(tmp, file, options.durable);
+    });
+  } catch (...) {
+    if (rank == 0) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+    }
+    throw;
+  }
+}
+
+// This process's block of the gas cells (LocalBlock::of's), in the layout's terms.
+layout::CellPart cell_part(const Decomposition& dec) {
+  layout::CellPart c;
+  for (int d = 0; d < 3; ++d) {
+    const auto k = static_cast<std::size_t>(d);
+    const auto r = dec.cell_range(d);
+    c.cells[k] = static_cast<std::size_t>(dec.cells()[k]);
+    c.lo[k] = static_cast<std::size_t>(r[0]);
+    c.n[k] = static_cast<std::size_t>(r[1] - r[0]);
+  }
+  return c;
+}
+
+bool has_gas_grid(const Decomposition& dec) { return dec.cells()[0] > 0 && dec.cells()[1] > 0 && dec.cells()[2] > 0; }
+
+// The words joined by spaces, one line (what every process's input must share).
+std::string line(std::initializer_list<std::string> words) {
+  std::string t;
+  for (const std::string& w : words) t.append(w).append(" ");
+  t.append("\n");
+  return t;
+}
+
+std::string run_text(const io::RunInfo& run) {
+  return line({run.run_id, run.scene_hash, io::hash_text(run.scene_text), run.started_from});
+}
+
+// ---- snapshots
+
+constexpr std::size_t kSnapshotRow = 16;  // id, material, radius, mass, position, velocity, angular velocity, force
+
+void check_fields(const Decomposition& dec, const LocalFields& gas) {
+  for (std::size_t d = 0; d < 3; ++d)
+    if (!has_gas_grid(dec) || gas.grid.n[d] != static_cast<std::size_t>(dec.cells()[d]))
+      throw std::invalid_argument("parallel::write_snapshot: the gas grid (" + std::to_string(gas.grid.n[0]) + " x " +
+                                  std::to_string(gas.grid.n[1]) + " x " + std::to_string(gas.grid.n[2]) +
+                                  " cells) must be the decomposition's (" + std::to_string(dec.cells()[0]) + " x " +
+                                  std::to_string(dec.cells()[1]) + " x " + std::to_string(dec.cells()[2]) + ")");
+  io::CellGrid block = gas.grid;
+  block.n = cell_part(dec).n;
+  io::validate_fields(block, gas.fields);  // each field covers this process's block
+}
+
+std::string snapshot_text(const io::Snapshot& s, const LocalFields* gas) {
+  std::string t = run_text(s.run) + line({bits(s.time), bits(s.dt), std::to_string(s.step), bits(s.box_length)});
+  if (gas) {
+    const io::CellGrid& g = gas->grid;
+    for (std::size_t d = 0; d < 3; ++d) t += line({"gas", std::to_string(g.n[d]), bits(g.origin[d]), bits(g.spacing[d])});
+    for (const io::FieldView& f : gas->fields) t += line({f.name, f.units, std::to_string(f.components)});
+  }
+  return t;
+}
+
+// ---- checkpoints
+
+constexpr std::size_t kCheckpointRow = 24;  // id, material, radius, mass, 1/m, 1/I, x, v, omega, force, torque, external force
+
+void pack_vec(double* r, const Vec3& v) { r[0] = v.x, r[1] = v.y, r[2] = v.z; }
+Vec3 unpack_vec(const double* r) { return {r[0], r[1], r[2]}; }
+
+// One owned particle of a checkpoint as a row, and back (the checkpoint's fields: io's list).
+template <class Src>
+void pack_checkpoint_row(double* r, const Src& p, std::size_t i) {
+  r[0] = p.id[i], r[1] = p.material[i], r[2] = p.radius[i], r[3] = p.mass[i], r[4] = p.inv_mass[i],
+  r[5] = p.inv_inertia[i];
+  pack_vec(r + 6, p.x[i]), pack_vec(r + 9, p.v[i]), pack_vec(r + 12, p.omega[i]);
+  pack_vec(r + 15, p.force[i]), pack_vec(r + 18, p.torque[i]), pack_vec(r + 21, p.external_force[i]);
+}
+
+// The rows received, sorted by id, as owned particles.
+dem::Particles checkpoint_particles(const std::vector<double>& rows, const char* what) {
+  const std::size_t n = rows.size() / kCheckpointRow;
+  std::vector<std::uint32_t> ids(n);
+  for (std::size_t k = 0; k < n; ++k) ids[k] = static_cast<std::uint32_t>(rows[k * kCheckpointRow]);
+  const std::vector<std::size_t> order = sorted_unique(ids, what);
+  dem::Particles p;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* r = rows.data() + order[k] * kCheckpointRow;
+    p.id.push_back(static_cast<std::uint32_t>(r[0]));
+    p.material.push_back(static_cast<std::uint32_t>(r[1]));
+    p.radius.push_back(r[2]), p.mass.push_back(r[3]), p.inv_mass.push_back(r[4]), p.inv_inertia.push_back(r[5]);
+    p.x.push_back(unpack_vec(r + 6)), p.v.push_back(unpack_vec(r + 9)), p.omega.push_back(unpack_vec(r + 12));
+    p.force.push_back(unpack_vec(r + 15)), p.torque.push_back(unpack_vec(r + 18));
+    p.external_force.push_back(unpack_vec(r + 21));
+  }
+  p.n_owned = n;
+  return p;
+}
+
+std::string checkpoint_text(const io::CheckpointData& c) {
+  std::string t = run_text(*c.run) + line({bits(c.time), bits(c.dt), bits(c.skin), std::to_string(c.step),
+                                          std::to_string(c.rebuilds), bits(c.box_length),
+                                          c.displacement_bound ? bits(*c.displacement_bound) : std::string("-")});
+  if (c.gas)
+    t += line({"gas", bits(c.gas->rho_bar), bits(c.gas->dt_prev), bits(c.gas->time), std::to_string(c.gas->steps)});
+  return t;
+}
+
+// The rank of the process whose subdomain holds position x (wrapped into the box).
+int owner_rank(const Decomposition& dec, const dem::PeriodicBox& box, const Vec3& x) {
+  const Vec3 w = box.wrap(x);
+  int coords[3];
+  for (int d = 0; d < 3; ++d) coords[d] = dec.owner_coord(d, w[d]);
+  int rank = 0;
+  MPI_Cart_rank(dec.comm(), coords, &rank);
+  return rank;
+}
+
+}  // namespace
+
+void write_snapshot(const Decomposition& dec, const fs::path& file, const io::Snapshot& local, const LocalFields* gas,
+                    const io::WriteOptions& options) {
+  const MPI_Comm comm = dec.comm();
+  h5::QuietErrors quiet;
+  together(comm, [&] {
+    layout::check(local);
+    if (local.shear)
+      throw std::invalid_argument("parallel::write_snapshot: Lees-Edwards shear records are written by one process");
+    if (gas) check_fields(dec, *gas);
+  });
+  check_same(comm, snapshot_text(local, gas), "the snapshot's run, time, step, box or gas fields");
+
+  // the particles to the process of their id range, sorted there: one block of rows each
+  const std::size_t n = local.n_particles();
+  const IdRanges ranges = id_ranges(comm, local.id);
+  std::vector<int> dest(n);
+  std::vector<double> rows(n * kSnapshotRow);
+  for (std::size_t i = 0; i < n; ++i) {
+    double* r = rows.data() + i * kSnapshotRow;
+    dest[i] = ranges.of(local.id[i]);
+    r[0] = local.id[i], r[1] = local.material[i], r[2] = local.radius[i], r[3] = local.mass[i];
+    pack_vec(r + 4, local.position[i]), pack_vec(r + 7, local.velocity[i]);
+    pack_vec(r + 10, local.angular_velocity[i]), pack_vec(r + 13, local.force[i]);
+  }
+  const Received got = exchange(comm, dest, rows, kSnapshotRow);
+  const std::size_t m = got.from.size();
+  std::vector<std::uint32_t> ids(m);
+  for (std::size_t k = 0; k < m; ++k) ids[k] = static_cast<std::uint32_t>(got.rows[k * kSnapshotRow]);
+  std::vector<std::size_t> order;
+  together(comm, [&] { order = sorted_unique(ids, "parallel::write_snapshot"); });
+  io::Snapshot mine;
+  for (const std::size_t k : order) {
+    const double* r = got.rows.data() + k * kSnapshotRow;
+    mine.id.push_back(static_cast<std::uint32_t>(r[0]));
+    mine.material.push_back(static_cast<std::uint32_t>(r[1]));
+    mine.radius.push_back(r[2]);
+    mine.mass.push_back(r[3]);
+    mine.position.push_back(unpack_vec(r + 4));
+    mine.velocity.push_back(unpack_vec(r + 7));
+    mine.angular_velocity.push_back(unpack_vec(r + 10));
+    mine.force.push_back(unpack_vec(r + 13));
+  }
+  const Rows particle_rows = rows_in_rank_order(comm, mine.id.size());
+  const Rows contact_rows = rows_in_rank_order(comm, local.contacts.size());
+  const layout::CellPart cells = gas ? cell_part(dec) : layout::CellPart{};
+  write_shared(comm, file, local.run.run_id, options, [&](const h5::Node& root) {
+    layout::write_snapshot_root(root, local);
+    layout::write_snapshot_particles(root, mine, particle_rows);
+    layout::write_contacts(root, local.contacts, contact_rows);
+    if (gas) layout::write_gas_fields(root, gas->grid, gas->fields, cells);
+  });
+}
+
+void write_checkpoint(const Decomposition& dec, const fs::path& file, const io::CheckpointData& local,
+                      const io::WriteOptions& options) {
+  const MPI_Comm comm = dec.comm();
+  h5::QuietErrors quiet;
+  together(comm, [&] {
+    if (local.run == nullptr) throw std::invalid_argument("parallel::write_checkpoint: no run identity");
+    layout::check(local);
+    if (local.shear.active())
+      throw std::invalid_argument("parallel::write_checkpoint: Lees-Edwards shear runs are written by one process");
+    if (local.gas && (!has_gas_grid(dec) || local.gas->n_cells != cell_part(dec).block_cells()))
+      throw std::invalid_argument("parallel::write_checkpoint: the gas state holds " + std::to_string(local.gas->n_cells) +
+                                  " cells, this process's block of the decomposition's gas grid " +
+                                  std::to_string(has_gas_grid(dec) ? cell_part(dec).block_cells() : 0));
+  });
+  check_same(comm, checkpoint_text(local), "the checkpoint's run, clock, box, displacement bound or gas scalars");
+
+  const std::size_t n = local.n_owned;
+  const IdRanges ranges = id_ranges(comm, local.id);
+  std::vector<int> dest(n);
+  std::vector<double> rows(n * kCheckpointRow);
+  for (std::size_t i = 0; i < n; ++i) {
+    dest[i] = ranges.of(local.id[i]);
+    pack_checkpoint_row(rows.data() + i * kCheckpointRow, local, i);
+  }
+  dem::Particles mine;
+  {
+    const Received got = exchange(comm, dest, rows, kCheckpointRow);
+    together(comm, [&] { mine = checkpoint_particles(got.rows, "parallel::write_checkpoint"); });
+  }
+  const Rows particle_rows = rows_in_rank_order(comm, mine.n_owned);
+  const int rank = dec.rank(), size = dec.size();
+  // The per-process state is left empty, with the neighbour list's row starts all zero (its
+  // n + 1 rows: the last process writes the extra one), so the serial reader's checks hold.
+  const std::vector<std::uint32_t> first(particle_rows.count + (rank == size - 1 ? 1 : 0), 0);
+  io::CheckpointData part;
+  part.run = local.run;
+  part.time = local.time, part.dt = local.dt, part.skin = local.skin, part.step = local.step;
+  part.rebuilds = local.rebuilds;
+  part.box_length = local.box_length;
+  part.displacement_bound = local.displacement_bound;
+  part.n_owned = mine.n_owned;
+  part.x = mine.x, part.v = mine.v, part.omega = mine.omega, part.force = mine.force, part.torque = mine.torque;
+  part.external_force = mine.external_force;
+  part.radius = mine.radius, part.mass = mine.mass, part.inv_mass = mine.inv_mass, part.inv_inertia = mine.inv_inertia;
+  part.id = mine.id, part.material = mine.material;
+  part.nl_first = first;
+  part.history_id_a = local.history_id_a, part.history_id_b = local.history_id_b;
+  part.history_displacement = local.history_displacement;
+  layout::PairStateRows pair_rows;
+  pair_rows.first = {particle_rows.first, first.size(), particle_rows.total + 1};
+  pair_rows.keyed = rows_in_rank_order(comm, local.history_id_a.size());
+  const std::uint64_t processes = static_cast<std::uint64_t>(size);
+  const layout::CellPart cells = local.gas ? cell_part(dec) : layout::CellPart{};
+  write_shared(comm, file, local.run->run_id, options, [&](const h5::Node& root) {
+    layout::write_checkpoint_root(root, part, &processes);
+    layout::write_checkpoint_particles(root, part, particle_rows);
+    layout::write_pair_state(root, part, pair_rows);
+    if (local.gas) layout::write_checkpoint_gas(root, *local.gas, cells);
+  });
+}
+
+io::Checkpoint read_checkpoint(const Decomposition& dec, const fs::path& file) {
+  const MPI_Comm comm = dec.comm();
+  const int rank = dec.rank(), size = dec.size();
+  h5::QuietErrors quiet;
+  io::Checkpoint c;
+  std::vector<double> particle_rows, history_rows;  // this process's share of the file's rows
+  {
+    const Collective shared(comm, file);
+    h5::Node root;
+    std::uint64_t n = 0, k = 0;
+    bool gas = false;
+    together(comm, [&] {
+      root = h5::open_file(file, mpio_access(file, comm).get());
+      root.shared = &shared;
+      const io::FileHeader h = io::read_header(root, io::checkpoint_format, io::checkpoint_format_version);
+      c.run = h.identity.run;
+      c.cgcm_version = h.identity.cgcm_version;
+      c.time = h.time, c.dt = h.dt, c.step = h.step, c.box_length = h.box_length;
+      layout::read_checkpoint_root(root, c);
+      if (c.particles.shear.active())
+        throw io::IoError(file, "/ attribute 'shear_offset'",
+                          "a sheared run's checkpoint (Lees-Edwards images are run on one process)");
+      if (c.box_length != dec.box())
+        throw io::IoError(file, "/ attribute 'box_length'", "the box is " + std::to_string(c.box_length.x) + " x " +
+                                                                std::to_string(c.box_length.y) + " x " +
+                                                                std::to_string(c.box_length.z) +
+                                                                " m, not the decomposition's");
+      n = layout::checkpoint_particle_count(root);
+      k = layout::checkpoint_keyed_count(root);
+      gas = h5::has_link(root, "gas");
+      if (gas && !has_gas_grid(dec))
+        throw io::IoError(file, "/gas", "holds a gas state: read it with a decomposition on its gas grid");
+    });
+    together(comm, [&] {
+      dem::Particles p;
+      layout::read_checkpoint_particles(root, p, Rows::share(n, rank, size));
+      particle_rows.resize(p.n_owned * kCheckpointRow);
+      for (std::size_t i = 0; i < p.n_owned; ++i) pack_checkpoint_row(particle_rows.data() + i * kCheckpointRow, p, i);
+      io::Checkpoint keyed;
+      layout::read_keyed_history(root, keyed, Rows::share(k, rank, size));
+      history_rows.resize(5 * keyed.history_id_a.size());
+      for (std::size_t e = 0; e < keyed.history_id_a.size(); ++e) {
+        double* r = history_rows.data() + 5 * e;
+        r[0] = keyed.history_id_a[e], r[1] = keyed.history_id_b[e];
+        pack_vec(r + 2, keyed.history_displacement[e]);
+      }
+      if (gas) {
+        const layout::CellPart cells = cell_part(dec);
+        c.gas = layout::read_checkpoint_gas(root, &cells);
+      }
+      h5::close_file(root);
+    });
+  }
+
+  // the particles to the processes whose subdomain holds them
+  dem::PeriodicBox box;
+  box.length = dec.box();
+  const std::size_t share = particle_rows.size() / kCheckpointRow;
+  std::vector<int> dest(share);
+  together(comm, [&] {
+    for (std::size_t i = 0; i < share; ++i) {
+      const double* r = particle_rows.data() + i * kCheckpointRow;
+      const Vec3 x = unpack_vec(r + 6);
+      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
+        throw io::IoError(file, "/particles/x", "particle id " + std::to_string(static_cast<std::uint32_t>(r[0])) +
+                                                    " has a non-finite position");
+      dest[i] = owner_rank(dec, box, x);
+    }
+  });
+  {
+    const Received got = exchange(comm, dest, particle_rows, kCheckpointRow);
+    particle_rows = {};
+    together(comm, [&] { c.particles = checkpoint_particles(got.rows, "parallel::read_checkpoint"); });
+  }
+
+  // Where each particle now is: a directory of (id -> rank), spread over the processes by
+  // id, asked for the two particles of each history entry this process read.
+  const auto dir_of = [size](std::uint32_t id) { return static_cast<int>(id % static_cast<std::uint32_t>(size)); };
+  std::unordered_map<std::uint32_t, int> directory;
+  {
+    std::vector<int> to(c.particles.n_owned);
+    std::vector<double> entries(2 * c.particles.n_owned);
+    for (std::size_t i = 0; i < c.particles.n_owned; ++i) {
+      to[i] = dir_of(c.particles.id[i]);
+      entries[2 * i] = c.particles.id[i], entries[2 * i + 1] = rank;
+    }
+    const Received got = exchange(comm, to, entries, 2);
+    together(comm, [&] {
+      directory.reserve(got.from.size());
+      for (std::size_t e = 0; e < got.from.size(); ++e)
+        if (!directory.emplace(static_cast<std::uint32_t>(got.rows[2 * e]), static_cast<int>(got.rows[2 * e + 1])).second)
+          throw io::IoError(file, "/particles/id", "particle id " + std::to_string(static_cast<std::uint32_t>(got.rows[2 * e])) +
+                                                       " appears twice");
+    });
+  }
+  const std::size_t entries = history_rows.size() / 5;
+  std::vector<int> owner(2 * entries, -1);  // of id_a and id_b of each entry read
+  {
+    std::vector<int> to(2 * entries);
+    std::vector<double> ask(4 * entries);  // (id, slot)
+    for (std::size_t e = 0; e < entries; ++e)
+      for (std::size_t s = 0; s < 2; ++s) {
+        const auto id = static_cast<std::uint32_t>(history_rows[5 * e + s]);
+        to[2 * e + s] = dir_of(id);
+        ask[2 * (2 * e + s)] = id, ask[2 * (2 * e + s) + 1] = static_cast<double>(2 * e + s);
+      }
+    const Received asked = exchange(comm, to, ask, 2);
+    std::vector<double> answer(asked.rows.size());
+    for (std::size_t q = 0; q < asked.from.size(); ++q) {
+      const auto it = directory.find(static_cast<std::uint32_t>(asked.rows[2 * q]));
+      answer[2 * q] = asked.rows[2 * q + 1];
+      answer[2 * q + 1] = it == directory.end() ? -1.0 : it->second;
+    }
+    const Received answered = exchange(comm, asked.from, answer, 2);
+    for (std::size_t q = 0; q < answered.from.size(); ++q)
+      owner[static_cast<std::size_t>(answered.rows[2 * q])] = static_cast<int>(answered.rows[2 * q + 1]);
+  }
+  directory = {};
+  // each entry to the owners of its two particles (once where they are the same process)
+  std::vector<int> to;
+  std::vector<double> send;
+  together(comm, [&] {
+    for (std::size_t e = 0; e < entries; ++e) {
+      for (std::size_t s = 0; s < 2; ++s)
+        if (owner[2 * e + s] < 0)
+          throw io::IoError(file, "/contact_history/id_a, id_b",
+                            "a history entry names particle id " +
+                                std::to_string(static_cast<std::uint32_t>(history_rows[5 * e + s])) +
+                                ", which is not in /particles/id");
+      for (std::size_t s = 0; s < 2; ++s) {
+        if (s == 1 && owner[2 * e + 1] == owner[2 * e]) break;
+        to.push_back(owner[2 * e + s]);
+        send.insert(send.end(), history_rows.begin() + static_cast<std::ptrdiff_t>(5 * e),
+                    history_rows.begin() + static_cast<std::ptrdiff_t>(5 * e + 5));
+      }
+    }
+  });
+  const Received got = exchange(comm, to, send, 5);
+  std::vector<std::size_t> order(got.from.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  const auto key = [&](std::size_t e) { return std::pair(got.rows[5 * e], got.rows[5 * e + 1]); };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  for (const std::size_t e : order) {
+    const double* r = got.rows.data() + 5 * e;
+    c.history_id_a.push_back(static_cast<std::uint32_t>(r[0]));
+    c.history_id_b.push_back(static_cast<std::uint32_t>(r[1]));
+    c.history_displacement.push_back(unpack_vec(r + 2));
+  }
+  return c;
+}
+
+dem::System restore_system(dem::SystemConfig config, const io::Checkpoint& local, std::shared_ptr<MpiHalo> halo) {
+  if (!halo) throw std::invalid_argument("parallel::restore_system: no halo (a serial checkpoint restores with System::restore)");
+  const MPI_Comm halo_comm = halo->decomposition().comm();
+  dem::System system(std::move(config), local.particles, std::move(halo));
+  if (system.dt() != local.dt || system.skin() != local.skin)
+    throw std::invalid_argument("parallel::restore_system: the checkpoint has dt = " + std::to_string(local.dt) +
+                                " s, skin = " + std::to_string(local.skin) + " m; this configuration gives dt = " +
+                                std::to_string(system.dt()) + " s, skin = " + std::to_string(system.skin()) +
+                                " m (not the run that wrote it)");
+  system.seed_history(local.history_id_a, local.history_id_b, local.history_displacement);
+  // The forces the constructor recomputed damp with this step's velocities; the writing run's
+  // next half-kick uses those of its last force evaluation, which the checkpoint holds.
+  dem::Particles& p = system.particles();
+  const std::vector<std::uint32_t>& ids = local.particles.id;  // sorted (read_checkpoint)
+  together(halo_comm, [&] {
+    for (std::size_t i = 0; i < p.n_owned; ++i) {
+      const auto it = std::lower_bound(ids.begin(), ids.end(), p.id[i]);
+      if (it == ids.end() || *it != p.id[i])  // each particle was given to the process that owns it
+        throw std::logic_error("parallel::restore_system: particle id " + std::to_string(p.id[i]) +
+                               " moved to another process at the rebuild");
+      const auto k = static_cast<std::size_t>(it - ids.begin());
+      p.force[i] = local.particles.force[k];
+      p.torque[i] = local.particles.torque[k];
+    }
+  });
+  system.resume_clock(local.time, local.step);
+  return system;
+}
+
+}  // namespace cgcm::parallel

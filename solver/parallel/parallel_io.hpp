@@ -1,0 +1,93 @@
+#pragma once
+// HDF5 snapshots and checkpoints of a domain decomposition (issue 15): one file per
+// snapshot or checkpoint, written by every process of a Decomposition together (parallel
+// HDF5 over MPI-IO, collective transfers), in the layout of the serial files
+// (solver/io/README.md), so io::read_snapshot, io::read_checkpoint, cgcm-analyze and h5py
+// read them unchanged.
+//
+// Snapshots: the file holds exactly what io::write_snapshot writes for the union of the
+// processes' parts: particles sorted by id over all processes (each process sends its
+// particles to the process that holds their id range, which sorts them and writes one
+// contiguous block of rows), the contacts in rank order (each pair is recorded once, by the
+// process that lists it), the gas fields as the blocks of the whole (nz, ny, nx[, 3])
+// arrays. tests/parallel/parallel_io_test.cpp compares every dataset and attribute with the
+// serial writer's file, byte for byte.
+//
+// Checkpoints: particles sorted by id (so the file does not depend on the number of
+// processes), the keyed contact histories (id_a < id_b) in rank order, the gas state as
+// blocks of the whole (3, n_cells) and (n_cells) arrays, and the root attribute
+// io::checkpoint_processes. Ghosts, neighbour lists and per-entry histories belong to one
+// process's storage order and are left empty: a checkpoint of N processes resumes on any M
+// (read_checkpoint: each process takes what lies in its subdomain) through a rebuild
+// (restore_system). Not bit for bit, even for M = N: that would need the halo's swap lists
+// (MpiHalo keeps them private) and a System::restore taking a halo. The continuation agrees
+// with the uninterrupted run to round-off: the next step's first half-kick uses the saved
+// forces and torques, the histories are exact, and only the summation order of the forces
+// after the restart differs (the rebuild falls on another step). tests/parallel measures it.
+//
+// Every function here is collective over dec.comm(). A failure on any process (a missing or
+// foreign file, inconsistent input, an HDF5 error) throws on every process, with the message
+// of the lowest-ranked one that failed (an io::IoError naming the file, or the
+// std::invalid_argument of the check), never a deadlock. Writes are atomic as the serial
+// ones: NAME.tmp is written together, and renamed onto NAME by rank 0 once every process has
+// closed it; another run's file is refused unless options.overwrite_foreign.
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "solver/dem/system.hpp"
+#include "solver/io/cell_fields.hpp"
+#include "solver/io/checkpoint.hpp"
+#include "solver/io/snapshot.hpp"
+#include "solver/parallel/decomposition.hpp"
+#include "solver/parallel/mpi_halo.hpp"
+
+namespace cgcm::parallel {
+
+// This process's gas cells for a snapshot: `grid` is the whole grid (its cells those of the
+// Decomposition), each field's values cover this process's block (LocalBlock::of(dec):
+// Decomposition::cell_range per axis), x-fastest over the block, vector components
+// interleaved, as io::FieldView over a whole grid. Every process gives the same fields.
+struct LocalFields {
+  io::CellGrid grid;
+  std::vector<io::FieldView> fields;
+};
+
+// One snapshot file from every process's part. `local`: io::make_snapshot(system, pairs,
+// run) of this process's System (its owned particles, sorted by id, and the pairs it
+// recorded; partners that are ghosts of another process are named by id); its run, time,
+// dt, step and box must be every process's. Lees-Edwards records are refused (a System with a
+// halo has none). gas: this process's block, on every process or on none.
+void write_snapshot(const Decomposition& dec, const std::filesystem::path& file, const io::Snapshot& local,
+                    const LocalFields* gas = nullptr, const io::WriteOptions& options = {});
+
+// One checkpoint file from every process's part: io::checkpoint_data(system, run, gas) of
+// this process's System, with gas (when given) this process's block of gas::GasState
+// flattened as simulation::gas_checkpoint does (n_cells = the block's cells, face component
+// d at d * n_cells + c, c x-fastest over the block). Scalars (time, dt, skin, step, rebuilds,
+// displacement bound, the gas's rho_bar, dt_prev, time and steps) must be every process's.
+void write_checkpoint(const Decomposition& dec, const std::filesystem::path& file, const io::CheckpointData& local,
+                      const io::WriteOptions& options = {});
+
+// This process's part of a checkpoint written by any number of processes, or by a serial
+// run: the particles whose position (wrapped into the box) lies in its subdomain, sorted by
+// id, as stored (positions not re-wrapped, every field bit for bit); the keyed histories of
+// the pairs with a particle here (the processes that may list the pair), sorted by
+// (id_a, id_b); the gas block of this process (n_cells = the block's cells, as written above;
+// simulation::gas_state turns it into a gas::GasState), which needs a Decomposition on the
+// checkpoint's gas grid. Ghosts, neighbour list and per-entry history stay empty; processes
+// is the writer's count (nullopt: a serial run's file). IoError on every process for a
+// missing, foreign or damaged file, a history naming a particle the file lacks, or a gas grid
+// that is not the Decomposition's.
+[[nodiscard]] io::Checkpoint read_checkpoint(const Decomposition& dec, const std::filesystem::path& file);
+
+// The System of this process continuing a checkpoint on the same scene (config: the run's),
+// over `halo`: built from the owned particles of read_checkpoint (the constructor rebuilds:
+// ghosts, neighbour list), the keyed histories seeded, then the saved force and torque of
+// every particle put back (the next step's first half-kick is the writing run's), and the
+// clock set to the checkpoint's time and step. std::invalid_argument when config gives
+// another dt or skin than the checkpoint's (another scene).
+[[nodiscard]] dem::System restore_system(dem::SystemConfig config, const io::Checkpoint& local,
+                                         std::shared_ptr<MpiHalo> halo);
+
+}  // namespace cgcm::parallel
