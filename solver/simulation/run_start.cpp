@@ -103,24 +103,25 @@ Start start_from(const scene::Scene& scene, const std::filesystem::path& from, s
 
 }  // namespace
 
-Start open_run(const scene::Scene& scene, const StartRequest& options) {
+namespace {
+// A new run may go into dir: it holds no run, or force.
+void check_new(const std::filesystem::path& dir, bool force) {
+  if (io::holds_a_run(dir) && !force)
+    throw std::runtime_error(
+        fmt::format("{} already holds a run (summary.json, snapshots or a checkpoint); pass "
+                    "--resume to continue it, --force to replace it or --out another "
+                    "directory: nothing was written",
+                    dir.string()));
+}
+
+// The checkpoint a --resume continues, checked against the scene.
+io::Checkpoint resume_point(const scene::Scene& scene, const StartRequest& options) {
   const std::filesystem::path& dir = options.dir;
-  const std::string hash = fmt::format("{:016x}", scene.hash);
-  if (!options.resume) {
-    if (io::holds_a_run(dir) && !options.force)
-      throw std::runtime_error(
-          fmt::format("{} already holds a run (summary.json, snapshots or a checkpoint); pass "
-                      "--resume to continue it, --force to replace it or --out another "
-                      "directory: nothing was written",
-                      dir.string()));
-    if (!options.start_from.empty()) return start_from(scene, options.start_from, hash);
-    return {std::make_unique<Simulation>(scene), {io::make_run_id(), scene.text, hash}};
-  }
   if (!options.start_from.empty())
     throw std::runtime_error("--resume continues the run in --out; --start-from begins a new one: give one of them");
   if (!std::filesystem::exists(io::checkpoint_path(dir)))
     throw std::runtime_error(fmt::format("--resume: {} holds no checkpoint.h5 to resume from", dir.string()));
-  const io::Checkpoint ck = io::read_checkpoint(io::checkpoint_path(dir));
+  io::Checkpoint ck = io::read_checkpoint(io::checkpoint_path(dir));
   const scene::Scene recorded = scene::parse_recorded_scene(ck.run.scene_text, (dir / "scene.toml").string());
   if (!scene::same_physics(recorded, scene))
     throw std::runtime_error(
@@ -130,9 +131,34 @@ Start open_run(const scene::Scene& scene, const StartRequest& options) {
   if (scene.effects.gas && !ck.gas)
     throw std::runtime_error("--resume: " + io::checkpoint_path(dir).string() +
                              " holds no gas state for this gas-coupled scene");
+  return ck;
+}
+}  // namespace
+
+Start open_run(const scene::Scene& scene, const StartRequest& options) {
+  const std::string hash = fmt::format("{:016x}", scene.hash);
+  if (!options.resume) {
+    check_new(options.dir, options.force);
+    if (!options.start_from.empty()) return start_from(scene, options.start_from, hash);
+    return {std::make_unique<Simulation>(scene), {io::make_run_id(), scene.text, hash}};
+  }
+  const io::Checkpoint ck = resume_point(scene, options);
   auto sim = std::make_unique<Simulation>(
       scene, dem::System::restore(make_system_config(scene), io::system_state(ck)), gas_state(ck));
   return {std::move(sim), {ck.run.run_id, scene.text, hash, ck.run.started_from}};
+}
+
+io::RunInfo run_identity(const scene::Scene& scene, const StartRequest& options) {
+  const std::string hash = fmt::format("{:016x}", scene.hash);
+  if (!options.resume) {
+    check_new(options.dir, options.force);
+    if (!options.start_from.empty())
+      throw std::runtime_error("--start-from is not available for a run over several processes yet: start it with one "
+                               "process, or --resume a decomposed run");
+    return {io::make_run_id(), scene.text, hash};
+  }
+  const io::Checkpoint ck = resume_point(scene, options);
+  return {ck.run.run_id, scene.text, hash, ck.run.started_from};
 }
 
 }  // namespace cgcm::simulation

@@ -37,4 +37,9 @@ struct Start {
 // that cannot be built.
 [[nodiscard]] Start open_run(const scene::Scene& scene, const StartRequest& request);
 
+// open_run's checks and the identity of the run, without building it: a run over several
+// processes (app/distributed_run) builds its own parts. A --resume reads the checkpoint on
+// the calling process. --start-from is refused (not available over several processes yet).
+[[nodiscard]] io::RunInfo run_identity(const scene::Scene& scene, const StartRequest& request);
+
 }  // namespace cgcm::simulation

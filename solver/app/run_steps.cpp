@@ -1,0 +1,88 @@
+#include "solver/app/run_steps.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <iostream>
+#include <unistd.h>
+
+#include "solver/app/progress_line.hpp"
+#include "solver/io/run_files.hpp"
+#include "solver/simulation/system_builder.hpp"
+
+namespace cgcm::app {
+
+namespace {
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int /*signal*/) { g_interrupted.store(true); }
+}  // namespace
+
+InterruptGuard::InterruptGuard() {
+  g_interrupted.store(false);
+  previous_int_ = std::signal(SIGINT, on_interrupt);
+  previous_term_ = std::signal(SIGTERM, on_interrupt);
+}
+InterruptGuard::~InterruptGuard() {
+  std::signal(SIGINT, previous_int_);
+  std::signal(SIGTERM, previous_term_);
+}
+bool interrupted() noexcept { return g_interrupted.load(); }
+
+// DIR/scene.toml: the effective scene (runs the same simulation with `cgcm run`), with a
+// header saying where it came from; DIR/scene.original.toml: the file as given.
+void write_scene_files(const std::filesystem::path& dir, const scene::Scene& scene) {
+  std::string header = "# The scene of this run as it ran: " + scene.file.string();
+  if (!scene.overrides.empty()) {
+    header += " with";
+    for (const auto& o : scene.overrides) header += " --set " + o;
+  }
+  header += "\n# (that file as given: scene.original.toml). `cgcm run` on this file runs the same simulation.\n";
+  io::write_text(dir / "scene.toml", header + scene.text);
+  io::write_text(dir / "scene.original.toml", scene.original_text);
+}
+
+// Warnings said before the run starts, also kept in the summary: a particle file taken as
+// given whose overlaps store more energy than the time step resolves, deprecated keys.
+void warn(nlohmann::json& summary, const scene::Scene& scene, const simulation::Simulation& sim, bool resumed) {
+  if (const std::string w = resumed ? "" : simulation::overlap_warning(scene, sim.dem()); !w.empty()) {
+    std::cerr << "cgcm: warning: " << w << "\n";
+    summary["warnings"].push_back(w);
+  }
+  for (const std::string& d : scene.deprecations) {
+    std::cerr << "cgcm: note: " << d << "\n";
+    summary["warnings"].push_back(d);
+  }
+}
+
+std::string step_loop(const scene::Scene& scene, simulation::Simulation& sim, Recorder& rec, nlohmann::json& summary,
+                      const RunOptions& options, const std::function<bool()>& stop) {
+  dem::System& sys = sim.dem();
+  ProgressLine progress(options.progress && ::isatty(STDERR_FILENO) != 0);
+  const double dt = sim.advance_time();  // one DEM step, or one coupling interval with gas
+  const double t_end = scene.run.duration;
+  const double interval = scene.run.snapshot_interval > 0.0 ? scene.run.snapshot_interval : t_end;
+  double next_snapshot = interval * (std::floor(sys.time() / interval + 0.5 * dt / interval) + 1.0);
+  const std::uint64_t step_start = sys.steps();
+  const double n = static_cast<double>(sys.particles().n_owned);
+  std::vector<dem::PairForce> pairs;
+  std::string status = "finished";
+  while (sys.time() < t_end - 0.5 * dt && sys.steps() - step_start < options.max_steps) {
+    if (stop()) {
+      status = "interrupted";
+      break;
+    }
+    if (sys.time() + dt >= next_snapshot - 0.5 * dt) {
+      sim.advance(&pairs);
+      rec.snapshot(pairs, summary);
+      next_snapshot += interval;
+    } else {
+      sim.advance();
+    }
+    progress.update(sys.time(), t_end, n * static_cast<double>(sys.steps() - step_start));
+  }
+  progress.finish();
+  if (status == "finished" && sys.time() < t_end - 0.5 * dt) status = "stopped";
+  return status;
+}
+
+}  // namespace cgcm::app
