@@ -66,7 +66,7 @@ hid_t transfer_of(const Node& n) noexcept { return n.shared ? n.shared->transfer
 // The outcome of a data transfer: with other processes sharing the file, every one learns
 // whether all succeeded, and each throws when one did not.
 void settle(const Node& n, const std::string& obj, bool ok, const std::string& what) {
-  if (n.shared && !n.shared->all(ok) && ok) throw IoError(n.file, obj, what + ": failed on another process");
+  if (n.shared && !n.shared->all(ok) && ok) throw FailedElsewhere(n.file, obj, what + ": failed on another process");
   if (!ok) fail(n.file, obj, what);
 }
 

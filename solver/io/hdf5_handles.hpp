@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "solver/io/error.hpp"
 #include "solver/math/vec3.hpp"
 
 namespace cgcm::io::h5 {
@@ -77,6 +78,13 @@ class Shared {
   [[nodiscard]] virtual hid_t transfer() const noexcept = 0;
   // Whether `ok` holds on every process (collective).
   [[nodiscard]] virtual bool all(bool ok) const = 0;
+};
+
+// Thrown by a process whose own transfer succeeded when another process sharing the file
+// failed at the same dataset (that one throws the IoError that says why).
+class FailedElsewhere : public IoError {
+ public:
+  using IoError::IoError;
 };
 
 // A file or group, with the names used in error messages.

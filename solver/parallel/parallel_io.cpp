@@ -47,7 +47,8 @@ void bcast_string(MPI_Comm comm, std::string& s, int root) {
 
 // Runs `step` on every process, then agrees on its outcome: if it threw on any process,
 // it throws on every one, the lowest failing rank's exception (rethrown there, rebuilt with
-// the same type and message elsewhere). `step` may throw on some processes only as long as
+// the same type and message elsewhere); a process that only saw another fail
+// (h5::FailedElsewhere) yields to one that says why. `step` may throw on some processes only as long as
 // it makes no collective call after the point where it may throw; HDF5 calls on a shared
 // file qualify (their metadata is every process's, and data transfers agree among
 // themselves through h5::Shared).
@@ -55,9 +56,17 @@ template <class Step>
 void together(MPI_Comm comm, Step&& step) {
   std::exception_ptr error;
   Kind kind = Kind::other;
+  bool elsewhere = false;
   std::string file, object, message;
   try {
     step();
+  } catch (const h5::FailedElsewhere& e) {
+    error = std::current_exception();
+    kind = Kind::io;
+    elsewhere = true;
+    file = e.file().string();
+    object = e.object();
+    message = e.what();
   } catch (const io::IoError& e) {
     error = std::current_exception();
     kind = Kind::io;
@@ -72,11 +81,14 @@ void together(MPI_Comm comm, Step&& step) {
     error = std::current_exception();
     message = e.what();
   }
-  int rank = 0;
+  int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
-  int failed = error ? rank : INT_MAX, lowest = INT_MAX;
+  MPI_Comm_size(comm, &size);
+  // the lowest rank that failed itself, else the lowest that saw another fail
+  int failed = error ? (elsewhere ? size + rank : rank) : INT_MAX, lowest = INT_MAX;
   MPI_Allreduce(&failed, &lowest, 1, MPI_INT, MPI_MIN, comm);
   if (lowest == INT_MAX) return;
+  if (lowest >= size) lowest -= size;
   int k = static_cast<int>(kind);
   MPI_Bcast(&k, 1, MPI_INT, lowest, comm);
   bcast_string(comm, file, lowest);

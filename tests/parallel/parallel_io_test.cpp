@@ -11,8 +11,10 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
+#include <random>
 #include <set>
 #include <span>
 #include <string>
@@ -751,6 +753,62 @@ TEST(ParallelIo, AForeignFileIsTheSameIoErrorOnEveryRank) {
     EXPECT_EQ(io::h5::read_dataset<double>(root, "data", {2}), (std::vector<double>{1.0, 2.0}));
     EXPECT_FALSE(fs::exists(io::temp_path(foreign)));
   }
+}
+
+// A damaged chunk that only some ranks read (the last rows of /particles/x, a second chunk:
+// 50 000 rows of 24 B, 43 690 to a chunk) stops every rank at that dataset, each with the
+// error of the rank whose read failed.
+TEST(ParallelIo, ADamagedChunkReadBySomeRanksIsTheSameIoErrorOnEveryRank) {
+  const Scene scene = gas_scene();
+  const SharedDir dir("damaged");
+  const fs::path file = dir.path / "checkpoint.h5";
+  constexpr std::size_t n = 50000;
+  if (world_rank() == 0) {
+    io::Checkpoint c;
+    c.run = kRun;
+    c.dt = 1e-7, c.skin = 1e-5, c.displacement_bound = 0.0;
+    c.box_length = scene.config.box.length;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 x{u(rng) * c.box_length.x, u(rng) * c.box_length.y, u(rng) * c.box_length.z};
+      c.particles.add(x, {}, 5e-5, 2500.0, 0, static_cast<std::uint32_t>(i));
+    }
+    c.nl_first.assign(n + 1, 0);
+    io::write_checkpoint(file, c);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  const Decomposition dec(MPI_COMM_WORLD, scene.config.box.length, {0, 0, 0}, kCells);
+  unsigned long mine = read_checkpoint(dec, file).particles.n_owned, total = 0;
+  MPI_Allreduce(&mine, &total, 1, MPI_UNSIGNED_LONG, MPI_SUM, MPI_COMM_WORLD);
+  ASSERT_EQ(total, n);  // intact, it reads
+  if (world_rank() == 0) {  // flip a byte in the middle of the second chunk of /particles/x
+    haddr_t address = 0;
+    hsize_t bytes = 0, offset[2] = {0, 0};
+    unsigned mask = 0;
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t x = H5Dopen2(f, "/particles/x", H5P_DEFAULT), space = H5Dget_space(x);
+    EXPECT_GE(H5Dget_chunk_info(x, space, 1, offset, &mask, &address, &bytes), 0);  // no ASSERT: the others wait
+    EXPECT_EQ(offset[0], 43690u);
+    H5Sclose(space), H5Dclose(x), H5Fclose(f);
+    std::fstream io(file, std::ios::in | std::ios::out | std::ios::binary);
+    io.seekg(static_cast<std::streamoff>(address + bytes / 2));
+    char byte = 0;
+    io.read(&byte, 1);
+    byte = static_cast<char>(byte ^ 0x10);
+    io.seekp(static_cast<std::streamoff>(address + bytes / 2));
+    io.write(&byte, 1);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  std::string what = "no error";
+  try {
+    (void)read_checkpoint(dec, file);
+  } catch (const io::IoError& e) {
+    what = e.what();
+  }
+  EXPECT_NE(what.find("/particles/x: cannot read dataset data (truncated or corrupt file?)"), std::string::npos) << what;
+  EXPECT_EQ(what.find("failed on another process"), std::string::npos) << what;
+  EXPECT_EQ(what, rank0_text(what));
 }
 
 // Bad input on one rank only: every rank throws the same error, nothing is written.
