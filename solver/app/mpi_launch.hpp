@@ -3,6 +3,8 @@
 // MPI or MPICH, Slurm's srun), read from the environment the launcher sets, without
 // initialising MPI. `cgcm run` does not run distributed yet (solver/parallel/README.md): N
 // copies of a serial run would race on one output directory, so it refuses.
+#include <mpi.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <string>
@@ -25,5 +27,14 @@ struct Launch {
     if (const int n = read(sizes[k]); n > 0) return {n, std::max(0, read(ranks[k]))};
   return {};
 }
+
+// MPI_Init / MPI_Finalize around a run over several processes.
+class MpiSession {
+ public:
+  MpiSession() { MPI_Init(nullptr, nullptr); }
+  ~MpiSession() { MPI_Finalize(); }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+};
 
 }  // namespace cgcm::app

@@ -6,8 +6,11 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "solver/app/mpi_launch.hpp"
+#include <nlohmann/json.hpp>
+#include "solver/app/distributed_run.hpp"
 #include "solver/app/run_driver.hpp"
 #include "solver/scene/scene_reader.hpp"
 
@@ -37,23 +40,38 @@ void register_run_command(CLI::App& app) {
                   "of its hdf5/snapshot_*.h5: the particles at that time, springs from zero, fresh gas), with this "
                   "scene's physics (e.g. cohesion on after a warm-up); the changes are recorded");
   cmd->callback([a] {
-    if (const Launch l = mpi_launch(); l.processes > 1) {
-      if (l.rank == 0)
-        std::cerr << "cgcm: error: `cgcm run` was started as " << l.processes
-                  << " processes, but it does not run distributed yet: the domain decomposition covers the DEM "
-                     "and the pressure solve (solver/parallel/README.md), not yet the gas coupling and the "
-                     "output. Run it as one process; `cgcm info "
-                  << a->scene << " --ranks " << l.processes << "` shows how " << l.processes
-                  << " processes would split it.\n";
+    const auto s = scene::read_scene(a->scene, a->overrides);
+    const RunOptions options{a->out, a->force, !a->quiet, a->max_steps, a->resume, a->start_from};
+    // Several processes (mpirun, srun): one run split over them; MPI is initialised only then,
+    // so a serial run needs no MPI runtime.
+    const Launch launch = mpi_launch();
+    std::optional<MpiSession> mpi;
+    if (launch.processes > 1) mpi.emplace();
+    const bool root = launch.rank == 0;
+    // every exit below leaves MPI finalised (std::exit does not unwind); a bad start throws the
+    // same error on every process, which only rank 0 reports
+    const auto leave = [&mpi](int code) {
+      mpi.reset();
+      std::exit(code);
+    };
+    nlohmann::json summary;
+    try {
+      summary = mpi ? run_scene_distributed(s, options, MPI_COMM_WORLD) : run_scene(s, options);
+    } catch (...) {
+      if (!mpi) throw;
+      mpi.reset();
+      if (root) throw;
       std::exit(kExitBadInput);
     }
-    const auto s = scene::read_scene(a->scene, a->overrides);
-    const auto summary = run_scene(s, {a->out, a->force, !a->quiet, a->max_steps, a->resume, a->start_from});
     const std::string status = summary["status"];
-    std::cout << "cgcm run: " << status << ": " << summary["steps"].get<std::uint64_t>() << " steps, "
-              << summary["snapshots"].get<std::size_t>() << " snapshots, " << summary["wall_s"].get<double>()
-              << " s wall, " << summary["particle_steps_per_s"].get<double>() << " particle-steps/s\n"
-              << "  ParaView: " << summary["outputs"]["paraview"].get<std::string>() << "\n";
+    if (root) {
+      std::cout << "cgcm run: " << status << ": " << summary["steps"].get<std::uint64_t>() << " steps, "
+                << summary["snapshots"].get<std::size_t>() << " snapshots, " << summary["wall_s"].get<double>()
+                << " s wall, " << summary["particle_steps_per_s"].get<double>() << " particle-steps/s";
+      if (mpi) std::cout << " on " << launch.processes << " processes";
+      std::cout << "\n";
+      if (const std::string pv = summary["outputs"]["paraview"]; !pv.empty()) std::cout << "  ParaView: " << pv << "\n";
+    }
     const auto resume_point = [&] {
       return summary.contains("checkpoint")
                  ? fmt::format("; the last checkpoint ({}, t = {:g} s, step {}) resumes it with --resume",
@@ -63,14 +81,14 @@ void register_run_command(CLI::App& app) {
                  : std::string("; no checkpoint was written");
     };
     if (status == "diverged") {
-      std::cerr << "cgcm: error: the run diverged: " << summary["error"].get<std::string>() << resume_point() << "\n";
-      std::exit(kExitDiverged);
+      if (root) std::cerr << "cgcm: error: the run diverged: " << summary["error"].get<std::string>() << resume_point() << "\n";
+      leave(kExitDiverged);
     }
     if (status == "failed") {
-      std::cerr << "cgcm: error: the run failed: " << summary["error"].get<std::string>() << resume_point() << "\n";
-      std::exit(kExitFailed);
+      if (root) std::cerr << "cgcm: error: the run failed: " << summary["error"].get<std::string>() << resume_point() << "\n";
+      leave(kExitFailed);
     }
-    if (status == "interrupted") std::exit(kExitInterrupted);
+    if (status == "interrupted") leave(kExitInterrupted);
   });
 }
 

@@ -41,4 +41,15 @@ struct DistributedSimulation {
 [[nodiscard]] DistributedSimulation distribute(const scene::Scene& scene, std::shared_ptr<const Decomposition> dec,
                                                dem::Particles owned, std::optional<gas::GasState> gas_state);
 
+// The same from a System this process restored over `halo` (parallel::restore_system of its
+// part of a checkpoint) and its block of the saved gas state.
+[[nodiscard]] DistributedSimulation assemble(const scene::Scene& scene, std::shared_ptr<const Decomposition> dec,
+                                             std::shared_ptr<MpiHalo> halo, dem::System system,
+                                             std::optional<gas::GasState> gas_state);
+
+// The Decomposition a scene's run uses on comm (cut planes on its gas cell faces).
+[[nodiscard]] std::shared_ptr<const Decomposition> decompose(const scene::Scene& scene, MPI_Comm comm,
+                                                             std::array<int, 3> grid = {0, 0, 0},
+                                                             const Planes* planes = nullptr);
+
 }  // namespace cgcm::parallel

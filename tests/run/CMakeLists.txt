@@ -19,13 +19,13 @@ add_test(NAME cli.run_exit_statuses
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_test.sh $<TARGET_FILE:cgcm> $<TARGET_FILE:cgcm-analyze>
                  ${_scene} ${CMAKE_CURRENT_BINARY_DIR}/exit_statuses)
 set_tests_properties(cli.run_exit_statuses PROPERTIES LABELS unit TIMEOUT 300)
-# Under mpirun, `cgcm run` refuses (it does not run distributed yet) instead of starting N
-# serial copies on one output directory: exit status 2, one message, nothing written.
-set(_mpi ${CMAKE_CURRENT_BINARY_DIR}/cli_mpirun)
-add_test(NAME cli.run_under_mpirun_refuses
-         COMMAND bash -c "rm -rf '${_mpi}'; out=$(${MPIEXEC_EXECUTABLE} -n 2 '$<TARGET_FILE:cgcm>' run '${_scene}' --out '${_mpi}' --quiet 2>&1); rc=$?; echo \"$out\"; test $rc -ne 0 && test $(grep -c 'does not run distributed yet' <<<\"$out\") -eq 1 && test ! -e '${_mpi}'")
-set_tests_properties(cli.run_under_mpirun_refuses PROPERTIES LABELS mpi PROCESSORS 2
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+# mpirun -n N cgcm run: a gas-fluidized scene on 2 processes against the serial run, its
+# snapshots through cgcm-analyze, N -> M resume, a bad start (mpirun_test.sh).
+add_test(NAME cli.run_under_mpirun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpirun_test.sh $<TARGET_FILE:cgcm> $<TARGET_FILE:cgcm-analyze> ${MPIEXEC_EXECUTABLE}
+                 ${PROJECT_SOURCE_DIR}/tests/reproduce/tiny_fluidization.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_mpirun)
+set_tests_properties(cli.run_under_mpirun PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 # cgcm info --ranks N --from RUN: the imbalance measured on a run's snapshots (even and
 # z-balanced planes) is printed, and a directory without snapshots is a clear error.
 set(_lb ${CMAKE_CURRENT_BINARY_DIR}/cli_load)

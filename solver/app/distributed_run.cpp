@@ -1,0 +1,177 @@
+#include "solver/app/distributed_run.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "solver/app/run_steps.hpp"
+#include "solver/app/run_summary.hpp"
+#include "solver/io/run_files.hpp"
+#include "solver/parallel/distributed_simulation.hpp"
+#include "solver/parallel/parallel_io.hpp"
+#include "solver/simulation/gas_checkpoint.hpp"
+#include "solver/simulation/run_start.hpp"
+#include "solver/simulation/system_builder.hpp"
+
+namespace cgcm::app {
+
+namespace {
+
+int rank_of(MPI_Comm comm) {
+  int r = 0;
+  MPI_Comm_rank(comm, &r);
+  return r;
+}
+
+// Rank 0's string on every process.
+std::string broadcast(std::string s, MPI_Comm comm) {
+  unsigned long n = s.size();
+  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, 0, comm);
+  s.resize(n);
+  MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, 0, comm);
+  return s;
+}
+
+// Runs f on rank 0; its error message (empty: none) is thrown on every process.
+template <class F>
+void on_rank0(MPI_Comm comm, F&& f) {
+  std::string error;
+  if (rank_of(comm) == 0) try {
+      f();
+    } catch (const std::exception& e) {
+      error = e.what();
+      if (error.empty()) error = "unknown error";
+    }
+  error = broadcast(error, comm);
+  if (!error.empty()) throw std::runtime_error(error);
+}
+
+// HDF5 snapshots and checkpoints written by every process together (parallel_io.hpp).
+class DistributedRecorder final : public Recorder {
+ public:
+  DistributedRecorder(simulation::Simulation& sim, const parallel::Decomposition& dec, const io::RunInfo& info,
+                      std::filesystem::path dir, bool force, bool hdf5)
+      : sim_(sim), dec_(dec), info_(info), dir_(std::move(dir)), force_(force), hdf5_(hdf5) {}
+
+  void resumed_at(double /*time*/) override { last_ = {true, sim_.dem().time(), sim_.dem().steps()}; }
+  void snapshot(const std::vector<dem::PairForce>& pairs, nlohmann::json& /*summary*/) override {
+    const dem::System& sys = sim_.dem();
+    if (hdf5_) {
+      const io::Snapshot local = io::make_snapshot(sys, pairs, info_);
+      const io::WriteOptions opt{force_, /*durable=*/false};
+      const std::filesystem::path file = io::snapshot_path(dir_ / "hdf5", sys.steps());
+      if (sim_.has_gas()) {
+        const auto g = sim_.gas_output();
+        const auto& n = sim_.gas()->grid().dims();
+        const parallel::LocalFields fields{
+            io::CellGrid{{static_cast<std::size_t>(n[0]), static_cast<std::size_t>(n[1]), static_cast<std::size_t>(n[2])},
+                         {0.0, 0.0, 0.0},
+                         {g.h, g.h, g.h}},
+            {{"phi", "1", 1, g.phi}, {"u_g", "m/s", 3, g.u_g}, {"p_g", "Pa", 1, g.p_g}}};
+        parallel::write_snapshot(dec_, file, local, &fields, opt);
+      } else {
+        parallel::write_snapshot(dec_, file, local, nullptr, opt);
+      }
+    }
+    ++snapshots_;
+    checkpoint(false);
+  }
+  void checkpoint(bool durable) override {
+    std::optional<io::Checkpoint::Gas> gas;
+    if (const auto* g = sim_.gas()) gas = simulation::gas_checkpoint(g->save_state());
+    const io::CheckpointData data = io::checkpoint_data(sim_.dem(), info_, gas ? &*gas : nullptr);
+    parallel::write_checkpoint(dec_, io::checkpoint_path(dir_), data, {force_, durable});
+    last_ = {true, sim_.dem().time(), sim_.dem().steps()};
+  }
+
+ private:
+  simulation::Simulation& sim_;
+  const parallel::Decomposition& dec_;
+  const io::RunInfo& info_;
+  std::filesystem::path dir_;
+  bool force_, hdf5_;
+};
+
+// The run's parts on this process: new from the scene, or (--resume) from the checkpoint in dir.
+parallel::DistributedSimulation open_parts(const scene::Scene& scene, const RunOptions& options,
+                                           const std::filesystem::path& dir, MPI_Comm comm) {
+  if (!options.resume) return parallel::distribute(scene, comm);
+  auto dec = parallel::decompose(scene, comm);
+  const io::Checkpoint local = parallel::read_checkpoint(*dec, io::checkpoint_path(dir));
+  const dem::SystemConfig config = simulation::make_system_config(scene);
+  auto halo = std::make_shared<parallel::MpiHalo>(dec, config.box);
+  dem::System system = parallel::restore_system(config, local, halo);
+  return parallel::assemble(scene, std::move(dec), std::move(halo), std::move(system), simulation::gas_state(local));
+}
+
+[[noreturn]] void abort_run(MPI_Comm comm, const std::string& what, int code) {
+  std::cerr << "cgcm: error (process " << rank_of(comm) << "): " << what
+            << "; every process stops; the last checkpoint written resumes the run with --resume\n";
+  MPI_Abort(comm, code);
+  std::abort();
+}
+
+}  // namespace
+
+nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions& options, MPI_Comm comm) {
+  const std::filesystem::path dir =
+      options.out_dir.empty() ? std::filesystem::path("runs") / scene.name : options.out_dir;
+  const bool root = rank_of(comm) == 0;
+  if (scene.shear.rate != 0.0)
+    throw std::runtime_error("a sheared (Lees-Edwards) scene runs as one process only: start it without mpirun");
+
+  // 1. open: the identity (checked on rank 0, before anything is written), then the parts
+  io::RunInfo info;
+  on_rank0(comm, [&] { info = simulation::run_identity(scene, {dir, options.force, options.resume, options.start_from}); });
+  info.run_id = broadcast(info.run_id, comm);
+  info.scene_text = broadcast(info.scene_text, comm);
+  info.scene_hash = broadcast(info.scene_hash, comm);
+  info.started_from = broadcast(info.started_from, comm);
+  parallel::DistributedSimulation parts = open_parts(scene, options, dir, comm);
+  simulation::Simulation& sim = *parts.simulation;
+  nlohmann::json summary = summary_start(scene, sim, info, options.resume);
+  summary["warnings"] = nlohmann::json::array();
+  if (scene.run.vtk)
+    summary["warnings"].push_back("a run over several processes writes no VTK files yet: the HDF5 snapshots hold the data");
+  if (root) {
+    for (const std::string& d : scene.deprecations) std::cerr << "cgcm: note: " << d << "\n";
+    for (const auto& w : summary["warnings"]) std::cerr << "cgcm: warning: " << w.get<std::string>() << "\n";
+  }
+  for (const std::string& d : scene.deprecations) summary["warnings"].push_back(d);
+  if (!info.started_from.empty()) summary["started_from"] = nlohmann::json::parse(info.started_from);
+
+  // 2. step, writing as it goes
+  InterruptGuard guard;
+  on_rank0(comm, [&] {
+    if (options.force && !options.resume) io::remove_previous_run(dir);
+    std::filesystem::create_directories(dir / "hdf5");
+    write_scene_files(dir, scene);
+  });
+  DistributedRecorder rec(sim, *parts.decomposition, info, dir, options.force, scene.run.hdf5);
+  if (options.resume) rec.resumed_at(sim.dem().time());
+  const auto stop = [&] { return parts.halo->max_over_ranks(interrupted() ? 1.0 : 0.0) > 0.0; };
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::uint64_t step_start = sim.dem().steps();
+  std::string status;
+  try {
+    status = step_loop(scene, sim, rec, summary, options, stop);
+    rec.checkpoint(true);
+  } catch (const std::exception& e) {
+    abort_run(comm, e.what(), 3);
+  }
+  const double wall = parts.halo->max_over_ranks(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+
+  // 3. finish: summary.json (rank 0), written last
+  summary["status"] = status;
+  summary["snapshots"] = rec.snapshots();
+  summary_finish(summary, sim, dir, rec.last(), wall, sim.dem().steps() - step_start);
+  summary["outputs"]["paraview"] = "";
+  on_rank0(comm, [&] { io::write_text(dir / "summary.json", summary.dump(2) + "\n"); });
+  return summary;
+}
+
+}  // namespace cgcm::app

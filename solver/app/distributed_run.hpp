@@ -1,0 +1,26 @@
+#pragma once
+// `cgcm run` started as several processes (mpirun / srun, issue 15): the scene split over
+// them (parallel::distribute: one block of the box and of the gas grid per process), the same
+// step loop and summary as a serial run, and the outputs written by every process together:
+// HDF5 snapshots and checkpoints, one file each in the serial layout (parallel_io.hpp), so
+// the analysis, --resume (on any number of processes) and a serial run read them.
+//   Not yet: VTK output (ParaView opens the HDF5 snapshots' data only through the analysis;
+//   the run says so in its summary warnings), --start-from, Lees-Edwards shear.
+//   A failure on one process (an exception inside a step, where the others wait in a
+//   collective call) aborts every process (MPI_Abort): the last checkpoint written stays the
+//   resume point, and summary.json is not written.
+#include <mpi.h>
+
+#include <nlohmann/json.hpp>
+
+#include "solver/app/run_driver.hpp"
+#include "solver/scene/scene.hpp"
+
+namespace cgcm::app {
+
+// Collective over comm (MPI initialised by the caller). The summary on every process (rank 0
+// writes summary.json); a bad start throws the same std::runtime_error / SceneError on every
+// process before anything is written.
+nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions& options, MPI_Comm comm);
+
+}  // namespace cgcm::app

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# `mpirun -n N cgcm run` end to end (issue 15), on the tiny gas-fluidized scene of the
+# profile tests (~590 particles, 4 x 4 x 12 gas cells):
+#  - 2 processes run it to the end: summary.json says finished, 2 processes, every particle,
+#    and its per-process load; the final energy and momentum agree with a serial run to the
+#    pressure solver's tolerance (rtol 1e-8: bound 1e-6 relative);
+#  - the serial analysis (cgcm-analyze) of the collectively written snapshots gives the serial
+#    run's tables to 1e-6 of each column's largest value;
+#  - a run stopped on 2 processes resumes on 3 (N -> M), and a serial run's checkpoint
+#    resumes on 2, both finishing like the serial run;
+#  - a bad start (an existing run without --force) is one message and exit 2, nothing lost.
+#   mpirun_test.sh CGCM CGCM_ANALYZE MPIEXEC SCENE WORK
+set -uo pipefail
+cgcm=$1 analyze=$2 mpiexec=$3 scene=$4 work=$5
+here=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail=0
+check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
+field() { python3 -c "import json,sys; s=json.load(open('$1/summary.json')); print(eval(sys.argv[1]))" "$2"; }
+close() {  # the final budgets of two runs agree to 1e-6 relative (momentum: of the largest component)
+  python3 - "$1" "$2" <<'PY'
+import json, sys
+a, b = (json.load(open(f"{d}/summary.json"))["budget_final"] for d in sys.argv[1:3])
+ok = all(abs(a[k] - b[k]) <= 1e-6 * abs(a[k]) for k in ("kinetic_translational_J", "kinetic_rotational_J", "mass_kg"))
+m = max(abs(x) for x in a["momentum_kg_m_s"])
+ok = ok and all(abs(x - y) <= 1e-6 * m for x, y in zip(a["momentum_kg_m_s"], b["momentum_kg_m_s"]))
+print(a, b, sep="\n")
+sys.exit(0 if ok else 1)
+PY
+}
+
+"$cgcm" run "$scene" --out serial --quiet >/dev/null || { echo "FAIL serial run"; exit 1; }
+out=$("$mpiexec" -n 2 "$cgcm" run "$scene" --out mpi2 --quiet 2>&1); rc=$?
+echo "$out"
+check "2 processes run the scene to its end" "test $rc -eq 0 && test \"\$(field mpi2 \"s['status']\")\" = finished"
+check "the summary counts 2 processes, every particle and the per-process load" \
+  "test \"\$(field mpi2 \"s['processes']\")\" = 2 && test \"\$(field mpi2 \"s['particles']\")\" = \"\$(field serial \"s['particles']\")\" && test \"\$(field mpi2 \"'max_over_mean' in s['load']['particles']\")\" = True"
+check "the output line is printed once" "test \$(grep -c '^cgcm run: finished' <<<\"\$out\") -eq 1"
+check "the final energy and momentum are the serial run's to 1e-6" "close serial mpi2 >/dev/null"
+check "the snapshots are the serial run's" "test \"\$(ls mpi2/hdf5)\" = \"\$(ls serial/hdf5)\""
+"$analyze" serial --out an_serial --no-vti --min-count 1 >/dev/null 2>&1
+"$analyze" mpi2 --out an_mpi2 --no-vti --min-count 1 >/dev/null 2>&1
+check "cgcm-analyze reads the collective snapshots and gives the serial tables to 1e-6" \
+  "python3 '$here/compare_tables.py' an_serial an_mpi2 1e-6"
+
+"$mpiexec" -n 2 "$cgcm" run "$scene" --out resumed --quiet --max-steps 1000 >/dev/null 2>&1
+check "a run stopped on 2 processes" "test \"\$(field resumed \"s['status']\")\" = stopped"
+"$mpiexec" -n 3 "$cgcm" run "$scene" --out resumed --quiet --resume >/dev/null 2>&1; rc=$?
+check "resumes on 3 and finishes like the serial run" \
+  "test $rc -eq 0 && test \"\$(field resumed \"s['status']\")\" = finished && test \"\$(field resumed \"s['resumed_at']['step']\")\" = 1000 && close serial resumed >/dev/null"
+"$cgcm" run "$scene" --out from_serial --quiet --max-steps 1000 >/dev/null 2>&1
+"$mpiexec" -n 2 "$cgcm" run "$scene" --out from_serial --quiet --resume >/dev/null 2>&1; rc=$?
+check "a serial run's checkpoint resumes on 2 processes" "test $rc -eq 0 && close serial from_serial >/dev/null"
+
+before=$(md5sum mpi2/summary.json)
+out=$("$mpiexec" -n 2 "$cgcm" run "$scene" --out mpi2 --quiet 2>&1); rc=$?
+check "a bad start is exit 2 with one message, the earlier run kept" \
+  "test $rc -eq 2 && test \$(grep -c 'already holds a run' <<<\"\$out\") -eq 1 && test \"\$(md5sum mpi2/summary.json)\" = \"$before\""
+exit $fail
