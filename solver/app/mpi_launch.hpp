@@ -1,8 +1,8 @@
 #pragma once
 // Whether this process is one of several started by an MPI launcher (mpirun/mpiexec of Open
 // MPI or MPICH, Slurm's srun), read from the environment the launcher sets, without
-// initialising MPI. `cgcm run` does not run distributed yet (solver/parallel/README.md): N
-// copies of a serial run would race on one output directory, so it refuses.
+// initialising MPI: `cgcm run` initialises MPI (MpiSession) only when it runs split over
+// several processes (app/distributed_run.hpp), so a serial run needs no MPI runtime.
 #include <mpi.h>
 
 #include <algorithm>
