@@ -176,7 +176,13 @@ bool HyprePressureSolver::assemble(const gas::FaceField& c) {
   int changed = (c_cached_ != c) ? 1 : 0, any = 0;
   MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_LOR, dec_->comm());
   if (!any) return false;
-  destroy_solver();
+  // A new c updates A's values in place; PCG then runs on the new matrix with the PFMG
+  // hierarchy (interpolation, Galerkin coarse operators) of the c it was built for: still a
+  // fixed symmetric positive preconditioner, so PCG stays exact on the current matrix, and
+  // the projection's coefficients change little from one gas step to the next. The
+  // hierarchy is rebuilt when the iterations have grown (refresh_, set in solve()).
+  const bool keep = solver_ready_ && !refresh_;
+  if (!keep) destroy_solver();
   const std::size_t n = block_.cells();
   std::array<std::vector<double>, 3> up;
   for (int d = 0; d < 3; ++d) up[static_cast<std::size_t>(d)] = upper_faces(*dec_, block_, d, c[static_cast<std::size_t>(d)]);
@@ -202,6 +208,16 @@ bool HyprePressureSolver::assemble(const gas::FaceField& c) {
   return true;
 }
 
+// After a solve: a hierarchy whose solves take more than half again (and at least 4 more)
+// iterations than its first is rebuilt at the next change of c.
+void HyprePressureSolver::judge_hierarchy(int iterations) {
+  if (fresh_iterations_ < 0) {
+    fresh_iterations_ = iterations;
+    return;
+  }
+  if (iterations > fresh_iterations_ + std::max(4, fresh_iterations_ / 2)) refresh_ = true;
+}
+
 void HyprePressureSolver::setup_solver() {
   const MPI_Comm comm = dec_->comm();
   check(HYPRE_StructPFMGCreate(comm, &pfmg_), "StructPFMGCreate");
@@ -222,6 +238,9 @@ void HyprePressureSolver::setup_solver() {
   check(HYPRE_StructPCGSetPrecond(pcg_, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg_), "StructPCGSetPrecond");
   check(HYPRE_StructPCGSetup(pcg_, A_, b_, x_), "StructPCGSetup");
   solver_ready_ = true;
+  refresh_ = false;
+  fresh_iterations_ = -1;
+  ++hierarchies_;
 }
 
 void HyprePressureSolver::destroy_solver() noexcept {
@@ -298,6 +317,7 @@ gas::PressureSolveStats HyprePressureSolver::solve(const gas::FaceField& c, std:
     }
   }
   st.residual = rnorm;
+  if (st.iterations > 0) judge_hierarchy(st.iterations);
   // L annihilates constants: the zero-mean projection leaves the residual unchanged.
   const double pm2 = sum(std::accumulate(p.begin(), p.end(), 0.0)) / N;
   for (double& v : p) v -= pm2;

@@ -90,7 +90,7 @@ class HyprePressureSolver {
   // field of the wrong size or a face coefficient that is not > 0, and std::runtime_error
   // on every rank when max_iterations is reached. The matrix and the PFMG hierarchy are
   // kept while c is unchanged (bitwise on every rank), so repeated solves with new b skip
-  // the setup.
+  // the setup; a new c reuses the PFMG hierarchy of an earlier one while it serves.
   gas::PressureSolveStats solve(const gas::FaceField& c_local, std::span<const double> b_local,
                                 std::span<double> p_local);
 
@@ -99,8 +99,11 @@ class HyprePressureSolver {
 
   [[nodiscard]] const LocalBlock& block() const noexcept { return block_; }
   [[nodiscard]] const HypreTiming& last_timing() const noexcept { return timing_; }
-  // How many times the matrix was assembled (once per distinct c).
+  // How many times the matrix was assembled (once per distinct c), and how many PFMG
+  // hierarchies were built (the first c, then whenever a kept hierarchy's solves needed
+  // half again as many iterations as its first: see assemble()).
   [[nodiscard]] int setups() const noexcept { return setups_; }
+  [[nodiscard]] int hierarchies() const noexcept { return hierarchies_; }
   [[nodiscard]] const gas::PressureSolverParams& params() const noexcept { return params_; }
   void set_params(const gas::PressureSolverParams& p) noexcept { params_ = p; }
 
@@ -110,6 +113,7 @@ class HyprePressureSolver {
   // whether it did. Collective.
   bool assemble(const gas::FaceField& c);
   void setup_solver();
+  void judge_hierarchy(int iterations);
   void destroy_solver() noexcept;
   // Global sum over the ranks.
   [[nodiscard]] double sum(double local) const;
@@ -131,7 +135,9 @@ class HyprePressureSolver {
 
   gas::FaceField c_cached_;  // the coefficients A_ holds (empty: none yet)
   bool solver_ready_ = false;
-  int setups_ = 0;
+  bool refresh_ = false;       // rebuild the hierarchy at the next new c
+  int fresh_iterations_ = -1;  // iterations of the hierarchy's first solve (-1: none yet)
+  int setups_ = 0, hierarchies_ = 0;
   HypreTiming timing_;
 };
 

@@ -21,6 +21,12 @@
 namespace cgcm::parallel {
 namespace {
 
+int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
 int world_size() {
   int n = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &n);
@@ -243,6 +249,52 @@ TEST(HyprePressure, RemovesMeansAndReusesSetup) {
   const auto st = solver.solve(c_local, blk.extract(g, b), p_local);
   EXPECT_EQ(solver.setups(), 1);
   EXPECT_EQ(st.iterations, 0);
+}
+
+// A new c keeps the PFMG hierarchy of the first (the projection's coefficients change little
+// per gas step): a 5 % change is solved to the tolerance with no new hierarchy; a c far from
+// it needs many more iterations, and the next change rebuilds the hierarchy, after which the
+// iterations drop back. Every solution meets the stopping rule with the serial operator.
+TEST(HyprePressure, ReusesTheHierarchyWhileItServes) {
+  const gas::Grid g(12, 10, 16, 0.003);
+  const Decomposition dec(MPI_COMM_WORLD, box_of(g), {0, 0, 0}, g.dims());
+  const double rtol = 1e-9;
+  const gas::PressureSolverParams params{rtol, 0.0, 500};
+  HyprePressureSolver solver(dec, g, params);
+  const LocalBlock& blk = solver.block();
+  gas::PressureSolver serial(g, params);
+  const std::vector<double> b = random_zero_mean(g.cells(), 41);
+  auto solve = [&](const gas::FaceField& c) {
+    std::vector<double> p_local(blk.cells(), 0.0);
+    const auto st = solver.solve(blk.extract(g, c), blk.extract(g, b), p_local);
+    const std::vector<double> p = gather(g, blk, p_local);
+    std::vector<double> lp(g.cells()), r(g.cells());
+    serial.apply(c, p, lp);
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] = b[i] - lp[i];
+    EXPECT_LE(max_all(norm2(r)), 1.01 * rtol * norm2(b));
+    return st.iterations;
+  };
+  const gas::FaceField c1 = smooth_random_coefficient(g, 0.1, 10.0, 42);
+  gas::FaceField c2 = c1;
+  const gas::FaceField wiggle = smooth_random_coefficient(g, 1.0, 1.1, 43);  // in [1, 1.1)
+  for (std::size_t d = 0; d < 3; ++d)
+    for (std::size_t i = 0; i < c2[d].size(); ++i) c2[d][i] *= wiggle[d][i];
+  const int it1 = solve(c1), it2 = solve(c2);
+  EXPECT_EQ(solver.setups(), 2);
+  EXPECT_EQ(solver.hierarchies(), 1);
+  EXPECT_LE(it2, it1 + 4);
+  const gas::FaceField far = smooth_random_coefficient(g, 0.01, 1000.0, 44);
+  const int it_far = solve(far);  // on c1's hierarchy
+  EXPECT_GT(it_far, it1 + std::max(4, it1 / 2));
+  EXPECT_EQ(solver.hierarchies(), 1);
+  gas::FaceField far2 = far;
+  for (std::size_t d = 0; d < 3; ++d)
+    for (std::size_t i = 0; i < far2[d].size(); ++i) far2[d][i] *= wiggle[d][i];
+  const int it_far2 = solve(far2);  // the grown count rebuilt the hierarchy for this c
+  EXPECT_EQ(solver.hierarchies(), 2);
+  EXPECT_LT(it_far2, it_far);
+  if (world_rank() == 0)
+    std::printf("iterations: c1 %d, 5 %% change %d, far c on the old hierarchy %d, rebuilt %d\n", it1, it2, it_far, it_far2);
 }
 
 // (e): a non-positive coefficient on one rank only: every rank throws std::invalid_argument
