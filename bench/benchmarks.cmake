@@ -3,5 +3,8 @@ cgcm_add_benchmark(bench_closures SOURCES closures_bench.cpp LIBS cgcm_closures)
 cgcm_add_benchmark(dem_granular_gas SOURCES dem_granular_gas.cpp LIBS cgcm_dem)
 cgcm_add_benchmark(bench_gas_step SOURCES gas_step_bench.cpp LIBS cgcm_coupling)
 cgcm_add_bench_program(dem_gas_scene SOURCES dem_gas_scene.cpp LIBS cgcm_parallel)
-# A scene through Simulation, serial or distributed (bench/mpi_scaling.sh coupled)
-cgcm_add_bench_program(coupled_scene SOURCES coupled_scene.cpp LIBS cgcm_parallel_simulation)
+# A scene through Simulation, serial or distributed (bench/mpi_scaling.sh coupled); its MPI
+# calls counted through the profiling interface (bench/mpi/mpi_counter.hpp: the exported
+# definitions also catch libHYPRE's calls)
+cgcm_add_bench_program(coupled_scene SOURCES coupled_scene.cpp LIBS cgcm_parallel_simulation ${CMAKE_DL_LIBS})
+set_target_properties(coupled_scene PROPERTIES ENABLE_EXPORTS ON)

@@ -1,6 +1,7 @@
 #include "solver/parallel/cell_halo.hpp"
 
 #include <stdexcept>
+#include <utility>
 #include <string>
 
 namespace cgcm::parallel {
@@ -9,8 +10,10 @@ namespace {
 constexpr int kTag = 7401;
 }
 
-CellHalo::CellHalo(const Decomposition& dec, std::array<int, 3> ghost_lo, std::array<int, 3> ghost_hi)
-    : dec_(&dec), glo_(ghost_lo), ghi_(ghost_hi) {
+CellHalo::CellHalo(const Decomposition& dec, std::array<int, 3> ghost_lo, std::array<int, 3> ghost_hi,
+                   std::shared_ptr<CellHaloTraffic> traffic)
+    : dec_(&dec), glo_(ghost_lo), ghi_(ghost_hi),
+      traffic_(traffic ? std::move(traffic) : std::make_shared<CellHaloTraffic>()) {
   for (int d = 0; d < 3; ++d) {
     if (dec.cells()[d] <= 0) throw std::invalid_argument("CellHalo: the decomposition has no gas grid");
     const auto [first, last] = dec.cell_range(d);
@@ -38,7 +41,17 @@ void CellHalo::for_slab(int d, int first, int count, F&& f) const {
       for (int i = a[0]; i < b[0]; ++i) f(index(i, j, k));
 }
 
-void CellHalo::exchange(std::vector<double>& out, int to, std::vector<double>& in, int from) const {
+void CellHalo::exchange(int d, std::vector<double>& out, int to, std::vector<double>& in, int from) {
+  in.resize(out.size());
+  const std::uint64_t bytes = out.size() * sizeof(double);
+  if (dec_->grid()[d] == 1) {
+    in.swap(out);
+    ++traffic_->local_wraps;
+    traffic_->local_bytes += bytes;
+    return;
+  }
+  ++traffic_->messages;
+  traffic_->bytes += bytes;
   MPI_Sendrecv(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, to, kTag, in.data(), static_cast<int>(in.size()),
                MPI_DOUBLE, from, kTag, dec_->comm(), MPI_STATUS_IGNORE);
 }
@@ -47,6 +60,7 @@ void CellHalo::exchange(std::vector<double>& out, int to, std::vector<double>& i
 // [0, g_hi), the lower ones [-g_lo, 0) for the lower neighbour's [n - g_lo, n).
 void CellHalo::sum_into_owners(std::span<double> f, int K) {
   const auto k = static_cast<std::size_t>(K);
+  ++traffic_->sums;
   for (int d = 0; d < 3; ++d) {
     const int lo_rank = dec_->neighbour(d, 0), hi_rank = dec_->neighbour(d, 1);
     for (int dir = 0; dir < 2; ++dir) {  // 0: upper ghosts go up, 1: lower ghosts go down
@@ -61,9 +75,7 @@ void CellHalo::sum_into_owners(std::span<double> f, int K) {
           f[k * c + q] = 0.0;
         }
       });
-      in_.resize(out_.size());
-      if (dec_->grid()[d] == 1) in_.swap(out_);
-      else exchange(out_, dir == 0 ? hi_rank : lo_rank, in_, dir == 0 ? lo_rank : hi_rank);
+      exchange(d, out_, dir == 0 ? hi_rank : lo_rank, in_, dir == 0 ? lo_rank : hi_rank);
       std::size_t m = 0;
       for_slab(d, owner_first, g, [&](std::size_t c) {
         for (std::size_t q = 0; q < k; ++q) f[k * c + q] += in_[m++];
@@ -76,6 +88,7 @@ void CellHalo::sum_into_owners(std::span<double> f, int K) {
 // cells [0, g_hi), the lower ones the lower neighbour's [n - g_lo, n).
 void CellHalo::fill_ghosts(std::span<double> f, int K) {
   const auto k = static_cast<std::size_t>(K);
+  ++traffic_->fills;
   for (int d = 0; d < 3; ++d) {
     const int lo_rank = dec_->neighbour(d, 0), hi_rank = dec_->neighbour(d, 1);
     for (int dir = 0; dir < 2; ++dir) {  // 0: fill the upper ghosts, 1: the lower ones
@@ -87,9 +100,7 @@ void CellHalo::fill_ghosts(std::span<double> f, int K) {
       for_slab(d, source_first, g, [&](std::size_t c) {
         for (std::size_t q = 0; q < k; ++q) out_.push_back(f[k * c + q]);
       });
-      in_.resize(out_.size());
-      if (dec_->grid()[d] == 1) in_.swap(out_);
-      else exchange(out_, dir == 0 ? lo_rank : hi_rank, in_, dir == 0 ? hi_rank : lo_rank);
+      exchange(d, out_, dir == 0 ? lo_rank : hi_rank, in_, dir == 0 ? hi_rank : lo_rank);
       std::size_t m = 0;
       for_slab(d, ghost_first, g, [&](std::size_t c) {
         for (std::size_t q = 0; q < k; ++q) f[k * c + q] = in_[m++];

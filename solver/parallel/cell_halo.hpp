@@ -12,6 +12,8 @@
 // Fields are stored x-fastest over the padded block, `components` values per cell interleaved.
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -19,12 +21,25 @@
 
 namespace cgcm::parallel {
 
+// What one process's halo operations did since the last reset (the inputs of the coupled
+// scaling model, bench/mpi/coupled_model.py). A message is one MPI_Sendrecv's send: one per
+// (cut axis, direction) with ghost layers that way, whether or not both neighbours along the
+// axis are the same process; an uncut axis (one process along it) wraps the layers in place
+// and counts as a local wrap, no message.
+struct CellHaloTraffic {
+  std::uint64_t fills = 0, sums = 0;        // fill_ghosts / sum_into_owners calls
+  std::uint64_t messages = 0, bytes = 0;    // sent to another process (payload bytes)
+  std::uint64_t local_wraps = 0, local_bytes = 0;  // slabs wrapped in place on an uncut axis
+};
+
 class CellHalo {
  public:
   // ghost_lo / ghost_hi: layers below / above the block along each axis (e.g. 1 / 2 for the
   // TSC kernel on the face lattice). Throws std::invalid_argument when the decomposition has
   // no gas grid, or a block is thinner than a ghost layer count (one hop per face).
-  CellHalo(const Decomposition& dec, std::array<int, 3> ghost_lo, std::array<int, 3> ghost_hi);
+  // traffic: where the counts go (several halos may share one); null: a counter of its own.
+  CellHalo(const Decomposition& dec, std::array<int, 3> ghost_lo, std::array<int, 3> ghost_hi,
+           std::shared_ptr<CellHaloTraffic> traffic = nullptr);
 
   // The block's cells along each axis, and its padded extent.
   [[nodiscard]] const std::array<int, 3>& cells() const noexcept { return n_; }
@@ -44,16 +59,21 @@ class CellHalo {
   void sum_into_owners(std::span<double> field, int components = 1);
   void fill_ghosts(std::span<double> field, int components = 1);
 
+  [[nodiscard]] const CellHaloTraffic& traffic() const noexcept { return *traffic_; }
+  void reset_traffic() noexcept { *traffic_ = CellHaloTraffic{}; }
+
  private:
   // The padded cells of the slab of layers [first, first + count) along axis d (all of the
   // padded extent along the other two), appended to / read from a buffer in one fixed order.
   template <class F>
   void for_slab(int d, int first, int count, F&& f) const;
-  void exchange(std::vector<double>& out, int to, std::vector<double>& in, int from) const;
+  // One slab along axis d: sent to `to` and received from `from`, or wrapped in place.
+  void exchange(int d, std::vector<double>& out, int to, std::vector<double>& in, int from);
 
   const Decomposition* dec_;
   std::array<int, 3> n_{}, lo_{}, glo_{}, ghi_{}, pad_{};
   std::vector<double> out_, in_;
+  std::shared_ptr<CellHaloTraffic> traffic_;
 };
 
 }  // namespace cgcm::parallel

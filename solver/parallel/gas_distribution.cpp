@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "solver/parallel/cell_halo.hpp"
 #include "solver/parallel/hypre_pressure.hpp"
@@ -15,7 +16,8 @@ namespace {
 
 class CellHaloLattice final : public gas::LatticeHalo {
  public:
-  CellHaloLattice(const Decomposition& dec, int layers) : halo_(dec, {layers, layers, layers}, {layers, layers, layers}) {}
+  CellHaloLattice(const Decomposition& dec, int layers, std::shared_ptr<CellHaloTraffic> traffic)
+      : halo_(dec, {layers, layers, layers}, {layers, layers, layers}, std::move(traffic)) {}
   void fill_ghosts(std::span<double> padded, int components) override { halo_.fill_ghosts(padded, components); }
   void sum_into_owners(std::span<double> padded, int components) override { halo_.sum_into_owners(padded, components); }
 
@@ -72,17 +74,26 @@ std::unique_ptr<gas::LatticeHalo> GasDistribution::lattice_halo(int layers) cons
                                 " cell(s) thick, thinner than the " + std::to_string(layers) +
                                 " ghost layers of the gas-particle mapping: use fewer processes along that axis "
                                 "(`cgcm info SCENE --ranks N` prints the blocks)");
-  return std::make_unique<CellHaloLattice>(*dec_, layers);
+  auto& counter = (*traffic_)[layers];
+  if (!counter) counter = std::make_shared<CellHaloTraffic>();
+  return std::make_unique<CellHaloLattice>(*dec_, layers, counter);
+}
+
+CellHaloTraffic GasDistribution::cell_traffic(int layers) const {
+  const auto it = traffic_->find(layers);
+  return it == traffic_->end() ? CellHaloTraffic{} : *it->second;
 }
 
 double GasDistribution::sum(double local) const {
   double g = 0.0;
+  ++*reductions_;
   MPI_Allreduce(&local, &g, 1, MPI_DOUBLE, MPI_SUM, dec_->comm());
   return g;
 }
 
 double GasDistribution::max(double local) const {
   double g = 0.0;
+  ++*reductions_;
   MPI_Allreduce(&local, &g, 1, MPI_DOUBLE, MPI_MAX, dec_->comm());
   return g;
 }

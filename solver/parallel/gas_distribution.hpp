@@ -3,9 +3,12 @@
 // (Decomposition::cell_range), CellHalo for the ghost layers of any padded block lattice,
 // MPI_Allreduce for the global sums and maxima, and the hypre pressure solver on the block
 // (the GasSolver's fields are packed to hypre's unpadded block order and back).
+#include <cstdint>
+#include <map>
 #include <memory>
 
 #include "solver/gas/distribution.hpp"
+#include "solver/parallel/cell_halo.hpp"
 #include "solver/parallel/decomposition.hpp"
 
 namespace cgcm::parallel {
@@ -25,8 +28,18 @@ class GasDistribution final : public gas::Distribution {
                                                                     gas::PressureSolverParams params) const override;
   [[nodiscard]] const Decomposition& decomposition() const noexcept { return *dec_; }
 
+  // Traffic counters (inputs of bench/mpi/coupled_model.py), cumulative since construction:
+  // the halo operations of every lattice_halo(layers) made here, summed per layer count
+  // (zero for a count never made), and the sum / max reductions (one MPI_Allreduce each).
+  // The pressure solver's own traffic (hypre) is not in them.
+  [[nodiscard]] CellHaloTraffic cell_traffic(int layers) const;
+  [[nodiscard]] std::uint64_t reductions() const noexcept { return *reductions_; }
+
  private:
   const Decomposition* dec_;
+  std::shared_ptr<std::map<int, std::shared_ptr<CellHaloTraffic>>> traffic_ =
+      std::make_shared<std::map<int, std::shared_ptr<CellHaloTraffic>>>();
+  std::shared_ptr<std::uint64_t> reductions_ = std::make_shared<std::uint64_t>(0);
 };
 
 }  // namespace cgcm::parallel

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -137,6 +138,42 @@ void expect_serial_deposit(const Vec3& offset, std::array<int, 3> ghost_hi) {
 
 TEST(CellHalo, DepositOnCellCentresEqualsTheSerialOne) { expect_serial_deposit({0.5, 0.5, 0.5}, {1, 1, 1}); }
 TEST(CellHalo, DepositOnXFacesEqualsTheSerialOne) { expect_serial_deposit({0.0, 0.5, 0.5}, {2, 1, 1}); }
+
+// The counters: per operation one message per (cut axis, direction), each slab spanning the
+// padded extent of the axes before it and the padded extent of the later ones, K doubles a
+// cell; an uncut axis wraps in place (no message). Two halos may share one counter.
+TEST(CellHalo, CountsMessagesAndBytesOfEachExchange) {
+  const Decomposition dec(MPI_COMM_WORLD, box(), {0, 0, 0}, kCells);
+  auto shared = std::make_shared<CellHaloTraffic>();
+  CellHalo halo(dec, {1, 1, 1}, {2, 2, 2}, shared), other(dec, {1, 1, 1}, {2, 2, 2}, shared);
+  std::vector<double> f(2 * halo.size(), 1.0);
+  halo.fill_ghosts(f, 2);
+  other.sum_into_owners(f, 2);
+  halo.sum_into_owners(std::span<double>(f.data(), halo.size()), 1);
+  std::uint64_t messages = 0, bytes = 0, wraps = 0, wrapped = 0;
+  const auto& pad = halo.padded();
+  for (int d = 0; d < 3; ++d) {
+    const std::uint64_t across = static_cast<std::uint64_t>(pad[(d + 1) % 3]) * static_cast<std::uint64_t>(pad[(d + 2) % 3]);
+    const std::uint64_t layers = 1 + 2;  // lower + upper
+    const std::uint64_t per_op = dec.grid()[d] > 1 ? 2 : 0, b = layers * across * sizeof(double);
+    messages += per_op * 3;
+    bytes += per_op > 0 ? b * (2 + 2 + 1) : 0;
+    wraps += per_op > 0 ? 0 : 2 * 3;
+    wrapped += per_op > 0 ? 0 : b * (2 + 2 + 1);
+  }
+  EXPECT_EQ(shared->fills, 1u);
+  EXPECT_EQ(shared->sums, 2u);
+  EXPECT_EQ(halo.traffic().messages, messages);
+  EXPECT_EQ(other.traffic().bytes, bytes);
+  EXPECT_EQ(shared->local_wraps, wraps);
+  EXPECT_EQ(shared->local_bytes, wrapped);
+  halo.reset_traffic();
+  EXPECT_EQ(other.traffic().messages, 0u);
+  CellHalo own(dec, {1, 1, 1}, {1, 1, 1});
+  own.fill_ghosts(std::span<double>(f.data(), own.size()), 1);
+  EXPECT_EQ(own.traffic().fills, 1u);
+  EXPECT_EQ(shared->fills, 0u);
+}
 
 TEST(CellHalo, BlocksThinnerThanTheGhostLayersAreAClearError) {
   int n = 1;
