@@ -49,7 +49,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 if(NOT HDF5_IS_PARALLEL OR NOT HDF5_C_LIBRARY_hdf5 MATCHES "/openmpi/")
   message(FATAL_ERROR "cgcm needs the Open MPI flavour of HDF5 (libhdf5-openmpi-dev); found ${HDF5_C_LIBRARY_hdf5}")
 endif()
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOParallelXML)
 find_package(GTest REQUIRED CONFIG)
 find_package(benchmark REQUIRED)
 

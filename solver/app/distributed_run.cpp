@@ -1,5 +1,6 @@
 #include "solver/app/distributed_run.hpp"
 
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -9,9 +10,11 @@
 
 #include "solver/app/run_steps.hpp"
 #include "solver/app/run_summary.hpp"
+#include "solver/io/coordination.hpp"
 #include "solver/io/run_files.hpp"
 #include "solver/parallel/distributed_simulation.hpp"
 #include "solver/parallel/parallel_io.hpp"
+#include "solver/parallel/parallel_vtk.hpp"
 #include "solver/simulation/gas_checkpoint.hpp"
 #include "solver/simulation/run_start.hpp"
 #include "solver/simulation/system_builder.hpp"
@@ -49,28 +52,39 @@ void on_rank0(MPI_Comm comm, F&& f) {
   if (!error.empty()) throw std::runtime_error(error);
 }
 
-// HDF5 snapshots and checkpoints written by every process together (parallel_io.hpp).
+// HDF5 snapshots and checkpoints, and the VTK series (a piece per process), written by every
+// process together (parallel_io.hpp, parallel_vtk.hpp).
 class DistributedRecorder final : public Recorder {
  public:
-  DistributedRecorder(simulation::Simulation& sim, const parallel::Decomposition& dec, const io::RunInfo& info,
-                      std::filesystem::path dir, bool force, bool hdf5)
-      : sim_(sim), dec_(dec), info_(info), dir_(std::move(dir)), force_(force), hdf5_(hdf5) {}
+  DistributedRecorder(simulation::Simulation& sim, const parallel::Decomposition& dec, dem::Halo& halo,
+                      const io::RunInfo& info, std::filesystem::path dir, bool force, bool hdf5, bool vtk)
+      : sim_(sim), dec_(dec), halo_(halo), info_(info), dir_(std::move(dir)), force_(force), hdf5_(hdf5) {
+    if (vtk) vtk_.emplace(dec_, dir_, info_.run_id, force_);
+  }
 
-  void resumed_at(double /*time*/) override { last_ = {true, sim_.dem().time(), sim_.dem().steps()}; }
+  void resumed_at(double time) override {
+    if (vtk_) vtk_->drop_after(time);
+    last_ = {true, sim_.dem().time(), sim_.dem().steps()};
+  }
   void snapshot(const std::vector<dem::PairForce>& pairs, nlohmann::json& /*summary*/) override {
     const dem::System& sys = sim_.dem();
+    std::optional<simulation::Simulation::GasOutput> g;
+    if (sim_.has_gas()) g = sim_.gas_output();
+    if (vtk_) {
+      const auto z = io::coordination_numbers(pairs, sys.particles(), halo_);
+      vtk_->write_particles(sys.particles(), z, sys.time(), sys.steps());
+      if (g) {
+        const io::CellGrid block{g->n, {0.0, 0.0, 0.0}, {g->h, g->h, g->h}};
+        vtk_->write_fields(whole_cells(), block, g->first, gas_fields(*g), sys.time(), sys.steps());
+      }
+    }
     if (hdf5_) {
       const io::Snapshot local = io::make_snapshot(sys, pairs, info_);
       const io::WriteOptions opt{force_, /*durable=*/false};
       const std::filesystem::path file = io::snapshot_path(dir_ / "hdf5", sys.steps());
-      if (sim_.has_gas()) {
-        const auto g = sim_.gas_output();
-        const auto& n = sim_.gas()->grid().dims();
-        const parallel::LocalFields fields{
-            io::CellGrid{{static_cast<std::size_t>(n[0]), static_cast<std::size_t>(n[1]), static_cast<std::size_t>(n[2])},
-                         {0.0, 0.0, 0.0},
-                         {g.h, g.h, g.h}},
-            {{"phi", "1", 1, g.phi}, {"u_g", "m/s", 3, g.u_g}, {"p_g", "Pa", 1, g.p_g}}};
+      if (g) {
+        const parallel::LocalFields fields{io::CellGrid{whole_cells(), {0.0, 0.0, 0.0}, {g->h, g->h, g->h}},
+                                           gas_fields(*g)};
         parallel::write_snapshot(dec_, file, local, &fields, opt);
       } else {
         parallel::write_snapshot(dec_, file, local, nullptr, opt);
@@ -88,11 +102,19 @@ class DistributedRecorder final : public Recorder {
   }
 
  private:
+  // The whole gas grid's cells per axis.
+  [[nodiscard]] std::array<std::size_t, 3> whole_cells() const {
+    const auto& n = sim_.gas()->grid().dims();
+    return {static_cast<std::size_t>(n[0]), static_cast<std::size_t>(n[1]), static_cast<std::size_t>(n[2])};
+  }
+
   simulation::Simulation& sim_;
   const parallel::Decomposition& dec_;
+  dem::Halo& halo_;
   const io::RunInfo& info_;
   std::filesystem::path dir_;
   bool force_, hdf5_;
+  std::optional<parallel::VtkSeries> vtk_;
 };
 
 // The run's parts on this process: new from the scene, or (--resume) from the checkpoint in dir.
@@ -134,8 +156,6 @@ nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions
   simulation::Simulation& sim = *parts.simulation;
   nlohmann::json summary = summary_start(scene, sim, info, options.resume);
   summary["warnings"] = nlohmann::json::array();
-  if (scene.run.vtk)
-    summary["warnings"].push_back("a run over several processes writes no VTK files yet: the HDF5 snapshots hold the data");
   if (root) {
     for (const std::string& d : scene.deprecations) std::cerr << "cgcm: note: " << d << "\n";
     for (const auto& w : summary["warnings"]) std::cerr << "cgcm: warning: " << w.get<std::string>() << "\n";
@@ -150,7 +170,8 @@ nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions
     std::filesystem::create_directories(dir / "hdf5");
     write_scene_files(dir, scene);
   });
-  DistributedRecorder rec(sim, *parts.decomposition, info, dir, options.force, scene.run.hdf5);
+  DistributedRecorder rec(sim, *parts.decomposition, *parts.halo, info, dir, options.force, scene.run.hdf5,
+                          scene.run.vtk);
   if (options.resume) rec.resumed_at(sim.dem().time());
   const auto stop = [&] { return parts.halo->max_over_ranks(interrupted() ? 1.0 : 0.0) > 0.0; };
   const auto wall_start = std::chrono::steady_clock::now();
@@ -169,7 +190,6 @@ nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions
   summary["status"] = status;
   summary["snapshots"] = rec.snapshots();
   summary_finish(summary, sim, dir, rec.last(), wall, sim.dem().steps() - step_start);
-  summary["outputs"]["paraview"] = "";
   on_rank0(comm, [&] { io::write_text(dir / "summary.json", summary.dump(2) + "\n"); });
   return summary;
 }

@@ -40,9 +40,7 @@ class SerialRecorder final : public Recorder {
     if (sim_.has_gas()) {
       const auto g = sim_.gas_output();
       const io::CellGrid grid{g.n, {0.0, 0.0, 0.0}, {g.h, g.h, g.h}};
-      const std::vector<io::FieldView> fields = {
-          {"phi", "1", 1, g.phi}, {"u_g", "m/s", 3, g.u_g}, {"p_g", "Pa", 1, g.p_g}};
-      out_.snapshot(sys, pairs, &grid, fields);
+      out_.snapshot(sys, pairs, &grid, gas_fields(g));
     } else {
       out_.snapshot(sys, pairs);
     }

@@ -12,6 +12,10 @@
 
 namespace cgcm::app {
 
+std::vector<io::FieldView> gas_fields(const simulation::Simulation::GasOutput& g) {
+  return {{"phi", "1", 1, g.phi}, {"u_g", "m/s", 3, g.u_g}, {"p_g", "Pa", 1, g.p_g}};
+}
+
 namespace {
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int /*signal*/) { g_interrupted.store(true); }

@@ -12,6 +12,7 @@
 #include "solver/app/run_driver.hpp"
 #include "solver/app/run_summary.hpp"
 #include "solver/dem/pair_force.hpp"
+#include "solver/io/cell_fields.hpp"
 #include "solver/simulation/simulation.hpp"
 
 namespace cgcm::app {
@@ -34,6 +35,10 @@ class Recorder {
   LastCheckpoint last_;
   std::size_t snapshots_ = 0;
 };
+
+// The gas fields of a snapshot (its .vti or .pvti pieces and its HDF5 /gas group alike):
+// names, units and components, as views of g's arrays (the whole grid or a block).
+[[nodiscard]] std::vector<io::FieldView> gas_fields(const simulation::Simulation::GasOutput& g);
 
 // SIGINT / SIGTERM set a flag (interrupted()) while a guard lives; the previous handlers
 // come back when it ends.

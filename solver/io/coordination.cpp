@@ -9,12 +9,38 @@ std::vector<std::uint32_t> coordination_numbers(std::span<const dem::PairForce> 
   std::vector<std::uint32_t> z(n_owned, 0);
   for (const dem::PairForce& pf : pairs) {
     if (!pf.in_contact) continue;
+    if (pf.j == dem::Particles::kNoLocalOwner)
+      throw std::out_of_range("coordination_numbers: pair of entry " + std::to_string(pf.i) +
+                              " with another process's particle (entry " + std::to_string(pf.j_entry) +
+                              "): count over the decomposition's halo");
     if (pf.i >= n_owned || pf.j >= n_owned)
       throw std::out_of_range("coordination_numbers: pair (" + std::to_string(pf.i) + ", " + std::to_string(pf.j) +
                               ") refers past the " + std::to_string(n_owned) + " owned particles");
     ++z[pf.i];
     ++z[pf.j];
   }
+  return z;
+}
+
+std::vector<std::uint32_t> coordination_numbers(std::span<const dem::PairForce> pairs, const dem::Particles& p,
+                                                dem::Halo& halo) {
+  const std::size_t entries = p.x.size();
+  // Only force and torque are touched by fold (Halo's contract); counts stay exact in doubles.
+  dem::Particles tally;
+  tally.force.assign(entries, Vec3{});
+  tally.torque.assign(entries, Vec3{});
+  for (const dem::PairForce& pf : pairs) {
+    if (!pf.in_contact) continue;
+    if (pf.i >= p.n_owned || pf.j_entry >= entries)
+      throw std::out_of_range("coordination_numbers: pair (" + std::to_string(pf.i) + ", entry " +
+                              std::to_string(pf.j_entry) + ") refers past the " + std::to_string(p.n_owned) +
+                              " owned particles or the " + std::to_string(entries) + " entries");
+    tally.force[pf.i].x += 1.0;
+    tally.force[pf.j_entry].x += 1.0;
+  }
+  halo.fold(tally);
+  std::vector<std::uint32_t> z(p.n_owned);
+  for (std::size_t i = 0; i < p.n_owned; ++i) z[i] = static_cast<std::uint32_t>(tally.force[i].x);
   return z;
 }
 

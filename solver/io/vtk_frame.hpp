@@ -14,8 +14,8 @@ struct VtkFrame {
   std::string run_id;      // RunInfo::run_id
 };
 
-// The run_id stored in a .vtp or .vti file written by cgcm (read with VTK's XML readers);
-// nullopt when the file cannot be read or has none (a foreign file).
+// The run_id stored in a .vtp, .vti, .pvtp or .pvti file written by cgcm (read with VTK's XML
+// readers); nullopt when the file cannot be read or has none (a foreign file).
 [[nodiscard]] std::optional<std::string> vtk_file_run_id(const std::filesystem::path& file);
 
 }  // namespace cgcm::io

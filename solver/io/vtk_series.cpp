@@ -26,8 +26,12 @@ VtkSeries::VtkSeries(fs::path dir, std::string run_id, bool overwrite_foreign, b
       particles_(dir_ / "particles.pvd", run_id_, overwrite_foreign, durable),
       fields_(dir_ / "fields.pvd", run_id_, overwrite_foreign, durable) {}
 
-fs::path VtkSeries::particle_file(std::uint64_t step) const { return dir_ / "vtk" / step_name("particles", step, ".vtp"); }
-fs::path VtkSeries::field_file(std::uint64_t step) const { return dir_ / "vtk" / step_name("fields", step, ".vti"); }
+fs::path VtkSeries::particle_file(std::uint64_t step, bool summary) const {
+  return dir_ / "vtk" / step_name("particles", step, summary ? ".pvtp" : ".vtp");
+}
+fs::path VtkSeries::field_file(std::uint64_t step, bool summary) const {
+  return dir_ / "vtk" / step_name("fields", step, summary ? ".pvti" : ".vti");
+}
 
 void VtkSeries::check_may_write(const PvdIndex& index, const fs::path& file) const {
   std::error_code ec;

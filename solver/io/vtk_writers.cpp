@@ -16,6 +16,8 @@
 #include <vtkTypeUInt64Array.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
+#include <vtkXMLPImageDataReader.h>
+#include <vtkXMLPPolyDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLReader.h>
@@ -25,6 +27,7 @@
 
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/error.hpp"
+#include "solver/io/vtk_detail.hpp"
 #include "solver/io/vtk_fields.hpp"
 #include "solver/io/vtk_particles.hpp"
 
@@ -63,6 +66,10 @@ vtkSmartPointer<vtkDoubleArray> vec3_array(const char* name, const std::vector<c
   return arr;
 }
 
+}  // namespace
+
+namespace vtk_detail {
+
 // Binary appended (raw, not base64), zlib, 64-bit block headers (files > 4 GiB).
 void configure(vtkXMLWriter* w) {
   w->SetDataModeToAppended();
@@ -78,10 +85,8 @@ void run_writer(vtkXMLWriter* w, const fs::path& tmp, const fs::path& final) {
     throw IoError(final, "", "VTK writer failed (error code " + std::to_string(w->GetErrorCode()) + ")");
 }
 
-}  // namespace
-
-void write_particles_vtp(const fs::path& file, const dem::Particles& p, std::span<const std::uint32_t> coordination,
-                         const VtkFrame& frame, bool durable) {
+vtkSmartPointer<vtkPolyData> particles_polydata(const fs::path& file, const dem::Particles& p,
+                                                std::span<const std::uint32_t> coordination, const VtkFrame& frame) {
   const std::size_t n = p.n_owned;
   if (coordination.size() != n)
     throw IoError(file, "coordination_number",
@@ -99,7 +104,7 @@ void write_particles_vtp(const fs::path& file, const dem::Particles& p, std::spa
   vtkNew<vtkCellArray> verts;
   verts->SetData(offsets, conn);
 
-  vtkNew<vtkPolyData> poly;
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(pts);
   poly->SetVerts(verts);
   vtkPointData* pd = poly->GetPointData();
@@ -129,20 +134,19 @@ void write_particles_vtp(const fs::path& file, const dem::Particles& p, std::spa
   pd->SetActiveScalars("radius");
   pd->SetActiveVectors("velocity");
   add_frame(poly->GetFieldData(), frame);
-
-  write_atomically(file, [&](const fs::path& tmp) {
-    vtkNew<vtkXMLPolyDataWriter> w;
-    configure(w);
-    w->SetInputData(poly);
-    run_writer(w, tmp, file);
-  }, durable);
+  return poly;
 }
 
-void write_fields_vti(const fs::path& file, const CellGrid& grid, std::span<const FieldView> fields,
-                      const VtkFrame& frame, bool durable) {
+vtkSmartPointer<vtkImageData> fields_imagedata(const CellGrid& grid, const std::array<std::size_t, 3>& first,
+                                               std::span<const FieldView> fields, const VtkFrame& frame) {
   validate_fields(grid, fields);
-  vtkNew<vtkImageData> img;
-  img->SetDimensions(static_cast<int>(grid.n[0] + 1), static_cast<int>(grid.n[1] + 1), static_cast<int>(grid.n[2] + 1));
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  int extent[6];
+  for (int d = 0; d < 3; ++d) {
+    extent[2 * d] = static_cast<int>(first[d]);
+    extent[2 * d + 1] = static_cast<int>(first[d] + grid.n[d]);
+  }
+  img->SetExtent(extent);
   img->SetOrigin(grid.origin[0], grid.origin[1], grid.origin[2]);
   img->SetSpacing(grid.spacing[0], grid.spacing[1], grid.spacing[2]);
   vtkCellData* cd = img->GetCellData();
@@ -156,12 +160,30 @@ void write_fields_vti(const fs::path& file, const CellGrid& grid, std::span<cons
   }
   if (!fields.empty()) cd->SetActiveScalars(fields.front().name.c_str());
   add_frame(img->GetFieldData(), frame);
+  return img;
+}
 
+}  // namespace vtk_detail
+
+void write_particles_vtp(const fs::path& file, const dem::Particles& p, std::span<const std::uint32_t> coordination,
+                         const VtkFrame& frame, bool durable) {
+  const auto poly = vtk_detail::particles_polydata(file, p, coordination, frame);
+  write_atomically(file, [&](const fs::path& tmp) {
+    vtkNew<vtkXMLPolyDataWriter> w;
+    vtk_detail::configure(w);
+    w->SetInputData(poly);
+    vtk_detail::run_writer(w, tmp, file);
+  }, durable);
+}
+
+void write_fields_vti(const fs::path& file, const CellGrid& grid, std::span<const FieldView> fields,
+                      const VtkFrame& frame, bool durable) {
+  const auto img = vtk_detail::fields_imagedata(grid, {0, 0, 0}, fields, frame);
   write_atomically(file, [&](const fs::path& tmp) {
     vtkNew<vtkXMLImageDataWriter> w;
-    configure(w);
+    vtk_detail::configure(w);
     w->SetInputData(img);
-    run_writer(w, tmp, file);
+    vtk_detail::run_writer(w, tmp, file);
   }, durable);
 }
 
@@ -171,10 +193,14 @@ std::optional<std::string> vtk_file_run_id(const fs::path& file) {
   vtkDataObject* out = nullptr;
   vtkNew<vtkXMLPolyDataReader> pr;
   vtkNew<vtkXMLImageDataReader> ir;
+  vtkNew<vtkXMLPPolyDataReader> ppr;  // a decomposed run's summaries: the frame of their pieces
+  vtkNew<vtkXMLPImageDataReader> pir;
   const std::string ext = file.extension().string();
   vtkXMLReader* r = nullptr;
   if (ext == ".vtp") r = pr;
   else if (ext == ".vti") r = ir;
+  else if (ext == ".pvtp") r = ppr;
+  else if (ext == ".pvti") r = pir;
   else return std::nullopt;
   if (r->CanReadFile(file.c_str()) == 0) return std::nullopt;
   r->SetFileName(file.c_str());

@@ -33,11 +33,15 @@ cgcm_warnings(cgcm_parallel_gas)
 # Parallel HDF5 snapshots and checkpoints of a decomposition (collective MPI-IO, one file
 # per snapshot in the serial layout, N -> M restart): kept apart from cgcm_parallel, which
 # needs neither HDF5 nor VTK.
-add_library(cgcm_parallel_io STATIC parallel_io.cpp)
+# Also the VTK series of a decomposition (parallel_vtk.*: a piece per process, .pvtp /
+# .pvti summaries), built on the serial VTK writers' objects (io::vtk_detail).
+add_library(cgcm_parallel_io STATIC parallel_io.cpp parallel_vtk.cpp)
 target_include_directories(cgcm_parallel_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cgcm_parallel_io PUBLIC cgcm_parallel cgcm_io MPI::MPI_C)
+target_link_libraries(cgcm_parallel_io PUBLIC cgcm_parallel cgcm_io MPI::MPI_C
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML)
 target_compile_features(cgcm_parallel_io PUBLIC cxx_std_20)
 cgcm_warnings(cgcm_parallel_io)
+vtk_module_autoinit(TARGETS cgcm_parallel_io MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML)
 
 # A scene's Simulation over the decomposition (DEM with MpiHalo, gas with GasDistribution).
 add_library(cgcm_parallel_simulation STATIC distributed_simulation.cpp)

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <exception>
+#include <functional>
 #include <initializer_list>
 #include <numeric>
 #include <stdexcept>
@@ -393,6 +394,8 @@ int owner_rank(const Decomposition& dec, const dem::PeriodicBox& box, const Vec3
 }
 
 }  // namespace
+
+void all_or_none(MPI_Comm comm, const std::function<void()>& step) { together(comm, step); }
 
 void write_snapshot(const Decomposition& dec, const fs::path& file, const io::Snapshot& local, const LocalFields* gas,
                     const io::WriteOptions& options) {

@@ -32,6 +32,7 @@
 // ones: NAME.tmp is written together, and renamed onto NAME by rank 0 once every process has
 // closed it; another run's file is refused unless options.overwrite_foreign.
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -89,5 +90,11 @@ void write_checkpoint(const Decomposition& dec, const std::filesystem::path& fil
 // another dt or skin than the checkpoint's (another scene).
 [[nodiscard]] dem::System restore_system(dem::SystemConfig config, const io::Checkpoint& local,
                                          std::shared_ptr<MpiHalo> halo);
+
+// The failure rule above for any step: runs `step` on every process of comm; if it threw on
+// any, every process throws the lowest failing rank's exception (io::IoError and
+// std::invalid_argument keep their type, anything else is a std::runtime_error with its
+// message). `step` must make no collective call after a point where it may throw.
+void all_or_none(MPI_Comm comm, const std::function<void()>& step);
 
 }  // namespace cgcm::parallel

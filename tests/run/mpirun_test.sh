@@ -8,6 +8,11 @@
 #    run's tables to 1e-6 of each column's largest value;
 #  - a run stopped on 2 processes resumes on 3 (N -> M), and a serial run's checkpoint
 #    resumes on 2, both finishing like the serial run;
+#  - its VTK series (particles.pvd -> .pvtp, fields.pvd -> .pvti, a piece per process), read
+#    with VTK's readers, is the serial run's dataset (compare_vtk_runs.py: same snapshots,
+#    points, ids and arrays; positions, velocities and fields within 1e-6 of their scale;
+#    coordination numbers equal in the first snapshot, at most 2 particles apart later), also
+#    after the resume on 3 processes; run.vtk = false writes none;
 #  - a bad start (an existing run without --force) is one message and exit 2, nothing lost.
 #   mpirun_test.sh CGCM CGCM_ANALYZE MPIEXEC SCENE WORK
 set -uo pipefail
@@ -38,6 +43,12 @@ check "the summary counts 2 processes, every particle and the per-process load" 
 check "the output line is printed once" "test \$(grep -c '^cgcm run: finished' <<<\"\$out\") -eq 1"
 check "the final energy and momentum are the serial run's to 1e-6" "close serial mpi2 >/dev/null"
 check "the snapshots are the serial run's" "test \"\$(ls mpi2/hdf5)\" = \"\$(ls serial/hdf5)\""
+check "ParaView opens the 2-process run as the serial one (VTK readers, 1e-6)" \
+  "/usr/bin/python3 '$here/compare_vtk_runs.py' serial mpi2 1e-6 2"
+check "the summary names particles.pvd for ParaView, no warning about VTK" \
+  "test \"\$(field mpi2 \"s['outputs']['paraview']\")\" = mpi2/particles.pvd && test \"\$(field mpi2 \"any('VTK' in w for w in s['warnings'])\")\" = False"
+"$mpiexec" -n 2 "$cgcm" run "$scene" --out novtk --quiet --set run.vtk=false --max-steps 600 >/dev/null 2>&1
+check "run.vtk = false: no VTK files" "test -d novtk/hdf5 && test ! -e novtk/vtk && test ! -e novtk/particles.pvd"
 "$analyze" serial --out an_serial --no-vti --min-count 1 >/dev/null 2>&1
 "$analyze" mpi2 --out an_mpi2 --no-vti --min-count 1 >/dev/null 2>&1
 check "cgcm-analyze reads the collective snapshots and gives the serial tables to 1e-6" \
@@ -45,9 +56,16 @@ check "cgcm-analyze reads the collective snapshots and gives the serial tables t
 
 "$mpiexec" -n 2 "$cgcm" run "$scene" --out resumed --quiet --max-steps 1000 >/dev/null 2>&1
 check "a run stopped on 2 processes" "test \"\$(field resumed \"s['status']\")\" = stopped"
+cp resumed/checkpoint.h5 checkpoint_1000.h5
 "$mpiexec" -n 3 "$cgcm" run "$scene" --out resumed --quiet --resume >/dev/null 2>&1; rc=$?
 check "resumes on 3 and finishes like the serial run" \
   "test $rc -eq 0 && test \"\$(field resumed \"s['status']\")\" = finished && test \"\$(field resumed \"s['resumed_at']['step']\")\" = 1000 && close serial resumed >/dev/null"
+check "the resumed run's VTK series (pieces of 2, then 3 processes) is the serial run's" \
+  "/usr/bin/python3 '$here/compare_vtk_runs.py' serial resumed 1e-6 2"
+cp checkpoint_1000.h5 resumed/checkpoint.h5
+"$mpiexec" -n 2 "$cgcm" run "$scene" --out resumed --quiet --resume >/dev/null 2>&1; rc=$?
+check "resumed again from step 1000: the later snapshots are dropped from the indices and rewritten" \
+  "test $rc -eq 0 && /usr/bin/python3 '$here/compare_vtk_runs.py' serial resumed 1e-6 2 >/dev/null"
 "$cgcm" run "$scene" --out from_serial --quiet --max-steps 1000 >/dev/null 2>&1
 "$mpiexec" -n 2 "$cgcm" run "$scene" --out from_serial --quiet --resume >/dev/null 2>&1; rc=$?
 check "a serial run's checkpoint resumes on 2 processes" "test $rc -eq 0 && close serial from_serial >/dev/null"
