@@ -56,22 +56,25 @@ void on_rank0(MPI_Comm comm, F&& f) {
 // process together (parallel_io.hpp, parallel_vtk.hpp).
 class DistributedRecorder final : public Recorder {
  public:
-  DistributedRecorder(simulation::Simulation& sim, const parallel::Decomposition& dec, dem::Halo& halo,
-                      const io::RunInfo& info, std::filesystem::path dir, bool force, bool hdf5, bool vtk)
-      : sim_(sim), dec_(dec), halo_(halo), info_(info), dir_(std::move(dir)), force_(force), hdf5_(hdf5) {
-    if (vtk) vtk_.emplace(dec_, dir_, info_.run_id, force_);
+  // balance: after each snapshot's checkpoint, move the cut planes when the load exceeds
+  // parallel::kRebalanceThreshold (parallel::rebalance), continuing from that checkpoint.
+  DistributedRecorder(const scene::Scene& scene, parallel::DistributedSimulation& parts, const io::RunInfo& info,
+                      std::filesystem::path dir, bool force, bool balance)
+      : scene_(scene), parts_(parts), sim_(*parts.simulation), info_(info), dir_(std::move(dir)), force_(force),
+        hdf5_(scene.run.hdf5), balance_(balance) {
+    if (scene.run.vtk) vtk_.emplace(*parts_.decomposition, dir_, info_.run_id, force_);
   }
 
   void resumed_at(double time) override {
     if (vtk_) vtk_->drop_after(time);
     last_ = {true, sim_.dem().time(), sim_.dem().steps()};
   }
-  void snapshot(const std::vector<dem::PairForce>& pairs, nlohmann::json& /*summary*/) override {
+  void snapshot(const std::vector<dem::PairForce>& pairs, nlohmann::json& summary) override {
     const dem::System& sys = sim_.dem();
     std::optional<simulation::Simulation::GasOutput> g;
     if (sim_.has_gas()) g = sim_.gas_output();
     if (vtk_) {
-      const auto z = io::coordination_numbers(pairs, sys.particles(), halo_);
+      const auto z = io::coordination_numbers(pairs, sys.particles(), *parts_.halo);
       vtk_->write_particles(sys.particles(), z, sys.time(), sys.steps());
       if (g) {
         const io::CellGrid block{g->n, {0.0, 0.0, 0.0}, {g->h, g->h, g->h}};
@@ -85,35 +88,48 @@ class DistributedRecorder final : public Recorder {
       if (g) {
         const parallel::LocalFields fields{io::CellGrid{whole_cells(), {0.0, 0.0, 0.0}, {g->h, g->h, g->h}},
                                            gas_fields(*g)};
-        parallel::write_snapshot(dec_, file, local, &fields, opt);
+        parallel::write_snapshot(*parts_.decomposition, file, local, &fields, opt);
       } else {
-        parallel::write_snapshot(dec_, file, local, nullptr, opt);
+        parallel::write_snapshot(*parts_.decomposition, file, local, nullptr, opt);
       }
     }
     ++snapshots_;
     checkpoint(false);
+    if (balance_) rebalance(summary);
   }
   void checkpoint(bool durable) override {
     std::optional<io::Checkpoint::Gas> gas;
     if (const auto* g = sim_.gas()) gas = simulation::gas_checkpoint(g->save_state());
     const io::CheckpointData data = io::checkpoint_data(sim_.dem(), info_, gas ? &*gas : nullptr);
-    parallel::write_checkpoint(dec_, io::checkpoint_path(dir_), data, {force_, durable});
+    parallel::write_checkpoint(*parts_.decomposition, io::checkpoint_path(dir_), data, {force_, durable});
     last_ = {true, sim_.dem().time(), sim_.dem().steps()};
   }
 
  private:
+  // The run continues on moved cut planes from the checkpoint just written; the new split is
+  // recorded in summary["load"]["rebalances"].
+  void rebalance(nlohmann::json& summary) {
+    const double time = sim_.dem().time();
+    const std::uint64_t step = sim_.dem().steps();
+    const parallel::Rebalance r = parallel::rebalance(scene_, parts_, io::checkpoint_path(dir_));
+    if (!r.moved) return;
+    if (vtk_) vtk_.emplace(*parts_.decomposition, dir_, info_.run_id, force_);  // the pieces of the new split
+    std::vector<double> planes = parts_.decomposition->planes().at[static_cast<std::size_t>(r.axis)];
+    summary["load"]["rebalances"].push_back(
+        {{"time_s", time}, {"step", step}, {"axis", r.axis}, {"before", r.before}, {"after", r.after}, {"planes_m", planes}});
+  }
   // The whole gas grid's cells per axis.
   [[nodiscard]] std::array<std::size_t, 3> whole_cells() const {
     const auto& n = sim_.gas()->grid().dims();
     return {static_cast<std::size_t>(n[0]), static_cast<std::size_t>(n[1]), static_cast<std::size_t>(n[2])};
   }
 
-  simulation::Simulation& sim_;
-  const parallel::Decomposition& dec_;
-  dem::Halo& halo_;
+  const scene::Scene& scene_;
+  parallel::DistributedSimulation& parts_;  // re-split by rebalance(): read its members at each use
+  simulation::Simulation& sim_;             // rebuilt in place (Simulation::replace)
   const io::RunInfo& info_;
   std::filesystem::path dir_;
-  bool force_, hdf5_;
+  bool force_, hdf5_, balance_;
   std::optional<parallel::VtkSeries> vtk_;
 };
 
@@ -170,8 +186,7 @@ nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions
     std::filesystem::create_directories(dir / "hdf5");
     write_scene_files(dir, scene);
   });
-  DistributedRecorder rec(sim, *parts.decomposition, *parts.halo, info, dir, options.force, scene.run.hdf5,
-                          scene.run.vtk);
+  DistributedRecorder rec(scene, parts, info, dir, options.force, options.balance);
   if (options.resume) rec.resumed_at(sim.dem().time());
   const auto stop = [&] { return parts.halo->max_over_ranks(interrupted() ? 1.0 : 0.0) > 0.0; };
   const auto wall_start = std::chrono::steady_clock::now();

@@ -23,7 +23,7 @@ void register_run_command(CLI::App& app) {
     std::string scene;
     std::string out;
     std::vector<std::string> overrides;
-    bool force = false, quiet = false, resume = false;
+    bool force = false, quiet = false, resume = false, no_balance = false;
     std::uint64_t max_steps = UINT64_MAX;
     std::string start_from;
   };
@@ -35,13 +35,16 @@ void register_run_command(CLI::App& app) {
   cmd->add_flag("--resume", a->resume, "continue the run in the output directory from its checkpoint (bit for bit)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_option("--max-steps", a->max_steps, "stop after this many steps (checkpoint written)");
+  cmd->add_flag("--no-balance", a->no_balance,
+                "several processes: keep the cut planes where they start (by default they move along the axis with "
+                "the most processes when a process holds more than 1.3 x the mean particle count)");
   cmd->add_option("--start-from", a->start_from,
                   "begin from another run's state (RUN_DIR or checkpoint: its particles, histories and gas; or one "
                   "of its hdf5/snapshot_*.h5: the particles at that time, springs from zero, fresh gas), with this "
                   "scene's physics (e.g. cohesion on after a warm-up); the changes are recorded");
   cmd->callback([a] {
     const auto s = scene::read_scene(a->scene, a->overrides);
-    const RunOptions options{a->out, a->force, !a->quiet, a->max_steps, a->resume, a->start_from};
+    const RunOptions options{a->out, a->force, !a->quiet, a->max_steps, a->resume, a->start_from, !a->no_balance};
     // Several processes (mpirun, srun): one run split over them; MPI is initialised only then,
     // so a serial run needs no MPI runtime.
     const Launch launch = mpi_launch();

@@ -38,6 +38,10 @@ struct RunOptions {
   // warm-up. The box and the particles' sizes and density must match; the clock starts at
   // 0; summary.json "started_from" names the run, its time and step, and every changed key.
   std::filesystem::path start_from{};
+  // A run over several processes: after each snapshot, move the cut planes along the axis with
+  // the most processes when the particles per process exceed parallel::kRebalanceThreshold
+  // (1.3) x their mean (parallel::rebalance). No effect on a serial run.
+  bool balance = true;
 };
 
 // Runs the scene. Throws (before writing anything) for an out_dir holding another run

@@ -60,32 +60,32 @@ void warn(nlohmann::json& summary, const scene::Scene& scene, const simulation::
 
 std::string step_loop(const scene::Scene& scene, simulation::Simulation& sim, Recorder& rec, nlohmann::json& summary,
                       const RunOptions& options, const std::function<bool()>& stop) {
-  dem::System& sys = sim.dem();
+  const auto sys = [&sim]() -> const dem::System& { return sim.dem(); };  // a snapshot may re-split the run
   ProgressLine progress(options.progress && ::isatty(STDERR_FILENO) != 0);
   const double dt = sim.advance_time();  // one DEM step, or one coupling interval with gas
   const double t_end = scene.run.duration;
   const double interval = scene.run.snapshot_interval > 0.0 ? scene.run.snapshot_interval : t_end;
-  double next_snapshot = interval * (std::floor(sys.time() / interval + 0.5 * dt / interval) + 1.0);
-  const std::uint64_t step_start = sys.steps();
-  const double n = static_cast<double>(sys.particles().n_owned);
+  double next_snapshot = interval * (std::floor(sys().time() / interval + 0.5 * dt / interval) + 1.0);
+  const std::uint64_t step_start = sys().steps();
+  const double n = static_cast<double>(sys().particles().n_owned);
   std::vector<dem::PairForce> pairs;
   std::string status = "finished";
-  while (sys.time() < t_end - 0.5 * dt && sys.steps() - step_start < options.max_steps) {
+  while (sys().time() < t_end - 0.5 * dt && sys().steps() - step_start < options.max_steps) {
     if (stop()) {
       status = "interrupted";
       break;
     }
-    if (sys.time() + dt >= next_snapshot - 0.5 * dt) {
+    if (sys().time() + dt >= next_snapshot - 0.5 * dt) {
       sim.advance(&pairs);
       rec.snapshot(pairs, summary);
       next_snapshot += interval;
     } else {
       sim.advance();
     }
-    progress.update(sys.time(), t_end, n * static_cast<double>(sys.steps() - step_start));
+    progress.update(sys().time(), t_end, n * static_cast<double>(sys().steps() - step_start));
   }
   progress.finish();
-  if (status == "finished" && sys.time() < t_end - 0.5 * dt) status = "stopped";
+  if (status == "finished" && sys().time() < t_end - 0.5 * dt) status = "stopped";
   return status;
 }
 

@@ -52,6 +52,15 @@ class CfdDemStep {
   [[nodiscard]] double gas_dt() const noexcept { return dem_->dt() * n_sub_; }
   [[nodiscard]] int dem_steps_per_gas_step() const noexcept { return n_sub_; }
   [[nodiscard]] const CouplingCost& cost() const noexcept { return cost_; }
+  // Adds the cost of an earlier step object of the same run (simulation::Simulation::replace).
+  void add_cost(const CouplingCost& c) noexcept {
+    cost_.dem += c.dem;
+    cost_.mapping += c.mapping;
+    cost_.gas += c.gas;
+    cost_.interpolation += c.interpolation;
+    cost_.pressure_iterations += c.pressure_iterations;
+    cost_.gas_steps += c.gas_steps;
+  }
   // Total momentum of the gas and the particles [kg m/s] (whole domain; collective on a block).
   [[nodiscard]] Vec3 total_momentum() const;
 

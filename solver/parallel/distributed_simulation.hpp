@@ -5,6 +5,7 @@
 // GasDistribution. Every process calls distribute() with the same scene; every call on the
 // result is collective.
 #include <array>
+#include <filesystem>
 #include <memory>
 #include <optional>
 
@@ -51,5 +52,27 @@ struct DistributedSimulation {
 [[nodiscard]] std::shared_ptr<const Decomposition> decompose(const scene::Scene& scene, MPI_Comm comm,
                                                              std::array<int, 3> grid = {0, 0, 0},
                                                              const Planes* planes = nullptr);
+
+// Moving the cut planes during a run (LAMMPS' `balance shift`): clusters and slugs gather the
+// particles of a fluidized bed along gravity, and with even planes a few processes hold most
+// of them (workstation runs: 1.74 x the mean at 4 ranks).
+inline constexpr double kRebalanceThreshold = 1.3;  // particles per process over the mean (issue 15)
+inline constexpr double kRebalanceMinGain = 1.05;   // move only when the largest load drops by this factor
+
+struct Rebalance {
+  bool moved = false;
+  int axis = 2;
+  double before = 1.0, after = 1.0;  // largest particle count per process over the mean
+};
+
+// When the particles per process exceed threshold x their mean, the planes along the axis
+// with the most processes (z on ties) are moved to cut equal particle counts (on gas cell
+// faces, every slab at least the ghost range thick; load_balance.hpp); if that lowers the
+// largest load by min_gain, the run continues on the new planes from `checkpoint`, which must
+// hold this very state (the one a run writes with each snapshot): every process reads its part
+// (parallel::read_checkpoint, restore_system) and the Simulation is rebuilt in place
+// (Simulation::replace), so the state continues to round-off. Collective over the processes.
+Rebalance rebalance(const scene::Scene& scene, DistributedSimulation& parts, const std::filesystem::path& checkpoint,
+                    double threshold = kRebalanceThreshold, double min_gain = kRebalanceMinGain);
 
 }  // namespace cgcm::parallel

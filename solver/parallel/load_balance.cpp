@@ -30,23 +30,43 @@ Planes even_planes(const std::array<int, 3>& grid, const Vec3& box, const std::a
   return p;
 }
 
+int balance_layers(const Planes& planes, const std::array<int, 3>& cells, int axis) noexcept {
+  const int n = static_cast<int>(planes.at[static_cast<std::size_t>(axis)].size()) - 1;
+  return cells[static_cast<std::size_t>(axis)] > 0 ? cells[static_cast<std::size_t>(axis)] : 64 * n;
+}
+
+std::vector<long> layer_counts(const Planes& planes, const Vec3& box, const std::array<int, 3>& cells, int axis,
+                               std::span<const Vec3> positions) {
+  const int layers = balance_layers(planes, cells, axis);
+  const double thick = box[axis] / layers;
+  std::vector<long> counts(static_cast<std::size_t>(layers), 0);
+  for (const Vec3& x : positions) ++counts[static_cast<std::size_t>(std::clamp(static_cast<int>(x[axis] / thick), 0, layers - 1))];
+  return counts;
+}
+
 Planes balanced_planes(Planes planes, const Vec3& box, const std::array<int, 3>& cells, int axis,
                        std::span<const Vec3> positions, double min_width) {
+  const std::vector<long> counts = layer_counts(planes, box, cells, axis, positions);
+  return balanced_planes(std::move(planes), box, cells, axis, std::span<const long>(counts), min_width);
+}
+
+Planes balanced_planes(Planes planes, const Vec3& box, const std::array<int, 3>& cells, int axis,
+                       std::span<const long> counts, double min_width) {
   const auto ax = static_cast<std::size_t>(axis);
   const int n = static_cast<int>(planes.at[ax].size()) - 1;
   if (n <= 1) return planes;
-  const int layers = cells[ax] > 0 ? cells[ax] : 64 * n;
+  const int layers = balance_layers(planes, cells, axis);
+  if (counts.size() != static_cast<std::size_t>(layers))
+    throw std::invalid_argument("balanced_planes: " + std::to_string(counts.size()) + " layer counts for " +
+                                std::to_string(layers) + " layers");
   const double thick = box[axis] / layers;
   const int w = std::max(1, static_cast<int>(std::ceil(min_width / thick - 1e-12)));
   if (static_cast<long long>(w) * n > layers)
     throw std::invalid_argument("balanced_planes: " + std::to_string(n) + " slabs of at least " +
                                 std::to_string(w) + " layers do not fit " + std::to_string(layers) + " layers");
   std::vector<long> prefix(static_cast<std::size_t>(layers) + 1, 0);
-  for (const Vec3& x : positions) {
-    const int l = std::clamp(static_cast<int>(x[axis] / thick), 0, layers - 1);
-    ++prefix[static_cast<std::size_t>(l) + 1];
-  }
-  for (int l = 0; l < layers; ++l) prefix[static_cast<std::size_t>(l) + 1] += prefix[static_cast<std::size_t>(l)];
+  for (int l = 0; l < layers; ++l)
+    prefix[static_cast<std::size_t>(l) + 1] = prefix[static_cast<std::size_t>(l)] + counts[static_cast<std::size_t>(l)];
   // best[k][l]: the smallest largest-slab count of k slabs over layers [0, l); cut[k][l] its last cut
   const long inf = std::numeric_limits<long>::max();
   const auto L = static_cast<std::size_t>(layers);

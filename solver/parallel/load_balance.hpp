@@ -29,6 +29,15 @@ struct Planes {
 // slab count minimised exactly (linear partition by dynamic programming).
 [[nodiscard]] Planes balanced_planes(Planes planes, const Vec3& box, const std::array<int, 3>& cells, int axis,
                                      std::span<const Vec3> positions, double min_width);
+// The same from the particle count of each layer along `axis` (layer_counts; summed over the
+// processes of a run, so no process needs every position).
+[[nodiscard]] Planes balanced_planes(Planes planes, const Vec3& box, const std::array<int, 3>& cells, int axis,
+                                     std::span<const long> layer_counts, double min_width);
+// The layers balanced_planes cuts on (the gas cells along `axis`, or 64 per slab without a
+// gas grid), and how many of `positions` lie in each.
+[[nodiscard]] int balance_layers(const Planes& planes, const std::array<int, 3>& cells, int axis) noexcept;
+[[nodiscard]] std::vector<long> layer_counts(const Planes& planes, const Vec3& box, const std::array<int, 3>& cells,
+                                             int axis, std::span<const Vec3> positions);
 
 // Particles per process (x fastest over the grid), and the largest over the mean.
 struct Load {

@@ -25,6 +25,20 @@ Simulation::Simulation(const Scene& scene, dem::System restored, std::optional<g
   if (gas_state) gas_->restore(std::move(*gas_state));  // ... then puts the saved gas back, bit for bit
 }
 
+void Simulation::replace(const Scene& scene, dem::System dem, std::optional<gas::GasState> gas_state,
+                         std::shared_ptr<const gas::Distribution> dist) {
+  const coupling::CouplingCost cost = driver_ ? driver_->cost() : coupling::CouplingCost{};
+  driver_.reset();
+  coupling_.reset();
+  gas_.reset();
+  dist_ = std::move(dist);
+  dem_ = std::make_unique<dem::System>(std::move(dem));
+  if (!scene.effects.gas) return;
+  couple_gas(scene);
+  if (gas_state) gas_->restore(std::move(*gas_state));
+  driver_->add_cost(cost);
+}
+
 void Simulation::couple_gas(const Scene& scene) {
   // parse_scene checked (gas_cells) that the cells tile the box and that the coupling supports the scene
   const auto n = scene::gas_cells(scene);

@@ -29,6 +29,12 @@ class Simulation {
   Simulation(const scene::Scene& scene, dem::System dem, std::optional<gas::GasState> gas_state,
              std::shared_ptr<const gas::Distribution> dist = nullptr);
 
+  // The same simulation continued from another split of it (a decomposed run after moving its
+  // cut planes: parallel::rebalance): the given DEM system, gas block and Distribution replace
+  // the current ones; the coupled step's accumulated cost carries over.
+  void replace(const scene::Scene& scene, dem::System dem, std::optional<gas::GasState> gas_state,
+               std::shared_ptr<const gas::Distribution> dist);
+
   // One unit of time advance(); with `record`, its last DEM step records the pair forces.
   void advance(std::vector<dem::PairForce>* record = nullptr);
   // Simulated time one advance() covers [s].

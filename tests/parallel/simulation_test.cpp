@@ -6,11 +6,17 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <cmath>
 #include <map>
 #include <vector>
 
+#include "solver/io/run_info.hpp"
 #include "solver/parallel/distributed_simulation.hpp"
+#include "solver/parallel/parallel_io.hpp"
+#include "solver/simulation/gas_checkpoint.hpp"
 #include "solver/scene/scene_reader.hpp"
 #include "solver/simulation/simulation.hpp"
 
@@ -131,6 +137,49 @@ TEST(DistributedSimulation, DemOnlySceneFollowsTheSerialRun) {
   EXPECT_LT(e.x, 1e-13);
   EXPECT_LT(e.v, 1e-10);
   EXPECT_LT(e.omega, 1e-10);
+}
+
+// Moving the cut planes mid-run (rebalance, forced with threshold 0): the state is the same
+// after the move, the load is no worse, and the run still follows the serial one.
+TEST(DistributedSimulation, RebalanceMovesThePlanesAndTheRunContinues) {
+  const scene::Scene scene = scene::read_scene(CGCM_SOURCE_DIR "/tests/reproduce/tiny_fluidization.toml");
+  simulation::Simulation serial(scene);
+  DistributedSimulation dist = distribute(scene, MPI_COMM_WORLD);
+  for (int k = 0; k < 20; ++k) {
+    serial.advance();
+    dist.simulation->advance();
+  }
+  // the checkpoint this state is continued from, as a run writes it with a snapshot
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "cgcm_rebalance_test.h5";
+  const io::RunInfo info{"rebalance-test", scene.text, "0"};
+  std::optional<io::Checkpoint::Gas> gas = simulation::gas_checkpoint(dist.simulation->gas()->save_state());
+  write_checkpoint(*dist.decomposition, file, io::checkpoint_data(dist.simulation->dem(), info, &*gas), {true, false});
+  const Errors before = compare(serial, *dist.simulation);
+  const Rebalance r = rebalance(scene, dist, file, 0.0, 0.0);
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  EXPECT_EQ(r.moved, ranks > 1 && dist.decomposition->grid()[static_cast<std::size_t>(r.axis)] > 1);
+  EXPECT_LE(r.after, r.before + 1e-12);
+  const Errors moved = compare(serial, *dist.simulation);
+  EXPECT_EQ(moved.particles, serial.dem().particles().n_owned);
+  EXPECT_LE(moved.x, before.x + 1e-15);  // the same state, now on other processes
+  EXPECT_LE(moved.v, before.v + 1e-15);
+  EXPECT_EQ(dist.simulation->dem().time(), serial.dem().time());
+  for (int k = 0; k < 20; ++k) {
+    serial.advance();
+    dist.simulation->advance();
+  }
+  const Errors e = compare(serial, *dist.simulation);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0) {
+    std::printf("rebalance: moved %d along %d, load %.3f -> %.3f; 20 intervals on: |dx| %.2e, |dv| %.2e, |dp_g| %.2e\n",
+                r.moved ? 1 : 0, r.axis, r.before, r.after, e.x, e.v, e.p_g);
+    std::filesystem::remove(file);
+  }
+  EXPECT_LT(e.x, 1e-10);
+  EXPECT_LT(e.v, 1e-6);
+  EXPECT_LT(e.p_g, 1e-6);
 }
 
 }  // namespace

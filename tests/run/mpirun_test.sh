@@ -13,6 +13,8 @@
 #    points, ids and arrays; positions, velocities and fields within 1e-6 of their scale;
 #    coordination numbers equal in the first snapshot, at most 2 particles apart later), also
 #    after the resume on 3 processes; run.vtk = false writes none;
+#  - a bed gathered in the lower half moves its cut planes at the first snapshot (rebalance)
+#    and still follows the serial run; --no-balance keeps them;
 #  - a bad start (an existing run without --force) is one message and exit 2, nothing lost.
 #   mpirun_test.sh CGCM CGCM_ANALYZE MPIEXEC SCENE WORK
 set -uo pipefail
@@ -69,6 +71,28 @@ check "resumed again from step 1000: the later snapshots are dropped from the in
 "$cgcm" run "$scene" --out from_serial --quiet --max-steps 1000 >/dev/null 2>&1
 "$mpiexec" -n 2 "$cgcm" run "$scene" --out from_serial --quiet --resume >/dev/null 2>&1; rc=$?
 check "a serial run's checkpoint resumes on 2 processes" "test $rc -eq 0 && close serial from_serial >/dev/null"
+
+# a bed gathered in the lower half: with even planes one process holds every particle; the run
+# moves its z planes at the first snapshot and follows the serial run of the same scene
+python3 - "$scene" <<'PY'
+import sys
+text = open(sys.argv[1]).read()
+head, _, rest = text.partition("[initial]")
+rest = rest[rest.index("\n["):] if "\n[" in rest else ""
+open("lower.toml", "w").write(head + '[initial]\nkind = "file"\nfile = "lower.csv"\n' + rest)
+d = 7.5e-05
+with open("lower.csv", "w") as f:
+    for k in range(6):
+        for j in range(5):
+            for i in range(5):
+                f.write(f"{(i + 0.5) * 1.6 * d},{(j + 0.5) * 1.6 * d},{(k + 0.5) * 1.6 * d},{d / 2}\n")
+PY
+"$cgcm" run lower.toml --out lower_serial --quiet >/dev/null 2>&1
+"$mpiexec" -n 2 "$cgcm" run lower.toml --out lower_mpi --quiet >/dev/null 2>&1; rc=$?
+check "an uneven bed on 2 processes moves its planes (load 2 -> below 1.3) and follows the serial run" \
+  "test $rc -eq 0 && test \"\$(field lower_mpi \"s['load']['rebalances'][0]['before'] > 1.9 and s['load']['rebalances'][0]['after'] < 1.3\")\" = True && close lower_serial lower_mpi >/dev/null"
+"$mpiexec" -n 2 "$cgcm" run lower.toml --out lower_fixed --quiet --no-balance >/dev/null 2>&1
+check "--no-balance keeps the planes" "test \"\$(field lower_fixed \"'rebalances' not in s['load']\")\" = True"
 
 before=$(md5sum mpi2/summary.json)
 out=$("$mpiexec" -n 2 "$cgcm" run "$scene" --out mpi2 --quiet 2>&1); rc=$?
