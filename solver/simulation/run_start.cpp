@@ -73,7 +73,9 @@ Start start_from(const scene::Scene& scene, const std::filesystem::path& from, s
   if (file.filename().string().starts_with("snapshot_")) return start_from_snapshot(scene, file, std::move(hash));
   const io::Checkpoint ck = io::read_checkpoint(file);
   const scene::Scene other = run_started_from(scene, ck.run.scene_text, file);
-  dem::Particles p = io::system_state(ck).particles;  // with the other run's image offset
+  // the owned particles with the other run's image offset (a decomposed run's checkpoint holds
+  // no neighbour list or ghosts, so not system_state, which needs them)
+  dem::Particles p = ck.particles;
   p.clear_ghosts();
   for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = {};
   dem::SystemConfig config = make_system_config(scene);
@@ -153,8 +155,8 @@ io::RunInfo run_identity(const scene::Scene& scene, const StartRequest& options)
   if (!options.resume) {
     check_new(options.dir, options.force);
     if (!options.start_from.empty())
-      throw std::runtime_error("--start-from is not available for a run over several processes yet: start it with one "
-                               "process, or --resume a decomposed run");
+      throw std::runtime_error("--start-from is not available for a run over several processes yet: begin the run "
+                               "with one process and --max-steps 1, then continue it here with --resume");
     return {io::make_run_id(), scene.text, hash};
   }
   const io::Checkpoint ck = resume_point(scene, options);

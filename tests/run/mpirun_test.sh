@@ -13,6 +13,8 @@
 #    points, ids and arrays; positions, velocities and fields within 1e-6 of their scale;
 #    coordination numbers equal in the first snapshot, at most 2 particles apart later), also
 #    after the resume on 3 processes; run.vtk = false writes none;
+#  - a serial run starts from a 2-process run's checkpoint; --start-from on 2 processes is
+#    refused with the way round it;
 #  - a bed gathered in the lower half moves its cut planes at the first snapshot (rebalance)
 #    and still follows the serial run; --no-balance keeps them;
 #  - a bad start (an existing run without --force) is one message and exit 2, nothing lost.
@@ -71,6 +73,12 @@ check "resumed again from step 1000: the later snapshots are dropped from the in
 "$cgcm" run "$scene" --out from_serial --quiet --max-steps 1000 >/dev/null 2>&1
 "$mpiexec" -n 2 "$cgcm" run "$scene" --out from_serial --quiet --resume >/dev/null 2>&1; rc=$?
 check "a serial run's checkpoint resumes on 2 processes" "test $rc -eq 0 && close serial from_serial >/dev/null"
+
+"$cgcm" run "$scene" --out started --quiet --start-from mpi2 --set run.duration=0.01 >/dev/null 2>&1; rc=$?
+check "a serial run starts from a 2-process run's checkpoint" \
+  "test $rc -eq 0 && test \"\$(field started \"s['started_from']['run_id'] == json.load(open('mpi2/summary.json'))['run_id']\")\" = True"
+out=$("$mpiexec" -n 2 "$cgcm" run "$scene" --out started2 --quiet --start-from mpi2 2>&1); rc=$?
+check "--start-from on 2 processes is refused with the way round it" "test $rc -eq 2 && grep -q -- '--max-steps 1, then continue it here with --resume' <<<\"\$out\""
 
 # a bed gathered in the lower half: with even planes one process holds every particle; the run
 # moves its z planes at the first snapshot and follows the serial run of the same scene
