@@ -139,6 +139,59 @@ TEST(DistributedSimulation, DemOnlySceneFollowsTheSerialRun) {
   EXPECT_LT(e.omega, 1e-10);
 }
 
+// T = (sum m |v|^2 - |sum m v|^2 / sum m) / (3 sum m) over every process's owned particles.
+double temperature(const dem::Particles& p, MPI_Comm comm) {
+  double local[5] = {0, 0, 0, 0, 0}, all[5] = {0, 0, 0, 0, 0};  // m v^2, m, m v (3)
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    local[0] += p.mass[i] * dot(p.v[i], p.v[i]);
+    local[1] += p.mass[i];
+    for (std::size_t d = 0; d < 3; ++d) local[2 + d] += p.mass[i] * p.v[i][d];
+  }
+  if (comm == MPI_COMM_NULL) std::copy(local, local + 5, all);
+  else MPI_Allreduce(local, all, 5, MPI_DOUBLE, MPI_SUM, comm);
+  return (all[0] - (all[2] * all[2] + all[3] * all[3] + all[4] * all[4]) / all[1]) / (3.0 * all[1]);
+}
+
+// Homogeneous cooling over a long run, to T/T0 ~ 0.06: T(t) of the decomposed run stays within
+// the spread of serial runs from other seeds (the statistical bound the issue asks: a chaotic
+// gas may part from the serial trajectory), measured at every sample as the largest relative
+// distance of seeds 8 and 9 from seed 7's run; the bound is 3 times that spread plus 1 %.
+// Measured at 2 ranks: 5e-10 from the serial run (the trajectories have not parted in 3000
+// steps), spread 3.5e-2.
+TEST(DistributedSimulation, HaffCoolingStaysWithinTheSerialSpread) {
+  const char* file = CGCM_SOURCE_DIR "/reproduce/scenes/dem/granular_gas_phi0.3.toml";
+  const int samples = 30, every = 100;
+  auto series = [&](simulation::Simulation& sim, MPI_Comm comm) {
+    std::vector<double> t;
+    for (int k = 0; k < samples; ++k) {
+      for (int s = 0; s < every; ++s) sim.advance();
+      t.push_back(temperature(sim.dem().particles(), comm));
+    }
+    return t;
+  };
+  const scene::Scene scene = scene::read_scene(file, {"seed=7"});
+  simulation::Simulation serial(scene);
+  const std::vector<double> ref = series(serial, MPI_COMM_NULL);
+  double spread = 0.0;
+  for (const char* seed : {"seed=8", "seed=9"}) {
+    simulation::Simulation other(scene::read_scene(file, {seed}));
+    const std::vector<double> t = series(other, MPI_COMM_NULL);
+    for (int k = 0; k < samples; ++k) spread = std::max(spread, std::abs(t[k] - ref[k]) / ref[k]);
+  }
+  DistributedSimulation dist = distribute(scene, MPI_COMM_WORLD);
+  const std::vector<double> td = series(*dist.simulation, MPI_COMM_WORLD);
+  double worst = 0.0;
+  for (int k = 0; k < samples; ++k) worst = std::max(worst, std::abs(td[k] - ref[k]) / ref[k]);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("cooling over %d steps: T/T0 %.3f; decomposed vs serial %.2e, seed spread %.2e\n", samples * every,
+                ref.back() / temperature(simulation::Simulation(scene).dem().particles(), MPI_COMM_NULL), worst, spread);
+  EXPECT_GT(spread, 0.0);
+  EXPECT_LT(ref.back(), 0.8 * ref.front());  // it cools
+  EXPECT_LE(worst, 3.0 * spread + 0.01);
+}
+
 // Moving the cut planes mid-run (rebalance, forced with threshold 0): the state is the same
 // after the move, the load is no worse, and the run still follows the serial one.
 TEST(DistributedSimulation, RebalanceMovesThePlanesAndTheRunContinues) {
