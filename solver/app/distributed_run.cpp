@@ -70,6 +70,25 @@ class DistributedRecorder final : public Recorder {
     last_ = {true, sim_.dem().time(), sim_.dem().steps()};
   }
   void snapshot(const std::vector<dem::PairForce>& pairs, nlohmann::json& summary) override {
+    const double t0 = MPI_Wtime();
+    write_snapshot(pairs);
+    output_s_ += MPI_Wtime() - t0;
+    ++snapshots_;
+    checkpoint(false);
+    if (balance_) rebalance(summary);
+  }
+  void checkpoint(bool durable) override {
+    const double t0 = MPI_Wtime();
+    std::optional<io::Checkpoint::Gas> gas;
+    if (const auto* g = sim_.gas()) gas = simulation::gas_checkpoint(g->save_state());
+    const io::CheckpointData data = io::checkpoint_data(sim_.dem(), info_, gas ? &*gas : nullptr);
+    parallel::write_checkpoint(*parts_.decomposition, io::checkpoint_path(dir_), data, {force_, durable});
+    last_ = {true, sim_.dem().time(), sim_.dem().steps()};
+    output_s_ += MPI_Wtime() - t0;
+  }
+
+ private:
+  void write_snapshot(const std::vector<dem::PairForce>& pairs) {
     const dem::System& sys = sim_.dem();
     std::optional<simulation::Simulation::GasOutput> g;
     if (sim_.has_gas()) g = sim_.gas_output();
@@ -93,16 +112,6 @@ class DistributedRecorder final : public Recorder {
         parallel::write_snapshot(*parts_.decomposition, file, local, nullptr, opt);
       }
     }
-    ++snapshots_;
-    checkpoint(false);
-    if (balance_) rebalance(summary);
-  }
-  void checkpoint(bool durable) override {
-    std::optional<io::Checkpoint::Gas> gas;
-    if (const auto* g = sim_.gas()) gas = simulation::gas_checkpoint(g->save_state());
-    const io::CheckpointData data = io::checkpoint_data(sim_.dem(), info_, gas ? &*gas : nullptr);
-    parallel::write_checkpoint(*parts_.decomposition, io::checkpoint_path(dir_), data, {force_, durable});
-    last_ = {true, sim_.dem().time(), sim_.dem().steps()};
   }
 
  private:
@@ -111,12 +120,51 @@ class DistributedRecorder final : public Recorder {
   void rebalance(nlohmann::json& summary) {
     const double time = sim_.dem().time();
     const std::uint64_t step = sim_.dem().steps();
+    const parallel::HaloTraffic dem = parts_.halo->traffic();
+    const parallel::CellHaloTraffic one = cells(1), two = cells(2);
     const parallel::Rebalance r = parallel::rebalance(scene_, parts_, io::checkpoint_path(dir_));
     if (!r.moved) return;
+    add(dem_traffic_, dem);  // the new split's halos count from zero
+    add(cell_traffic_[0], one);
+    add(cell_traffic_[1], two);
     if (vtk_) vtk_.emplace(*parts_.decomposition, dir_, info_.run_id, force_);  // the pieces of the new split
     std::vector<double> planes = parts_.decomposition->planes().at[static_cast<std::size_t>(r.axis)];
     summary["load"]["rebalances"].push_back(
         {{"time_s", time}, {"step", step}, {"axis", r.axis}, {"before", r.before}, {"after", r.after}, {"planes_m", planes}});
+  }
+ public:
+  // Point-to-point traffic of this process since the run began, over every split: the DEM
+  // halo's, and the gas cells' halos with one and two ghost layers.
+  [[nodiscard]] parallel::HaloTraffic dem_traffic() const {
+    parallel::HaloTraffic t = dem_traffic_;
+    add(t, parts_.halo->traffic());
+    return t;
+  }
+  [[nodiscard]] parallel::CellHaloTraffic cell_traffic(int layers) const {
+    parallel::CellHaloTraffic t = cell_traffic_[layers == 1 ? 0 : 1];
+    add(t, cells(layers));
+    return t;
+  }
+
+ private:
+  [[nodiscard]] parallel::CellHaloTraffic cells(int layers) const {
+    return parts_.gas ? parts_.gas->cell_traffic(layers) : parallel::CellHaloTraffic{};
+  }
+  static void add(parallel::HaloTraffic& a, const parallel::HaloTraffic& b) {
+    a.messages += b.messages;
+    a.bytes += b.bytes;
+    a.migrated += b.migrated;
+    a.history_sent += b.history_sent;
+    a.ghosts = b.ghosts;
+    a.remote_ghosts = b.remote_ghosts;
+  }
+  static void add(parallel::CellHaloTraffic& a, const parallel::CellHaloTraffic& b) {
+    a.fills += b.fills;
+    a.sums += b.sums;
+    a.messages += b.messages;
+    a.bytes += b.bytes;
+    a.local_wraps += b.local_wraps;
+    a.local_bytes += b.local_bytes;
   }
   // The whole gas grid's cells per axis.
   [[nodiscard]] std::array<std::size_t, 3> whole_cells() const {
@@ -130,6 +178,8 @@ class DistributedRecorder final : public Recorder {
   const io::RunInfo& info_;
   std::filesystem::path dir_;
   bool force_, hdf5_, balance_;
+  parallel::HaloTraffic dem_traffic_;             // of the splits before the current one
+  std::array<parallel::CellHaloTraffic, 2> cell_traffic_{};
   std::optional<parallel::VtkSeries> vtk_;
 };
 
@@ -150,6 +200,29 @@ parallel::DistributedSimulation open_parts(const scene::Scene& scene, const RunO
             << "; every process stops; the last checkpoint written resumes the run with --resume\n";
   MPI_Abort(comm, code);
   std::abort();
+}
+
+// summary["traffic"]: messages and bytes each process sent per DEM step (DEM halo) and per gas
+// step (gas cells' halos), mean and largest over the processes (the inputs of
+// bench/mpi/coupled_model.py), and the particles that changed process.
+void traffic(nlohmann::json& summary, const DistributedRecorder& rec, const dem::Halo& halo, std::uint64_t steps,
+             std::size_t gas_steps) {
+  const double ranks = halo.sum_over_ranks(1.0);
+  auto entry = [&](double local, double per) {
+    const double n = per > 0.0 ? per : 1.0;
+    return nlohmann::json{{"mean", halo.sum_over_ranks(local) / ranks / n}, {"max", halo.max_over_ranks(local) / n}};
+  };
+  const parallel::HaloTraffic d = rec.dem_traffic();
+  const auto s = static_cast<double>(steps), g = static_cast<double>(gas_steps);
+  summary["traffic"]["dem_halo_per_step"] = {{"messages", entry(static_cast<double>(d.messages), s)},
+                                             {"bytes", entry(static_cast<double>(d.bytes), s)}};
+  summary["traffic"]["migrated_particles"] = halo.sum_over_ranks(static_cast<double>(d.migrated));
+  if (gas_steps == 0) return;
+  for (int layers : {1, 2}) {
+    const parallel::CellHaloTraffic c = rec.cell_traffic(layers);
+    summary["traffic"][layers == 1 ? "gas_cells_per_gas_step" : "mapping_cells_per_gas_step"] = {
+        {"messages", entry(static_cast<double>(c.messages), g)}, {"bytes", entry(static_cast<double>(c.bytes), g)}};
+  }
 }
 
 }  // namespace
@@ -205,6 +278,9 @@ nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions
   summary["status"] = status;
   summary["snapshots"] = rec.snapshots();
   summary_finish(summary, sim, dir, rec.last(), wall, sim.dem().steps() - step_start);
+  summary["output_s"] = parts.halo->max_over_ranks(rec.output_seconds());
+  traffic(summary, rec, *parts.halo, sim.dem().steps() - step_start,
+          sim.gas_driver() ? sim.gas_driver()->cost().gas_steps : 0);
   on_rank0(comm, [&] { io::write_text(dir / "summary.json", summary.dump(2) + "\n"); });
   return summary;
 }

@@ -34,6 +34,7 @@ class SerialRecorder final : public Recorder {
     last_ = {true, sim_.dem().time(), sim_.dem().steps()};
   }
   void snapshot(const std::vector<dem::PairForce>& pairs, nlohmann::json& summary) override {
+    const auto t0 = std::chrono::steady_clock::now();
     const dem::System& sys = sim_.dem();
     if (scene_.shear.rate != 0.0)
       summary["shear"]["series"].push_back(shear_entry(io::make_shear_record(sys, pairs), sys.time(), sys.steps()));
@@ -44,14 +45,17 @@ class SerialRecorder final : public Recorder {
     } else {
       out_.snapshot(sys, pairs);
     }
+    output_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++snapshots_;
     checkpoint(false);
   }
   void checkpoint(bool durable) override {
+    const auto t0 = std::chrono::steady_clock::now();
     std::optional<io::Checkpoint::Gas> gas;
     if (const auto* g = sim_.gas()) gas = simulation::gas_checkpoint(g->save_state());
     out_.checkpoint(sim_.dem(), std::move(gas), durable);
     last_ = {true, sim_.dem().time(), sim_.dem().steps()};
+    output_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
  private:
@@ -107,6 +111,7 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
   if (!outcome.error.empty()) summary["error"] = outcome.error;
   summary["snapshots"] = rec ? rec->snapshots() : 0;
   summary_finish(summary, sim, dir, last, wall, sim.dem().steps() - step_start);
+  summary["output_s"] = rec ? rec->output_seconds() : 0.0;
   try {
     io::write_text(dir / "summary.json", summary.dump(2) + "\n");
   } catch (const std::exception& e) {

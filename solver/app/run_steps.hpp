@@ -30,10 +30,13 @@ class Recorder {
   virtual void checkpoint(bool durable) = 0;
   [[nodiscard]] const LastCheckpoint& last() const noexcept { return last_; }
   [[nodiscard]] std::size_t snapshots() const noexcept { return snapshots_; }
+  // Wall seconds spent writing snapshots and checkpoints (summary.json "output_s").
+  [[nodiscard]] double output_seconds() const noexcept { return output_s_; }
 
  protected:
   LastCheckpoint last_;
   std::size_t snapshots_ = 0;
+  double output_s_ = 0.0;
 };
 
 // The gas fields of a snapshot (its .vti or .pvti pieces and its HDF5 /gas group alike):

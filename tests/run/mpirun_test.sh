@@ -42,6 +42,8 @@ PY
 out=$("$mpiexec" -n 2 "$cgcm" run "$scene" --out mpi2 --quiet 2>&1); rc=$?
 echo "$out"
 check "2 processes run the scene to its end" "test $rc -eq 0 && test \"\$(field mpi2 \"s['status']\")\" = finished"
+check "the summary gives the halos' traffic per step and the output time" \
+  "test \"\$(field mpi2 \"s['traffic']['dem_halo_per_step']['messages']['mean'] > 0 and s['traffic']['gas_cells_per_gas_step']['bytes']['max'] > 0 and 0 < s['output_s'] < s['wall_s']\")\" = True"
 check "the summary counts 2 processes, every particle and the per-process load" \
   "test \"\$(field mpi2 \"s['processes']\")\" = 2 && test \"\$(field mpi2 \"s['particles']\")\" = \"\$(field serial \"s['particles']\")\" && test \"\$(field mpi2 \"'max_over_mean' in s['load']['particles']\")\" = True"
 check "the output line is printed once" "test \$(grep -c '^cgcm run: finished' <<<\"\$out\") -eq 1"
