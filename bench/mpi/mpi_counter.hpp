@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <unordered_map>
 
 namespace mpi_counter {
 
@@ -39,10 +40,15 @@ inline Counts& counts() {
   return c;
 }
 
+// Whether a return address lies in libHYPRE; dladdr once per call site (a symbol lookup per
+// MPI call slowed the timed loops of coupled_scene several times over).
 inline bool from_hypre(const void* ret) {
+  static std::unordered_map<const void*, bool> known;
+  if (const auto it = known.find(ret); it != known.end()) return it->second;
   Dl_info info;
-  if (dladdr(ret, &info) == 0 || info.dli_fname == nullptr) return false;
-  return std::strstr(info.dli_fname, "HYPRE") != nullptr;
+  const bool h = dladdr(ret, &info) != 0 && info.dli_fname != nullptr && std::strstr(info.dli_fname, "HYPRE") != nullptr;
+  known.emplace(ret, h);
+  return h;
 }
 
 inline void book_p2p(P2p& p, bool self, std::uint64_t bytes) {
