@@ -25,39 +25,16 @@
 #include "solver/parallel/gas_distribution.hpp"
 #include "solver/parallel/mpi_halo.hpp"
 #include "tests/coupling/helpers.hpp"
+#include "tests/parallel/mpi_test_util.hpp"
 
 namespace cgcm::parallel {
 namespace {
 
 using coupling::test::kD;
+using test::allgather, test::max_over_ranks, test::world_rank, test::world_size;
 using coupling::test::kRhoP;
 
 const Vec3 kGravity{0.0, 0.0, -9.81};
-
-// Every rank's values, concatenated in rank order, on every rank.
-std::vector<double> allgather(const std::vector<double>& mine) {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(static_cast<std::size_t>(n)), offsets(static_cast<std::size_t>(n), 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (std::size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(static_cast<std::size_t>(offsets.back() + counts.back()));
-  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-  return all;
-}
-
-int rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-
-double global_max(double v) {
-  double g = 0.0;
-  MPI_Allreduce(&v, &g, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-  return g;
-}
 
 // 6 x 6 x 8 cells of 3 d; particles on a jittered lattice (phi ~ 0.2, no overlaps) with
 // random velocities, Table 1 material; a rising gas column is not needed: gravity, the
@@ -127,7 +104,7 @@ FieldErrors compare_fields(const gas::GasSolver& serial, const gas::GasSolver& b
         e.p = std::max(e.p, std::abs(block.pressure()[c] - serial.pressure()[s]) / p_scale);
         e.eps = std::max(e.eps, std::abs(block.void_fraction()[c] - serial.void_fraction()[s]));
       }
-  return {global_max(e.u), global_max(e.p), global_max(e.eps)};
+  return {max_over_ranks(e.u), max_over_ranks(e.p), max_over_ranks(e.eps)};
 }
 
 struct Blocks {
@@ -172,7 +149,7 @@ TEST(GasBlock, GasStepsAndParticleForcesMatchTheSerialRun) {
     serial_cp.step(view(all), serial, dt, f_serial);
     block_cp.step(view(mine), block, dt, f_block);
     const FieldErrors e = compare_fields(serial, block);
-    if (rank() == 0) std::printf("step %d: |du| %.2e, |dp| %.2e, |deps| %.2e (relative)\n", step, e.u, e.p, e.eps);
+    if (world_rank() == 0) std::printf("step %d: |du| %.2e, |dp| %.2e, |deps| %.2e (relative)\n", step, e.u, e.p, e.eps);
     EXPECT_LT(e.u, 1e-11) << "step " << step;  // measured <= 9e-14 at 1-4 ranks
     EXPECT_LT(e.p, 5e-11) << "step " << step;  // rtol 1e-12, times the conditioning; measured <= 9e-13
     EXPECT_LT(e.eps, 1e-14) << "step " << step;
@@ -189,7 +166,7 @@ TEST(GasBlock, GasStepsAndParticleForcesMatchTheSerialRun) {
     const auto id = static_cast<std::size_t>(got[k]);
     worst = std::max(worst, cgcm::norm(Vec3{got[k + 1], got[k + 2], got[k + 3]} - f_serial[id]) / fscale);
   }
-  if (rank() == 0) std::printf("particle forces: |df| %.2e of the largest\n", worst);
+  if (world_rank() == 0) std::printf("particle forces: |df| %.2e of the largest\n", worst);
   EXPECT_LT(worst, 1e-11);  // measured <= 1e-14
   EXPECT_GT(fscale, 0.0);
   const double mscale = std::max({std::abs(ms[0]), std::abs(ms[1]), std::abs(ms[2]), 1e-30});
@@ -258,7 +235,7 @@ TEST(GasBlock, CoupledRunMatchesTheSerialRunAndConservesMomentum) {
     dx = std::max(dx, cgcm::norm(cfg.box.minimum_image(x, sp.x[i])) / cfg.box.length[2]);
     dv = std::max(dv, cgcm::norm(v - sp.v[i]) / vrms);
   }
-  if (rank() == 0)
+  if (world_rank() == 0)
     std::printf("after %d intervals (%llu rebuilds): |du| %.2e, |dp| %.2e, |deps| %.2e, |dx| %.2e of L, |dv| %.2e of v_rms, "
                 "momentum drift %.2e\n", intervals, static_cast<unsigned long long>(block_dem.rebuilds()), e.u, e.p, e.eps, dx,
                 dv, drift);
@@ -266,14 +243,15 @@ TEST(GasBlock, CoupledRunMatchesTheSerialRunAndConservesMomentum) {
   EXPECT_LT(dv, 1e-12);  // measured <= 4e-15
 }
 
-// A rank's block must be at least as thick as the mapping's ghost layers (kBlockLayers).
+// A rank's block must be at least as thick as the mapping's ghost layers (kBlockLayers): with
+// 2n - 1 cells along z over n ranks the first block is one cell thick at every n (one rank: the
+// whole grid is one cell, fewer than the layers it wraps), and every rank refuses.
 TEST(GasBlock, BlocksThinnerThanTheMappingLayersAreRefused) {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  if (n < 3) GTEST_SKIP() << "needs 3 ranks along z";
-  const gas::Grid g(4, 4, 5, 3.0 * kD);  // 5 cells over 3 ranks along z: blocks of 1 or 2 cells
+  const int n = world_size();
+  const gas::Grid g(4, 4, 2 * n - 1, 3.0 * kD);
   const Decomposition dec(MPI_COMM_WORLD, Vec3{g.length(0), g.length(1), g.length(2)}, std::array<int, 3>{1, 1, n},
                           g.dims());
+  ASSERT_EQ(dec.cell_plane(2, 1), 1);  // the first block: one cell
   const auto dist = std::make_shared<const GasDistribution>(dec);
   EXPECT_THROW(coupling::TwoWayCoupling(g, {}, dist), std::invalid_argument);
 }

@@ -18,28 +18,12 @@
 #include "solver/dem/system.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/mpi_halo.hpp"
+#include "tests/parallel/mpi_test_util.hpp"
 
 namespace cgcm::parallel {
 namespace {
 
-int world_size() {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
-
-// Every rank's values, concatenated in rank order, on every rank.
-std::vector<double> allgather(const std::vector<double>& mine) {
-  const int n = world_size();
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(n), offsets(n, 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (int r = 1; r < n; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(static_cast<std::size_t>(offsets[n - 1] + counts[n - 1]));
-  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-                 MPI_COMM_WORLD);
-  return all;
-}
+using test::allgather, test::world_size;
 
 struct State {
   Vec3 x, v, omega;

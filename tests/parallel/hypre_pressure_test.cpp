@@ -17,27 +17,12 @@
 #include "tests/gas/random_fields.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/hypre_pressure.hpp"
+#include "tests/parallel/mpi_test_util.hpp"
 
 namespace cgcm::parallel {
 namespace {
 
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-
-int world_size() {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
-
-double max_all(double v) {
-  double m = 0.0;
-  MPI_Allreduce(&v, &m, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-  return m;
-}
+using test::max_over_ranks, test::world_rank, test::world_size;
 
 Vec3 box_of(const gas::Grid& g) { return {g.length(0), g.length(1), g.length(2)}; }
 
@@ -163,7 +148,7 @@ TEST(HyprePressure, MatchesSerialSolverOnVariableCoefficients) {
   const gas::Grid g(12, 10, 16, 0.003);
   const double rtol = 1e-8;
   const Comparison cmp = solve_and_compare(g, {0, 0, 0}, rtol);
-  const double err = max_all(cmp.solution_error), mean = max_all(cmp.mean), res = max_all(cmp.true_residual);
+  const double err = max_over_ranks(cmp.solution_error), mean = max_over_ranks(cmp.mean), res = max_over_ranks(cmp.true_residual);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0)
@@ -192,7 +177,7 @@ TEST(HyprePressure, ApplyMatchesSerialOperator) {
   std::vector<double> y_local(blk.cells());
   solver.apply(blk.extract(g, c), blk.extract(g, x), y_local);
   const std::vector<double> y = gather(g, blk, y_local);
-  const double err = max_all(max_abs_diff(y, y_serial) / max_abs(y_serial));
+  const double err = max_over_ranks(max_abs_diff(y, y_serial) / max_abs(y_serial));
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0) std::printf("  [np %d] |Lx_mpi - Lx_serial|_inf / |Lx|_inf = %.2e\n", world_size(), err);
@@ -208,16 +193,16 @@ TEST(HyprePressure, SingleCellLayersPerRank) {
   const Comparison along_x = solve_and_compare(gas::Grid(n + 1, 5, 4, 0.003), {n, 1, 1}, rtol);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  const double ez = max_all(along_z.solution_error), ex = max_all(along_x.solution_error);
+  const double ez = max_over_ranks(along_z.solution_error), ex = max_over_ranks(along_x.solution_error);
   if (rank == 0)
     std::printf("  [np %d] single layers: |dp|_inf/|p|_inf = %.2e (z), %.2e (x); iterations %d, %d\n", n, ez, ex,
                 along_z.iterations, along_x.iterations);
   EXPECT_LE(ez, 5.0 * rtol);
   EXPECT_LE(ex, 5.0 * rtol);
-  EXPECT_LE(max_all(along_z.true_residual), 1.0 + 1e-6);
-  EXPECT_LE(max_all(along_x.true_residual), 1.0 + 1e-6);
-  EXPECT_LE(max_all(along_z.mean), 1e-13);
-  EXPECT_LE(max_all(along_x.mean), 1e-13);
+  EXPECT_LE(max_over_ranks(along_z.true_residual), 1.0 + 1e-6);
+  EXPECT_LE(max_over_ranks(along_x.true_residual), 1.0 + 1e-6);
+  EXPECT_LE(max_over_ranks(along_z.mean), 1e-13);
+  EXPECT_LE(max_over_ranks(along_x.mean), 1e-13);
 }
 
 // (c, continued): a right-hand side with a mean and a warm start with a mean are
@@ -243,7 +228,7 @@ TEST(HyprePressure, RemovesMeansAndReusesSetup) {
   double m = 0.0;
   for (double v : p) m += v;
   EXPECT_NEAR(m / static_cast<double>(p.size()), 0.0, 1e-13 * max_abs(p_exact));
-  EXPECT_LE(max_all(max_abs_diff(p, p_exact) / max_abs(p_exact)), 1e-7);
+  EXPECT_LE(max_over_ranks(max_abs_diff(p, p_exact) / max_abs(p_exact)), 1e-7);
 
   // the same c again: no setup; the converged p as a warm start needs no iteration
   const auto st = solver.solve(c_local, blk.extract(g, b), p_local);
@@ -271,7 +256,7 @@ TEST(HyprePressure, ReusesTheHierarchyWhileItServes) {
     std::vector<double> lp(g.cells()), r(g.cells());
     serial.apply(c, p, lp);
     for (std::size_t i = 0; i < r.size(); ++i) r[i] = b[i] - lp[i];
-    EXPECT_LE(max_all(norm2(r)), 1.01 * rtol * norm2(b));
+    EXPECT_LE(max_over_ranks(norm2(r)), 1.01 * rtol * norm2(b));
     return st.iterations;
   };
   const gas::FaceField c1 = smooth_random_coefficient(g, 0.1, 10.0, 42);
@@ -327,7 +312,7 @@ TEST(HyprePressure, RejectsNonPositiveCoefficientOnEveryRank) {
 
   c_local = blk.extract(g, c);
   const auto st = solver.solve(c_local, b, p);
-  EXPECT_LE(max_all(st.residual / (solver.params().rtol * st.rhs_norm)), 1.0);
+  EXPECT_LE(max_over_ranks(st.residual / (solver.params().rtol * st.rhs_norm)), 1.0);
 }
 
 }  // namespace

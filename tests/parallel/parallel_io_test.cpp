@@ -31,35 +31,13 @@
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/mpi_halo.hpp"
 #include "solver/parallel/parallel_io.hpp"
+#include "tests/parallel/mpi_test_util.hpp"
 
 namespace cgcm::parallel {
 namespace {
 
 namespace fs = std::filesystem;
-
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
-
-// Every rank's values, concatenated in rank order, on every rank of comm.
-std::vector<double> allgather(const std::vector<double>& mine, MPI_Comm comm = MPI_COMM_WORLD) {
-  int n = 1;
-  MPI_Comm_size(comm, &n);
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(static_cast<std::size_t>(n)), offsets(static_cast<std::size_t>(n), 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (std::size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(static_cast<std::size_t>(offsets.back() + counts.back()));
-  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, comm);
-  return all;
-}
+using test::allgather, test::world_rank, test::world_size;
 
 std::string broadcast(std::string s) {
   unsigned long n = s.size();

@@ -19,27 +19,12 @@
 #include "solver/simulation/gas_checkpoint.hpp"
 #include "solver/scene/scene_reader.hpp"
 #include "solver/simulation/simulation.hpp"
+#include "tests/parallel/mpi_test_util.hpp"
 
 namespace cgcm::parallel {
 namespace {
 
-std::vector<double> allgather(const std::vector<double>& mine) {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(static_cast<std::size_t>(n)), offsets(static_cast<std::size_t>(n), 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (std::size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(static_cast<std::size_t>(offsets.back() + counts.back()));
-  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-  return all;
-}
-
-double global_max(double v) {
-  double g = 0.0;
-  MPI_Allreduce(&v, &g, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-  return g;
-}
+using test::allgather, test::max_over_ranks;
 
 struct Errors {
   double x = 0.0, v = 0.0, omega = 0.0, u_g = 0.0, p_g = 0.0, phi = 0.0;
@@ -91,7 +76,7 @@ Errors compare(const simulation::Simulation& serial, const simulation::Simulatio
           e.phi = std::max(e.phi, std::abs(gd.phi[c] - gs.phi[g]) / sf);
         }
   }
-  return {global_max(e.x), global_max(e.v), global_max(e.omega), global_max(e.u_g), global_max(e.p_g), global_max(e.phi),
+  return {max_over_ranks(e.x), max_over_ranks(e.v), max_over_ranks(e.omega), max_over_ranks(e.u_g), max_over_ranks(e.p_g), max_over_ranks(e.phi),
           e.particles};
 }
 
