@@ -364,20 +364,9 @@ def main():
     ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 4, 8])
     ap.add_argument("--advances", type=int, default=2, help="timed advances of the workstation scene")
     ap.add_argument("--advances-tiny", type=int, default=3, help="timed advances of the tiny scene")
-    ap.add_argument("--latency", type=float, default=1.5e-6, help="cluster latency [s] (as dem_model.py)")
-    ap.add_argument("--bandwidth", type=float, default=10e9, help="cluster bandwidth [B/s] (as dem_model.py)")
-    ap.add_argument("--measured", help="reuse the measurements of --save instead of running")
-    ap.add_argument("--save", help="write the measurements (JSON)")
-    ap.add_argument("--csv", default=os.path.join(HERE, "coupled_model.csv"))
+    dem_model.add_cluster_and_io_args(ap, os.path.join(HERE, "coupled_model.csv"))
     args = ap.parse_args()
-    if args.measured:
-        with open(args.measured) as f:
-            m = json.load(f)
-    else:
-        m = measure(args)
-        if args.save:
-            with open(args.save, "w") as f:
-                json.dump(m, f, indent=1)
+    m = dem_model.measurements(args, measure)
     ht = hypre_terms(m)
     print(f"load average at the start {m['loadavg_start']}, at the end {m['loadavg_end']} (2 cores)")
     print("\nhypre PCG+PFMG (bench_hypre_pressure, rtol 1e-8, counted through the profiling interface):")

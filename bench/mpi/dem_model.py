@@ -354,6 +354,28 @@ def print_prediction(pred, title):
               f"{float(r['t_halo_s']) * 1e3:>9.3f} {float(r['t_step_s']) * 1e3:>9.3f} {r['efficiency']:>6.3f}")
 
 
+def add_cluster_and_io_args(ap: argparse.ArgumentParser, csv_default: str) -> None:
+    """The options every model of bench/mpi shares: the cluster's link, and where the
+    measurements and the predictions go."""
+    ap.add_argument("--latency", type=float, default=1.5e-6, help="cluster latency [s] (InfiniBand ~1-2 us)")
+    ap.add_argument("--bandwidth", type=float, default=10e9, help="cluster bandwidth [B/s] (InfiniBand ~10 GB/s)")
+    ap.add_argument("--measured", help="reuse the measurements of --save instead of running")
+    ap.add_argument("--save", help="write the measurements (JSON)")
+    ap.add_argument("--csv", default=csv_default)
+
+
+def measurements(args, measure) -> dict:
+    """The measurements of --measured, or measure(args) (written to --save when given)."""
+    if args.measured:
+        with open(args.measured) as f:
+            return json.load(f)
+    m = measure(args)
+    if args.save:
+        with open(args.save, "w") as f:
+            json.dump(m, f, indent=1)
+    return m
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
@@ -366,20 +388,9 @@ def main():
     ap.add_argument("--blocks-rate", type=int, default=2, help="timed blocks of 250 steps per serial run")
     ap.add_argument("--reps", type=int, default=3,
                     help="serial runs per (n_side, phi) for R_dem, and 2-rank runs (the best kept)")
-    ap.add_argument("--latency", type=float, default=1.5e-6, help="cluster latency [s] (InfiniBand ~1-2 us)")
-    ap.add_argument("--bandwidth", type=float, default=10e9, help="cluster bandwidth [B/s] (InfiniBand ~10 GB/s)")
-    ap.add_argument("--measured", help="reuse the measurements of --save instead of running")
-    ap.add_argument("--save", help="write the measurements (JSON)")
-    ap.add_argument("--csv", default=os.path.join(HERE, "dem_model.csv"))
+    add_cluster_and_io_args(ap, os.path.join(HERE, "dem_model.csv"))
     args = ap.parse_args()
-    if args.measured:
-        with open(args.measured) as f:
-            m = json.load(f)
-    else:
-        m = measure(args)
-        if args.save:
-            with open(args.save, "w") as f:
-                json.dump(m, f, indent=1)
+    m = measurements(args, measure)
     pp = m["pingpong"]
     lat_shm, bw_shm, ar_shm = pp["latency_s"], pp["bandwidth_Bps"], pp["allreduce_s"]
     print(f"\nping-pong here (shared memory, 2 ranks): latency {lat_shm * 1e6:.2f} us, bandwidth "

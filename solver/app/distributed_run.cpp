@@ -124,9 +124,9 @@ class DistributedRecorder final : public Recorder {
     const parallel::CellHaloTraffic one = cells(1), two = cells(2);
     const parallel::Rebalance r = parallel::rebalance(scene_, parts_, io::checkpoint_path(dir_));
     if (!r.moved) return;
-    add(dem_traffic_, dem);  // the new split's halos count from zero
-    add(cell_traffic_[0], one);
-    add(cell_traffic_[1], two);
+    dem_traffic_ += dem;  // the new split's halos count from zero
+    cell_traffic_[0] += one;
+    cell_traffic_[1] += two;
     if (vtk_) vtk_.emplace(*parts_.decomposition, dir_, info_.run_id, force_);  // the pieces of the new split
     std::vector<double> planes = parts_.decomposition->planes().at[static_cast<std::size_t>(r.axis)];
     summary["load"]["rebalances"].push_back(
@@ -137,34 +137,16 @@ class DistributedRecorder final : public Recorder {
   // halo's, and the gas cells' halos with one and two ghost layers.
   [[nodiscard]] parallel::HaloTraffic dem_traffic() const {
     parallel::HaloTraffic t = dem_traffic_;
-    add(t, parts_.halo->traffic());
-    return t;
+    return t += parts_.halo->traffic();
   }
   [[nodiscard]] parallel::CellHaloTraffic cell_traffic(int layers) const {
     parallel::CellHaloTraffic t = cell_traffic_[layers == 1 ? 0 : 1];
-    add(t, cells(layers));
-    return t;
+    return t += cells(layers);
   }
 
  private:
   [[nodiscard]] parallel::CellHaloTraffic cells(int layers) const {
     return parts_.gas ? parts_.gas->cell_traffic(layers) : parallel::CellHaloTraffic{};
-  }
-  static void add(parallel::HaloTraffic& a, const parallel::HaloTraffic& b) {
-    a.messages += b.messages;
-    a.bytes += b.bytes;
-    a.migrated += b.migrated;
-    a.history_sent += b.history_sent;
-    a.ghosts = b.ghosts;
-    a.remote_ghosts = b.remote_ghosts;
-  }
-  static void add(parallel::CellHaloTraffic& a, const parallel::CellHaloTraffic& b) {
-    a.fills += b.fills;
-    a.sums += b.sums;
-    a.messages += b.messages;
-    a.bytes += b.bytes;
-    a.local_wraps += b.local_wraps;
-    a.local_bytes += b.local_bytes;
   }
   // The whole gas grid's cells per axis.
   [[nodiscard]] std::array<std::size_t, 3> whole_cells() const {

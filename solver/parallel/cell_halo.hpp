@@ -30,6 +30,15 @@ struct CellHaloTraffic {
   std::uint64_t fills = 0, sums = 0;        // fill_ghosts / sum_into_owners calls
   std::uint64_t messages = 0, bytes = 0;    // sent to another process (payload bytes)
   std::uint64_t local_wraps = 0, local_bytes = 0;  // slabs wrapped in place on an uncut axis
+  CellHaloTraffic& operator+=(const CellHaloTraffic& b) noexcept {
+    fills += b.fills;
+    sums += b.sums;
+    messages += b.messages;
+    bytes += b.bytes;
+    local_wraps += b.local_wraps;
+    local_bytes += b.local_bytes;
+    return *this;
+  }
 };
 
 class CellHalo {

@@ -32,6 +32,16 @@ struct HaloTraffic {
   std::uint64_t history_sent = 0;  // history entries sent
   std::uint64_t ghosts = 0;        // ghost entries of the last build (remote and periodic)
   std::uint64_t remote_ghosts = 0; // of which copies of another process's entries
+  // Counts of a later period added (a run over several halos); the ghost counts are the later's.
+  HaloTraffic& operator+=(const HaloTraffic& b) noexcept {
+    messages += b.messages;
+    bytes += b.bytes;
+    migrated += b.migrated;
+    history_sent += b.history_sent;
+    ghosts = b.ghosts;
+    remote_ghosts = b.remote_ghosts;
+    return *this;
+  }
 };
 
 class MpiHalo final : public dem::Halo {
