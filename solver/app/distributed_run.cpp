@@ -87,6 +87,17 @@ class DistributedRecorder final : public Recorder {
     output_s_ += MPI_Wtime() - t0;
   }
 
+  // Point-to-point traffic of this process since the run began, over every split: the DEM
+  // halo's, and the gas cells' halos with one and two ghost layers.
+  [[nodiscard]] parallel::HaloTraffic dem_traffic() const {
+    parallel::HaloTraffic t = dem_traffic_;
+    return t += parts_.halo->traffic();
+  }
+  [[nodiscard]] parallel::CellHaloTraffic cell_traffic(int layers) const {
+    parallel::CellHaloTraffic t = cell_traffic_[layers == 1 ? 0 : 1];
+    return t += cells(layers);
+  }
+
  private:
   void write_snapshot(const std::vector<dem::PairForce>& pairs) {
     const dem::System& sys = sim_.dem();
@@ -114,7 +125,6 @@ class DistributedRecorder final : public Recorder {
     }
   }
 
- private:
   // The run continues on moved cut planes from the checkpoint just written; the new split is
   // recorded in summary["load"]["rebalances"].
   void rebalance(nlohmann::json& summary) {
@@ -132,19 +142,6 @@ class DistributedRecorder final : public Recorder {
     summary["load"]["rebalances"].push_back(
         {{"time_s", time}, {"step", step}, {"axis", r.axis}, {"before", r.before}, {"after", r.after}, {"planes_m", planes}});
   }
- public:
-  // Point-to-point traffic of this process since the run began, over every split: the DEM
-  // halo's, and the gas cells' halos with one and two ghost layers.
-  [[nodiscard]] parallel::HaloTraffic dem_traffic() const {
-    parallel::HaloTraffic t = dem_traffic_;
-    return t += parts_.halo->traffic();
-  }
-  [[nodiscard]] parallel::CellHaloTraffic cell_traffic(int layers) const {
-    parallel::CellHaloTraffic t = cell_traffic_[layers == 1 ? 0 : 1];
-    return t += cells(layers);
-  }
-
- private:
   [[nodiscard]] parallel::CellHaloTraffic cells(int layers) const {
     return parts_.gas ? parts_.gas->cell_traffic(layers) : parallel::CellHaloTraffic{};
   }
