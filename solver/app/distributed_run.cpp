@@ -162,9 +162,34 @@ class DistributedRecorder final : public Recorder {
   std::optional<parallel::VtkSeries> vtk_;
 };
 
-// The run's parts on this process: new from the scene, or (--resume) from the checkpoint in dir.
+// A new run from another run's state (--start-from): each process reads its part of the
+// checkpoint, or keeps its particles of the snapshot (which every process reads whole, as it
+// builds a scene's initial state), and steps on with this scene's physics from t = 0.
+parallel::DistributedSimulation start_parts(const scene::Scene& scene, const simulation::StartFrom& from,
+                                            MPI_Comm comm) {
+  auto dec = parallel::decompose(scene, comm);
+  if (from.snapshot) {
+    dem::Particles p = simulation::snapshot_particles(io::read_snapshot(from.file), scene);
+    simulation::adopt_particles(p, scene, from);
+    return parallel::distribute(scene, std::move(dec), std::move(p), std::nullopt);
+  }
+  io::Checkpoint local = parallel::read_checkpoint(*dec, from.file, from.carry_gas);
+  simulation::adopt_particles(local.particles, scene, from);
+  const dem::SystemConfig config = simulation::make_system_config(scene);
+  auto halo = std::make_shared<parallel::MpiHalo>(dec, config.box);
+  dem::System system(config, std::move(local.particles), halo);
+  system.seed_history(local.history_id_a, local.history_id_b, local.history_displacement);
+  std::optional<gas::GasState> gas;
+  if (from.carry_gas) gas = simulation::started_gas(local);
+  return parallel::assemble(scene, std::move(dec), std::move(halo), std::move(system), std::move(gas));
+}
+
+// The run's parts on this process: new from the scene or from another run's state
+// (--start-from), or (--resume) from the checkpoint in dir.
 parallel::DistributedSimulation open_parts(const scene::Scene& scene, const RunOptions& options,
                                            const std::filesystem::path& dir, MPI_Comm comm) {
+  if (!options.resume && !options.start_from.empty())
+    return start_parts(scene, simulation::resolve_start_from(scene, options.start_from), comm);
   if (!options.resume) return parallel::distribute(scene, comm);
   auto dec = parallel::decompose(scene, comm);
   const io::Checkpoint local = parallel::read_checkpoint(*dec, io::checkpoint_path(dir));

@@ -58,6 +58,12 @@ FileHeader read_header(const h5::Node& root, std::string_view expected_format, s
   return h;
 }
 
+FileHeader read_file_header(const fs::path& file, std::string_view expected_format, std::uint64_t max_format_version) {
+  h5::QuietErrors quiet;
+  const h5::Node root = h5::open_file(file);
+  return read_header(root, expected_format, max_format_version);
+}
+
 void write_box_length(const h5::Node& root, const cgcm::Vec3& box_length) {
   const double box[3] = {box_length.x, box_length.y, box_length.z};
   h5::write_attr(root, "box_length", std::span<const double>(box));

@@ -47,6 +47,9 @@ struct FileHeader {
 // read_identity, then time, dt, step and box_length (IoError naming the attribute).
 [[nodiscard]] FileHeader read_header(const h5::Node& root, std::string_view expected_format,
                                      std::uint64_t max_format_version);
+// read_header of a file on disk, opened by the calling process alone (IoError naming the file).
+[[nodiscard]] FileHeader read_file_header(const std::filesystem::path& file, std::string_view expected_format,
+                                          std::uint64_t max_format_version);
 // Root attribute box_length, float64 (3,): L_x, L_y, L_z.
 void write_box_length(const h5::Node& root, const cgcm::Vec3& box_length);
 

@@ -511,7 +511,7 @@ void write_checkpoint(const Decomposition& dec, const fs::path& file, const io::
   });
 }
 
-io::Checkpoint read_checkpoint(const Decomposition& dec, const fs::path& file) {
+io::Checkpoint read_checkpoint(const Decomposition& dec, const fs::path& file, bool with_gas) {
   const MPI_Comm comm = dec.comm();
   const int rank = dec.rank(), size = dec.size();
   h5::QuietErrors quiet;
@@ -540,7 +540,7 @@ io::Checkpoint read_checkpoint(const Decomposition& dec, const fs::path& file) {
                                                                 " m, not the decomposition's");
       n = layout::checkpoint_particle_count(root);
       k = layout::checkpoint_keyed_count(root);
-      gas = h5::has_link(root, "gas");
+      gas = with_gas && h5::has_link(root, "gas");
       if (gas && !has_gas_grid(dec))
         throw io::IoError(file, "/gas", "holds a gas state: read it with a decomposition on its gas grid");
     });

@@ -79,8 +79,10 @@ void write_checkpoint(const Decomposition& dec, const std::filesystem::path& fil
 // checkpoint's gas grid. Ghosts, neighbour list and per-entry history stay empty; processes
 // is the writer's count (nullopt: a serial run's file). IoError on every process for a
 // missing, foreign or damaged file, a history naming a particle the file lacks, or a gas grid
-// that is not the Decomposition's.
-[[nodiscard]] io::Checkpoint read_checkpoint(const Decomposition& dec, const std::filesystem::path& file);
+// that is not the Decomposition's. gas = false leaves a saved gas state unread (a start of
+// another scene from this state, on its own gas grid or none).
+[[nodiscard]] io::Checkpoint read_checkpoint(const Decomposition& dec, const std::filesystem::path& file,
+                                             bool gas = true);
 
 // The System of this process continuing a checkpoint on the same scene (config: the run's),
 // over `halo`: built from the owned particles of read_checkpoint (the constructor rebuilds:

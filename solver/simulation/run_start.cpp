@@ -9,6 +9,7 @@
 
 #include "solver/dem/shear.hpp"
 #include "solver/io/checkpoint.hpp"
+#include "solver/io/hdf5_identity.hpp"
 #include "solver/io/run_files.hpp"
 #include "solver/io/snapshot.hpp"
 #include "solver/scene/scene_reader.hpp"
@@ -35,75 +36,102 @@ scene::Scene run_started_from(const scene::Scene& scene, const std::string& reco
   return other;
 }
 
+// The file a --start-from names: RUN_DIR means its checkpoint.
+std::filesystem::path start_file(const std::filesystem::path& from) {
+  const std::filesystem::path file =
+      std::filesystem::is_directory(from) ? io::checkpoint_path(from) : std::filesystem::path(from);
+  if (!std::filesystem::exists(file)) throw std::runtime_error("--start-from: no checkpoint " + file.string());
+  return file;
+}
+
 // --start-from a snapshot (RUN/hdf5/snapshot_*.h5): the particles (positions, velocities,
 // spins) at that time, e.g. inside a fluidized window of a run that later slugs. A snapshot
 // holds no tangential springs and no restartable gas state: the springs start from zero and
 // the gas from this scene's initial state; the record says so.
-Start start_from_snapshot(const scene::Scene& scene, const std::filesystem::path& file, std::string hash) {
-  const io::Snapshot snap = io::read_snapshot(file);
-  const scene::Scene other = run_started_from(scene, snap.run.scene_text, file);
-  if (other.shear.rate != 0.0 || scene.shear.rate != 0.0)
-    throw std::runtime_error("--start-from " + file.string() +
-                             ": a snapshot start is for unsheared runs (a sheared start needs the image offset and "
-                             "springs of a checkpoint: give RUN_DIR or its checkpoint.h5); nothing was written");
-  dem::Particles p;
-  for (std::size_t i = 0; i < snap.n_particles(); ++i)
-    p.add(snap.position[i], snap.velocity[i], snap.radius[i], scene.material.rho_p, snap.material[i], snap.id[i],
-          snap.angular_velocity[i]);
+Start start_from_snapshot(const scene::Scene& scene, const StartFrom& from, std::string hash) {
+  const io::Snapshot snap = io::read_snapshot(from.file);
+  dem::Particles p = snapshot_particles(snap, scene);
+  adopt_particles(p, scene, from);
   dem::System sys(make_system_config(scene), std::move(p));
-  const nlohmann::json record = {{"snapshot", file.string()},
-                                 {"run_id", snap.run.run_id},
-                                 {"scene_hash", snap.run.scene_hash},
-                                 {"time_s", snap.time},
-                                 {"step", snap.step},
-                                 {"gas_state", scene.effects.gas ? "fresh" : "none"},
-                                 {"contact_history", "reset"},
-                                 {"changes", scene::scene_differences(snap.run.scene_text, scene.text, {"name", "run."})}};
   auto sim = std::make_unique<Simulation>(scene, std::move(sys), std::nullopt);
-  return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash), record.dump()}};
+  return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash), from.record}};
 }
 
 // --start-from a checkpoint: the particles (positions, velocities, spins), their tangential
 // histories and, when both runs couple the same gas grid, the gas state of another run,
 // stepped on with this scene's physics from t = 0; every other difference is recorded.
-Start start_from(const scene::Scene& scene, const std::filesystem::path& from, std::string hash) {
-  const std::filesystem::path file =
-      std::filesystem::is_directory(from) ? io::checkpoint_path(from) : std::filesystem::path(from);
-  if (!std::filesystem::exists(file)) throw std::runtime_error("--start-from: no checkpoint " + file.string());
-  if (file.filename().string().starts_with("snapshot_")) return start_from_snapshot(scene, file, std::move(hash));
-  const io::Checkpoint ck = io::read_checkpoint(file);
-  const scene::Scene other = run_started_from(scene, ck.run.scene_text, file);
-  // the owned particles with the other run's image offset (a decomposed run's checkpoint holds
-  // no neighbour list or ghosts, so not system_state, which needs them)
+Start start_from_checkpoint(const scene::Scene& scene, const StartFrom& from, std::string hash) {
+  const io::Checkpoint ck = io::read_checkpoint(from.file);
+  // the owned particles (a decomposed run's checkpoint holds no neighbour list or ghosts, so
+  // not system_state, which needs them)
   dem::Particles p = ck.particles;
-  p.clear_ghosts();
-  for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = {};
-  dem::SystemConfig config = make_system_config(scene);
-  if (other.shear.rate != scene.shear.rate) {  // keep the peculiar velocities, change the streaming profile
-    dem::PeriodicBox change = config.box;
-    change.shear_rate = scene.shear.rate - other.shear.rate;
-    dem::add_streaming_profile(p, change, scene.effects.rotation);
-  }
-  dem::System sys(std::move(config), std::move(p));
+  adopt_particles(p, scene, from);
+  dem::System sys(make_system_config(scene), std::move(p));
   sys.seed_history(ck.history_id_a, ck.history_id_b, ck.history_displacement);
   std::optional<gas::GasState> gas;
-  if (scene.effects.gas && other.effects.gas && other.gas.cell_size == scene.gas.cell_size) {
-    gas = gas_state(ck);
-    gas->time = 0.0;  // the new run's clock starts at 0 (sys.time() too)
-    gas->steps = 0;
-  }
-  const nlohmann::json record = {{"checkpoint", file.string()},
-                           {"run_id", ck.run.run_id},
-                           {"scene_hash", ck.run.scene_hash},
-                           {"time_s", ck.time},
-                           {"step", ck.step},
-                           {"gas_state", gas.has_value() ? "carried" : (scene.effects.gas ? "fresh" : "none")},
-                           {"changes", scene::scene_differences(ck.run.scene_text, scene.text, {"name", "run."})}};
+  if (from.carry_gas) gas = started_gas(ck);
   auto sim = std::make_unique<Simulation>(scene, std::move(sys), std::move(gas));
-  return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash), record.dump()}};
+  return {std::move(sim), {io::make_run_id(), scene.text, std::move(hash), from.record}};
 }
 
 }  // namespace
+
+StartFrom resolve_start_from(const scene::Scene& scene, const std::filesystem::path& from) {
+  StartFrom r;
+  r.file = start_file(from);
+  r.snapshot = r.file.filename().string().starts_with("snapshot_");
+  const io::FileHeader h =
+      r.snapshot ? io::read_file_header(r.file, io::snapshot_format, io::snapshot_format_version)
+                 : io::read_file_header(r.file, io::checkpoint_format, io::checkpoint_format_version);
+  const io::RunInfo& run = h.identity.run;
+  const scene::Scene other = run_started_from(scene, run.scene_text, r.file);
+  r.shear_change = scene.shear.rate - other.shear.rate;
+  nlohmann::json record = {{r.snapshot ? "snapshot" : "checkpoint", r.file.string()},
+                           {"run_id", run.run_id},
+                           {"scene_hash", run.scene_hash},
+                           {"time_s", h.time},
+                           {"step", h.step},
+                           {"changes", scene::scene_differences(run.scene_text, scene.text, {"name", "run."})}};
+  if (r.snapshot) {
+    if (other.shear.rate != 0.0 || scene.shear.rate != 0.0)
+      throw std::runtime_error("--start-from " + r.file.string() +
+                               ": a snapshot start is for unsheared runs (a sheared start needs the image offset and "
+                               "springs of a checkpoint: give RUN_DIR or its checkpoint.h5); nothing was written");
+    record["contact_history"] = "reset";
+  } else {
+    r.carry_gas = scene.effects.gas && other.effects.gas && other.gas.cell_size == scene.gas.cell_size;
+  }
+  record["gas_state"] = r.carry_gas ? "carried" : (scene.effects.gas ? "fresh" : "none");
+  r.record = record.dump();
+  return r;
+}
+
+dem::Particles snapshot_particles(const io::Snapshot& snap, const scene::Scene& scene) {
+  dem::Particles p;
+  for (std::size_t i = 0; i < snap.n_particles(); ++i)
+    p.add(snap.position[i], snap.velocity[i], snap.radius[i], scene.material.rho_p, snap.material[i], snap.id[i],
+          snap.angular_velocity[i]);
+  return p;
+}
+
+void adopt_particles(dem::Particles& p, const scene::Scene& scene, const StartFrom& from) {
+  p.clear_ghosts();
+  for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = {};
+  if (from.shear_change != 0.0) {  // keep the peculiar velocities, change the streaming profile
+    dem::PeriodicBox change = make_system_config(scene).box;
+    change.shear_rate = from.shear_change;
+    dem::add_streaming_profile(p, change, scene.effects.rotation);
+  }
+}
+
+std::optional<gas::GasState> started_gas(const io::Checkpoint& ck) {
+  std::optional<gas::GasState> gas = gas_state(ck);
+  if (gas) {
+    gas->time = 0.0;  // the new run's clock starts at 0 (the System's too)
+    gas->steps = 0;
+  }
+  return gas;
+}
 
 namespace {
 // A new run may go into dir: it holds no run, or force.
@@ -141,7 +169,10 @@ Start open_run(const scene::Scene& scene, const StartRequest& options) {
   const std::string hash = fmt::format("{:016x}", scene.hash);
   if (!options.resume) {
     check_new(options.dir, options.force);
-    if (!options.start_from.empty()) return start_from(scene, options.start_from, hash);
+    if (!options.start_from.empty()) {
+      const StartFrom from = resolve_start_from(scene, options.start_from);
+      return from.snapshot ? start_from_snapshot(scene, from, hash) : start_from_checkpoint(scene, from, hash);
+    }
     return {std::make_unique<Simulation>(scene), {io::make_run_id(), scene.text, hash}};
   }
   const io::Checkpoint ck = resume_point(scene, options);
@@ -155,8 +186,7 @@ io::RunInfo run_identity(const scene::Scene& scene, const StartRequest& options)
   if (!options.resume) {
     check_new(options.dir, options.force);
     if (!options.start_from.empty())
-      throw std::runtime_error("--start-from is not available for a run over several processes yet: begin the run "
-                               "with one process and --max-steps 1, then continue it here with --resume");
+      return {io::make_run_id(), scene.text, hash, resolve_start_from(scene, options.start_from).record};
     return {io::make_run_id(), scene.text, hash};
   }
   const io::Checkpoint ck = resume_point(scene, options);

@@ -5,8 +5,14 @@
 // scene's physics). Everything is checked here, before a file is touched.
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string>
 
+#include "solver/dem/particles.hpp"
+#include "solver/gas/gas_solver.hpp"
+#include "solver/io/checkpoint.hpp"
 #include "solver/io/run_info.hpp"
+#include "solver/io/snapshot.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/simulation/simulation.hpp"
 
@@ -39,7 +45,29 @@ struct Start {
 
 // open_run's checks and the identity of the run, without building it: a run over several
 // processes (app/distributed_run) builds its own parts. A --resume reads the checkpoint on
-// the calling process. --start-from is refused (not available over several processes yet).
+// the calling process, a --start-from only the header of the file it starts from.
 [[nodiscard]] io::RunInfo run_identity(const scene::Scene& scene, const StartRequest& request);
+
+// The parts of a --start-from, shared by the serial run (open_run) and the run over several
+// processes, which reads only its part of the file (parallel::read_checkpoint).
+struct StartFrom {
+  std::filesystem::path file;  // the checkpoint or snapshot started from
+  bool snapshot = false;
+  bool carry_gas = false;      // a checkpoint of a run coupling the same gas grid
+  double shear_change = 0.0;   // this scene's shear rate minus the other run's [1/s]
+  std::string record;          // JSON: io::RunInfo::started_from
+};
+// Checks the file's header against the scene (the same box and particles; a snapshot only
+// between unsheared runs) and makes the record; reads no particle. std::runtime_error naming
+// the file and keys, nothing written.
+[[nodiscard]] StartFrom resolve_start_from(const scene::Scene& scene, const std::filesystem::path& from);
+// A snapshot's particles with the scene's density.
+[[nodiscard]] dem::Particles snapshot_particles(const io::Snapshot& snapshot, const scene::Scene& scene);
+// The other run's owned particles made this scene's start: no ghosts, no external force (the
+// coupling sets it), and across a change of shear rate the peculiar velocities kept under the
+// new streaming profile.
+void adopt_particles(dem::Particles& p, const scene::Scene& scene, const StartFrom& from);
+// A checkpoint's gas state with the clock set back to 0 (nullopt: the file has none).
+[[nodiscard]] std::optional<gas::GasState> started_gas(const io::Checkpoint& checkpoint);
 
 }  // namespace cgcm::simulation

@@ -13,8 +13,8 @@
 #    points, ids and arrays; positions, velocities and fields within 1e-6 of their scale;
 #    coordination numbers equal in the first snapshot, at most 2 particles apart later), also
 #    after the resume on 3 processes; run.vtk = false writes none;
-#  - a serial run starts from a 2-process run's checkpoint; --start-from on 2 processes is
-#    refused with the way round it;
+#  - a serial run and a 2-process run start from a 2-process run's checkpoint alike, a serial
+#    and a 3-process run from one of its snapshots alike (--start-from);
 #  - a bed gathered in the lower half moves its cut planes at the first snapshot (rebalance)
 #    and still follows the serial run; --no-balance keeps them;
 #  - a bad start (an existing run without --force) is one message and exit 2, nothing lost.
@@ -79,8 +79,14 @@ check "a serial run's checkpoint resumes on 2 processes" "test $rc -eq 0 && clos
 "$cgcm" run "$scene" --out started --quiet --start-from mpi2 --set run.duration=0.01 >/dev/null 2>&1; rc=$?
 check "a serial run starts from a 2-process run's checkpoint" \
   "test $rc -eq 0 && test \"\$(field started \"s['started_from']['run_id'] == json.load(open('mpi2/summary.json'))['run_id']\")\" = True"
-out=$("$mpiexec" -n 2 "$cgcm" run "$scene" --out started2 --quiet --start-from mpi2 2>&1); rc=$?
-check "--start-from on 2 processes is refused with the way round it" "test $rc -eq 2 && grep -q -- '--max-steps 1, then continue it here with --resume' <<<\"\$out\""
+"$mpiexec" -n 2 "$cgcm" run "$scene" --out started2 --quiet --start-from mpi2 --set run.duration=0.01 >/dev/null 2>&1; rc=$?
+check "2 processes start from a 2-process run's checkpoint as the serial run does (record, budgets to 1e-6)" \
+  "test $rc -eq 0 && test \"\$(field started2 \"s['started_from'] == json.load(open('started/summary.json'))['started_from'] and s['processes'] == 2\")\" = True && close started started2 >/dev/null"
+snap=mpi2/hdf5/$(ls mpi2/hdf5 | sed -n 2p)
+"$cgcm" run "$scene" --out snap1 --quiet --start-from "$snap" --set run.duration=0.01 >/dev/null 2>&1
+"$mpiexec" -n 3 "$cgcm" run "$scene" --out snap3 --quiet --start-from "$snap" --set run.duration=0.01 >/dev/null 2>&1; rc=$?
+check "3 processes start from a snapshot as the serial run does (springs reset, fresh gas)" \
+  "test $rc -eq 0 && test \"\$(field snap3 \"s['started_from']['contact_history'] == 'reset' and s['started_from']['gas_state'] == 'fresh'\")\" = True && close snap1 snap3 >/dev/null"
 
 # a bed gathered in the lower half: with even planes one process holds every particle; the run
 # moves its z planes at the first snapshot and follows the serial run of the same scene
