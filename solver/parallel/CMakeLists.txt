@@ -43,8 +43,9 @@ target_compile_features(cgcm_parallel_io PUBLIC cxx_std_20)
 cgcm_warnings(cgcm_parallel_io)
 vtk_module_autoinit(TARGETS cgcm_parallel_io MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML)
 
-# A scene's Simulation over the decomposition (DEM with MpiHalo, gas with GasDistribution).
-add_library(cgcm_parallel_simulation STATIC distributed_simulation.cpp)
+# A scene's Simulation over the decomposition (DEM with MpiHalo, gas with GasDistribution), and
+# its initial particles built on rank 0 and scattered.
+add_library(cgcm_parallel_simulation STATIC distributed_simulation.cpp initial_state.cpp)
 target_include_directories(cgcm_parallel_simulation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cgcm_parallel_simulation PUBLIC cgcm_parallel_gas cgcm_parallel_io cgcm_parallel cgcm_simulation MPI::MPI_CXX)
 target_compile_features(cgcm_parallel_simulation PUBLIC cxx_std_20)

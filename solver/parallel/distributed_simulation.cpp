@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "solver/parallel/initial_state.hpp"
 #include "solver/parallel/load_balance.hpp"
 #include "solver/parallel/parallel_io.hpp"
 #include "solver/scene/scene_reader.hpp"
@@ -24,8 +25,9 @@ std::shared_ptr<const Decomposition> decompose(const scene::Scene& scene, MPI_Co
 }
 
 DistributedSimulation distribute(const scene::Scene& scene, MPI_Comm comm, std::array<int, 3> grid, const Planes* planes) {
-  dem::System initial = simulation::build_system(scene);
-  return distribute(scene, decompose(scene, comm, grid, planes), initial.particles(), std::nullopt);  // keep_owned drops its ghosts
+  auto dec = decompose(scene, comm, grid, planes);
+  dem::Particles mine = initial_particles(scene, *dec);
+  return distribute(scene, std::move(dec), std::move(mine), std::nullopt);
 }
 
 DistributedSimulation distribute(const scene::Scene& scene, std::shared_ptr<const Decomposition> dec, dem::Particles owned,

@@ -29,8 +29,8 @@ struct DistributedSimulation {
 
 // The scene's initial state, split over the processes of comm: grid {0, 0, 0} is chosen by
 // choose_grid; planes: other cut planes than the even ones. The initial particles are built
-// on every process (simulation::build_system) and each keeps the ones it owns: start-up
-// costs O(N) memory per process once, the run O(N / P). std::invalid_argument (on every
+// on rank 0 (simulation::build_system) and each process gets the ones it owns
+// (initial_state.hpp): O(N) memory on rank 0 at start-up, O(N / P) on the others. std::invalid_argument (on every
 // process) for a decomposition that cannot serve the scene (subdomains thinner than the
 // ghost range, gas blocks thinner than the mapping's layers); SceneError for a bad scene.
 [[nodiscard]] DistributedSimulation distribute(const scene::Scene& scene, MPI_Comm comm, std::array<int, 3> grid = {0, 0, 0},

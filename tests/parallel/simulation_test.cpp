@@ -15,9 +15,12 @@
 
 #include "solver/io/run_info.hpp"
 #include "solver/parallel/distributed_simulation.hpp"
+#include "solver/parallel/initial_state.hpp"
 #include "solver/parallel/parallel_io.hpp"
 #include "solver/simulation/gas_checkpoint.hpp"
+#include "solver/scene/scene_error.hpp"
 #include "solver/scene/scene_reader.hpp"
+#include "solver/simulation/system_builder.hpp"
 #include "solver/simulation/simulation.hpp"
 #include "tests/parallel/mpi_test_util.hpp"
 
@@ -78,6 +81,41 @@ Errors compare(const simulation::Simulation& serial, const simulation::Simulatio
   }
   return {max_over_ranks(e.x), max_over_ranks(e.v), max_over_ranks(e.omega), max_over_ranks(e.u_g), max_over_ranks(e.p_g), max_over_ranks(e.phi),
           e.particles};
+}
+
+// The initial state is built on rank 0 alone and scattered (initial_state.hpp): each process
+// gets exactly its share of the serial build, every field bit for bit and in the serial order
+// (what keep_owned leaves of the whole list), and a scene that cannot be built is the same
+// SceneError on every process.
+TEST(DistributedSimulation, InitialParticlesAreEachProcessShareOfTheSerialBuild) {
+  for (const char* file : {"/tests/reproduce/tiny_fluidization.toml", "/reproduce/scenes/dem/granular_gas_phi0.3.toml"}) {
+    const scene::Scene scene = scene::read_scene(std::string(CGCM_SOURCE_DIR) + file);
+    const auto dec = decompose(scene, MPI_COMM_WORLD);
+    dem::Particles expected = simulation::build_system(scene).particles();
+    keep_owned(expected, *dec, simulation::make_system_config(scene).box);
+    dem::Particles got = initial_particles(scene, *dec);
+    ASSERT_EQ(got.n_owned, expected.n_owned) << file;
+    ASSERT_EQ(got.size(), got.n_owned);
+    EXPECT_EQ(got.x, expected.x);
+    EXPECT_EQ(got.v, expected.v);
+    EXPECT_EQ(got.omega, expected.omega);
+    EXPECT_EQ(got.force, expected.force);
+    EXPECT_EQ(got.torque, expected.torque);
+    EXPECT_EQ(got.radius, expected.radius);
+    EXPECT_EQ(got.mass, expected.mass);
+    EXPECT_EQ(got.inv_mass, expected.inv_mass);
+    EXPECT_EQ(got.inv_inertia, expected.inv_inertia);
+    EXPECT_EQ(got.id, expected.id);
+    EXPECT_EQ(got.material, expected.material);
+    EXPECT_EQ(got.external_force, expected.external_force);
+    unsigned long mine = got.n_owned, total = 0;
+    MPI_Allreduce(&mine, &total, 1, MPI_UNSIGNED_LONG, MPI_SUM, MPI_COMM_WORLD);
+    EXPECT_EQ(total, simulation::build_system(scene).particles().n_owned);
+  }
+  scene::Scene bad = scene::read_scene(CGCM_SOURCE_DIR "/reproduce/scenes/dem/granular_gas_phi0.3.toml");
+  bad.initial.phi = 0.9;  // beyond any packing: random sequential addition gives up
+  const auto dec = decompose(bad, MPI_COMM_WORLD);
+  EXPECT_THROW((void)initial_particles(bad, *dec), scene::SceneError);
 }
 
 // The scene's own pressure tolerance (1e-8) bounds the gas differences between the FFT-PCG and
