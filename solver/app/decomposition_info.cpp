@@ -72,9 +72,12 @@ nlohmann::json decomposition_json(const scene::Scene& s, int ranks, const std::v
   j["ghost_range_m"] = ghost;
   j["ghost_range_d"] = ghost / s.material.d;
   j["cut_planes"] = s.effects.gas ? "on gas cell faces" : "even";
+  // a Lees-Edwards scene's grid leaves x, the flow direction, uncut (parallel::choose_grid)
+  const bool sheared = config.box.shear_rate != 0.0;
+  if (sheared) j["x_uncut"] = "Lees-Edwards shear";
   std::array<int, 3> grid{};
   try {
-    grid = parallel::choose_grid(ranks, box, cells);
+    grid = parallel::choose_grid(ranks, box, cells, sheared);
     j["grid"] = grid;
     parallel::check_subdomains(parallel::even_planes(grid, box, cells), box, ghost);
   } catch (const std::invalid_argument& e) {
@@ -136,8 +139,9 @@ nlohmann::json decomposition_json(const scene::Scene& s, int ranks, const std::v
 std::string decomposition_text(const nlohmann::json& j) {
   std::string t = fmt::format("  decomposition  {} ranks", j["ranks"].get<int>());
   if (j.contains("grid"))
-    t += fmt::format(" as {} x {} x {} (cut planes {})", j["grid"][0].get<int>(), j["grid"][1].get<int>(),
-                     j["grid"][2].get<int>(), j["cut_planes"].get<std::string>());
+    t += fmt::format(" as {} x {} x {} (cut planes {}{})", j["grid"][0].get<int>(), j["grid"][1].get<int>(),
+                     j["grid"][2].get<int>(), j["cut_planes"].get<std::string>(),
+                     j.contains("x_uncut") ? ", x uncut: the flow direction of the Lees-Edwards shear" : "");
   t += fmt::format(", ghost range {:.3g} d\n", j["ghost_range_d"].get<double>());
   if (j.contains("error")) return t + "    not possible: " + j["error"].get<std::string>() + "\n";
   const auto& r = j["per_rank"];

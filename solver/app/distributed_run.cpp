@@ -235,8 +235,6 @@ nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions
   const std::filesystem::path dir =
       options.out_dir.empty() ? std::filesystem::path("runs") / scene.name : options.out_dir;
   const bool root = rank_of(comm) == 0;
-  if (scene.shear.rate != 0.0)
-    throw std::runtime_error("a sheared (Lees-Edwards) scene runs as one process only: start it without mpirun");
 
   // 1. open: the identity (checked on rank 0, before anything is written), then the parts
   io::RunInfo info;

@@ -85,9 +85,12 @@ System::System(SystemConfig config, Particles particles, std::shared_ptr<Halo> h
   if (!std::isfinite(config_.box.shear_rate))
     throw std::invalid_argument("System: shear rate " + num(config_.box.shear_rate) + " 1/s is not finite");
   p_.shear.velocity = config_.box.shear_rate * config_.box.length.z;  // the offset comes with the particles
-  if (halo_ && (config_.box.shear_rate != 0.0 || p_.shear.active()))
-    throw std::invalid_argument("System: Lees-Edwards shear is not available with a domain decomposition (run it "
-                                "on one process)");
+  if (halo_) {  // every process slides its images alike (Lees-Edwards; MpiHalo refreshes them)
+    const double offset = halo_->max_over_ranks(p_.shear.offset);
+    if (halo_->min_over_ranks(p_.shear.offset) != offset)
+      throw std::invalid_argument("System: the Lees-Edwards image offset differs between processes (at most " +
+                                  num(offset) + " m)");
+  }
 
   range_factor_ = range_factor(config_.effects);  // PairLaw::range_factor of the kernel's law (effects_law.hpp)
   skin_ = skin_for(config_, r_max);
@@ -155,14 +158,15 @@ System System::restore(SystemConfig config, SystemState state) {
 
 void System::rebuild() {
   if (config_.effects.friction && rebuilds_ > 0) history_.stash(p_, nl_);
+  if (p_.shear.active()) {  // delta grows between rebuilds (no jump of the images), is wrapped here,
+    // before the particles crossing a sliding face are wrapped with it; every process alike
+    const double lx = config_.box.length.x;
+    p_.shear.offset -= lx * std::floor(p_.shear.offset / lx);
+  }
   if (halo_) {
     halo_->migrate(p_, history_.stashed());  // wraps, moves particles and histories, drops ghosts
   } else {
     p_.clear_ghosts();
-    if (p_.shear.active()) {  // delta grows between rebuilds (no jump of the images), is wrapped here
-      const double lx = config_.box.length.x;
-      p_.shear.offset -= lx * std::floor(p_.shear.offset / lx);
-    }
     config_.box.wrap_owned(p_);
   }
   const Subdomain sub = halo_ ? halo_->subdomain() : Subdomain{Vec3{}, config_.box.length};

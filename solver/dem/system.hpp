@@ -66,7 +66,9 @@ class System {
   // Without a halo the System owns the whole box and makes its periodic images itself.
   // With one (a domain decomposition, halo.hpp) it owns the particles of its subdomain
   // (possibly none) and every collective decision (time step, rebuilds, overlap relaxation)
-  // is reduced over the processes; Lees-Edwards shear is then refused.
+  // is reduced over the processes. Lees-Edwards shear works either way: every process then
+  // holds the same image offset (particles.shear.offset, checked), advances it by
+  // dt gamma_dot L_z per step and wraps it into [0, L_x) at the same rebuilds.
   System(SystemConfig config, Particles particles, std::shared_ptr<Halo> halo = nullptr);
 
   // The state to save for a bit-exact restart, and a System continuing from it: N steps,

@@ -7,11 +7,18 @@
 
 namespace cgcm::parallel {
 
-std::array<int, 3> choose_grid(int processes, const Vec3& box, std::array<int, 3> cells) {
+std::string sheared_grid_error(const std::array<int, 3>& grid) {
+  return "processor grid " + std::to_string(grid[0]) + " x " + std::to_string(grid[1]) + " x " +
+         std::to_string(grid[2]) + " cuts x, the flow direction of a Lees-Edwards (sheared) scene: the images " +
+         "across its sliding z faces move along x by gamma_dot L_z t, so their owners would change during the run; " +
+         "use a grid with one process along x (1 x n_y x n_z)";
+}
+
+std::array<int, 3> choose_grid(int processes, const Vec3& box, std::array<int, 3> cells, bool sheared) {
   if (processes < 1) throw std::invalid_argument("choose_grid: need at least one process");
   std::array<int, 3> best{processes, 1, 1};
   double best_area = std::numeric_limits<double>::infinity();
-  for (int nx = 1; nx <= processes; ++nx) {
+  for (int nx = 1; nx <= (sheared ? 1 : processes); ++nx) {
     if (processes % nx) continue;
     for (int ny = 1; ny <= processes / nx; ++ny) {
       if ((processes / nx) % ny) continue;
@@ -29,16 +36,18 @@ std::array<int, 3> choose_grid(int processes, const Vec3& box, std::array<int, 3
   if (best_area == std::numeric_limits<double>::infinity())
     throw std::invalid_argument("choose_grid: " + std::to_string(processes) + " processes do not fit a grid of " +
                                 std::to_string(cells[0]) + " x " + std::to_string(cells[1]) + " x " +
-                                std::to_string(cells[2]) + " cells (at most one process per cell along each axis)");
+                                std::to_string(cells[2]) + " cells (at most one process per cell along each axis" +
+                                (sheared ? ", one along x for a Lees-Edwards scene)" : ")"));
   return best;
 }
 
 Decomposition::Decomposition(MPI_Comm comm, const Vec3& box, std::array<int, 3> grid, std::array<int, 3> cells,
-                             const Planes* planes)
+                             const Planes* planes, bool sheared)
     : box_(box), cells_(cells) {
   int n = 1;
   MPI_Comm_size(comm, &n);
-  if (grid == std::array<int, 3>{0, 0, 0}) grid = choose_grid(n, box, cells);
+  if (grid == std::array<int, 3>{0, 0, 0}) grid = choose_grid(n, box, cells, sheared);
+  if (sheared && grid[0] != 1) throw std::invalid_argument("Decomposition: " + sheared_grid_error(grid));
   for (int d = 0; d < 3; ++d)
     if (cells[d] < 0 || (cells[d] > 0 && grid[d] > cells[d]))
       throw std::invalid_argument("Decomposition: " + std::to_string(grid[d]) + " processes along axis " +

@@ -8,6 +8,7 @@
 #include <mpi.h>
 
 #include <array>
+#include <string>
 
 #include "solver/dem/halo.hpp"
 #include "solver/math/vec3.hpp"
@@ -19,7 +20,16 @@ namespace cgcm::parallel {
 // of one subdomain's faces (so the halo volume; LAMMPS' procs2box does the same). Ties go
 // to the fewest cuts along x, then along y (a fluidized bed's z, along gravity, is cut first).
 // With cells given, no axis gets more processes than cells.
-[[nodiscard]] std::array<int, 3> choose_grid(int processes, const Vec3& box, std::array<int, 3> cells = {0, 0, 0});
+//
+// sheared: a Lees-Edwards scene (u_x = gamma_dot (z - L_z/2), periodic_box.hpp), whose grid
+// leaves x, the flow direction, uncut (one process along x). The images across the sliding z
+// faces sit at x +- delta, delta = gamma_dot L_z t growing without bound; with x cut, the
+// process holding the partners of a particle at a z face would change as delta grows, and a
+// swap could no longer name its neighbour at the build. With x whole, the z neighbours of a
+// process are fixed, and its images across the sliding faces are the serial ones of its y-z
+// block (MpiHalo).
+[[nodiscard]] std::array<int, 3> choose_grid(int processes, const Vec3& box, std::array<int, 3> cells = {0, 0, 0},
+                                             bool sheared = false);
 
 // The first cell of grid coordinate k of n along an axis of `cells` gas cells (k = n: cells).
 [[nodiscard]] constexpr int first_cell(int k, int cells, int n) noexcept {
@@ -32,16 +42,21 @@ namespace cgcm::parallel {
 // axis) a box shorter than twice it.
 void check_subdomains(const Planes& planes, const Vec3& box, double ghost_cut);
 
+// The message of the refusal of a grid that cuts x in a Lees-Edwards scene (Decomposition,
+// MpiHalo): the grid and the reason.
+[[nodiscard]] std::string sheared_grid_error(const std::array<int, 3>& grid);
+
 class Decomposition {
  public:
   // The processes of `comm` over `box`; grid {0, 0, 0} is chosen by choose_grid, otherwise
   // its product must be the number of processes. cells: the gas grid whose faces carry the
   // cut planes ({0, 0, 0}: none). planes: other cut planes than the even ones (e.g.
   // balanced_planes; every process must give the same), on the gas cell faces when cells
-  // are given. std::invalid_argument for a grid that does not hold the processes, more
-  // processes than cells on an axis, or planes that do not fit the grid and box.
+  // are given. sheared: a Lees-Edwards scene, whose grid leaves x uncut (choose_grid).
+  // std::invalid_argument for a grid that does not hold the processes, more processes than
+  // cells on an axis, planes that do not fit the grid and box, or (sheared) a grid that cuts x.
   Decomposition(MPI_Comm comm, const Vec3& box, std::array<int, 3> grid = {0, 0, 0},
-                std::array<int, 3> cells = {0, 0, 0}, const Planes* planes = nullptr);
+                std::array<int, 3> cells = {0, 0, 0}, const Planes* planes = nullptr, bool sheared = false);
   ~Decomposition();
   Decomposition(const Decomposition&) = delete;
   Decomposition& operator=(const Decomposition&) = delete;

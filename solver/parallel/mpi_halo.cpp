@@ -1,5 +1,7 @@
 #include "solver/parallel/mpi_halo.hpp"
 
+#include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -43,6 +45,21 @@ MpiHalo::MpiHalo(std::shared_ptr<const Decomposition> decomposition, const dem::
   for (int d = 0; d < 3; ++d)
     if (dec_->box()[d] != box_.length[d])
       throw std::invalid_argument("MpiHalo: the decomposition's box differs from the system's");
+  if (box_.shear_rate != 0.0 && dec_->grid()[0] != 1)
+    throw std::invalid_argument("MpiHalo: " + sheared_grid_error(dec_->grid()));
+}
+
+Vec3 MpiHalo::image_position(const dem::Particles& p, const Swap& s, std::size_t k, std::uint32_t i) const noexcept {
+  if (s.layer == 0.0) return p.x[i] + s.shift;
+  // the sum in Particles::add_ghost's order: (x + whole box lengths) + layer delta
+  Vec3 x = p.x[i] + Vec3{s.shift_x[k], s.shift.y, s.shift.z};
+  x.x += s.layer * p.shear.offset;
+  return x;
+}
+
+Vec3 MpiHalo::image_velocity(const dem::Particles& p, const Swap& s, std::uint32_t i) const noexcept {
+  if (s.layer == 0.0) return p.v[i];
+  return p.v[i] + Vec3{s.layer * p.shear.velocity, 0.0, 0.0};
 }
 
 void MpiHalo::check_range(double ghost_cut) const {
@@ -159,7 +176,12 @@ void MpiHalo::make_ghosts(dem::Particles& p, double ghost_cut) {
   const dem::Subdomain sub = dec_->subdomain();
   const std::size_t width = record_width([&p](auto&& f) { p.visit_entry_arrays(f); });
   swaps_.clear();
-  for (int d = 0; d < 3; ++d) {
+  // A sliding box goes z first (PeriodicBox::make_ghosts): its z images land anywhere along
+  // x and are put back into [0, L_x), then the x swaps (this process's own images: x is
+  // uncut) and the y swaps complete the sheared shell around them.
+  const bool sheared = p.shear.active();
+  const std::array<int, 3> order = sheared ? std::array<int, 3>{2, 0, 1} : std::array<int, 3>{0, 1, 2};
+  for (const int d : order) {
     const std::size_t n_src = p.size();  // owned + ghosts of the axes before (edges, corners)
     const int n = dec_->grid()[d], c = dec_->coords()[d];
     for (int dir = 0; dir < 2; ++dir) {
@@ -171,17 +193,28 @@ void MpiHalo::make_ghosts(dem::Particles& p, double ghost_cut) {
       s.self = n == 1;
       if (dir == 0 && c == 0) s.shift[d] = box_.length[d];       // across the periodic low face
       if (dir == 1 && c == n - 1) s.shift[d] = -box_.length[d];  // across the periodic high face
+      if (sheared && d == 2 && s.shift[d] != 0.0) s.layer = s.shift[d] > 0.0 ? 1.0 : -1.0;
       for (std::size_t i = 0; i < n_src; ++i) {
         const double xd = p.x[i][d];
-        if (dir == 0 ? xd < sub.lo[d] + ghost_cut : xd >= sub.hi[d] - ghost_cut)
+        if (dir == 0 ? xd < sub.lo[d] + ghost_cut : xd >= sub.hi[d] - ghost_cut) {
           s.send.push_back(static_cast<std::uint32_t>(i));
+          // the image at x + layer delta, put into [0, L_x) (PeriodicBox::add_sheared_z_ghosts)
+          if (s.layer != 0.0)
+            s.shift_x.push_back(-box_.length.x * std::floor((p.x[i].x + s.layer * p.shear.offset) / box_.length.x));
+        }
       }
       out_.clear();
       p.visit_entry_arrays([&](auto& a) {
         for (const std::uint32_t i : s.send) put(out_, a[i]);
       });
-      for (std::size_t k = 0; k < s.send.size(); ++k)  // x is the first array: shift it
-        for (int e = 0; e < 3; ++e) out_[3 * k + e] += s.shift[e];
+      const std::size_t m = s.send.size();
+      for (std::size_t k = 0; k < m; ++k) {  // x and v are the first two arrays: the image's
+        const Vec3 x = image_position(p, s, k, s.send[k]), v = image_velocity(p, s, s.send[k]);
+        for (int e = 0; e < 3; ++e) {
+          out_[3 * k + static_cast<std::size_t>(e)] = x[e];
+          out_[3 * m + 3 * k + static_cast<std::size_t>(e)] = v[e];
+        }
+      }
       if (s.self) in_.swap(out_);
       else exchange(out_, s.send_to, in_, s.recv_from);
       s.recv_first = p.size();
@@ -204,8 +237,8 @@ void MpiHalo::refresh(dem::Particles& p) {
       for (std::size_t k = 0; k < n; ++k) {
         const std::uint32_t i = s.send[k];
         const std::size_t g = s.recv_first + k;
-        p.x[g] = p.x[i] + s.shift;
-        p.v[g] = p.v[i];
+        p.x[g] = image_position(p, s, k, i);
+        p.v[g] = image_velocity(p, s, i);
         p.omega[g] = p.omega[i];
       }
       continue;
@@ -213,10 +246,10 @@ void MpiHalo::refresh(dem::Particles& p) {
     out_.resize(9 * n);
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t i = s.send[k];
-      const Vec3 xs = p.x[i] + s.shift;
+      const Vec3 xs = image_position(p, s, k, i), vs = image_velocity(p, s, i);
       double* o = out_.data() + 9 * k;
       o[0] = xs.x, o[1] = xs.y, o[2] = xs.z;
-      o[3] = p.v[i].x, o[4] = p.v[i].y, o[5] = p.v[i].z;
+      o[3] = vs.x, o[4] = vs.y, o[5] = vs.z;
       o[6] = p.omega[i].x, o[7] = p.omega[i].y, o[8] = p.omega[i].z;
     }
     in_.resize(9 * s.recv_count);

@@ -14,6 +14,18 @@
 // one of its two particles, within one hop of every process that could have listed it, so
 // the stashed entries of pairs with a ghost or a departing particle are sent to every
 // neighbour, in the same three-axis sweep (which reaches the diagonal neighbours too).
+//
+// Lees-Edwards shear (simple shear u_x = gamma_dot (z - L_z/2), periodic_box.hpp): the grid
+// leaves x uncut (Decomposition, sheared), so every process spans [0, L_x) and its z
+// neighbours never change. The swaps then run z first, as PeriodicBox does for a sliding
+// box: an entry sent across the periodic z face becomes the image of the layer above (+1) or
+// below (-1), at x +- delta (delta = gamma_dot L_z t, Particles::shear) put back into
+// [0, L_x) by whole box lengths fixed at the build, moving at u_x +- gamma_dot L_z; the
+// delta part is added at every forward copy from the current offset, which every process
+// advances alike. x follows (a process's own images, also of those z images), then y. A
+// particle leaving through a sliding face is wrapped (x by -+delta, u_x by -+gamma_dot L_z,
+// PeriodicBox::wrap_owned) before it goes to its new owner; its contact histories are keyed
+// by ids and travel like any other.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -46,7 +58,7 @@ struct HaloTraffic {
 
 class MpiHalo final : public dem::Halo {
  public:
-  // Lees-Edwards shear is not supported (dem::System refuses it with a halo).
+  // box.shear_rate != 0 (Lees-Edwards): std::invalid_argument when the grid cuts x.
   MpiHalo(std::shared_ptr<const Decomposition> decomposition, const dem::PeriodicBox& box);
 
   [[nodiscard]] dem::Subdomain subdomain() const override { return dec_->subdomain(); }
@@ -69,6 +81,11 @@ class MpiHalo final : public dem::Halo {
     int send_to = 0, recv_from = 0;  // ranks
     bool self = false;               // this process is its own neighbour along the axis
     Vec3 shift{};                    // added to the positions sent (a box length across the periodic face)
+    // Across a sliding z face (Lees-Edwards): +1 into the layer above, -1 below, else 0; then
+    // entry k sent is placed at x + shift + (shift_x[k] + layer delta) e_x, with velocity
+    // v + layer gamma_dot L_z e_x (shift_x: whole box lengths along x, fixed at the build).
+    double layer = 0.0;
+    std::vector<double> shift_x;
     std::vector<std::uint32_t> send;  // entries sent
     std::size_t recv_first = 0, recv_count = 0;  // ghost entries received
   };
@@ -76,6 +93,9 @@ class MpiHalo final : public dem::Halo {
   void exchange(const std::vector<double>& out, int to, std::vector<double>& in, int from);
   void migrate_axis(dem::Particles& p, int d);
   void share_history(std::vector<double> outgoing, dem::HistoryStore& history);
+  // Position and velocity of the image entry i sends through swap s (k: its place in s.send).
+  [[nodiscard]] Vec3 image_position(const dem::Particles& p, const Swap& s, std::size_t k, std::uint32_t i) const noexcept;
+  [[nodiscard]] Vec3 image_velocity(const dem::Particles& p, const Swap& s, std::uint32_t i) const noexcept;
 
   std::shared_ptr<const Decomposition> dec_;
   dem::PeriodicBox box_;

@@ -12,6 +12,7 @@
 #include <functional>
 #include <initializer_list>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -19,6 +20,7 @@
 #include <utility>
 
 #include "solver/dem/periodic_box.hpp"
+#include "solver/dem/shear.hpp"
 #include "solver/io/atomic_file.hpp"
 #include "solver/io/error.hpp"
 #include "solver/io/hdf5_handles.hpp"
@@ -338,6 +340,78 @@ std::string snapshot_text(const io::Snapshot& s, const LocalFields* gas) {
   return t;
 }
 
+// ---- Lees-Edwards records
+
+// The whole-box record (io::make_shear_record) of every process's part. `local` is this
+// process's own record (its contact stress from the pairs it recorded, each pair recorded by
+// one process; its kinetic stress from its particles: both are sums over V, so they add up);
+// c and z the peculiar velocity and wrapped height of each of its particles, r_max its largest
+// radius. T (eq. 2.16) and the layer means need the global means first: two reductions, as the
+// serial code takes two passes, so the result differs from the serial one by the order of the
+// sums only.
+io::ShearRecord combine_shear(MPI_Comm comm, const io::ShearRecord& local, const std::vector<Vec3>& c,
+                              const std::vector<double>& z, double r_max, double lz) {
+  io::ShearRecord r;
+  r.rate = local.rate;
+  r.offset = local.offset;
+  MPI_Allreduce(local.stress_contact.data(), r.stress_contact.data(), 9, MPI_DOUBLE, MPI_SUM, comm);
+  MPI_Allreduce(local.stress_kinetic.data(), r.stress_kinetic.data(), 9, MPI_DOUBLE, MPI_SUM, comm);
+  dem::StressTensor st;
+  for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t b = 0; b < 3; ++b) {
+      st.contact[a][b] = r.stress_contact[3 * a + b];
+      st.kinetic[a][b] = r.stress_kinetic[3 * a + b];
+    }
+  r.pressure = st.pressure();
+  r.shear_stress = st.shear_stress();
+  double d_max = 0.0;
+  MPI_Allreduce(&r_max, &d_max, 1, MPI_DOUBLE, MPI_MAX, comm);
+  d_max *= 2.0;
+  // the layers of dem::layer_profile, about 2 d thick, as make_shear_record chooses them
+  const auto layers = static_cast<std::size_t>(std::max(1.0, std::floor(lz / (2.0 * d_max))));
+  const std::size_t n = c.size();
+  std::vector<std::size_t> layer(n);
+  std::vector<double> sums(4 * layers + 4, 0.0), all(sums.size());  // per layer c (3) and count; then the box's
+  for (std::size_t i = 0; i < n; ++i) {
+    layer[i] = std::min(layers - 1, static_cast<std::size_t>(z[i] / lz * static_cast<double>(layers)));
+    for (std::size_t e = 0; e < 3; ++e) sums[4 * layer[i] + e] += c[i][e], sums[4 * layers + e] += c[i][e];
+    sums[4 * layer[i] + 3] += 1.0;
+  }
+  sums[4 * layers + 3] = static_cast<double>(n);
+  MPI_Allreduce(sums.data(), all.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm);
+  const double count = all[4 * layers + 3];
+  const Vec3 mean = (1.0 / count) * Vec3{all[4 * layers], all[4 * layers + 1], all[4 * layers + 2]};
+  std::vector<Vec3> layer_mean(layers);
+  for (std::size_t k = 0; k < layers; ++k)
+    if (all[4 * k + 3] > 0.0) layer_mean[k] = (1.0 / all[4 * k + 3]) * Vec3{all[4 * k], all[4 * k + 1], all[4 * k + 2]};
+  double squares[2] = {0.0, 0.0}, total[2] = {0.0, 0.0};  // about the box's mean, about the layer means
+  for (std::size_t i = 0; i < n; ++i) {
+    squares[0] += norm2(c[i] - mean);
+    squares[1] += norm2(c[i] - layer_mean[layer[i]]);
+  }
+  MPI_Allreduce(squares, total, 2, MPI_DOUBLE, MPI_SUM, comm);
+  r.temperature = total[0] / (3.0 * count);
+  r.temperature_local = total[1] / (3.0 * count);
+  for (const Vec3& m : layer_mean) r.layer_mean_cx.push_back(m.x);
+  return r;
+}
+
+// The /shear group of a snapshot, as the serial writer lays it out (solver/io/snapshot.cpp):
+// the same attributes in the same order, every process writing the same values.
+void write_shear(const h5::Node& root, const io::ShearRecord& r) {
+  h5::Node g = h5::create_group(root, "shear");
+  h5::write_attr(g, "rate", r.rate);
+  h5::write_attr(g, "offset", r.offset);
+  h5::write_attr(g, "temperature", r.temperature);
+  h5::write_attr(g, "stress_contact", std::span<const double>(r.stress_contact));
+  h5::write_attr(g, "stress_kinetic", std::span<const double>(r.stress_kinetic));
+  h5::write_attr(g, "pressure", r.pressure);
+  h5::write_attr(g, "shear_stress", r.shear_stress);
+  h5::write_attr(g, "layers", std::uint64_t{r.layer_mean_cx.size()});
+  h5::write_attr(g, "layer_mean_cx", std::span<const double>(r.layer_mean_cx));
+  h5::write_attr(g, "temperature_local", r.temperature_local);
+}
+
 // ---- checkpoints
 
 constexpr std::size_t kCheckpointRow = 24;  // id, material, radius, mass, 1/m, 1/I, x, v, omega, force, torque, external force
@@ -403,11 +477,25 @@ void write_snapshot(const Decomposition& dec, const fs::path& file, const io::Sn
   h5::QuietErrors quiet;
   together(comm, [&] {
     layout::check(local);
-    if (local.shear)
-      throw std::invalid_argument("parallel::write_snapshot: Lees-Edwards shear records are written by one process");
     if (gas) check_fields(dec, *gas);
   });
   check_same(comm, snapshot_text(local, gas), "the snapshot's run, time, step, box or gas fields");
+  check_same(comm, local.shear ? line({"shear", bits(local.shear->rate), bits(local.shear->offset)}) : std::string("-"),
+             "the snapshot's Lees-Edwards rate and image offset");
+  std::optional<io::ShearRecord> shear;
+  if (local.shear) {  // the whole box's, from every process's particles (wrapped: c is unchanged by the wrap)
+    const std::size_t n = local.n_particles();
+    std::vector<Vec3> c(n);
+    std::vector<double> z(n);
+    double r_max = 0.0;
+    const double lz = local.box_length.z, z0 = 0.5 * lz;
+    for (std::size_t i = 0; i < n; ++i) {
+      z[i] = local.position[i].z;
+      c[i] = local.velocity[i] - Vec3{local.shear->rate * (z[i] - z0), 0.0, 0.0};
+      r_max = std::max(r_max, local.radius[i]);
+    }
+    shear = combine_shear(comm, *local.shear, c, z, r_max, lz);
+  }
 
   // the particles to the process of their id range, sorted there: one block of rows each
   const std::size_t n = local.n_particles();
@@ -447,7 +535,24 @@ void write_snapshot(const Decomposition& dec, const fs::path& file, const io::Sn
     layout::write_snapshot_particles(root, mine, particle_rows);
     layout::write_contacts(root, local.contacts, contact_rows);
     if (gas) layout::write_gas_fields(root, gas->grid, gas->fields, cells);
+    if (shear) write_shear(root, *shear);
   });
+}
+
+io::ShearRecord shear_record(MPI_Comm comm, const dem::System& system, std::span<const dem::PairForce> pairs) {
+  const dem::Particles& p = system.particles();
+  const dem::PeriodicBox& box = system.box();
+  const io::ShearRecord local = io::make_shear_record(system, pairs);
+  std::vector<Vec3> c(p.n_owned);
+  std::vector<double> z(p.n_owned);
+  double r_max = 0.0;
+  const double lz = box.length.z;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {  // as dem::peculiar_temperature and dem::layer_profile take them
+    c[i] = dem::peculiar_velocity(p, box, i);
+    z[i] = p.x[i].z - lz * std::floor(p.x[i].z / lz);
+    r_max = std::max(r_max, p.radius[i]);
+  }
+  return combine_shear(comm, local, c, z, r_max, lz);
 }
 
 void write_checkpoint(const Decomposition& dec, const fs::path& file, const io::CheckpointData& local,
@@ -457,14 +562,14 @@ void write_checkpoint(const Decomposition& dec, const fs::path& file, const io::
   together(comm, [&] {
     if (local.run == nullptr) throw std::invalid_argument("parallel::write_checkpoint: no run identity");
     layout::check(local);
-    if (local.shear.active())
-      throw std::invalid_argument("parallel::write_checkpoint: Lees-Edwards shear runs are written by one process");
     if (local.gas && (!has_gas_grid(dec) || local.gas->n_cells != cell_part(dec).block_cells()))
       throw std::invalid_argument("parallel::write_checkpoint: the gas state holds " + std::to_string(local.gas->n_cells) +
                                   " cells, this process's block of the decomposition's gas grid " +
                                   std::to_string(has_gas_grid(dec) ? cell_part(dec).block_cells() : 0));
   });
   check_same(comm, checkpoint_text(local), "the checkpoint's run, clock, box, displacement bound or gas scalars");
+  check_same(comm, line({bits(local.shear.offset), bits(local.shear.velocity)}),
+             "the checkpoint's Lees-Edwards image offset and speed");
 
   const std::size_t n = local.n_owned;
   const IdRanges ranges = id_ranges(comm, local.id);
@@ -490,6 +595,7 @@ void write_checkpoint(const Decomposition& dec, const fs::path& file, const io::
   part.rebuilds = local.rebuilds;
   part.box_length = local.box_length;
   part.displacement_bound = local.displacement_bound;
+  part.shear = local.shear;  // root attributes shear_offset, shear_velocity (Lees-Edwards), as the serial writer's
   part.n_owned = mine.n_owned;
   part.x = mine.x, part.v = mine.v, part.omega = mine.omega, part.force = mine.force, part.torque = mine.torque;
   part.external_force = mine.external_force;
@@ -530,9 +636,6 @@ io::Checkpoint read_checkpoint(const Decomposition& dec, const fs::path& file, b
       c.cgcm_version = h.identity.cgcm_version;
       c.time = h.time, c.dt = h.dt, c.step = h.step, c.box_length = h.box_length;
       layout::read_checkpoint_root(root, c);
-      if (c.particles.shear.active())
-        throw io::IoError(file, "/ attribute 'shear_offset'",
-                          "a sheared run's checkpoint (Lees-Edwards images are run on one process)");
       if (c.box_length != dec.box())
         throw io::IoError(file, "/ attribute 'box_length'", "the box is " + std::to_string(c.box_length.x) + " x " +
                                                                 std::to_string(c.box_length.y) + " x " +
@@ -583,7 +686,9 @@ io::Checkpoint read_checkpoint(const Decomposition& dec, const fs::path& file, b
   {
     const Received got = exchange(comm, dest, particle_rows, kCheckpointRow);
     particle_rows = {};
+    const dem::ShearImages shear = c.particles.shear;  // the Lees-Edwards offset and speed of the root attributes
     together(comm, [&] { c.particles = checkpoint_particles(got.rows, "parallel::read_checkpoint"); });
+    c.particles.shear = shear;
   }
 
   // Where each particle now is: a directory of (id -> rank), spread over the processes by

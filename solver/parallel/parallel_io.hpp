@@ -34,6 +34,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "solver/dem/system.hpp"
@@ -57,16 +58,28 @@ struct LocalFields {
 // One snapshot file from every process's part. `local`: io::make_snapshot(system, pairs,
 // run) of this process's System (its owned particles, sorted by id, and the pairs it
 // recorded; partners that are ghosts of another process are named by id); its run, time,
-// dt, step and box must be every process's. Lees-Edwards records are refused (a System with a
-// halo has none). gas: this process's block, on every process or on none.
+// dt, step and box must be every process's. gas: this process's block, on every process or on
+// none. A sheared run's snapshot (local.shear: this process's io::make_shear_record, on every
+// process, with the same rate and offset) gets the serial /shear group, the record of the
+// whole box: the stress sums added over the processes, T and the layer means of eq. (2.16)
+// over every process's particles (shear_record below).
 void write_snapshot(const Decomposition& dec, const std::filesystem::path& file, const io::Snapshot& local,
                     const LocalFields* gas = nullptr, const io::WriteOptions& options = {});
+
+// The Lees-Edwards record of the whole box (io::make_shear_record of the serial run) from every
+// process's System and recorded pairs (each pair recorded once, by the process listing it):
+// what a snapshot's /shear group and summary.json's "shear" series hold. It agrees with the
+// serial record to the order of the sums. Collective over comm.
+[[nodiscard]] io::ShearRecord shear_record(MPI_Comm comm, const dem::System& system,
+                                           std::span<const dem::PairForce> pairs);
 
 // One checkpoint file from every process's part: io::checkpoint_data(system, run, gas) of
 // this process's System, with gas (when given) this process's block of gas::GasState
 // flattened as simulation::gas_checkpoint does (n_cells = the block's cells, face component
 // d at d * n_cells + c, c x-fastest over the block). Scalars (time, dt, skin, step, rebuilds,
-// displacement bound, the gas's rho_bar, dt_prev, time and steps) must be every process's.
+// displacement bound, the gas's rho_bar, dt_prev, time and steps, the Lees-Edwards offset and
+// speed) must be every process's; a sheared run's file carries the serial root attributes
+// shear_offset and shear_velocity.
 void write_checkpoint(const Decomposition& dec, const std::filesystem::path& file, const io::CheckpointData& local,
                       const io::WriteOptions& options = {});
 
@@ -76,7 +89,9 @@ void write_checkpoint(const Decomposition& dec, const std::filesystem::path& fil
 // the pairs with a particle here (the processes that may list the pair), sorted by
 // (id_a, id_b); the gas block of this process (n_cells = the block's cells, as written above;
 // simulation::gas_state turns it into a gas::GasState), which needs a Decomposition on the
-// checkpoint's gas grid. Ghosts, neighbour list and per-entry history stay empty; processes
+// checkpoint's gas grid; particles.shear: the Lees-Edwards offset and speed of a sheared run
+// (a Decomposition that leaves x uncut, so the owner follows from y and z, which the sliding
+// wrap leaves as the plain one does). Ghosts, neighbour list and per-entry history stay empty; processes
 // is the writer's count (nullopt: a serial run's file). IoError on every process for a
 // missing, foreign or damaged file, a history naming a particle the file lacks, or a gas grid
 // that is not the Decomposition's. gas = false leaves a saved gas state unread (a start of

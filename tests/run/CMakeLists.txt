@@ -26,6 +26,14 @@ add_test(NAME cli.run_under_mpirun
                  ${PROJECT_SOURCE_DIR}/tests/reproduce/tiny_fluidization.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_mpirun)
 set_tests_properties(cli.run_under_mpirun PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
+# mpirun -n N cgcm run of a Lees-Edwards scene: 2 processes against the serial run (budgets,
+# image offset, /shear records, cgcm-analyze tables), stopped on 2 and resumed on 3, a serial
+# checkpoint resumed on 2, the grid planned with x uncut (mpirun_shear_test.sh).
+add_test(NAME cli.run_sheared_under_mpirun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpirun_shear_test.sh $<TARGET_FILE:cgcm> $<TARGET_FILE:cgcm-analyze> ${MPIEXEC_EXECUTABLE}
+                 ${PROJECT_SOURCE_DIR}/reproduce/scenes/shear/shear_phi0.3.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_mpirun_shear)
+set_tests_properties(cli.run_sheared_under_mpirun PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 120
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 # cgcm info --ranks N --from RUN: the imbalance measured on a run's snapshots (even and
 # z-balanced planes) is printed, and a directory without snapshots is a clear error.
 set(_lb ${CMAKE_CURRENT_BINARY_DIR}/cli_load)
