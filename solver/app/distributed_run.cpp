@@ -10,6 +10,7 @@
 
 #include "solver/app/run_steps.hpp"
 #include "solver/app/run_summary.hpp"
+#include "solver/dem/diverged.hpp"
 #include "solver/io/coordination.hpp"
 #include "solver/io/run_files.hpp"
 #include "solver/parallel/distributed_simulation.hpp"
@@ -29,12 +30,12 @@ int rank_of(MPI_Comm comm) {
   return r;
 }
 
-// Rank 0's string on every process.
-std::string broadcast(std::string s, MPI_Comm comm) {
+// The string of process `root` on every process.
+std::string broadcast(std::string s, MPI_Comm comm, int root = 0) {
   unsigned long n = s.size();
-  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, 0, comm);
+  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, root, comm);
   s.resize(n);
-  MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, 0, comm);
+  MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, root, comm);
   return s;
 }
 
@@ -199,6 +200,18 @@ parallel::DistributedSimulation open_parts(const scene::Scene& scene, const RunO
   return parallel::assemble(scene, std::move(dec), std::move(halo), std::move(system), simulation::gas_state(local));
 }
 
+// The message of a divergence every process stopped at (dem::System::diverged_together, the
+// gas CFL): the lowest-ranked process's own, not a DivergedElsewhereError.
+std::string diverged_message(const dem::DivergedError& e, MPI_Comm comm) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const int mine = dynamic_cast<const dem::DivergedElsewhereError*>(&e) ? size : rank_of(comm);
+  int first = size;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm);
+  if (first == size) return e.what();
+  return broadcast(rank_of(comm) == first ? e.what() : "", comm, first) + " (process " + std::to_string(first) + ")";
+}
+
 [[noreturn]] void abort_run(MPI_Comm comm, const std::string& what, int code) {
   std::cerr << "cgcm: error (process " << rank_of(comm) << "): " << what
             << "; every process stops; the last checkpoint written resumes the run with --resume\n";
@@ -266,10 +279,13 @@ nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions
   const auto stop = [&] { return parts.halo->max_over_ranks(interrupted() ? 1.0 : 0.0) > 0.0; };
   const auto wall_start = std::chrono::steady_clock::now();
   const std::uint64_t step_start = sim.dem().steps();
-  std::string status;
+  std::string status, error;
   try {
     status = step_loop(scene, sim, rec, summary, options, stop);
     rec.checkpoint(true);
+  } catch (const dem::DivergedError& e) {  // on every process at the same step: no checkpoint of this state
+    status = "diverged";
+    error = diverged_message(e, comm);
   } catch (const std::exception& e) {
     abort_run(comm, e.what(), 3);
   }
@@ -278,6 +294,7 @@ nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions
 
   // 3. finish: summary.json (rank 0), written last
   summary["status"] = status;
+  if (!error.empty()) summary["error"] = error;
   summary["snapshots"] = rec.snapshots();
   summary_finish(summary, sim, dir, rec.last(), wall, sim.dem().steps() - step_start);
   summary["output_s"] = parts.halo->max_over_ranks(rec.output_seconds());

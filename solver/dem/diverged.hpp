@@ -14,4 +14,12 @@ class DivergedError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A process of a domain decomposition whose own particles are sound, stopping at the step
+// where another process's diverged (System: every process stops together); the run reports
+// the other process's DivergedError.
+class DivergedElsewhereError : public DivergedError {
+ public:
+  using DivergedError::DivergedError;
+};
+
 }  // namespace cgcm::dem

@@ -306,10 +306,26 @@ void System::advance(std::vector<PairForce>* rec) {
     }
   time_ += dt_;
   ++steps_;
-  if (config_.check_finite && !std::isfinite(sum)) check_finite();
+  if (!config_.check_finite) return;
   // A particle crossing more than its radius in one step has skipped its contacts: the
   // state explodes (an unresolved dt or a heavy overlap), well before it turns non-finite.
-  if (config_.check_finite && dt_ * dt_ * local_max_v2 > max_step_ * max_step_) report_exploding();
+  const bool exploding = dt_ * dt_ * local_max_v2 > max_step_ * max_step_;
+  if (halo_) {
+    diverged_together(!std::isfinite(sum), exploding);
+    return;
+  }
+  if (!std::isfinite(sum)) check_finite();
+  if (exploding) report_exploding();
+}
+
+void System::diverged_together(bool nonfinite, bool exploding) const {
+  // One reduction per step: a process that stopped alone would leave the others waiting in
+  // the next halo exchange.
+  if (halo_->max_over_ranks(nonfinite || exploding ? 1.0 : 0.0) == 0.0) return;
+  if (nonfinite) check_finite();
+  if (exploding) report_exploding();
+  throw DivergedElsewhereError("DEM: the state diverged on another process at t = " + num(time_) + " s (step " +
+                               std::to_string(steps_) + ")");
 }
 
 void System::report_exploding() const {

@@ -156,6 +156,9 @@ class System {
   void advance(std::vector<PairForce>* rec);
   void check_finite() const;       // throws DivergedError naming the first non-finite particle
   void report_exploding() const;   // throws DivergedError naming the fastest particle
+  // With a halo: every process stops at the same step when one diverged (check_finite or
+  // report_exploding there, DivergedElsewhereError on the others).
+  void diverged_together(bool nonfinite, bool exploding) const;
 
   SystemConfig config_;
   Particles p_;

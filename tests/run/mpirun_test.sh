@@ -17,6 +17,8 @@
 #    and a 3-process run from one of its snapshots alike (--start-from);
 #  - a bed gathered in the lower half moves its cut planes at the first snapshot (rebalance)
 #    and still follows the serial run; --no-balance keeps them;
+#  - a state exploding on one process stops every process at one step: summary.json says
+#    diverged with that process's message, exit 3;
 #  - a bad start (an existing run without --force) is one message and exit 2, nothing lost.
 #   mpirun_test.sh CGCM CGCM_ANALYZE MPIEXEC SCENE WORK
 set -uo pipefail
@@ -109,6 +111,15 @@ check "an uneven bed on 2 processes moves its planes (load 2 -> below 1.3) and f
   "test $rc -eq 0 && test \"\$(field lower_mpi \"s['load']['rebalances'][0]['before'] > 1.9 and s['load']['rebalances'][0]['after'] < 1.3\")\" = True && close lower_serial lower_mpi >/dev/null"
 "$mpiexec" -n 2 "$cgcm" run lower.toml --out lower_fixed --quiet --no-balance >/dev/null 2>&1
 check "--no-balance keeps the planes" "test \"\$(field lower_fixed \"'rebalances' not in s['load']\")\" = True"
+
+# a state that explodes on one process: every process stops at the same step, the summary
+# says diverged with that process's message, exit 3, the last checkpoint kept as the resume point
+mkdir -p div
+printf '4e-4,4e-4,4.2e-4,5e-5\n4.3e-4,4e-4,4.2e-4,5e-5\n' >div/pair.csv
+printf '[domain]\nsize = [8, 8, 8]\n[material]\nd = 1e-4\nY_soft = 1e6\n[initial]\nkind = "file"\nfile = "pair.csv"\n[time_step]\nrule = "explicit"\ndt = 1e-5\nallow_dt_above_limit = true\n[run]\nduration = 1e-3\n' >div/scene.toml
+out=$("$mpiexec" -n 2 "$cgcm" run div/scene.toml --out div/run --quiet 2>&1); rc=$?
+check "a divergence on one process: exit 3, summary 'diverged' with its particle and step, on 2 processes" \
+  "test $rc -eq 3 && test \"\$(field div/run \"s['status'] == 'diverged' and 'exploded: speed' in s['error'] and '(process 1)' in s['error'] and s['processes'] == 2\")\" = True && test \$(grep -c 'the run diverged: DEM: particle id' <<<\"\$out\") -eq 1"
 
 before=$(md5sum mpi2/summary.json)
 out=$("$mpiexec" -n 2 "$cgcm" run "$scene" --out mpi2 --quiet 2>&1); rc=$?
