@@ -12,5 +12,6 @@ target_compile_definitions(parallel_simulation_test PRIVATE CGCM_SOURCE_DIR="${P
 # Load balance of a grid over a particle state (pure functions, no MPI needed)
 cgcm_add_gtest(parallel_load_balance_test LABELS unit SOURCES load_balance_test.cpp LIBS cgcm_parallel)
 # Lees-Edwards shear over the decomposition (x uncut): the sheared gas and a pair across the
-# sliding face against the serial run, the /shear records and N -> M restart, at 1, 2 and 3 ranks
-cgcm_add_mpi_gtest(parallel_shear_test RANKS 1 2 3 SOURCES shear_test.cpp LIBS cgcm_parallel_io TIMEOUT 120)
+# sliding face against the serial run, the /shear records and N -> M restart, at 1 to 4 ranks
+# (4: a 1 x 2 x 2 grid, the sliding images relayed to the edge ghosts along y)
+cgcm_add_mpi_gtest(parallel_shear_test RANKS 1 2 3 4 SOURCES shear_test.cpp LIBS cgcm_parallel_io TIMEOUT 120)

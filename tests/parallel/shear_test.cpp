@@ -52,8 +52,9 @@ struct Scene {
 
 // 11^3 = 1331 spheres of 100 um at phi = 0.3 (a cube of 13.3 d), frictional and rotating,
 // e = 0.7, peculiar rms speed 1 m/s, sheared at gamma_dot = 2000 1/s (gamma_dot L_z = 2.65
-// m/s), with a skin small enough that particles migrate every few tens of steps. The image
-// offset starts just below L_x, so it passes L_x and is wrapped during the run.
+// m/s), with a skin of 0.2 d (a rebuild about every 6 steps: the sheared bound grows with
+// |gamma_dot| ghost_cut, system.cpp). The image offset starts just below L_x, so it passes L_x
+// and is wrapped during the run.
 Scene sheared_scene(bool cohesive = false) {
   Scene s;
   s.particles = dem::granular_gas(11, 1e-4, 0.3, 2500.0, 1.0, 5, s.config.box);
@@ -281,6 +282,8 @@ void expect_serial_agreement(bool cohesive, std::array<int, 3> grid) {
   const double px_par = sum_over_world(dem::momentum(pp).x), px_ser = dem::momentum(ps).x;
   EXPECT_LT(std::abs(px_par - px_ser), 1e-13 * scale) << px_par << " vs " << px_ser;
 
+  // measured at 1-4 ranks: x <= 4.4e-14, v <= 7.4e-13, omega <= 7.1e-13, history <= 4.4e-12,
+  // p_x <= 9e-16 of sum m|v|, tau, p and T <= 1.7e-14
   const Deviation dev = compare(par, ser, s.config.box, ps.shear);
   EXPECT_LT(dev.x, 1e-12);
   EXPECT_LT(dev.v, 1e-10);
@@ -439,8 +442,8 @@ TEST(ShearedHalo, PairAcrossTheSlidingFaceAndARankFaceKeepsItsHistory) {
   const double dh = rel(par.hist, ser.hist), df = rel(par.f5, ser.f5);
   const double dv = std::max(rel(par.v5, ser.v5), rel(par.v9, ser.v9));
   const double dw = std::max(rel(par.w5, ser.w5), rel(par.w9, ser.w9));
-  EXPECT_LT(dh, 1e-12);
-  EXPECT_LT(df, 1e-10);
+  EXPECT_LT(dh, 1e-12);  // measured at 1-4 ranks: 0 (bit for bit)
+  EXPECT_LT(df, 1e-12);
   EXPECT_LT(dv, 1e-13);
   EXPECT_LT(dw, 1e-13);
   if (world_rank() == 0)
@@ -528,7 +531,7 @@ TEST(ShearedIo, SnapshotCarriesTheSerialLeesEdwardsRecord) {
   double layers = 0.0;
   for (std::size_t k = 0; k < b.layer_mean_cx.size(); ++k)
     layers = std::max(layers, std::abs(a.layer_mean_cx[k] - b.layer_mean_cx[k]) / c_scale);
-  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worst, 1e-12);  // measured at 1-4 ranks: <= 1.3e-15, layer means <= 9.5e-16
   EXPECT_LT(layers, 1e-12);
   // the particles: every one, wrapped into the box as the serial snapshot's
   ASSERT_EQ(got.id, want.id);
@@ -605,6 +608,7 @@ TEST(ShearedIo, CheckpointResumesOnMRanksToRoundOff) {
     EXPECT_LT(d_offset, 1e-14);
     dem::ShearImages at_end = end;
     at_end.offset = offset;  // compare through the resumed run's images
+    // measured at 1-4 ranks, every M: 6.6e-16, 4e-14, 1.3e-13 and springs 5.6e-14
     const Deviation dev = compare(continued, uninterrupted, s.config.box, at_end);
     EXPECT_LT(dev.x, 1e-13);
     EXPECT_LT(dev.v, 1e-11);
@@ -626,6 +630,84 @@ TEST(ShearedIo, CheckpointResumesOnMRanksToRoundOff) {
                   "|dw|/w_rms %.1e, |dh|/h_max %.1e over %zu springs\n",
                   world_size(), m, after, d_offset, dev.x, dev.v, dev.omega, dh / h_max, springs.size());
   }
+}
+
+// A Lees-Edwards offset that differs on one rank is the same clear error on every rank: for
+// the System (its images would not meet), a snapshot and a checkpoint (nothing written).
+TEST(ShearedIo, AnotherOffsetOnOneRankIsTheSameErrorOnEveryRank) {
+  const Scene s = sheared_scene();
+  const int last = world_size() - 1;
+  const bool odd = world_size() > 1 && world_rank() == last;  // the rank given another offset
+  {
+    const auto dec = std::make_shared<const Decomposition>(MPI_COMM_WORLD, s.config.box.length,
+                                                           std::array<int, 3>{0, 0, 0}, std::array<int, 3>{0, 0, 0},
+                                                           nullptr, true);
+    dem::Particles mine = s.particles;
+    keep_owned(mine, *dec, s.config.box);
+    if (odd) mine.shear.offset += 1e-9;
+    if (world_size() > 1) {
+      EXPECT_THROW(dem::System(s.config, std::move(mine), std::make_shared<MpiHalo>(dec, s.config.box)),
+                   std::invalid_argument);
+    }
+  }
+  Decomposed d = decompose(s);
+  std::vector<dem::PairForce> pairs;
+  d.system->step_and_record(pairs);
+  const SharedDir dir("bad");
+  io::Snapshot snap = io::make_snapshot(*d.system, pairs, kRun);
+  io::CheckpointData data = io::checkpoint_data(*d.system, kRun);
+  if (odd) snap.shear->offset += 1e-9, data.shear.offset += 1e-9;
+  const fs::path snap_file = dir.path / "snapshot.h5", ck_file = dir.path / "checkpoint.h5";
+  if (world_size() == 1) {  // nothing differs: both are written
+    write_snapshot(*d.dec, snap_file, snap);
+    write_checkpoint(*d.dec, ck_file, data);
+    EXPECT_TRUE(fs::exists(snap_file));
+    EXPECT_TRUE(fs::exists(ck_file));
+    return;
+  }
+  const std::string rank = " on rank " + std::to_string(last) + " differ from rank 0's";
+  try {
+    write_snapshot(*d.dec, snap_file, snap);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the snapshot's Lees-Edwards rate and image offset" + rank), std::string::npos)
+        << e.what();
+  }
+  try {
+    write_checkpoint(*d.dec, ck_file, data);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the checkpoint's Lees-Edwards image offset and speed" + rank), std::string::npos)
+        << e.what();
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  EXPECT_FALSE(fs::exists(snap_file));
+  EXPECT_FALSE(fs::exists(ck_file));
+}
+
+// A rank that owns no particle (the middle slab of the stacked pair at 3 ranks) writes its part
+// of a sheared snapshot; the file's /shear is the serial record of the whole box.
+TEST(ShearedIo, ARankWithoutParticlesWritesTheWholeBoxRecord) {
+  const Scene s = stacked_pair();
+  Decomposed d = decompose(s);
+  dem::System serial(s.config, s.particles);
+  std::vector<dem::PairForce> pairs, pairs_ser;
+  d.system->step_and_record(pairs);
+  serial.step_and_record(pairs_ser);
+  const double empty = sum_over_world(d.system->particles().n_owned == 0 ? 1.0 : 0.0);
+  if (world_size() == 3) {
+    EXPECT_EQ(empty, 1.0);
+  }
+  const SharedDir dir("empty");
+  write_snapshot(*d.dec, dir.path / "snapshot.h5", io::make_snapshot(*d.system, pairs, kRun));
+  const io::Snapshot got = io::read_snapshot(dir.path / "snapshot.h5");
+  const io::ShearRecord want = io::make_shear_record(serial, pairs_ser);
+  ASSERT_TRUE(got.shear);
+  EXPECT_EQ(got.n_particles(), 2u);
+  EXPECT_EQ(got.shear->layer_mean_cx.size(), want.layer_mean_cx.size());
+  EXPECT_LT(rel_diff(got.shear->temperature, want.temperature), 1e-12);
+  EXPECT_LT(rel_diff(got.shear->shear_stress, want.shear_stress), 1e-12);
+  EXPECT_LT(rel_diff(got.shear->pressure, want.pressure), 1e-12);
 }
 
 }  // namespace
