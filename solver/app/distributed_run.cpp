@@ -72,6 +72,11 @@ class DistributedRecorder final : public Recorder {
   }
   void snapshot(const std::vector<dem::PairForce>& pairs, nlohmann::json& summary) override {
     const double t0 = MPI_Wtime();
+    if (scene_.shear.rate != 0.0) {
+      const dem::System& sys = sim_.dem();
+      const io::ShearRecord r = parallel::shear_record(parts_.decomposition->comm(), sys, pairs);
+      summary["shear"]["series"].push_back(shear_entry(r, sys.time(), sys.steps()));
+    }
     write_snapshot(pairs);
     output_s_ += MPI_Wtime() - t0;
     ++snapshots_;

@@ -2,11 +2,13 @@
 // `cgcm run` started as several processes (mpirun / srun, issue 15): the scene split over
 // them (parallel::distribute: one block of the box and of the gas grid per process), the same
 // step loop and summary as a serial run, and the outputs written by every process together:
-// HDF5 snapshots and checkpoints, one file each in the serial layout (parallel_io.hpp), so
-// the analysis, --resume (on any number of processes) and a serial run read them.
-//   Not yet: VTK output (ParaView opens the HDF5 snapshots' data only through the analysis;
-//   the run says so in its summary warnings), --start-from, Lees-Edwards shear.
-//   A failure on one process (an exception inside a step, where the others wait in a
+// HDF5 snapshots and checkpoints, one file each in the serial layout (parallel_io.hpp), and
+// the VTK series as one piece per process under .pvtp/.pvti summaries, so the analysis,
+// ParaView, --resume (on any number of processes) and a serial run read them. Every scene
+// runs so: gas-coupled, Lees-Edwards shear (x left uncut), --start-from another run's state.
+//   A divergence (the DEM's, every process stopping at the same step, or the gas CFL) ends the
+//   run as in serial: status "diverged", summary.json written, the last checkpoint kept. Any
+//   other failure on one process (an exception inside a step, where the others wait in a
 //   collective call) aborts every process (MPI_Abort): the last checkpoint written stays the
 //   resume point, and summary.json is not written.
 #include <mpi.h>

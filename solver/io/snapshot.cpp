@@ -58,7 +58,9 @@ ShearRecord make_shear_record(const dem::System& system, std::span<const dem::Pa
   r.shear_stress = st.shear_stress();
   double d_max = 0.0;
   for (std::size_t i = 0; i < p.n_owned; ++i) d_max = std::max(d_max, 2.0 * p.radius[i]);
-  const auto layers = static_cast<std::size_t>(std::max(1.0, std::floor(system.box().length.z / (2.0 * d_max))));
+  // layers about 2 d thick (one layer where there is no particle: a process of a decomposition may hold none)
+  const auto layers =
+      d_max > 0.0 ? static_cast<std::size_t>(std::max(1.0, std::floor(system.box().length.z / (2.0 * d_max)))) : 1;
   const dem::LayerProfile lp = dem::layer_profile(p, system.box(), layers);
   for (const cgcm::Vec3& c : lp.mean_c) r.layer_mean_cx.push_back(c.x);
   r.temperature_local = lp.temperature_local;

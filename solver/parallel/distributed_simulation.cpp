@@ -21,7 +21,8 @@ std::array<int, 3> cells_of(const scene::Scene& scene) {
 std::shared_ptr<const Decomposition> decompose(const scene::Scene& scene, MPI_Comm comm, std::array<int, 3> grid,
                                               const Planes* planes) {
   const dem::SystemConfig config = simulation::make_system_config(scene);
-  return std::make_shared<const Decomposition>(comm, config.box.length, grid, cells_of(scene), planes);
+  return std::make_shared<const Decomposition>(comm, config.box.length, grid, cells_of(scene), planes,
+                                               /*sheared=*/config.box.shear_rate != 0.0);
 }
 
 DistributedSimulation distribute(const scene::Scene& scene, MPI_Comm comm, std::array<int, 3> grid, const Planes* planes) {
@@ -97,7 +98,8 @@ Rebalance rebalance(const scene::Scene& scene, DistributedSimulation& parts, con
   if (after * min_gain > r.before) return r;
 
   // continue from the checkpoint on the new planes
-  auto new_dec = std::make_shared<const Decomposition>(comm, dec.box(), grid, dec.cells(), &planes);
+  auto new_dec = std::make_shared<const Decomposition>(comm, dec.box(), grid, dec.cells(), &planes,
+                                                       /*sheared=*/sys.config().box.shear_rate != 0.0);
   const io::Checkpoint part = read_checkpoint(*new_dec, checkpoint);
   const dem::SystemConfig config = simulation::make_system_config(scene);
   auto halo = std::make_shared<MpiHalo>(new_dec, config.box);

@@ -45,6 +45,12 @@ close serial mpi2
 check "the final energies, mass and momentum are the serial run's to 1e-9" "close serial mpi2 >/dev/null"
 check "the final image offset is the serial run's" \
   "test \"\$(field mpi2 \"repr(s['shear']['offset_final_m'])\")\" = \"\$(field serial \"repr(s['shear']['offset_final_m'])\")\""
+check "the summary's shear series (T, p, tau per snapshot) is the serial run's to 1e-9" \
+  "python3 -c \"
+import json, sys
+a, b = (json.load(open(d + '/summary.json'))['shear']['series'] for d in ('serial', 'mpi2'))
+ok = len(a) == len(b) > 0 and all(abs(x[k] - y[k]) <= 1e-9 * max(abs(x[k]), 1e-30) for x, y in zip(a, b) for k in x if isinstance(x[k], float))
+sys.exit(0 if ok else 1)\""
 check "the snapshots are the serial run's" "test \"\$(ls mpi2/hdf5)\" = \"\$(ls serial/hdf5)\" && test -n \"\$(ls mpi2/hdf5)\""
 # the /shear group's attributes are named in the object headers: a byte search finds them
 check "every snapshot carries the Lees-Edwards record (/shear)" \
