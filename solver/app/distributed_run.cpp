@@ -80,18 +80,10 @@ class DistributedRecorder final : public Recorder {
     write_snapshot(pairs);
     output_s_ += MPI_Wtime() - t0;
     ++snapshots_;
-    checkpoint(false);
+    write_checkpoint(false, /*snapshot=*/true);
     if (balance_) rebalance(summary);
   }
-  void checkpoint(bool durable) override {
-    const double t0 = MPI_Wtime();
-    std::optional<io::Checkpoint::Gas> gas;
-    if (const auto* g = sim_.gas()) gas = simulation::gas_checkpoint(g->save_state());
-    const io::CheckpointData data = io::checkpoint_data(sim_.dem(), info_, gas ? &*gas : nullptr);
-    parallel::write_checkpoint(*parts_.decomposition, io::checkpoint_path(dir_), data, {force_, durable});
-    last_ = {true, sim_.dem().time(), sim_.dem().steps()};
-    output_s_ += MPI_Wtime() - t0;
-  }
+  void checkpoint(bool durable) override { write_checkpoint(durable, /*snapshot=*/false); }
 
   // Point-to-point traffic of this process since the run began, over every split: the DEM
   // halo's, and the gas cells' halos with one and two ghost layers.
@@ -105,6 +97,15 @@ class DistributedRecorder final : public Recorder {
   }
 
  private:
+  // With every process's exact state (a resume on as many processes continues bit for bit);
+  // snapshot: written with a snapshot, right before the balance check (which such a resume
+  // makes again).
+  void write_checkpoint(bool durable, bool snapshot) {
+    const double t0 = MPI_Wtime();
+    parallel::write_run_checkpoint(parts_, io::checkpoint_path(dir_), info_, {force_, durable}, snapshot);
+    last_ = {true, sim_.dem().time(), sim_.dem().steps()};
+    output_s_ += MPI_Wtime() - t0;
+  }
   void write_snapshot(const std::vector<dem::PairForce>& pairs) {
     const dem::System& sys = sim_.dem();
     std::optional<simulation::Simulation::GasOutput> g;
@@ -191,12 +192,22 @@ parallel::DistributedSimulation start_parts(const scene::Scene& scene, const sim
 }
 
 // The run's parts on this process: new from the scene or from another run's state
-// (--start-from), or (--resume) from the checkpoint in dir.
+// (--start-from), or (--resume) from the checkpoint in dir: bit for bit (exact) when it holds
+// the exact state of as many processes (the writing run's grid and planes), else through a
+// rebuild on this run's even planes (round-off).
 parallel::DistributedSimulation open_parts(const scene::Scene& scene, const RunOptions& options,
-                                           const std::filesystem::path& dir, MPI_Comm comm) {
+                                           const std::filesystem::path& dir, MPI_Comm comm, bool& exact) {
+  exact = false;
   if (!options.resume && !options.start_from.empty())
     return start_parts(scene, simulation::resolve_start_from(scene, options.start_from), comm);
   if (!options.resume) return parallel::distribute(scene, comm);
+  if (std::optional<parallel::ExactResume> r = parallel::resume_exact(scene, comm, io::checkpoint_path(dir))) {
+    exact = true;
+    // The writing run checked its balance right after a snapshot's checkpoint (and may have
+    // moved its planes, continuing from this file): so does the resumed run.
+    if (r->snapshot && options.balance) (void)parallel::rebalance(scene, r->parts, io::checkpoint_path(dir));
+    return std::move(r->parts);
+  }
   auto dec = parallel::decompose(scene, comm);
   const io::Checkpoint local = parallel::read_checkpoint(*dec, io::checkpoint_path(dir));
   const dem::SystemConfig config = simulation::make_system_config(scene);
@@ -261,9 +272,11 @@ nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions
   info.scene_text = broadcast(info.scene_text, comm);
   info.scene_hash = broadcast(info.scene_hash, comm);
   info.started_from = broadcast(info.started_from, comm);
-  parallel::DistributedSimulation parts = open_parts(scene, options, dir, comm);
+  bool exact = false;
+  parallel::DistributedSimulation parts = open_parts(scene, options, dir, comm, exact);
   simulation::Simulation& sim = *parts.simulation;
   nlohmann::json summary = summary_start(scene, sim, info, options.resume);
+  if (options.resume) summary["resumed_at"]["exact"] = exact;
   summary["warnings"] = nlohmann::json::array();
   if (root) {
     for (const std::string& d : scene.deprecations) std::cerr << "cgcm: note: " << d << "\n";

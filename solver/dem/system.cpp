@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "solver/dem/diverged.hpp"
 #include "solver/dem/effects_law.hpp"
@@ -39,6 +40,13 @@ System::Kernel System::select_kernel(const Effects& e) {
 }
 
 System::System(SystemConfig config, Particles particles, std::shared_ptr<Halo> halo)
+    : System(Unbuilt{}, std::move(config), std::move(particles), std::move(halo)) {
+  rebuild();
+  refresh_forces();
+  check_finite();
+}
+
+System::System(Unbuilt, SystemConfig config, Particles particles, std::shared_ptr<Halo> halo)
     : config_(std::move(config)), p_(std::move(particles)), halo_(std::move(halo)), materials_(config_.materials) {
   if (p_.n_owned == 0 && !halo_) throw std::invalid_argument("System: no particles");
   if (materials_.size() == 0) throw std::invalid_argument("System: no materials");
@@ -101,9 +109,7 @@ System::System(SystemConfig config, Particles particles, std::shared_ptr<Halo> h
   record_kernel_ = select_kernel<true>(config_.effects);
   if (!config_.effects.rotation)
     for (std::size_t i = 0; i < p_.n_owned; ++i) p_.omega[i] = {};
-  rebuild();
-  refresh_forces();
-  check_finite();
+  history_dt_ = dt_;  // as refresh_forces leaves it
 }
 
 double System::ghost_range(const SystemConfig& c, double r_max) noexcept {
@@ -145,6 +151,68 @@ System System::restore(SystemConfig config, SystemState state) {
     throw std::invalid_argument("System::restore: the saved state slides its images at " +
                                 num(state.particles.shear.velocity) + " m/s; this configuration at " +
                                 num(s.p_.shear.velocity) + " m/s (another shear rate)");
+  s.p_ = std::move(state.particles);
+  s.nl_.assign(std::move(state.nl_first), std::move(state.nl_partner));
+  s.history_.values = std::move(state.history_values);
+  s.history_.active = std::move(state.history_active);
+  s.time_ = state.time;
+  s.steps_ = state.steps;
+  s.rebuilds_ = state.rebuilds;
+  s.displacement_bound_ = state.displacement_bound;
+  return s;
+}
+
+System System::restore(SystemConfig config, SystemState state, std::shared_ptr<Halo> halo) {
+  if (!halo) return restore(std::move(config), std::move(state));
+  // The state's own consistency first, agreed over the processes: a process alone in error
+  // would leave the others waiting in the constructor's reductions.
+  const Particles& sp = state.particles;
+  const std::size_t n = sp.n_owned, entries = sp.size();
+  std::string error;
+  bool sizes = n <= entries && sp.external_force.size() == n && sp.ghost_owner.size() == entries - n &&
+               sp.ghost_shift.size() == entries - n;
+  state.particles.visit_entry_arrays([&](const auto& a) { sizes = sizes && a.size() == entries; });
+  const std::size_t n_pairs = state.nl_partner.size();
+  if (!sizes) error = "the saved particle arrays differ in length";
+  else if (state.nl_first.size() != n + 1 || state.nl_first.front() != 0 || state.nl_first.back() != n_pairs ||
+           !std::is_sorted(state.nl_first.begin(), state.nl_first.end()))
+    error = "the saved neighbour list is not a list over the " + std::to_string(n) + " owned entries";
+  else if (std::any_of(state.nl_partner.begin(), state.nl_partner.end(), [&](std::uint32_t j) { return j >= entries; }))
+    error = "a saved neighbour index is out of range";
+  else if (config.effects.friction ? (state.history_values.size() != n_pairs || state.history_active.size() != n_pairs)
+                                   : (!state.history_values.empty() || !state.history_active.empty()))
+    error = "the saved history does not match the neighbour list";
+  else if (std::any_of(sp.material.begin(), sp.material.end(),
+                       [&](std::uint32_t m) { return m >= config.materials.size(); }))
+    error = "a saved particle has a material index past the " + std::to_string(config.materials.size()) + " materials";
+  if (error.empty()) {  // the constructor's check of the owned ids, made here where every process learns of it
+    std::vector<std::uint32_t> ids(sp.id.begin(), sp.id.begin() + static_cast<std::ptrdiff_t>(n));
+    std::sort(ids.begin(), ids.end());
+    if (std::adjacent_find(ids.begin(), ids.end()) != ids.end()) error = "the saved owned particle ids are not unique";
+  }
+  if (halo->max_over_ranks(error.empty() ? 0.0 : 1.0) > 0.0)
+    throw std::invalid_argument("System::restore: " + (error.empty() ? std::string("the state of another process does not fit") : error));
+  Particles owned;
+  owned.n_owned = n;
+  const auto first_n = [n](const auto& a) { return std::decay_t<decltype(a)>(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(n)); };
+  owned.x = first_n(sp.x), owned.v = first_n(sp.v), owned.omega = first_n(sp.omega);
+  owned.force = first_n(sp.force), owned.torque = first_n(sp.torque);
+  owned.radius = first_n(sp.radius), owned.mass = first_n(sp.mass), owned.inv_mass = first_n(sp.inv_mass);
+  owned.inv_inertia = first_n(sp.inv_inertia), owned.id = first_n(sp.id), owned.material = first_n(sp.material);
+  owned.external_force = sp.external_force;
+  owned.shear = sp.shear;
+  System s(Unbuilt{}, std::move(config), std::move(owned), std::move(halo));  // validation, kernels, dt, skin
+  std::string mismatch;
+  if (s.dt_ != state.dt || s.skin_ != state.skin)
+    mismatch = "the saved state has dt = " + num(state.dt) + " s, skin = " + num(state.skin) +
+               " m; this configuration gives dt = " + num(s.dt_) + " s, skin = " + num(s.skin_) +
+               " m (not the run that saved it)";
+  else if (state.particles.shear.velocity != s.p_.shear.velocity)
+    mismatch = "the saved state slides its images at " + num(state.particles.shear.velocity) +
+               " m/s; this configuration at " + num(s.p_.shear.velocity) + " m/s (another shear rate)";
+  if (s.halo_->max_over_ranks(mismatch.empty() ? 0.0 : 1.0) > 0.0)
+    throw std::invalid_argument("System::restore: " +
+                                (mismatch.empty() ? std::string("another process's state is not this configuration's") : mismatch));
   s.p_ = std::move(state.particles);
   s.nl_.assign(std::move(state.nl_first), std::move(state.nl_partner));
   s.history_.values = std::move(state.history_values);

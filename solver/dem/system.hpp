@@ -86,6 +86,14 @@ class System {
   }
   [[nodiscard]] static double ghost_range(const SystemConfig& c, double r_max) noexcept;
   [[nodiscard]] static System restore(SystemConfig config, SystemState state);
+  // The same for one process of a domain decomposition (a same-N restart,
+  // parallel::read_exact): state.particles holds its owned and ghost entries as saved, and
+  // `halo` already holds the swaps that made those ghosts (MpiHalo::restore). No rebuild,
+  // no force evaluation: the System continues bit for bit as the saving one would. Collective
+  // (the constructor's reductions); a state that does not fit (array sizes, neighbour list,
+  // history, material indices, dt, skin, shear speed) is a std::invalid_argument on every
+  // process. A null halo is the serial restore above.
+  [[nodiscard]] static System restore(SystemConfig config, SystemState state, std::shared_ptr<Halo> halo);
 
   // One velocity-Verlet step.
   void step();
@@ -143,6 +151,12 @@ class System {
   void set_external_forces(std::span<const Vec3> f);
 
  private:
+  // The constructor's checks and set-up (time step, ranges, kernels) without the first
+  // rebuild and force evaluation, which the public constructor adds and a restore with a
+  // halo leaves out.
+  struct Unbuilt {};
+  System(Unbuilt, SystemConfig config, Particles particles, std::shared_ptr<Halo> halo);
+
   using Kernel = void (*)(System&, std::vector<PairForce>*);
   template <class Law, bool Rotation, bool Record>
   static void kernel(System& s, std::vector<PairForce>* rec);

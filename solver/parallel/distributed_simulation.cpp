@@ -50,6 +50,35 @@ DistributedSimulation assemble(const scene::Scene& scene, std::shared_ptr<const 
   return d;
 }
 
+void write_run_checkpoint(const DistributedSimulation& parts, const std::filesystem::path& file, const io::RunInfo& run,
+                          const io::WriteOptions& options, bool snapshot) {
+  const simulation::Simulation& sim = *parts.simulation;
+  std::optional<io::Checkpoint::Gas> gas;
+  if (const auto* g = sim.gas()) gas = simulation::gas_checkpoint(g->save_state());
+  const io::CheckpointData data = io::checkpoint_data(sim.dem(), run, gas ? &*gas : nullptr);
+  ProcessState exact = process_state(sim.dem(), *parts.halo);
+  if (parts.gas) exact.pressure = parts.gas->pressure_state();
+  exact.snapshot = snapshot;
+  write_checkpoint(*parts.decomposition, file, data, options, &exact);
+}
+
+std::optional<ExactResume> resume_exact(const scene::Scene& scene, MPI_Comm comm, const std::filesystem::path& file) {
+  const CheckpointLayout layout = read_checkpoint_layout(comm, file);
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  if (!layout.exact || layout.processes != static_cast<std::uint64_t>(size)) return std::nullopt;
+  const dem::SystemConfig config = simulation::make_system_config(scene);
+  auto dec = decompose(scene, comm, layout.grid, &layout.planes);
+  auto halo = std::make_shared<MpiHalo>(dec, config.box);
+  ExactPart part = read_exact(*dec, file, *halo);
+  dem::System system = dem::System::restore(config, std::move(part.state), halo);
+  ExactResume r;
+  r.snapshot = part.snapshot;
+  r.parts = assemble(scene, std::move(dec), std::move(halo), std::move(system), simulation::gas_state(part.checkpoint));
+  if (r.parts.gas) r.parts.gas->restore_pressure_state(part.pressure);
+  return r;
+}
+
 namespace {
 // Largest over the mean of per-process counts summed over comm (counts indexed by rank).
 double max_over_mean(std::vector<long> counts, MPI_Comm comm) {

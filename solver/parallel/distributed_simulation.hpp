@@ -12,6 +12,8 @@
 #include <mpi.h>
 
 #include "solver/gas/gas_solver.hpp"
+#include "solver/io/run_info.hpp"
+#include "solver/io/snapshot.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/gas_distribution.hpp"
 #include "solver/parallel/mpi_halo.hpp"
@@ -52,6 +54,30 @@ struct DistributedSimulation {
 [[nodiscard]] std::shared_ptr<const Decomposition> decompose(const scene::Scene& scene, MPI_Comm comm,
                                                              std::array<int, 3> grid = {0, 0, 0},
                                                              const Planes* planes = nullptr);
+
+// The checkpoint a decomposed run writes (with each snapshot, and at its end): every
+// process's part (io::checkpoint_data of its System, its gas block) with its exact state
+// (parallel::ProcessState: the ghosts' velocities, the halo's swap lists, the pressure
+// solver's kept hierarchy), so that a resume on as many processes continues bit for bit
+// (resume_exact). snapshot: written with a snapshot, before the run checks its balance.
+void write_run_checkpoint(const DistributedSimulation& parts, const std::filesystem::path& file, const io::RunInfo& run,
+                          const io::WriteOptions& options, bool snapshot = false);
+
+// A run continued from `file` on comm bit for bit: when the file holds the exact state of as
+// many processes as comm has (a run's checkpoint, write_run_checkpoint), the Decomposition
+// is made with its grid and cut planes (a rebalanced run goes on on its moved planes), every
+// process's System is restored without a rebuild (read_exact, System::restore with the halo),
+// the gas state and the pressure solver's hierarchy put back; `snapshot` says the file was
+// written with a snapshot (the writing run then checked its balance: the caller does the
+// same). nullopt, nothing read, for a file without such a state (a serial run's, another
+// process count, a checkpoint written without it): resume through read_checkpoint and
+// restore_system then (agreeing to round-off). Collective; errors as parallel_io's.
+struct ExactResume {
+  DistributedSimulation parts;
+  bool snapshot = false;
+};
+[[nodiscard]] std::optional<ExactResume> resume_exact(const scene::Scene& scene, MPI_Comm comm,
+                                                      const std::filesystem::path& file);
 
 // Moving the cut planes during a run (LAMMPS' `balance shift`): clusters and slugs gather the
 // particles of a fluidized bed along gravity, and with even planes a few processes hold most

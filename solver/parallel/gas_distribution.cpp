@@ -28,8 +28,16 @@ class CellHaloLattice final : public gas::LatticeHalo {
 // HyprePressureSolver on the owned cells of a block CellLayout.
 class HypreOnLayout final : public gas::PressureSolve {
  public:
-  HypreOnLayout(const Decomposition& dec, const gas::Grid& grid, const gas::CellLayout& layout, gas::PressureSolverParams params)
-      : layout_(&layout), solver_(dec, grid, params) {}
+  HypreOnLayout(const Decomposition& dec, const gas::Grid& grid, const gas::CellLayout& layout, gas::PressureSolverParams params,
+                std::shared_ptr<HyprePressureSolver*> made)
+      : layout_(&layout), solver_(dec, grid, params), made_(std::move(made)) {
+    *made_ = &solver_;
+  }
+  ~HypreOnLayout() override {
+    if (*made_ == &solver_) *made_ = nullptr;
+  }
+  HypreOnLayout(const HypreOnLayout&) = delete;
+  HypreOnLayout& operator=(const HypreOnLayout&) = delete;
   gas::PressureSolveStats solve(const gas::FaceField& c, std::span<const double> b, std::span<double> p) override {
     c_ = {layout_->pack(c[0]), layout_->pack(c[1]), layout_->pack(c[2])};
     b_ = layout_->pack(b);
@@ -43,6 +51,7 @@ class HypreOnLayout final : public gas::PressureSolve {
  private:
   const gas::CellLayout* layout_;
   HyprePressureSolver solver_;
+  std::shared_ptr<HyprePressureSolver*> made_;  // GasDistribution's pointer to the last solver made
   gas::FaceField c_;
   std::vector<double> b_, p_;
 };
@@ -102,7 +111,16 @@ std::unique_ptr<gas::PressureSolve> GasDistribution::pressure_solver(const gas::
                                                                      gas::PressureSolverParams params) const {
   if (!layout.is_block() || layout.cells() != block_cells() || layout.first_cell() != block_first_cell())
     throw std::invalid_argument("GasDistribution::pressure_solver: the layout is not this process's block");
-  return std::make_unique<HypreOnLayout>(*dec_, grid, layout, params);
+  return std::make_unique<HypreOnLayout>(*dec_, grid, layout, params, pressure_);
+}
+
+std::vector<double> GasDistribution::pressure_state() const {
+  return *pressure_ ? (*pressure_)->saved_state() : std::vector<double>{};
+}
+
+void GasDistribution::restore_pressure_state(std::span<const double> saved) const {
+  if (!*pressure_) throw std::logic_error("GasDistribution::restore_pressure_state: no pressure solver made here lives");
+  (*pressure_)->restore_state(saved);
 }
 
 }  // namespace cgcm::parallel

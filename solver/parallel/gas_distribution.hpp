@@ -6,12 +6,16 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "solver/gas/distribution.hpp"
 #include "solver/parallel/cell_halo.hpp"
 #include "solver/parallel/decomposition.hpp"
 
 namespace cgcm::parallel {
+
+class HyprePressureSolver;
 
 class GasDistribution final : public gas::Distribution {
  public:
@@ -35,11 +39,20 @@ class GasDistribution final : public gas::Distribution {
   [[nodiscard]] CellHaloTraffic cell_traffic(int layers) const;
   [[nodiscard]] std::uint64_t reductions() const noexcept { return *reductions_; }
 
+  // The kept state of the pressure solver made last here (HyprePressureSolver::saved_state:
+  // its PFMG hierarchy and rebuild rule), for a checkpoint a same-N resume continues from bit
+  // for bit; empty while it lives on no solver. restore_pressure_state puts a saved one back
+  // into that solver (collective); std::logic_error when none lives.
+  [[nodiscard]] std::vector<double> pressure_state() const;
+  void restore_pressure_state(std::span<const double> saved) const;
+
  private:
   const Decomposition* dec_;
   std::shared_ptr<std::map<int, std::shared_ptr<CellHaloTraffic>>> traffic_ =
       std::make_shared<std::map<int, std::shared_ptr<CellHaloTraffic>>>();
   std::shared_ptr<std::uint64_t> reductions_ = std::make_shared<std::uint64_t>(0);
+  // the solver pressure_solver() made last, while it lives (it clears this when destroyed)
+  std::shared_ptr<HyprePressureSolver*> pressure_ = std::make_shared<HyprePressureSolver*>(nullptr);
 };
 
 }  // namespace cgcm::parallel

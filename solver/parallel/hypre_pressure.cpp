@@ -237,10 +237,67 @@ void HyprePressureSolver::setup_solver() {
   HYPRE_StructPCGSetPrintLevel(pcg_, 0);
   check(HYPRE_StructPCGSetPrecond(pcg_, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, pfmg_), "StructPCGSetPrecond");
   check(HYPRE_StructPCGSetup(pcg_, A_, b_, x_), "StructPCGSetup");
+  c_hierarchy_ = c_cached_;
   solver_ready_ = true;
   refresh_ = false;
   fresh_iterations_ = -1;
   ++hierarchies_;
+}
+
+std::vector<double> HyprePressureSolver::saved_state() const {
+  const bool own_matrix = !c_cached_[0].empty() && (!solver_ready_ || c_cached_ != c_hierarchy_);
+  std::vector<double> s{solver_ready_ ? 1.0 : 0.0, refresh_ ? 1.0 : 0.0, static_cast<double>(fresh_iterations_),
+                        own_matrix ? 2.0 : (solver_ready_ ? 1.0 : 0.0)};
+  const auto put = [&s](const gas::FaceField& c) {
+    for (const auto& cd : c) s.insert(s.end(), cd.begin(), cd.end());
+  };
+  if (solver_ready_) put(c_hierarchy_);
+  if (own_matrix) put(c_cached_);
+  return s;
+}
+
+void HyprePressureSolver::restore_state(std::span<const double> saved) {
+  const std::size_t n = block_.cells();
+  const auto flag = [](double v) { return v == 0.0 || v == 1.0; };
+  bool ok = saved.size() >= 4 && flag(saved[0]) && flag(saved[1]) && saved[2] >= -1.0 && saved[2] == std::floor(saved[2]) &&
+            (saved[3] == 0.0 || saved[3] == 1.0 || saved[3] == 2.0) && (saved[3] == 1.0) == (saved[0] == 1.0 && saved[3] != 2.0);
+  const bool kept = ok && saved[0] == 1.0, own = ok && saved[3] == 2.0;
+  ok = ok && saved.size() == 4 + 3 * n * ((kept ? 1 : 0) + (own ? 1 : 0));
+  // The hierarchy, the rebuild rule and whether a matrix exists are every rank's alike (the
+  // solves that made them were collective); only whether the matrix holds other coefficients
+  // than the hierarchy's is a rank's own (its block's coefficients may have stayed the same).
+  double header[4] = {ok ? 0.0 : 1.0, kept ? 1.0 : 0.0, ok ? saved[1] : 0.0, ok ? saved[2] : 0.0};
+  double hi[4], lo[4];
+  MPI_Allreduce(header, hi, 4, MPI_DOUBLE, MPI_MAX, dec_->comm());
+  MPI_Allreduce(header, lo, 4, MPI_DOUBLE, MPI_MIN, dec_->comm());
+  if (hi[0] != 0.0 || hi[1] != lo[1] || hi[2] != lo[2] || hi[3] != lo[3])
+    throw std::invalid_argument("HyprePressureSolver::restore_state: the saved states do not fit the blocks of " +
+                                std::to_string(n) + " cells here (" + std::to_string(saved.size()) +
+                                " values) or differ between ranks in what every rank shares");
+  int mine = own ? 1 : 0, any_own = 0, matrix = (kept || own) ? 1 : 0, any_matrix = 0;
+  MPI_Allreduce(&mine, &any_own, 1, MPI_INT, MPI_MAX, dec_->comm());
+  MPI_Allreduce(&matrix, &any_matrix, 1, MPI_INT, MPI_MAX, dec_->comm());
+  if (!kept && any_matrix && !own)
+    throw std::invalid_argument("HyprePressureSolver::restore_state: this rank saved no matrix, another did");
+  const auto field = [&](std::size_t at) {
+    gas::FaceField c;
+    for (std::size_t d = 0; d < 3; ++d)
+      c[d].assign(saved.begin() + static_cast<std::ptrdiff_t>(at + d * n), saved.begin() + static_cast<std::ptrdiff_t>(at + (d + 1) * n));
+    return c;
+  };
+  destroy_solver();
+  c_cached_ = {};
+  c_hierarchy_ = {};
+  refresh_ = false;
+  if (kept) {
+    assemble(field(4));
+    setup_solver();
+  }
+  // then the matrix's own coefficients, in place (refresh_ is off, so the hierarchy stays),
+  // on every rank together: a rank whose matrix holds the hierarchy's gives those again
+  if (any_own) assemble(field(own ? 4 + (kept ? 3 * n : 0) : 4));
+  refresh_ = saved[1] == 1.0;
+  fresh_iterations_ = static_cast<int>(saved[2]);
 }
 
 void HyprePressureSolver::destroy_solver() noexcept {

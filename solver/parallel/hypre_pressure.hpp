@@ -107,6 +107,21 @@ class HyprePressureSolver {
   [[nodiscard]] const gas::PressureSolverParams& params() const noexcept { return params_; }
   void set_params(const gas::PressureSolverParams& p) noexcept { params_ = p; }
 
+  // What the solver keeps from one solve to the next that changes later solutions: the PFMG
+  // hierarchy (built for the coefficients of an earlier solve, and kept while it serves), the
+  // coefficients the matrix holds, and the rebuild rule's iteration count and flag. A fresh
+  // solver would precondition the next solve with a hierarchy of its coefficients, so a run
+  // resumed from a checkpoint puts this back to solve as the writing run does, bit for bit.
+  // Flat doubles of this rank: [hierarchy kept (0/1), rebuild due (0/1), iterations of the
+  // hierarchy's first solve (-1: none yet), matrix (0: none, 1: the hierarchy's
+  // coefficients, 2: its own, stored)], then the hierarchy's coefficients (3 n_block, face
+  // component d at d n_block + c, the block's order) when kept, then the matrix's when its own.
+  [[nodiscard]] std::vector<double> saved_state() const;
+  // Collective: puts a saved_state() of a solver on the same block back (the hierarchy rebuilt
+  // for its coefficients, then the matrix set to its own). std::invalid_argument on every
+  // rank when a rank's state does not fit its block.
+  void restore_state(std::span<const double> saved);
+
  private:
   void validate(const gas::FaceField& c, std::span<const double> x, std::span<const double> y) const;
   // Assembles L for c when c differs from the cached coefficients on some rank; returns
@@ -133,7 +148,8 @@ class HyprePressureSolver {
   HYPRE_StructVector b_ = nullptr, x_ = nullptr, y_ = nullptr;
   HYPRE_StructSolver pcg_ = nullptr, pfmg_ = nullptr;
 
-  gas::FaceField c_cached_;  // the coefficients A_ holds (empty: none yet)
+  gas::FaceField c_cached_;     // the coefficients A_ holds (empty: none yet)
+  gas::FaceField c_hierarchy_;  // those the PFMG hierarchy was built for (with solver_ready_)
   bool solver_ready_ = false;
   bool refresh_ = false;       // rebuild the hierarchy at the next new c
   int fresh_iterations_ = -1;  // iterations of the hierarchy's first solve (-1: none yet)

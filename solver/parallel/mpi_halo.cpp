@@ -171,29 +171,52 @@ void MpiHalo::migrate_axis(dem::Particles& p, int d) {
   }
 }
 
+MpiHalo::Swap MpiHalo::make_swap(int d, int dir, bool sheared) const {
+  const int n = dec_->grid()[d], c = dec_->coords()[d];
+  Swap s;
+  s.axis = d;
+  s.dir = dir;
+  s.send_to = dec_->neighbour(d, dir);
+  s.recv_from = dec_->neighbour(d, 1 - dir);
+  s.self = n == 1;
+  if (dir == 0 && c == 0) s.shift[d] = box_.length[d];       // across the periodic low face
+  if (dir == 1 && c == n - 1) s.shift[d] = -box_.length[d];  // across the periodic high face
+  if (sheared && d == 2 && s.shift[d] != 0.0) s.layer = s.shift[d] > 0.0 ? 1.0 : -1.0;
+  return s;
+}
+
+void MpiHalo::pack_entries(dem::Particles& p, const Swap& s) {
+  out_.clear();
+  p.visit_entry_arrays([&](auto& a) {
+    for (const std::uint32_t i : s.send) put(out_, a[i]);
+  });
+  const std::size_t m = s.send.size();
+  for (std::size_t k = 0; k < m; ++k) {  // x and v are the first two arrays: the image's
+    const Vec3 x = image_position(p, s, k, s.send[k]), v = image_velocity(p, s, s.send[k]);
+    for (int e = 0; e < 3; ++e) {
+      out_[3 * k + static_cast<std::size_t>(e)] = x[e];
+      out_[3 * m + 3 * k + static_cast<std::size_t>(e)] = v[e];
+    }
+  }
+}
+
+namespace {
+// A sliding box goes z first (PeriodicBox::make_ghosts): its z images land anywhere along x
+// and are put back into [0, L_x), then the x swaps (this process's own images: x is uncut)
+// and the y swaps complete the sheared shell around them.
+std::array<int, 3> swap_axes(bool sheared) { return sheared ? std::array<int, 3>{2, 0, 1} : std::array<int, 3>{0, 1, 2}; }
+}  // namespace
+
 void MpiHalo::make_ghosts(dem::Particles& p, double ghost_cut) {
   if (p.n_ghost() != 0) throw std::logic_error("MpiHalo::make_ghosts: remove ghosts first");
   const dem::Subdomain sub = dec_->subdomain();
   const std::size_t width = record_width([&p](auto&& f) { p.visit_entry_arrays(f); });
   swaps_.clear();
-  // A sliding box goes z first (PeriodicBox::make_ghosts): its z images land anywhere along
-  // x and are put back into [0, L_x), then the x swaps (this process's own images: x is
-  // uncut) and the y swaps complete the sheared shell around them.
   const bool sheared = p.shear.active();
-  const std::array<int, 3> order = sheared ? std::array<int, 3>{2, 0, 1} : std::array<int, 3>{0, 1, 2};
-  for (const int d : order) {
+  for (const int d : swap_axes(sheared)) {
     const std::size_t n_src = p.size();  // owned + ghosts of the axes before (edges, corners)
-    const int n = dec_->grid()[d], c = dec_->coords()[d];
     for (int dir = 0; dir < 2; ++dir) {
-      Swap s;
-      s.axis = d;
-      s.dir = dir;
-      s.send_to = dec_->neighbour(d, dir);
-      s.recv_from = dec_->neighbour(d, 1 - dir);
-      s.self = n == 1;
-      if (dir == 0 && c == 0) s.shift[d] = box_.length[d];       // across the periodic low face
-      if (dir == 1 && c == n - 1) s.shift[d] = -box_.length[d];  // across the periodic high face
-      if (sheared && d == 2 && s.shift[d] != 0.0) s.layer = s.shift[d] > 0.0 ? 1.0 : -1.0;
+      Swap s = make_swap(d, dir, sheared);
       for (std::size_t i = 0; i < n_src; ++i) {
         const double xd = p.x[i][d];
         if (dir == 0 ? xd < sub.lo[d] + ghost_cut : xd >= sub.hi[d] - ghost_cut) {
@@ -203,18 +226,7 @@ void MpiHalo::make_ghosts(dem::Particles& p, double ghost_cut) {
             s.shift_x.push_back(-box_.length.x * std::floor((p.x[i].x + s.layer * p.shear.offset) / box_.length.x));
         }
       }
-      out_.clear();
-      p.visit_entry_arrays([&](auto& a) {
-        for (const std::uint32_t i : s.send) put(out_, a[i]);
-      });
-      const std::size_t m = s.send.size();
-      for (std::size_t k = 0; k < m; ++k) {  // x and v are the first two arrays: the image's
-        const Vec3 x = image_position(p, s, k, s.send[k]), v = image_velocity(p, s, s.send[k]);
-        for (int e = 0; e < 3; ++e) {
-          out_[3 * k + static_cast<std::size_t>(e)] = x[e];
-          out_[3 * m + 3 * k + static_cast<std::size_t>(e)] = v[e];
-        }
-      }
+      pack_entries(p, s);
       if (s.self) in_.swap(out_);
       else exchange(out_, s.send_to, in_, s.recv_from);
       s.recv_first = p.size();
@@ -223,6 +235,113 @@ void MpiHalo::make_ghosts(dem::Particles& p, double ghost_cut) {
       p.append_ghosts(s.recv_count, dem::Particles::kNoLocalOwner, [&q](auto& a, std::size_t k) { get(q, a[k]); });
       swaps_.push_back(std::move(s));
     }
+  }
+  traffic_.ghosts = p.n_ghost();
+  traffic_.remote_ghosts = 0;
+  for (const Swap& s : swaps_)
+    if (!s.self) traffic_.remote_ghosts += s.recv_count;
+}
+
+HaloSwaps MpiHalo::swaps() const {
+  HaloSwaps h;
+  for (const Swap& s : swaps_)
+    h.swaps.push_back({s.axis, s.dir, static_cast<int>(s.layer), s.send, s.shift_x, s.recv_first, s.recv_count});
+  return h;
+}
+
+void MpiHalo::restore(HaloSwaps saved, dem::Particles& p) {
+  const MPI_Comm comm = dec_->comm();
+  // The lowest failing process's message, thrown on every process (a process alone in error
+  // would leave the others waiting in the ghosts' messages).
+  const auto agree = [&](const std::string& mine) {
+    int rank = 0, size = 1;
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &size);
+    int failed = mine.empty() ? size : rank, first = size;
+    MPI_Allreduce(&failed, &first, 1, MPI_INT, MPI_MIN, comm);
+    if (first == size) return;
+    std::string what = mine;
+    unsigned long n = what.size();
+    MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, first, comm);
+    what.resize(n);
+    MPI_Bcast(what.data(), static_cast<int>(n), MPI_CHAR, first, comm);
+    throw std::invalid_argument("MpiHalo::restore: " + what + " (process " + std::to_string(first) + ")");
+  };
+  const bool sheared = p.shear.active();
+  const std::array<int, 3> axes = swap_axes(sheared);
+  std::vector<Swap> swaps;
+  std::string error;
+  if (p.n_ghost() != 0) error = "the particles hold ghost entries already";
+  else if (saved.swaps.size() != 6) error = std::to_string(saved.swaps.size()) + " swaps saved, a build makes 6";
+  std::size_t entries = p.n_owned, n_src = p.n_owned;
+  for (std::size_t k = 0; error.empty() && k < saved.swaps.size(); ++k) {
+    const HaloSwaps::Swap& v = saved.swaps[k];
+    const std::string which = "swap " + std::to_string(k);
+    const int d = axes[k / 2], dir = static_cast<int>(k % 2);
+    if (v.axis != d || v.dir != dir) {
+      error = which + " runs along axis " + std::to_string(v.axis) + " direction " + std::to_string(v.dir) +
+              "; a build " + (sheared ? "of a sheared box " : "") + "runs it along axis " + std::to_string(d) +
+              " direction " + std::to_string(dir);
+      break;
+    }
+    Swap s = make_swap(d, dir, sheared);
+    if (static_cast<double>(v.layer) != s.layer) {
+      error = which + " crosses a sliding face into layer " + std::to_string(v.layer) + "; this decomposition's " +
+              std::to_string(static_cast<int>(s.layer));
+      break;
+    }
+    if (dir == 0) n_src = entries;  // both swaps of an axis send from the entries before it
+    for (const std::uint32_t i : v.send)
+      if (i >= n_src) {
+        error = which + " sends entry " + std::to_string(i) + ", past the " + std::to_string(n_src) + " entries before it";
+        break;
+      }
+    if (!error.empty()) break;
+    if (v.shift_x.size() != (s.layer != 0.0 ? v.send.size() : 0)) {
+      error = which + " has " + std::to_string(v.shift_x.size()) + " sliding shifts for " + std::to_string(v.send.size()) +
+              " entries sent";
+      break;
+    }
+    if (v.recv_first != entries) {
+      error = which + " receives from entry " + std::to_string(v.recv_first) + ", not from " + std::to_string(entries);
+      break;
+    }
+    if (s.self && v.recv_count != v.send.size()) {
+      error = which + " makes " + std::to_string(v.send.size()) + " images of its own but receives " +
+              std::to_string(v.recv_count);
+      break;
+    }
+    entries += v.recv_count;
+    swaps.push_back(std::move(s));
+  }
+  agree(error);
+  // every swap's count against what its neighbour sends
+  for (std::size_t k = 0; k < swaps.size(); ++k) {
+    const Swap& s = swaps[k];
+    if (s.self) continue;
+    unsigned long long out = saved.swaps[k].send.size(), in = 0;
+    MPI_Sendrecv(&out, 1, MPI_UNSIGNED_LONG_LONG, s.send_to, kTagCount, &in, 1, MPI_UNSIGNED_LONG_LONG, s.recv_from,
+                 kTagCount, comm, MPI_STATUS_IGNORE);
+    if (error.empty() && in != saved.swaps[k].recv_count)
+      error = "swap " + std::to_string(k) + " receives " + std::to_string(saved.swaps[k].recv_count) +
+              " entries, its neighbour sends " + std::to_string(in);
+  }
+  agree(error);
+
+  const std::size_t width = record_width([&p](auto&& f) { p.visit_entry_arrays(f); });
+  swaps_.clear();
+  for (std::size_t k = 0; k < swaps.size(); ++k) {
+    Swap& s = swaps[k];
+    s.send = std::move(saved.swaps[k].send);
+    s.shift_x = std::move(saved.swaps[k].shift_x);
+    pack_entries(p, s);
+    if (s.self) in_.swap(out_);
+    else exchange(out_, s.send_to, in_, s.recv_from);
+    s.recv_first = p.size();
+    s.recv_count = in_.size() / width;
+    const double* q = in_.data();
+    p.append_ghosts(s.recv_count, dem::Particles::kNoLocalOwner, [&q](auto& a, std::size_t k2) { get(q, a[k2]); });
+    swaps_.push_back(std::move(s));
   }
   traffic_.ghosts = p.n_ghost();
   traffic_.remote_ghosts = 0;

@@ -56,6 +56,22 @@ struct HaloTraffic {
   }
 };
 
+// The swap lists of a halo's last build (make_ghosts), in swap order: everything refresh()
+// and fold() use besides the decomposition, for a bit-exact restart on the same processes
+// (parallel_io.hpp, the checkpoint's /process_state). A swap's neighbours and box shift
+// follow from the decomposition, its axis and direction.
+struct HaloSwaps {
+  struct Swap {
+    int axis = 0, dir = 0;  // dir 0: sent across the low face, 1: across the high face
+    // Across a sliding z face (Lees-Edwards): +1 into the layer above, -1 below, else 0.
+    int layer = 0;
+    std::vector<std::uint32_t> send;  // entries sent, in order
+    std::vector<double> shift_x;      // per entry sent across a sliding face: whole box lengths along x
+    std::size_t recv_first = 0, recv_count = 0;  // the ghost entries received
+  };
+  std::vector<Swap> swaps;
+};
+
 class MpiHalo final : public dem::Halo {
  public:
   // box.shear_rate != 0 (Lees-Edwards): std::invalid_argument when the grid cuts x.
@@ -75,6 +91,21 @@ class MpiHalo final : public dem::Halo {
   [[nodiscard]] const HaloTraffic& traffic() const noexcept { return traffic_; }
   void reset_traffic() noexcept { traffic_ = HaloTraffic{}; }
 
+  // The swap lists of the last build (empty before the first).
+  [[nodiscard]] HaloSwaps swaps() const;
+  // A saved build continued (collective): `p` holds a process's owned entries as they were
+  // saved (no ghosts), `saved` the swaps() of the halo that built their ghosts, on a
+  // decomposition with this one's grid and planes. The swaps are checked against p and the
+  // decomposition (the axis order of a build, owned or earlier entries sent, the received
+  // entries following each other from n_owned, the counts each neighbour sends), then p's
+  // ghost entries are made through them as make_ghosts made them: every per-entry field
+  // forwarded, positions and velocities those of the images of the current owners, force and
+  // torque zero. Positions so equal the saved ghosts' bit for bit (a step ends with them
+  // refreshed from the same owner positions); the ghost velocities and spins are the images
+  // of the current ones (a saved state's are the step's half-kick ones, which the caller
+  // puts back). std::invalid_argument on every process when a process's lists do not fit.
+  void restore(HaloSwaps saved, dem::Particles& p);
+
  private:
   struct Swap {
     int axis = 0, dir = 0;           // dir 0: send across the low face, 1: across the high face
@@ -92,6 +123,10 @@ class MpiHalo final : public dem::Halo {
   // One message each way: send `out` to `to`, receive from `from` into `in` (counts first).
   void exchange(const std::vector<double>& out, int to, std::vector<double>& in, int from);
   void migrate_axis(dem::Particles& p, int d);
+  // The swap of axis d, direction dir as make_ghosts sets it up (neighbours, shift, layer).
+  [[nodiscard]] Swap make_swap(int d, int dir, bool sheared) const;
+  // The per-entry fields of the entries s sends, x and v the images' (make_ghosts' message).
+  void pack_entries(dem::Particles& p, const Swap& s);
   void share_history(std::vector<double> outgoing, dem::HistoryStore& history);
   // Position and velocity of the image entry i sends through swap s (k: its place in s.send).
   [[nodiscard]] Vec3 image_position(const dem::Particles& p, const Swap& s, std::size_t k, std::uint32_t i) const noexcept;

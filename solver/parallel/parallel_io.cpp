@@ -467,6 +467,116 @@ int owner_rank(const Decomposition& dec, const dem::PeriodicBox& box, const Vec3
   return rank;
 }
 
+// ---- the exact part of a checkpoint (/process_state)
+
+// Columns of /process_state/offsets: row r is process r's first row of each dataset of the
+// group (and of /contact_history's keyed datasets, kKeyed), row P the totals.
+enum Column : std::size_t {
+  kOwned,     // owned_row
+  kFirst,     // nl_first (n_owned + 1 per process)
+  kPairs,     // nl_partner
+  kHistory,   // history_active (one per pair with friction, none without)
+  kKeyed,     // /contact_history/id_a, id_b, displacement: the active entries in list order
+  kGhosts,    // ghost_v, ghost_omega
+  kSwaps,     // swaps (6 rows per process)
+  kSend,      // send
+  kShiftX,    // shift_x
+  kPressure,  // pressure
+  kColumns
+};
+constexpr std::size_t kSwapColumns = 5;  // axis, dir, layer + 1, entries sent, entries received
+constexpr std::uint64_t kProcessStateVersion = 1;
+constexpr const char* kPlaneAttrs[3] = {"planes_x", "planes_y", "planes_z"};
+
+using Counts = std::array<unsigned long long, kColumns>;
+
+// The rows of the datasets of `column` this process holds, from its counts.
+struct StateRows {
+  Counts first{}, count{}, total{};
+  [[nodiscard]] Rows of(Column c) const noexcept { return {first[c], count[c], total[c]}; }
+};
+StateRows state_rows(MPI_Comm comm, const Counts& count) {
+  StateRows r;
+  r.count = count;
+  MPI_Exscan(count.data(), r.first.data(), static_cast<int>(kColumns), MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  MPI_Allreduce(count.data(), r.total.data(), static_cast<int>(kColumns), MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0) r.first.fill(0);  // MPI_Exscan leaves rank 0's undefined
+  return r;
+}
+
+// What this process writes into /process_state (views of the System's arrays where it can).
+struct StateData {
+  std::vector<std::uint32_t> owned_row;
+  std::span<const std::uint32_t> nl_first, nl_partner;
+  std::span<const std::uint8_t> history_active;
+  std::span<const Vec3> ghost_v, ghost_omega;
+  std::vector<std::uint64_t> swaps;
+  std::vector<std::uint32_t> send;
+  std::vector<double> shift_x;
+  std::span<const double> pressure;
+};
+
+void write_process_state(const h5::Node& root, int rank, int size, bool snapshot, const StateRows& rows,
+                         const StateData& d) {
+  h5::Node g = h5::create_group(root, "process_state");
+  h5::write_attr(g, "version", kProcessStateVersion);
+  h5::write_attr(g, "processes", static_cast<std::uint64_t>(size));
+  h5::write_attr(g, "snapshot", std::uint64_t{snapshot ? 1u : 0u});
+  std::vector<std::uint64_t> table(rows.first.begin(), rows.first.end());
+  if (rank == size - 1) table.insert(table.end(), rows.total.begin(), rows.total.end());
+  const Rows table_rows{static_cast<hsize_t>(rank), rank == size - 1 ? 2u : 1u, static_cast<hsize_t>(size) + 1};
+  h5::write_dataset<std::uint64_t>(g, "offsets", table, table_rows.part({kColumns}));
+  h5::write_dataset<std::uint32_t>(g, "owned_row", d.owned_row, rows.of(kOwned).part());
+  h5::write_dataset<std::uint32_t>(g, "nl_first", d.nl_first, rows.of(kFirst).part());
+  h5::write_dataset<std::uint32_t>(g, "nl_partner", d.nl_partner, rows.of(kPairs).part());
+  h5::write_dataset<std::uint8_t>(g, "history_active", d.history_active, rows.of(kHistory).part());
+  h5::write_vec3(g, "ghost_v", d.ghost_v, "m/s", rows.of(kGhosts));
+  h5::write_vec3(g, "ghost_omega", d.ghost_omega, "1/s", rows.of(kGhosts));
+  h5::write_dataset<std::uint64_t>(g, "swaps", d.swaps, rows.of(kSwaps).part({kSwapColumns}));
+  h5::write_dataset<std::uint32_t>(g, "send", d.send, rows.of(kSend).part());
+  h5::write_dataset<double>(g, "shift_x", d.shift_x, rows.of(kShiftX).part(), "m");
+  h5::write_dataset<double>(g, "pressure", d.pressure, rows.of(kPressure).part());
+}
+
+// The checks of a ProcessState against the checkpoint data of the same System.
+void check_state(const io::CheckpointData& local, const ProcessState& st) {
+  const std::size_t ghosts = local.ghost_owner.size();
+  const auto refuse = [](const std::string& what) {
+    throw std::invalid_argument("parallel::write_checkpoint: the exact state " + what);
+  };
+  if (st.ghost_v.size() != ghosts || st.ghost_omega.size() != ghosts)
+    refuse("has " + std::to_string(st.ghost_v.size()) + " ghost velocities and " + std::to_string(st.ghost_omega.size()) +
+           " spins for " + std::to_string(ghosts) + " ghosts");
+  if (local.nl_first.size() != local.n_owned + 1) refuse("needs the neighbour list of the owned particles");
+  const std::size_t flags = local.history_active.size();
+  if (flags != 0 && flags != local.nl_partner.size()) refuse("needs one history flag per neighbour-list pair");
+  const auto active = static_cast<std::size_t>(std::count_if(local.history_active.begin(), local.history_active.end(),
+                                                             [](std::uint8_t a) { return a != 0; }));
+  if (active != local.history_id_a.size())
+    refuse("flags " + std::to_string(active) + " active contacts, the keyed histories hold " +
+           std::to_string(local.history_id_a.size()));
+  std::size_t received = 0;
+  for (const HaloSwaps::Swap& s : st.swaps.swaps) received += s.recv_count;
+  if (received != ghosts) refuse("swaps receive " + std::to_string(received) + " ghosts, the System holds " + std::to_string(ghosts));
+}
+
+// Where the k-th value of `dest` (the process each of this process's values went to) came
+// back: replies grouped by source rank (exchange's order), each source's in the order sent.
+std::vector<double> in_sent_order(const Received& back, const std::vector<int>& dest, int size, std::size_t width) {
+  std::vector<std::size_t> at(static_cast<std::size_t>(size) + 1, 0);
+  for (const int r : back.from) ++at[static_cast<std::size_t>(r) + 1];
+  for (std::size_t r = 1; r < at.size(); ++r) at[r] += at[r - 1];
+  std::vector<double> out(dest.size() * width);
+  for (std::size_t k = 0; k < dest.size(); ++k) {
+    const std::size_t q = at[static_cast<std::size_t>(dest[k])]++;
+    std::copy_n(back.rows.begin() + static_cast<std::ptrdiff_t>(q * width), width,
+                out.begin() + static_cast<std::ptrdiff_t>(k * width));
+  }
+  return out;
+}
+
 }  // namespace
 
 void all_or_none(MPI_Comm comm, const std::function<void()>& step) { together(comm, step); }
@@ -555,8 +665,17 @@ io::ShearRecord shear_record(MPI_Comm comm, const dem::System& system, std::span
   return combine_shear(comm, local, c, z, r_max, lz);
 }
 
+ProcessState process_state(const dem::System& system, const MpiHalo& halo) {
+  const dem::Particles& p = system.particles();
+  ProcessState st;
+  st.ghost_v = std::span(p.v).subspan(p.n_owned);
+  st.ghost_omega = std::span(p.omega).subspan(p.n_owned);
+  st.swaps = halo.swaps();
+  return st;
+}
+
 void write_checkpoint(const Decomposition& dec, const fs::path& file, const io::CheckpointData& local,
-                      const io::WriteOptions& options) {
+                      const io::WriteOptions& options, const ProcessState* exact) {
   const MPI_Comm comm = dec.comm();
   h5::QuietErrors quiet;
   together(comm, [&] {
@@ -570,6 +689,9 @@ void write_checkpoint(const Decomposition& dec, const fs::path& file, const io::
   check_same(comm, checkpoint_text(local), "the checkpoint's run, clock, box, displacement bound or gas scalars");
   check_same(comm, line({bits(local.shear.offset), bits(local.shear.velocity)}),
              "the checkpoint's Lees-Edwards image offset and speed");
+  check_same(comm, exact ? line({"exact", exact->snapshot ? "snapshot" : "-"}) : std::string("-"),
+             "whether the processes give their exact states (and with a snapshot)");
+  if (exact) together(comm, [&] { check_state(local, *exact); });
 
   const std::size_t n = local.n_owned;
   const IdRanges ranges = id_ranges(comm, local.id);
@@ -580,12 +702,49 @@ void write_checkpoint(const Decomposition& dec, const fs::path& file, const io::
     pack_checkpoint_row(rows.data() + i * kCheckpointRow, local, i);
   }
   dem::Particles mine;
-  {
-    const Received got = exchange(comm, dest, rows, kCheckpointRow);
-    together(comm, [&] { mine = checkpoint_particles(got.rows, "parallel::write_checkpoint"); });
-  }
+  const Received got = exchange(comm, dest, rows, kCheckpointRow);
+  rows = {};
+  together(comm, [&] { mine = checkpoint_particles(got.rows, "parallel::write_checkpoint"); });
   const Rows particle_rows = rows_in_rank_order(comm, mine.n_owned);
   const int rank = dec.rank(), size = dec.size();
+  StateData state;
+  StateRows state_rows_;
+  if (exact) {
+    // the row of /particles each owned entry lands in, sent back by the process that sorted it
+    const std::size_t m = got.from.size();
+    std::vector<std::uint32_t> ids(m);
+    for (std::size_t k = 0; k < m; ++k) ids[k] = static_cast<std::uint32_t>(got.rows[k * kCheckpointRow]);
+    const std::vector<std::size_t> order = sorted_unique(ids, "parallel::write_checkpoint");  // checked above
+    std::vector<double> row(m);
+    for (std::size_t k = 0; k < m; ++k) row[order[k]] = static_cast<double>(particle_rows.first + k);
+    const std::vector<double> back = in_sent_order(exchange(comm, got.from, row, 1), dest, size, 1);
+    state.owned_row.resize(n);
+    for (std::size_t i = 0; i < n; ++i) state.owned_row[i] = static_cast<std::uint32_t>(back[i]);
+    state.nl_first = local.nl_first;
+    state.nl_partner = local.nl_partner;
+    state.history_active = local.history_active;
+    state.ghost_v = exact->ghost_v;
+    state.ghost_omega = exact->ghost_omega;
+    for (const HaloSwaps::Swap& sw : exact->swaps.swaps) {
+      state.swaps.insert(state.swaps.end(), {static_cast<std::uint64_t>(sw.axis), static_cast<std::uint64_t>(sw.dir),
+                                             static_cast<std::uint64_t>(sw.layer + 1), sw.send.size(), sw.recv_count});
+      state.send.insert(state.send.end(), sw.send.begin(), sw.send.end());
+      state.shift_x.insert(state.shift_x.end(), sw.shift_x.begin(), sw.shift_x.end());
+    }
+    state.pressure = exact->pressure;
+    Counts count{};
+    count[kOwned] = n;
+    count[kFirst] = local.nl_first.size();
+    count[kPairs] = local.nl_partner.size();
+    count[kHistory] = local.history_active.size();
+    count[kKeyed] = local.history_id_a.size();
+    count[kGhosts] = exact->ghost_v.size();
+    count[kSwaps] = exact->swaps.swaps.size();
+    count[kSend] = state.send.size();
+    count[kShiftX] = state.shift_x.size();
+    count[kPressure] = exact->pressure.size();
+    state_rows_ = state_rows(comm, count);
+  }
   // The per-process state is left empty, with the neighbour list's row starts all zero (its
   // n + 1 rows: the last process writes the extra one), so the serial reader's checks hold.
   const std::vector<std::uint32_t> first(particle_rows.count + (rank == size - 1 ? 1 : 0), 0);
@@ -611,9 +770,14 @@ void write_checkpoint(const Decomposition& dec, const fs::path& file, const io::
   const layout::CellPart cells = local.gas ? cell_part(dec) : layout::CellPart{};
   write_shared(comm, file, local.run->run_id, options, [&](const h5::Node& root) {
     layout::write_checkpoint_root(root, part, &processes);
+    const std::uint64_t grid[3] = {static_cast<std::uint64_t>(dec.grid()[0]), static_cast<std::uint64_t>(dec.grid()[1]),
+                                   static_cast<std::uint64_t>(dec.grid()[2])};
+    h5::write_attr(root, "grid", std::span<const std::uint64_t>(grid));
+    for (std::size_t d = 0; d < 3; ++d) h5::write_attr(root, kPlaneAttrs[d], std::span<const double>(dec.planes().at[d]));
     layout::write_checkpoint_particles(root, part, particle_rows);
     layout::write_pair_state(root, part, pair_rows);
     if (local.gas) layout::write_checkpoint_gas(root, *local.gas, cells);
+    if (exact) write_process_state(root, rank, size, exact->snapshot, state_rows_, state);
   });
 }
 
@@ -794,6 +958,266 @@ dem::System restore_system(dem::SystemConfig config, const io::Checkpoint& local
   });
   system.resume_clock(local.time, local.step);
   return system;
+}
+
+CheckpointLayout read_checkpoint_layout(MPI_Comm comm, const fs::path& file) {
+  h5::QuietErrors quiet;
+  CheckpointLayout l;
+  const Collective shared(comm, file);
+  together(comm, [&] {
+    h5::Node root = h5::open_file(file, mpio_access(file, comm).get());
+    root.shared = &shared;
+    (void)io::read_header(root, io::checkpoint_format, io::checkpoint_format_version);
+    if (h5::has_attr(root, io::checkpoint_processes)) l.processes = h5::read_attr_u64(root, io::checkpoint_processes);
+    if (h5::has_attr(root, "grid")) {
+      const std::vector<std::uint64_t> g = h5::read_attr_u64s(root, "grid", 3);
+      for (std::size_t d = 0; d < 3; ++d) {
+        if (g[d] < 1 || g[d] > 1u << 20) throw io::IoError(file, "/ attribute 'grid'", "is not a processor grid");
+        l.grid[d] = static_cast<int>(g[d]);
+        l.planes.at[d] = h5::read_attr_doubles(root, kPlaneAttrs[d], g[d] + 1);
+      }
+    }
+    if (h5::has_link(root, "process_state")) {
+      const h5::Node g = h5::open_group(root, "process_state");
+      if (!l.processes || h5::read_attr_u64(g, "processes") != *l.processes || l.grid[0] == 0 ||
+          static_cast<std::uint64_t>(l.grid[0]) * static_cast<std::uint64_t>(l.grid[1]) * static_cast<std::uint64_t>(l.grid[2]) !=
+              *l.processes)
+        throw io::IoError(file, "/process_state attribute 'processes'",
+                          "does not match the file's processes and processor grid");
+      l.exact = true;
+      l.snapshot = h5::read_attr_u64(g, "snapshot") != 0;
+    }
+    h5::close_file(root);
+  });
+  return l;
+}
+
+ExactPart read_exact(const Decomposition& dec, const fs::path& file, MpiHalo& halo) {
+  const MPI_Comm comm = dec.comm();
+  const int rank = dec.rank(), size = dec.size();
+  h5::QuietErrors quiet;
+  ExactPart out;
+  io::Checkpoint& c = out.checkpoint;
+  std::vector<double> share;  // this process's share of /particles, as rows
+  std::uint64_t n = 0;        // particles in the file
+  StateRows rows;             // this process's rows of /process_state
+  std::vector<std::uint32_t> owned_row, nl_first, nl_partner, send;
+  std::vector<std::uint8_t> active;
+  std::vector<Vec3> ghost_v, ghost_omega;
+  std::vector<std::uint64_t> swap_rows;
+  std::vector<double> shift_x;
+  io::Checkpoint keyed;
+  {
+    const Collective shared(comm, file);
+    h5::Node root, g;
+    bool gas = false;
+    together(comm, [&] {
+      root = h5::open_file(file, mpio_access(file, comm).get());
+      root.shared = &shared;
+      const io::FileHeader h = io::read_header(root, io::checkpoint_format, io::checkpoint_format_version);
+      c.run = h.identity.run;
+      c.cgcm_version = h.identity.cgcm_version;
+      c.time = h.time, c.dt = h.dt, c.step = h.step, c.box_length = h.box_length;
+      layout::read_checkpoint_root(root, c);
+      if (c.box_length != dec.box()) throw io::IoError(file, "/ attribute 'box_length'", "the box is not the decomposition's");
+      if (!c.displacement_bound) throw io::IoError(file, "/ attribute 'displacement_bound'", "missing");
+      if (!h5::has_link(root, "process_state"))
+        throw io::IoError(file, "/process_state", "missing: the file holds no process's exact state");
+      g = h5::open_group(root, "process_state");
+      if (h5::read_attr_u64(g, "version") != kProcessStateVersion)
+        throw io::IoError(file, "/process_state attribute 'version'", "not version " + std::to_string(kProcessStateVersion));
+      const std::uint64_t p = h5::read_attr_u64(g, "processes");
+      if (p != static_cast<std::uint64_t>(size))
+        throw io::IoError(file, "/process_state", "holds the exact states of " + std::to_string(p) + " processes, not " +
+                                                      std::to_string(size));
+      const std::vector<std::uint64_t> grid = h5::read_attr_u64s(root, "grid", 3);
+      for (std::size_t d = 0; d < 3; ++d) {
+        if (grid[d] != static_cast<std::uint64_t>(dec.grid()[d]))
+          throw io::IoError(file, "/ attribute 'grid'", "the processor grid is not the decomposition's");
+        const std::vector<double> planes = h5::read_attr_doubles(root, kPlaneAttrs[d], grid[d] + 1);
+        for (std::size_t k = 0; k < planes.size(); ++k)
+          if (std::bit_cast<std::uint64_t>(planes[k]) != std::bit_cast<std::uint64_t>(dec.planes().at[d][k]))
+            throw io::IoError(file, std::string("/ attribute '") + kPlaneAttrs[d] + "'",
+                              "the cut planes are not the decomposition's");
+      }
+      out.snapshot = h5::read_attr_u64(g, "snapshot") != 0;
+      n = layout::checkpoint_particle_count(root);
+      gas = h5::has_link(root, "gas");
+      if (gas && !has_gas_grid(dec))
+        throw io::IoError(file, "/gas", "holds a gas state: read it with a decomposition on its gas grid");
+    });
+    // The table, which every process reads whole and checks alike, before any process reads
+    // its rows: the parts of the later reads follow from it.
+    together(comm, [&] {
+      const auto P = static_cast<std::size_t>(size);
+      const std::vector<std::uint64_t> table =
+          h5::read_dataset<std::uint64_t>(g, "offsets", {static_cast<long long>(P + 1), static_cast<long long>(kColumns)});
+      for (std::size_t col = 0; col < kColumns; ++col)
+        for (std::size_t r = 0; r < P; ++r)
+          if (table[r * kColumns + col] > table[(r + 1) * kColumns + col])
+            throw io::IoError(file, "/process_state/offsets", "its rows do not increase");
+      const std::uint64_t keyed_total = layout::checkpoint_keyed_count(root);
+      const auto r = static_cast<std::size_t>(rank);
+      for (std::size_t col = 0; col < kColumns; ++col) {
+        rows.first[col] = table[r * kColumns + col];
+        rows.count[col] = table[(r + 1) * kColumns + col] - rows.first[col];
+        rows.total[col] = table[P * kColumns + col];
+      }
+      if (rows.total[kOwned] != n || rows.total[kKeyed] != keyed_total || rows.total[kSwaps] != 6 * P ||
+          rows.total[kFirst] != n + P || table[0] != 0)
+        throw io::IoError(file, "/process_state/offsets", "does not match the file's particles, histories or processes");
+    });
+    together(comm, [&] {
+      const auto part = [&](Column col) { return rows.of(col).part(); };
+      const auto total = [&](Column col) { return static_cast<long long>(rows.total[col]); };
+      const h5::Part owned_part = part(kOwned), first_part = part(kFirst), pair_part = part(kPairs),
+                     history_part = part(kHistory), send_part = part(kSend), shift_part = part(kShiftX),
+                     pressure_part = part(kPressure), swap_part = rows.of(kSwaps).part({kSwapColumns});
+      owned_row = h5::read_dataset<std::uint32_t>(g, "owned_row", {total(kOwned)}, nullptr, &owned_part);
+      nl_first = h5::read_dataset<std::uint32_t>(g, "nl_first", {total(kFirst)}, nullptr, &first_part);
+      nl_partner = h5::read_dataset<std::uint32_t>(g, "nl_partner", {total(kPairs)}, nullptr, &pair_part);
+      active = h5::read_dataset<std::uint8_t>(g, "history_active", {total(kHistory)}, nullptr, &history_part);
+      ghost_v = h5::read_vec3(g, "ghost_v", rows.of(kGhosts));
+      ghost_omega = h5::read_vec3(g, "ghost_omega", rows.of(kGhosts));
+      swap_rows = h5::read_dataset<std::uint64_t>(g, "swaps", {total(kSwaps), static_cast<long long>(kSwapColumns)},
+                                                  nullptr, &swap_part);
+      send = h5::read_dataset<std::uint32_t>(g, "send", {total(kSend)}, nullptr, &send_part);
+      shift_x = h5::read_dataset<double>(g, "shift_x", {total(kShiftX)}, nullptr, &shift_part);
+      out.pressure = h5::read_dataset<double>(g, "pressure", {total(kPressure)}, nullptr, &pressure_part);
+      layout::read_keyed_history(root, keyed, rows.of(kKeyed));
+      dem::Particles p;
+      layout::read_checkpoint_particles(root, p, Rows::share(n, rank, size));
+      share.resize(p.n_owned * kCheckpointRow);
+      for (std::size_t i = 0; i < p.n_owned; ++i) pack_checkpoint_row(share.data() + i * kCheckpointRow, p, i);
+      if (gas) {
+        const layout::CellPart cells = cell_part(dec);
+        c.gas = layout::read_checkpoint_gas(root, &cells);
+      }
+      g = h5::Node{};
+      h5::close_file(root);
+    });
+  }
+
+  // The owned particles in storage order: each asks the process whose share holds its row.
+  const std::size_t owned = owned_row.size();
+  std::vector<hsize_t> share_first(static_cast<std::size_t>(size) + 1);
+  for (int r = 0; r < size; ++r) share_first[static_cast<std::size_t>(r)] = Rows::share(n, r, size).first;
+  share_first.back() = n;
+  std::vector<int> holder(owned);
+  std::vector<double> ask(owned);
+  together(comm, [&] {
+    for (std::size_t k = 0; k < owned; ++k) {
+      if (owned_row[k] >= n)
+        throw io::IoError(file, "/process_state/owned_row", "row " + std::to_string(owned_row[k]) + " past the " +
+                                                                std::to_string(n) + " particles");
+      holder[k] = static_cast<int>(std::upper_bound(share_first.begin(), share_first.end(), owned_row[k]) -
+                                   share_first.begin()) - 1;
+      ask[k] = owned_row[k];
+    }
+  });
+  const Received asked = exchange(comm, holder, ask, 1);
+  std::vector<double> answer(asked.from.size() * kCheckpointRow);
+  together(comm, [&] {
+    const hsize_t mine = share_first[static_cast<std::size_t>(rank)];
+    std::vector<std::uint8_t> taken(share.size() / kCheckpointRow, 0);
+    for (std::size_t q = 0; q < asked.from.size(); ++q) {
+      const auto local = static_cast<std::size_t>(static_cast<hsize_t>(asked.rows[q]) - mine);
+      if (taken[local]++)
+        throw io::IoError(file, "/process_state/owned_row", "particle row " + std::to_string(mine + local) +
+                                                                " is owned by two processes");
+      std::copy_n(share.begin() + static_cast<std::ptrdiff_t>(local * kCheckpointRow), kCheckpointRow,
+                  answer.begin() + static_cast<std::ptrdiff_t>(q * kCheckpointRow));
+    }
+    if (std::find(taken.begin(), taken.end(), std::uint8_t{0}) != taken.end())
+      throw io::IoError(file, "/process_state/owned_row", "a particle is owned by no process");
+  });
+  share = {};
+  const std::vector<double> owned_rows = in_sent_order(exchange(comm, asked.from, answer, kCheckpointRow), holder, size,
+                                                       kCheckpointRow);
+  answer = {};
+
+  dem::SystemState& st = out.state;
+  dem::Particles& p = st.particles;
+  for (std::size_t k = 0; k < owned; ++k) {
+    const double* r = owned_rows.data() + k * kCheckpointRow;
+    p.id.push_back(static_cast<std::uint32_t>(r[0]));
+    p.material.push_back(static_cast<std::uint32_t>(r[1]));
+    p.radius.push_back(r[2]), p.mass.push_back(r[3]), p.inv_mass.push_back(r[4]), p.inv_inertia.push_back(r[5]);
+    p.x.push_back(unpack_vec(r + 6)), p.v.push_back(unpack_vec(r + 9)), p.omega.push_back(unpack_vec(r + 12));
+    p.force.push_back(unpack_vec(r + 15)), p.torque.push_back(unpack_vec(r + 18));
+    p.external_force.push_back(unpack_vec(r + 21));
+  }
+  p.n_owned = owned;
+  p.shear = c.particles.shear;  // the Lees-Edwards offset and speed of the root attributes
+
+  // the halo's swaps, and the ghosts they make
+  HaloSwaps swaps;
+  together(comm, [&] {
+    std::size_t at_send = 0, at_shift = 0, entries = owned;
+    for (std::size_t k = 0; k < swap_rows.size() / kSwapColumns; ++k) {
+      const std::uint64_t* r = swap_rows.data() + k * kSwapColumns;
+      HaloSwaps::Swap s;
+      s.axis = static_cast<int>(r[0]);
+      s.dir = static_cast<int>(r[1]);
+      s.layer = static_cast<int>(r[2]) - 1;
+      if (r[0] > 2 || r[1] > 1 || r[2] > 2 || r[3] > send.size() - at_send)
+        throw io::IoError(file, "/process_state/swaps", "swap " + std::to_string(k) + " of this process does not fit");
+      s.send.assign(send.begin() + static_cast<std::ptrdiff_t>(at_send), send.begin() + static_cast<std::ptrdiff_t>(at_send + r[3]));
+      at_send += r[3];
+      if (s.layer != 0) {
+        if (r[3] > shift_x.size() - at_shift)
+          throw io::IoError(file, "/process_state/shift_x", "fewer sliding shifts than swap " + std::to_string(k) + " sends");
+        s.shift_x.assign(shift_x.begin() + static_cast<std::ptrdiff_t>(at_shift),
+                         shift_x.begin() + static_cast<std::ptrdiff_t>(at_shift + r[3]));
+        at_shift += r[3];
+      }
+      s.recv_first = entries;
+      s.recv_count = r[4];
+      entries += r[4];
+      swaps.swaps.push_back(std::move(s));
+    }
+    if (at_send != send.size() || at_shift != shift_x.size() || entries - owned != ghost_v.size())
+      throw io::IoError(file, "/process_state", "the swap lists of this process do not fit its ghosts");
+  });
+  halo.restore(std::move(swaps), p);
+  for (std::size_t g = 0; g < ghost_v.size(); ++g) {  // the step's half-kick ones
+    p.v[owned + g] = ghost_v[g];
+    p.omega[owned + g] = ghost_omega[g];
+  }
+
+  // the per-entry histories: the keyed rows of this process are its active entries in list order
+  together(comm, [&] {
+    if (nl_first.size() != owned + 1 || nl_first.back() != nl_partner.size())
+      throw io::IoError(file, "/process_state/nl_first", "not a list over this process's owned particles");
+    if (!active.empty() && active.size() != nl_partner.size())
+      throw io::IoError(file, "/process_state/history_active", "not one flag per neighbour-list pair");
+    for (const std::uint32_t j : nl_partner)
+      if (j >= p.size()) throw io::IoError(file, "/process_state/nl_partner", "an entry past this process's particles");
+    st.history_values.assign(active.size(), Vec3{});
+    std::size_t e = 0;
+    for (std::size_t i = 0; !active.empty() && i < owned; ++i)
+      for (std::uint32_t k = nl_first[i]; k < nl_first[i + 1]; ++k) {
+        if (!active[k]) continue;
+        const std::uint32_t a = p.id[i], b = p.id[nl_partner[k]];
+        if (e >= keyed.history_id_a.size() || keyed.history_id_a[e] != std::min(a, b) || keyed.history_id_b[e] != std::max(a, b))
+          throw io::IoError(file, "/contact_history/id_a, id_b",
+                            "the keyed histories of this process are not its active contacts in list order");
+        st.history_values[k] = a < b ? keyed.history_displacement[e] : -keyed.history_displacement[e];
+        ++e;
+      }
+    if (e != keyed.history_id_a.size())
+      throw io::IoError(file, "/contact_history/id_a, id_b", "more keyed histories than active contacts on this process");
+  });
+  st.history_active = std::move(active);
+  st.nl_first = std::move(nl_first);
+  st.nl_partner = std::move(nl_partner);
+  st.time = c.time;
+  st.displacement_bound = *c.displacement_bound;
+  st.steps = c.step;
+  st.rebuilds = c.rebuilds;
+  st.dt = c.dt;
+  st.skin = c.skin;
+  return out;
 }
 
 }  // namespace cgcm::parallel

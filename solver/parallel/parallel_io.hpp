@@ -15,15 +15,21 @@
 //
 // Checkpoints: particles sorted by id (so the file does not depend on the number of
 // processes), the keyed contact histories (id_a < id_b) in rank order, the gas state as
-// blocks of the whole (3, n_cells) and (n_cells) arrays, and the root attribute
-// io::checkpoint_processes. Ghosts, neighbour lists and per-entry histories belong to one
-// process's storage order and are left empty: a checkpoint of N processes resumes on any M
-// (read_checkpoint: each process takes what lies in its subdomain) through a rebuild
-// (restore_system). Not bit for bit, even for M = N: that would need the halo's swap lists
-// (MpiHalo keeps them private) and a System::restore taking a halo. The continuation agrees
-// with the uninterrupted run to round-off: the next step's first half-kick uses the saved
-// forces and torques, the histories are exact, and only the summation order of the forces
-// after the restart differs (the rebuild falls on another step). tests/parallel measures it.
+// blocks of the whole (3, n_cells) and (n_cells) arrays, the root attribute
+// io::checkpoint_processes and the Decomposition's grid and cut planes (root attributes
+// grid, planes_x, planes_y, planes_z). The serial datasets of the ghosts, neighbour list and
+// per-entry histories belong to one process's storage order and are left empty: a checkpoint
+// of N processes resumes on any M (read_checkpoint: each process takes what lies in its
+// subdomain) through a rebuild (restore_system), which agrees with the uninterrupted run to
+// round-off (the next step's first half-kick uses the saved forces and torques, the
+// histories are exact, only the summation order after the restart differs).
+//
+// Given each process's ProcessState, a checkpoint also holds the group /process_state: every
+// process's exact state in rank order (the storage order of its owned particles as rows of
+// /particles, its ghosts' velocities and spins, neighbour list, history flags, MpiHalo swap
+// lists and pressure solver state; the rest follows from what the file holds, bit for bit).
+// read_exact gives a process of the same grid and planes its state back, and a resume on as
+// many processes continues bit for bit (solver/io/README.md has the layout).
 //
 // Every function here is collective over dec.comm(). A failure on any process (a missing or
 // foreign file, inconsistent input, an HDF5 error) throws on every process, with the message
@@ -31,9 +37,12 @@
 // std::invalid_argument of the check), never a deadlock. Writes are atomic as the serial
 // ones: NAME.tmp is written together, and renamed onto NAME by rank 0 once every process has
 // closed it; another run's file is refused unless options.overwrite_foreign.
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -73,15 +82,62 @@ void write_snapshot(const Decomposition& dec, const std::filesystem::path& file,
 [[nodiscard]] io::ShearRecord shear_record(MPI_Comm comm, const dem::System& system,
                                            std::span<const dem::PairForce> pairs);
 
+// What a checkpoint adds for a bit-exact resume on the same processes (the /process_state
+// group), beside io::checkpoint_data of the same System: views of its ghost entries'
+// velocities and spins (a step ends with them half a kick behind their owners', so they
+// follow from nothing else), its halo's swap lists, and the pressure solver's kept state
+// (GasDistribution::pressure_state; empty without gas). snapshot: written with a snapshot,
+// right before a run checks its balance (a resume from it makes the same check).
+struct ProcessState {
+  std::span<const Vec3> ghost_v, ghost_omega;
+  HaloSwaps swaps;
+  std::vector<double> pressure;
+  bool snapshot = false;
+};
+// This process's ProcessState of `system` over `halo` (the ghost arrays viewed, not copied).
+[[nodiscard]] ProcessState process_state(const dem::System& system, const MpiHalo& halo);
+
 // One checkpoint file from every process's part: io::checkpoint_data(system, run, gas) of
 // this process's System, with gas (when given) this process's block of gas::GasState
 // flattened as simulation::gas_checkpoint does (n_cells = the block's cells, face component
 // d at d * n_cells + c, c x-fastest over the block). Scalars (time, dt, skin, step, rebuilds,
 // displacement bound, the gas's rho_bar, dt_prev, time and steps, the Lees-Edwards offset and
 // speed) must be every process's; a sheared run's file carries the serial root attributes
-// shear_offset and shear_velocity.
+// shear_offset and shear_velocity. exact (on every process or on none): this process's
+// ProcessState of the System `local` views, written to /process_state; std::invalid_argument
+// on every process when it does not fit `local`.
 void write_checkpoint(const Decomposition& dec, const std::filesystem::path& file, const io::CheckpointData& local,
-                      const io::WriteOptions& options = {});
+                      const io::WriteOptions& options = {}, const ProcessState* exact = nullptr);
+
+// What a checkpoint says about the processes that wrote it, read by every process of comm:
+// processes (nullopt: a serial run's file), the grid and cut planes of their Decomposition
+// (empty planes for a file without them), whether it holds every process's exact state
+// (/process_state), and whether that was written with a snapshot. IoError on every process
+// for a missing, foreign or damaged file.
+struct CheckpointLayout {
+  std::optional<std::uint64_t> processes;
+  std::array<int, 3> grid{0, 0, 0};
+  Planes planes;
+  bool exact = false, snapshot = false;
+};
+[[nodiscard]] CheckpointLayout read_checkpoint_layout(MPI_Comm comm, const std::filesystem::path& file);
+
+// This process's exact part of a checkpoint written by the processes of a Decomposition with
+// dec's grid and planes (CheckpointLayout::exact): the root attributes and this process's
+// gas block in `checkpoint` (its particles and histories left empty), the System's state as
+// it was saved, owned and ghost entries in storage order with every field, neighbour list,
+// per-entry histories and counters (the ghosts made through `halo`, whose swaps are restored:
+// MpiHalo::restore), which dem::System::restore(config, state, halo) continues bit for bit,
+// and the pressure solver's state (GasDistribution::restore_pressure_state). IoError on every
+// process when the file holds no exact part of these processes (another count, grid or
+// planes), or when it does not fit the file's particles and histories.
+struct ExactPart {
+  io::Checkpoint checkpoint;
+  dem::SystemState state;
+  std::vector<double> pressure;
+  bool snapshot = false;
+};
+[[nodiscard]] ExactPart read_exact(const Decomposition& dec, const std::filesystem::path& file, MpiHalo& halo);
 
 // This process's part of a checkpoint written by any number of processes, or by a serial
 // run: the particles whose position (wrapped into the box) lies in its subdomain, sorted by

@@ -15,3 +15,8 @@ cgcm_add_gtest(parallel_load_balance_test LABELS unit SOURCES load_balance_test.
 # sliding face against the serial run, the /shear records and N -> M restart, at 1 to 4 ranks
 # (4: a 1 x 2 x 2 grid, the sliding images relayed to the edge ghosts along y)
 cgcm_add_mpi_gtest(parallel_shear_test RANKS 1 2 3 4 SOURCES shear_test.cpp LIBS cgcm_parallel_io TIMEOUT 120)
+# Same-N restart bit for bit: a run's checkpoint with every process's exact state resumed on as
+# many ranks (granular gas, gas-fluidized, sheared; at and between rebuilds; after moving the
+# cut planes) equals the uninterrupted run byte for byte, at 1, 2 and 3 ranks
+cgcm_add_mpi_gtest(parallel_exact_restart_test RANKS 1 2 3 SOURCES exact_restart_test.cpp LIBS cgcm_parallel_simulation TIMEOUT 300)
+target_compile_definitions(parallel_exact_restart_test PRIVATE CGCM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
