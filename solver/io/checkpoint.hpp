@@ -19,8 +19,10 @@ inline constexpr const char* checkpoint_format = "cgcm-checkpoint";
 inline constexpr std::uint64_t checkpoint_format_version = 1;
 // Root attribute (uint64) of a checkpoint written by the processes of a domain decomposition
 // together (solver/parallel/parallel_io.hpp): how many. Such a file holds the serial layout
-// with the per-process state left empty (ghosts, neighbour list, per-entry history), so it
-// restarts through a rebuild (parallel::restore_system), never through system_state().
+// with the serial per-process datasets left empty (ghosts, neighbour list, per-entry
+// history), so it restarts through a rebuild (parallel::restore_system), or on as many
+// processes from its /process_state group (parallel::read_exact), never through
+// system_state(); read_checkpoint ignores that group.
 inline constexpr const char* checkpoint_processes = "processes";
 
 struct Checkpoint {

@@ -3,7 +3,7 @@
 # the uninterrupted 2-process one, bit for bit (issue 15; the checkpoint holds every
 # process's exact state and the resume restores it without a rebuild):
 #  - the tiny gas-fluidized scene (~590 particles, 4 x 4 x 12 gas cells) stopped at step 700,
-#    between snapshots and off a coupling interval's start: summary.json says the resume was
+#    between snapshots (500, 1050): summary.json says the resume was
 #    exact, the final budgets are equal (JSON holds doubles to the last bit), and every
 #    particle snapshot after the resume (positions and every point array: id, radius,
 #    velocity, angular velocity, force, coordination number, material) and every gas field
