@@ -3,11 +3,13 @@
 #include <array>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "solver/app/run_command.hpp"
 #include "solver/app/run_steps.hpp"
 #include "solver/app/run_summary.hpp"
 #include "solver/dem/diverged.hpp"
@@ -228,10 +230,39 @@ std::string diverged_message(const dem::DivergedError& e, MPI_Comm comm) {
   return broadcast(rank_of(comm) == first ? e.what() : "", comm, first) + " (process " + std::to_string(first) + ")";
 }
 
-[[noreturn]] void abort_run(MPI_Comm comm, const std::string& what, int code) {
-  std::cerr << "cgcm: error (process " << rank_of(comm) << "): " << what
+// A failure on this process alone inside a step (the others may wait in a collective call,
+// so only MPI_Abort stops them): this process writes summary.json itself, status "failed"
+// with its message and the resume point, from what every process already agreed on (the
+// start of the summary, the last checkpoint), then aborts every process with kExitFailed.
+[[noreturn]] void abort_run(MPI_Comm comm, const std::string& what, nlohmann::json summary,
+                            const std::filesystem::path& dir, const LastCheckpoint& last) {
+  const int rank = rank_of(comm);
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  summary["status"] = "failed";
+  summary["error"] = "process " + std::to_string(rank) + ": " + what + " (every process was stopped)";
+  summary["processes"] = size;
+  summary["outputs"] = {{"paraview", (dir / "particles.pvd").string()},
+                        {"hdf5", (dir / "hdf5").string()},
+                        {"checkpoint", last.exists ? io::checkpoint_path(dir).string() : ""}};
+  if (last.exists) summary["checkpoint"] = {{"time_s", last.time}, {"step", last.step}};
+  // A failure of every process at once (a collective write error) has each write it: through
+  // a temporary of its own, renamed onto summary.json, so the file is always one whole summary.
+  const std::filesystem::path tmp = dir / ("summary.json." + std::to_string(rank) + ".tmp");
+  std::error_code ec;
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << summary.dump(2) << "\n";
+    if (!out) ec = std::make_error_code(std::errc::io_error);
+  }
+  if (!ec) std::filesystem::rename(tmp, dir / "summary.json", ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    std::cerr << "cgcm: summary.json not written\n";
+  }
+  std::cerr << "cgcm: error (process " << rank << "): " << what
             << "; every process stops; the last checkpoint written resumes the run with --resume\n";
-  MPI_Abort(comm, code);
+  MPI_Abort(comm, kExitFailed);
   std::abort();
 }
 
@@ -305,7 +336,7 @@ nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions
     status = "diverged";
     error = diverged_message(e, comm);
   } catch (const std::exception& e) {
-    abort_run(comm, e.what(), 3);
+    abort_run(comm, e.what(), summary, dir, rec.last());
   }
   const double wall = parts.halo->max_over_ranks(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());

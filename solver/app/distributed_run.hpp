@@ -8,9 +8,9 @@
 // runs so: gas-coupled, Lees-Edwards shear (x left uncut), --start-from another run's state.
 //   A divergence (the DEM's, every process stopping at the same step, or the gas CFL) ends the
 //   run as in serial: status "diverged", summary.json written, the last checkpoint kept. Any
-//   other failure on one process (an exception inside a step, where the others wait in a
-//   collective call) aborts every process (MPI_Abort): the last checkpoint written stays the
-//   resume point, and summary.json is not written.
+//   other failure inside a step (on one process, while the others may wait in a collective
+//   call) aborts every process (MPI_Abort, exit 4) after the failing process wrote summary.json:
+//   status "failed", its message and the last checkpoint, without the final budgets.
 #include <mpi.h>
 
 #include <nlohmann/json.hpp>

@@ -18,7 +18,8 @@
 #  - a bed gathered in the lower half moves its cut planes at the first snapshot (rebalance)
 #    and still follows the serial run; --no-balance keeps them;
 #  - a state exploding on one process stops every process at one step: summary.json says
-#    diverged with that process's message, exit 3;
+#    diverged with that process's message, exit 3; a failed write stops them all with exit 4
+#    and summary.json says failed, naming the file and the last checkpoint;
 #  - a bad start (an existing run without --force) is one message and exit 2, nothing lost.
 #   mpirun_test.sh CGCM CGCM_ANALYZE MPIEXEC SCENE WORK
 set -uo pipefail
@@ -120,6 +121,15 @@ printf '[domain]\nsize = [8, 8, 8]\n[material]\nd = 1e-4\nY_soft = 1e6\n[initial
 out=$("$mpiexec" -n 2 "$cgcm" run div/scene.toml --out div/run --quiet 2>&1); rc=$?
 check "a divergence on one process: exit 3, summary 'diverged' with its particle and step, on 2 processes" \
   "test $rc -eq 3 && test \"\$(field div/run \"s['status'] == 'diverged' and 'exploded: speed' in s['error'] and '(process 1)' in s['error'] and s['processes'] == 2\")\" = True && test \$(grep -c 'the run diverged: DEM: particle id' <<<\"\$out\") -eq 1"
+
+# a write that fails inside the run (the third snapshot's path taken by a directory): every
+# process stops, exit 4, summary.json says failed with the message and the last checkpoint
+"$mpiexec" -n 2 "$cgcm" run "$scene" --out blk --quiet --max-steps 700 >/dev/null 2>&1
+second=$(ls serial/hdf5 | sed -n 2p) third=$(ls serial/hdf5 | sed -n 3p)
+mkdir -p "blk/hdf5/$third.tmp" && touch "blk/hdf5/$third.tmp/x"
+"$mpiexec" -n 2 "$cgcm" run "$scene" --out blk --quiet --resume >/dev/null 2>&1; rc=$?
+check "a failed write on 2 processes: exit 4, summary 'failed' naming the file and the last checkpoint (the second snapshot's)" \
+  "test $rc -eq 4 && test \"\$(field blk \"s['status'] == 'failed' and '$third' in s['error'] and s['checkpoint']['step'] == int('$second'[9:21]) and s['processes'] == 2\")\" = True && test -z \"\$(find blk -name 'summary.json.*')\""
 
 before=$(md5sum mpi2/summary.json)
 out=$("$mpiexec" -n 2 "$cgcm" run "$scene" --out mpi2 --quiet 2>&1); rc=$?
