@@ -35,30 +35,7 @@ namespace cgcm::parallel {
 namespace {
 
 namespace fs = std::filesystem;
-using test::world_rank, test::world_size;
-
-// A directory every rank sees, made by rank 0, removed at the end of the test.
-struct SharedDir {
-  fs::path path;
-  explicit SharedDir(const std::string& name) {
-    std::string p;
-    if (world_rank() == 0) {
-      p = (fs::temp_directory_path() / ("cgcm_exact_restart_" + name + "_" + std::to_string(::getpid()))).string();
-      fs::remove_all(p);
-      fs::create_directories(p);
-    }
-    unsigned long n = p.size();
-    MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, 0, MPI_COMM_WORLD);
-    p.resize(n);
-    MPI_Bcast(p.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
-    path = p;
-  }
-  ~SharedDir() {
-    MPI_Barrier(MPI_COMM_WORLD);
-    std::error_code ec;
-    if (world_rank() == 0) fs::remove_all(path, ec);
-  }
-};
+using test::SharedDir, test::world_rank, test::world_size;
 
 scene::Scene read(const char* file) { return scene::read_scene(std::string(CGCM_SOURCE_DIR) + file); }
 

@@ -1,10 +1,15 @@
 #pragma once
 // What the tests of tests/parallel need from MPI to compare a decomposed state with the
 // serial one: this process's rank, the process count, every process's values on every
-// process, and the largest value over the processes.
+// process, the largest value over the processes, rank 0's string everywhere, a directory
+// every process sees, and a communicator of the first n processes.
 #include <mpi.h>
+#include <unistd.h>
 
 #include <cstddef>
+#include <filesystem>
+#include <string>
+#include <system_error>
 #include <vector>
 
 namespace cgcm::parallel::test {
@@ -39,5 +44,48 @@ inline double max_over_ranks(double v) {
   MPI_Allreduce(&v, &m, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   return m;
 }
+
+// Rank 0's string on every process of MPI_COMM_WORLD.
+inline std::string broadcast(std::string s) {
+  unsigned long n = s.size();
+  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, 0, MPI_COMM_WORLD);
+  s.resize(n);
+  MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+  return s;
+}
+
+// A directory every rank sees, made by rank 0, removed at the end of the test.
+struct SharedDir {
+  std::filesystem::path path;
+  explicit SharedDir(const std::string& name) {
+    namespace fs = std::filesystem;
+    std::string p;
+    if (world_rank() == 0) {
+      p = (fs::temp_directory_path() / ("cgcm_test_" + name + "_" + std::to_string(::getpid()))).string();
+      fs::remove_all(p);
+      fs::create_directories(p);
+    }
+    path = broadcast(p);
+  }
+  ~SharedDir() {
+    MPI_Barrier(MPI_COMM_WORLD);
+    std::error_code ec;
+    if (world_rank() == 0) std::filesystem::remove_all(path, ec);
+  }
+  SharedDir(const SharedDir&) = delete;
+  SharedDir& operator=(const SharedDir&) = delete;
+};
+
+// The first n ranks of the world (MPI_COMM_NULL on the others).
+struct FirstRanks {
+  MPI_Comm comm = MPI_COMM_NULL;
+  explicit FirstRanks(int n) { MPI_Comm_split(MPI_COMM_WORLD, world_rank() < n ? 0 : MPI_UNDEFINED, 0, &comm); }
+  ~FirstRanks() {
+    if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
+  }
+  FirstRanks(const FirstRanks&) = delete;
+  FirstRanks& operator=(const FirstRanks&) = delete;
+  [[nodiscard]] bool in() const noexcept { return comm != MPI_COMM_NULL; }
+};
 
 }  // namespace cgcm::parallel::test

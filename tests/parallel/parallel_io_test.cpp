@@ -37,44 +37,7 @@ namespace cgcm::parallel {
 namespace {
 
 namespace fs = std::filesystem;
-using test::allgather, test::world_rank, test::world_size;
-
-std::string broadcast(std::string s) {
-  unsigned long n = s.size();
-  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, 0, MPI_COMM_WORLD);
-  s.resize(n);
-  MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
-  return s;
-}
-
-// A directory every rank sees, made by rank 0, removed at the end of the test.
-struct SharedDir {
-  fs::path path;
-  explicit SharedDir(const std::string& name) {
-    std::string p;
-    if (world_rank() == 0) {
-      p = (fs::temp_directory_path() / ("cgcm_parallel_io_" + name + "_" + std::to_string(::getpid()))).string();
-      fs::remove_all(p);
-      fs::create_directories(p);
-    }
-    path = broadcast(p);
-  }
-  ~SharedDir() {
-    MPI_Barrier(MPI_COMM_WORLD);
-    std::error_code ec;
-    if (world_rank() == 0) fs::remove_all(path, ec);
-  }
-};
-
-// The first n ranks of the world (MPI_COMM_NULL on the others).
-struct FirstRanks {
-  MPI_Comm comm = MPI_COMM_NULL;
-  explicit FirstRanks(int n) { MPI_Comm_split(MPI_COMM_WORLD, world_rank() < n ? 0 : MPI_UNDEFINED, 0, &comm); }
-  ~FirstRanks() {
-    if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
-  }
-  [[nodiscard]] bool in() const noexcept { return comm != MPI_COMM_NULL; }
-};
+using test::allgather, test::broadcast, test::FirstRanks, test::SharedDir, test::world_rank, test::world_size;
 
 // A frictional, rotating granular gas at phi = 0.3 (1000 particles, a box of 12 d) with a
 // skin small enough that particles migrate every few tens of steps, on a 4 x 5 x 6 gas grid

@@ -35,7 +35,7 @@ namespace cgcm::parallel {
 namespace {
 
 namespace fs = std::filesystem;
-using test::allgather, test::max_over_ranks, test::world_rank, test::world_size;
+using test::allgather, test::broadcast, test::FirstRanks, test::max_over_ranks, test::SharedDir, test::world_rank, test::world_size;
 
 double sum_over_world(double v) {
   double s = 0.0;
@@ -454,43 +454,6 @@ TEST(ShearedHalo, PairAcrossTheSlidingFaceAndARankFaceKeepsItsHistory) {
 }
 
 // ---- snapshots and checkpoints of a sheared run
-
-std::string broadcast(std::string s) {
-  unsigned long n = s.size();
-  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, 0, MPI_COMM_WORLD);
-  s.resize(n);
-  MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
-  return s;
-}
-
-// A directory every rank sees, made by rank 0, removed at the end of the test.
-struct SharedDir {
-  fs::path path;
-  explicit SharedDir(const std::string& name) {
-    std::string p;
-    if (world_rank() == 0) {
-      p = (fs::temp_directory_path() / ("cgcm_parallel_shear_" + name + "_" + std::to_string(::getpid()))).string();
-      fs::remove_all(p);
-      fs::create_directories(p);
-    }
-    path = broadcast(p);
-  }
-  ~SharedDir() {
-    MPI_Barrier(MPI_COMM_WORLD);
-    std::error_code ec;
-    if (world_rank() == 0) fs::remove_all(path, ec);
-  }
-};
-
-// The first n ranks of the world (MPI_COMM_NULL on the others).
-struct FirstRanks {
-  MPI_Comm comm = MPI_COMM_NULL;
-  explicit FirstRanks(int n) { MPI_Comm_split(MPI_COMM_WORLD, world_rank() < n ? 0 : MPI_UNDEFINED, 0, &comm); }
-  ~FirstRanks() {
-    if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
-  }
-  [[nodiscard]] bool in() const noexcept { return comm != MPI_COMM_NULL; }
-};
 
 const io::RunInfo kRun{"run-parallel-shear-test", "[scene]\nname = \"parallel shear\"\n", "0123456789abcdef", ""};
 

@@ -18,10 +18,10 @@
 #   mpirun_exact_resume_test.sh CGCM MPIEXEC SCENE SHEAR_SCENE WORK
 set -uo pipefail
 cgcm=$1 mpiexec=$2 scene=$3 shear=$4 work=$5
+lib=$(cd "$(dirname "$0")" && pwd)/mpirun_lib.sh
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail=0
-check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
-field() { python3 -c "import json,sys; s=json.load(open('$1/summary.json')); print(eval(sys.argv[1]))" "$2"; }
+source "$lib"
 run() { "$mpiexec" -n "$1" "$cgcm" run "${@:2}" --quiet >/dev/null 2>&1; }
 same_budgets() {  # the final budgets equal bit for bit; with shear, the final offset and each record
   # of the resumed run (its series starts at the resume) equal to the uninterrupted run's of that step
@@ -36,15 +36,6 @@ if "shear" in a:
 if not same:
     print(a["budget_final"], b["budget_final"], sep="\n")
 sys.exit(0 if same else 1)
-PY
-}
-close() {  # the final budgets agree to 1e-6 relative (momentum: of the largest component)
-  python3 - "$1" "$2" <<'PY'
-import json, sys
-a, b = (json.load(open(f"{d}/summary.json"))["budget_final"] for d in sys.argv[1:3])
-ok = all(abs(a[k] - b[k]) <= 1e-6 * abs(a[k]) for k in ("kinetic_translational_J", "kinetic_rotational_J", "mass_kg"))
-m = max(abs(x) for x in a["momentum_kg_m_s"])
-sys.exit(0 if ok and all(abs(x - y) <= 1e-6 * m for x, y in zip(a["momentum_kg_m_s"], b["momentum_kg_m_s"])) else 1)
 PY
 }
 same_vtk() {  # every snapshot from step $3 on: points and every array equal value for value
@@ -106,19 +97,7 @@ check "resumed on 3: through a rebuild (not exact), finishing like the uninterru
 
 # a bed gathered in the lower half: the planes move at the first snapshot (step 500); stopped
 # after it, resumed on the moved planes
-python3 - "$scene" <<'PY'
-import sys
-text = open(sys.argv[1]).read()
-head, _, rest = text.partition("[initial]")
-rest = rest[rest.index("\n["):] if "\n[" in rest else ""
-open("lower.toml", "w").write(head + '[initial]\nkind = "file"\nfile = "lower.csv"\n' + rest)
-d = 7.5e-05
-with open("lower.csv", "w") as f:
-    for k in range(6):
-        for j in range(5):
-            for i in range(5):
-                f.write(f"{(i + 0.5) * 1.6 * d},{(j + 0.5) * 1.6 * d},{(k + 0.5) * 1.6 * d},{d / 2}\n")
-PY
+lower_bed "$scene"
 run 2 lower.toml --out lower_full
 run 2 lower.toml --out lower --max-steps 800
 check "the uneven bed moved its planes before step 800" \

@@ -19,19 +19,7 @@ cgcm=$1 analyze=$2 mpiexec=$3 scene=$4 work=$5
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail=0
-check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
-field() { python3 -c "import json,sys; s=json.load(open('$1/summary.json')); print(eval(sys.argv[1]))" "$2"; }
-close() {  # the final budgets of two runs agree to 1e-9 relative (momentum: of the largest component)
-  python3 - "$1" "$2" <<'PY'
-import json, sys
-a, b = (json.load(open(f"{d}/summary.json"))["budget_final"] for d in sys.argv[1:3])
-worst = max(abs(a[k] - b[k]) / abs(a[k]) for k in ("kinetic_translational_J", "kinetic_rotational_J", "mass_kg"))
-m = max(abs(x) for x in a["momentum_kg_m_s"])
-worst = max([worst] + [abs(x - y) / m for x, y in zip(a["momentum_kg_m_s"], b["momentum_kg_m_s"])])
-print(f"largest relative difference of the final budgets {worst:.2e}")
-sys.exit(0 if worst <= 1e-9 else 1)
-PY
-}
+source "$here/mpirun_lib.sh"
 opts=(--quiet --set run.duration=0.0015 --set run.hdf5=true)
 
 "$cgcm" run "$scene" --out serial "${opts[@]}" >/dev/null || { echo "FAIL serial run"; exit 1; }
@@ -41,8 +29,8 @@ check "2 processes run the sheared scene to its end" "test $rc -eq 0 && test \"\
 check "the summary counts 2 processes and every particle" \
   "test \"\$(field mpi2 \"s['processes']\")\" = 2 && test \"\$(field mpi2 \"s['particles']\")\" = \"\$(field serial \"s['particles']\")\""
 check "particles changed process" "test \"\$(field mpi2 \"s['traffic']['migrated_particles'] > 0\")\" = True"
-close serial mpi2
-check "the final energies, mass and momentum are the serial run's to 1e-9" "close serial mpi2 >/dev/null"
+close serial mpi2 1e-9
+check "the final energies, mass and momentum are the serial run's to 1e-9" "close serial mpi2 1e-9 >/dev/null"
 check "the final image offset is the serial run's" \
   "test \"\$(field mpi2 \"repr(s['shear']['offset_final_m'])\")\" = \"\$(field serial \"repr(s['shear']['offset_final_m'])\")\""
 check "the summary's shear series (T, p, tau per snapshot) is the serial run's to 1e-9" \
@@ -64,10 +52,10 @@ check "cgcm-analyze reads the collective snapshots and gives the serial tables t
 check "a sheared run stopped on 2 processes" "test \"\$(field resumed \"s['status']\")\" = stopped"
 "$mpiexec" -n 3 "$cgcm" run "$scene" --out resumed "${opts[@]}" --resume >/dev/null 2>&1; rc=$?
 check "resumes on 3 and finishes like the serial run" \
-  "test $rc -eq 0 && test \"\$(field resumed \"s['status']\")\" = finished && test \"\$(field resumed \"s['resumed_at']['step']\")\" = 1000 && close serial resumed >/dev/null"
+  "test $rc -eq 0 && test \"\$(field resumed \"s['status']\")\" = finished && test \"\$(field resumed \"s['resumed_at']['step']\")\" = 1000 && close serial resumed 1e-9 >/dev/null"
 "$cgcm" run "$scene" --out from_serial "${opts[@]}" --max-steps 1000 >/dev/null 2>&1
 "$mpiexec" -n 2 "$cgcm" run "$scene" --out from_serial "${opts[@]}" --resume >/dev/null 2>&1; rc=$?
-check "a serial sheared run's checkpoint resumes on 2 processes" "test $rc -eq 0 && close serial from_serial >/dev/null"
+check "a serial sheared run's checkpoint resumes on 2 processes" "test $rc -eq 0 && close serial from_serial 1e-9 >/dev/null"
 
 info=$("$cgcm" info "$scene" --ranks 8 2>&1)
 check "cgcm info --ranks 8 plans a grid with x uncut" "grep -q '8 ranks as 1 x 2 x 4' <<<\"\$info\" && grep -q 'x uncut' <<<\"\$info\""

@@ -27,19 +27,7 @@ cgcm=$1 analyze=$2 mpiexec=$3 scene=$4 work=$5
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail=0
-check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
-field() { python3 -c "import json,sys; s=json.load(open('$1/summary.json')); print(eval(sys.argv[1]))" "$2"; }
-close() {  # the final budgets of two runs agree to 1e-6 relative (momentum: of the largest component)
-  python3 - "$1" "$2" <<'PY'
-import json, sys
-a, b = (json.load(open(f"{d}/summary.json"))["budget_final"] for d in sys.argv[1:3])
-ok = all(abs(a[k] - b[k]) <= 1e-6 * abs(a[k]) for k in ("kinetic_translational_J", "kinetic_rotational_J", "mass_kg"))
-m = max(abs(x) for x in a["momentum_kg_m_s"])
-ok = ok and all(abs(x - y) <= 1e-6 * m for x, y in zip(a["momentum_kg_m_s"], b["momentum_kg_m_s"]))
-print(a, b, sep="\n")
-sys.exit(0 if ok else 1)
-PY
-}
+source "$here/mpirun_lib.sh"
 
 "$cgcm" run "$scene" --out serial --quiet >/dev/null || { echo "FAIL serial run"; exit 1; }
 out=$("$mpiexec" -n 2 "$cgcm" run "$scene" --out mpi2 --quiet 2>&1); rc=$?
@@ -93,19 +81,7 @@ check "3 processes start from a snapshot as the serial run does (springs reset, 
 
 # a bed gathered in the lower half: with even planes one process holds every particle; the run
 # moves its z planes at the first snapshot and follows the serial run of the same scene
-python3 - "$scene" <<'PY'
-import sys
-text = open(sys.argv[1]).read()
-head, _, rest = text.partition("[initial]")
-rest = rest[rest.index("\n["):] if "\n[" in rest else ""
-open("lower.toml", "w").write(head + '[initial]\nkind = "file"\nfile = "lower.csv"\n' + rest)
-d = 7.5e-05
-with open("lower.csv", "w") as f:
-    for k in range(6):
-        for j in range(5):
-            for i in range(5):
-                f.write(f"{(i + 0.5) * 1.6 * d},{(j + 0.5) * 1.6 * d},{(k + 0.5) * 1.6 * d},{d / 2}\n")
-PY
+lower_bed "$scene"
 "$cgcm" run lower.toml --out lower_serial --quiet >/dev/null 2>&1
 "$mpiexec" -n 2 "$cgcm" run lower.toml --out lower_mpi --quiet >/dev/null 2>&1; rc=$?
 check "an uneven bed on 2 processes moves its planes (load 2 -> below 1.3) and follows the serial run" \
