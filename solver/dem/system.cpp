@@ -151,15 +151,19 @@ System System::restore(SystemConfig config, SystemState state) {
     throw std::invalid_argument("System::restore: the saved state slides its images at " +
                                 num(state.particles.shear.velocity) + " m/s; this configuration at " +
                                 num(s.p_.shear.velocity) + " m/s (another shear rate)");
-  s.p_ = std::move(state.particles);
-  s.nl_.assign(std::move(state.nl_first), std::move(state.nl_partner));
-  s.history_.values = std::move(state.history_values);
-  s.history_.active = std::move(state.history_active);
-  s.time_ = state.time;
-  s.steps_ = state.steps;
-  s.rebuilds_ = state.rebuilds;
-  s.displacement_bound_ = state.displacement_bound;
+  s.adopt(std::move(state));
   return s;
+}
+
+void System::adopt(SystemState&& state) {
+  p_ = std::move(state.particles);
+  nl_.assign(std::move(state.nl_first), std::move(state.nl_partner));
+  history_.values = std::move(state.history_values);
+  history_.active = std::move(state.history_active);
+  time_ = state.time;
+  steps_ = state.steps;
+  rebuilds_ = state.rebuilds;
+  displacement_bound_ = state.displacement_bound;
 }
 
 System System::restore(SystemConfig config, SystemState state, std::shared_ptr<Halo> halo) {
@@ -213,14 +217,7 @@ System System::restore(SystemConfig config, SystemState state, std::shared_ptr<H
   if (s.halo_->max_over_ranks(mismatch.empty() ? 0.0 : 1.0) > 0.0)
     throw std::invalid_argument("System::restore: " +
                                 (mismatch.empty() ? std::string("another process's state is not this configuration's") : mismatch));
-  s.p_ = std::move(state.particles);
-  s.nl_.assign(std::move(state.nl_first), std::move(state.nl_partner));
-  s.history_.values = std::move(state.history_values);
-  s.history_.active = std::move(state.history_active);
-  s.time_ = state.time;
-  s.steps_ = state.steps;
-  s.rebuilds_ = state.rebuilds;
-  s.displacement_bound_ = state.displacement_bound;
+  s.adopt(std::move(state));
   return s;
 }
 

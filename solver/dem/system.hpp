@@ -169,6 +169,7 @@ class System {
   void pair_forces(std::vector<PairForce>* rec);     // adds pair forces, folds ghosts
   void advance(std::vector<PairForce>* rec);
   void check_finite() const;       // throws DivergedError naming the first non-finite particle
+  void adopt(SystemState&& state);  // restore's last step: the saved arrays, list, history and counters
   void report_exploding() const;   // throws DivergedError naming the fastest particle
   // With a halo: every process stops at the same step when one diverged (check_finite or
   // report_exploding there, DivergedElsewhereError on the others).

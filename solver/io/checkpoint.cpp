@@ -143,13 +143,17 @@ dem::SystemState system_state(const Checkpoint& c) {
   st.nl_partner = c.nl_partner;
   st.history_values = c.history_values;
   st.history_active = c.history_active;
+  set_state_scalars(st, c);
+  return st;
+}
+
+void set_state_scalars(dem::SystemState& st, const Checkpoint& c) {
   st.time = c.time;
-  st.displacement_bound = *c.displacement_bound;
+  st.displacement_bound = c.displacement_bound.value();
   st.steps = c.step;
   st.rebuilds = c.rebuilds;
   st.dt = c.dt;
   st.skin = c.skin;
-  return st;
 }
 
 fs::path checkpoint_path(const fs::path& dir) { return dir / "checkpoint.h5"; }

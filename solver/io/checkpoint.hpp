@@ -108,6 +108,9 @@ void write_checkpoint(const std::filesystem::path& file, const CheckpointData& d
 // IoError when the checkpoint lacks the displacement bound (older files) or was written by
 // the processes of a domain decomposition (processes: no neighbour list or ghosts to restore).
 [[nodiscard]] dem::SystemState system_state(const Checkpoint& checkpoint);
+// The clock, counters, rebuild trigger, dt and skin of a SystemState from a checkpoint
+// (its displacement_bound must be present).
+void set_state_scalars(dem::SystemState& state, const Checkpoint& checkpoint);
 
 // DIR/checkpoint.h5 (one per run, replaced atomically: the previous one stays valid
 // until the new one is complete).

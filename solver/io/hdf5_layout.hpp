@@ -35,13 +35,15 @@ struct CellPart {
   [[nodiscard]] h5::Part flat(std::size_t rows) const;
 };
 
-// ---- snapshots (the serial write_snapshot's checks come first; shear is serial only)
+// ---- snapshots (the serial write_snapshot's checks come first)
 // Root attributes: identity, time, dt, step, box_length.
 void write_snapshot_root(const h5::Node& root, const Snapshot& s);
 // /particles: s holds rows.count particles, sorted by id, rows [first, + count) of total.
 void write_snapshot_particles(const h5::Node& root, const Snapshot& s, const Rows& rows);
 // /contacts: c holds rows.count of rows.total pairs.
 void write_contacts(const h5::Node& root, const ContactList& c, const Rows& rows);
+// /shear: the Lees-Edwards record of the whole box (attributes only, every process the same).
+void write_shear(const h5::Node& root, const ShearRecord& r);
 // /gas: attributes of `grid` (grid.n = cells.cells), then each field over the cells of `cells`.
 void write_gas_fields(const h5::Node& root, const CellGrid& grid, std::span<const FieldView> fields,
                       const CellPart& cells);

@@ -134,19 +134,6 @@ void layout::check(const Snapshot& s) {
 
 namespace {
 
-void write_shear(const h5::Node& root, const ShearRecord& r) {
-  h5::Node g = h5::create_group(root, "shear");
-  h5::write_attr(g, "rate", r.rate);
-  h5::write_attr(g, "offset", r.offset);
-  h5::write_attr(g, "temperature", r.temperature);
-  h5::write_attr(g, "stress_contact", std::span<const double>(r.stress_contact));
-  h5::write_attr(g, "stress_kinetic", std::span<const double>(r.stress_kinetic));
-  h5::write_attr(g, "pressure", r.pressure);
-  h5::write_attr(g, "shear_stress", r.shear_stress);
-  h5::write_attr(g, "layers", std::uint64_t{r.layer_mean_cx.size()});
-  h5::write_attr(g, "layer_mean_cx", std::span<const double>(r.layer_mean_cx));
-  h5::write_attr(g, "temperature_local", r.temperature_local);
-}
 
 void read_particles(const h5::Node& root, Snapshot& s) {
   h5::Node g = h5::open_group(root, "particles");
@@ -237,6 +224,20 @@ ShearRecord read_shear(const h5::Node& root) {
 }  // namespace
 
 namespace layout {
+
+void write_shear(const h5::Node& root, const ShearRecord& r) {
+  h5::Node g = h5::create_group(root, "shear");
+  h5::write_attr(g, "rate", r.rate);
+  h5::write_attr(g, "offset", r.offset);
+  h5::write_attr(g, "temperature", r.temperature);
+  h5::write_attr(g, "stress_contact", std::span<const double>(r.stress_contact));
+  h5::write_attr(g, "stress_kinetic", std::span<const double>(r.stress_kinetic));
+  h5::write_attr(g, "pressure", r.pressure);
+  h5::write_attr(g, "shear_stress", r.shear_stress);
+  h5::write_attr(g, "layers", std::uint64_t{r.layer_mean_cx.size()});
+  h5::write_attr(g, "layer_mean_cx", std::span<const double>(r.layer_mean_cx));
+  h5::write_attr(g, "temperature_local", r.temperature_local);
+}
 
 // The writers below create groups and attributes in the order of the format's first
 // version: creation order is part of the byte layout (README, "HDF5 snapshots").
@@ -341,7 +342,7 @@ void write_snapshot(const fs::path& file, const Snapshot& s, const WriteOptions&
       for (const CellField& f : s.gas->fields) views.push_back(f.view());
       layout::write_gas_fields(root, s.gas->grid, views, layout::CellPart::all(s.gas->grid.n));
     }
-    if (s.shear) write_shear(root, *s.shear);
+    if (s.shear) layout::write_shear(root, *s.shear);
     h5::close_file(root);
   }, options.durable);
 }

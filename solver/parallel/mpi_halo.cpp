@@ -210,7 +210,6 @@ std::array<int, 3> swap_axes(bool sheared) { return sheared ? std::array<int, 3>
 void MpiHalo::make_ghosts(dem::Particles& p, double ghost_cut) {
   if (p.n_ghost() != 0) throw std::logic_error("MpiHalo::make_ghosts: remove ghosts first");
   const dem::Subdomain sub = dec_->subdomain();
-  const std::size_t width = record_width([&p](auto&& f) { p.visit_entry_arrays(f); });
   swaps_.clear();
   const bool sheared = p.shear.active();
   for (const int d : swap_axes(sheared)) {
@@ -226,16 +225,25 @@ void MpiHalo::make_ghosts(dem::Particles& p, double ghost_cut) {
             s.shift_x.push_back(-box_.length.x * std::floor((p.x[i].x + s.layer * p.shear.offset) / box_.length.x));
         }
       }
-      pack_entries(p, s);
-      if (s.self) in_.swap(out_);
-      else exchange(out_, s.send_to, in_, s.recv_from);
-      s.recv_first = p.size();
-      s.recv_count = in_.size() / width;
-      const double* q = in_.data();
-      p.append_ghosts(s.recv_count, dem::Particles::kNoLocalOwner, [&q](auto& a, std::size_t k) { get(q, a[k]); });
-      swaps_.push_back(std::move(s));
+      run_swap(p, std::move(s));
     }
   }
+  count_ghosts(p);
+}
+
+void MpiHalo::run_swap(dem::Particles& p, Swap s) {
+  const std::size_t width = record_width([&p](auto&& f) { p.visit_entry_arrays(f); });
+  pack_entries(p, s);
+  if (s.self) in_.swap(out_);
+  else exchange(out_, s.send_to, in_, s.recv_from);
+  s.recv_first = p.size();
+  s.recv_count = in_.size() / width;
+  const double* q = in_.data();
+  p.append_ghosts(s.recv_count, dem::Particles::kNoLocalOwner, [&q](auto& a, std::size_t k) { get(q, a[k]); });
+  swaps_.push_back(std::move(s));
+}
+
+void MpiHalo::count_ghosts(const dem::Particles& p) {
   traffic_.ghosts = p.n_ghost();
   traffic_.remote_ghosts = 0;
   for (const Swap& s : swaps_)
@@ -328,25 +336,14 @@ void MpiHalo::restore(HaloSwaps saved, dem::Particles& p) {
   }
   agree(error);
 
-  const std::size_t width = record_width([&p](auto&& f) { p.visit_entry_arrays(f); });
   swaps_.clear();
   for (std::size_t k = 0; k < swaps.size(); ++k) {
     Swap& s = swaps[k];
     s.send = std::move(saved.swaps[k].send);
     s.shift_x = std::move(saved.swaps[k].shift_x);
-    pack_entries(p, s);
-    if (s.self) in_.swap(out_);
-    else exchange(out_, s.send_to, in_, s.recv_from);
-    s.recv_first = p.size();
-    s.recv_count = in_.size() / width;
-    const double* q = in_.data();
-    p.append_ghosts(s.recv_count, dem::Particles::kNoLocalOwner, [&q](auto& a, std::size_t k2) { get(q, a[k2]); });
-    swaps_.push_back(std::move(s));
+    run_swap(p, std::move(s));
   }
-  traffic_.ghosts = p.n_ghost();
-  traffic_.remote_ghosts = 0;
-  for (const Swap& s : swaps_)
-    if (!s.self) traffic_.remote_ghosts += s.recv_count;
+  count_ghosts(p);
 }
 
 void MpiHalo::refresh(dem::Particles& p) {

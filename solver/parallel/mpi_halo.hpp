@@ -123,6 +123,10 @@ class MpiHalo final : public dem::Halo {
   // One message each way: send `out` to `to`, receive from `from` into `in` (counts first).
   void exchange(const std::vector<double>& out, int to, std::vector<double>& in, int from);
   void migrate_axis(dem::Particles& p, int d);
+  // Send s's entries (the images of its send list) and append the ones received as ghosts;
+  // s joins swaps_. After the last one, count_ghosts.
+  void run_swap(dem::Particles& p, Swap s);
+  void count_ghosts(const dem::Particles& p);
   // The swap of axis d, direction dir as make_ghosts sets it up (neighbours, shift, layer).
   [[nodiscard]] Swap make_swap(int d, int dir, bool sheared) const;
   // The per-entry fields of the entries s sends, x and v the images' (make_ghosts' message).

@@ -396,22 +396,6 @@ io::ShearRecord combine_shear(MPI_Comm comm, const io::ShearRecord& local, const
   return r;
 }
 
-// The /shear group of a snapshot, as the serial writer lays it out (solver/io/snapshot.cpp):
-// the same attributes in the same order, every process writing the same values.
-void write_shear(const h5::Node& root, const io::ShearRecord& r) {
-  h5::Node g = h5::create_group(root, "shear");
-  h5::write_attr(g, "rate", r.rate);
-  h5::write_attr(g, "offset", r.offset);
-  h5::write_attr(g, "temperature", r.temperature);
-  h5::write_attr(g, "stress_contact", std::span<const double>(r.stress_contact));
-  h5::write_attr(g, "stress_kinetic", std::span<const double>(r.stress_kinetic));
-  h5::write_attr(g, "pressure", r.pressure);
-  h5::write_attr(g, "shear_stress", r.shear_stress);
-  h5::write_attr(g, "layers", std::uint64_t{r.layer_mean_cx.size()});
-  h5::write_attr(g, "layer_mean_cx", std::span<const double>(r.layer_mean_cx));
-  h5::write_attr(g, "temperature_local", r.temperature_local);
-}
-
 // ---- checkpoints
 
 constexpr std::size_t kCheckpointRow = 24;  // id, material, radius, mass, 1/m, 1/I, x, v, omega, force, torque, external force
@@ -645,7 +629,7 @@ void write_snapshot(const Decomposition& dec, const fs::path& file, const io::Sn
     layout::write_snapshot_particles(root, mine, particle_rows);
     layout::write_contacts(root, local.contacts, contact_rows);
     if (gas) layout::write_gas_fields(root, gas->grid, gas->fields, cells);
-    if (shear) write_shear(root, *shear);
+    if (shear) layout::write_shear(root, *shear);
   });
 }
 
@@ -781,6 +765,22 @@ void write_checkpoint(const Decomposition& dec, const fs::path& file, const io::
   });
 }
 
+namespace {
+// A checkpoint's root attributes into c: the header, then the checkpoint-only ones; IoError for
+// another box than the decomposition's.
+void read_root(const h5::Node& root, io::Checkpoint& c, const Decomposition& dec, const fs::path& file) {
+  const io::FileHeader h = io::read_header(root, io::checkpoint_format, io::checkpoint_format_version);
+  c.run = h.identity.run;
+  c.cgcm_version = h.identity.cgcm_version;
+  c.time = h.time, c.dt = h.dt, c.step = h.step, c.box_length = h.box_length;
+  layout::read_checkpoint_root(root, c);
+  if (c.box_length != dec.box())
+    throw io::IoError(file, "/ attribute 'box_length'", "the box is " + std::to_string(c.box_length.x) + " x " +
+                                                            std::to_string(c.box_length.y) + " x " +
+                                                            std::to_string(c.box_length.z) + " m, not the decomposition's");
+}
+}  // namespace
+
 io::Checkpoint read_checkpoint(const Decomposition& dec, const fs::path& file, bool with_gas) {
   const MPI_Comm comm = dec.comm();
   const int rank = dec.rank(), size = dec.size();
@@ -795,16 +795,7 @@ io::Checkpoint read_checkpoint(const Decomposition& dec, const fs::path& file, b
     together(comm, [&] {
       root = h5::open_file(file, mpio_access(file, comm).get());
       root.shared = &shared;
-      const io::FileHeader h = io::read_header(root, io::checkpoint_format, io::checkpoint_format_version);
-      c.run = h.identity.run;
-      c.cgcm_version = h.identity.cgcm_version;
-      c.time = h.time, c.dt = h.dt, c.step = h.step, c.box_length = h.box_length;
-      layout::read_checkpoint_root(root, c);
-      if (c.box_length != dec.box())
-        throw io::IoError(file, "/ attribute 'box_length'", "the box is " + std::to_string(c.box_length.x) + " x " +
-                                                                std::to_string(c.box_length.y) + " x " +
-                                                                std::to_string(c.box_length.z) +
-                                                                " m, not the decomposition's");
+      read_root(root, c, dec, file);
       n = layout::checkpoint_particle_count(root);
       k = layout::checkpoint_keyed_count(root);
       gas = with_gas && h5::has_link(root, "gas");
@@ -1014,12 +1005,7 @@ ExactPart read_exact(const Decomposition& dec, const fs::path& file, MpiHalo& ha
     together(comm, [&] {
       root = h5::open_file(file, mpio_access(file, comm).get());
       root.shared = &shared;
-      const io::FileHeader h = io::read_header(root, io::checkpoint_format, io::checkpoint_format_version);
-      c.run = h.identity.run;
-      c.cgcm_version = h.identity.cgcm_version;
-      c.time = h.time, c.dt = h.dt, c.step = h.step, c.box_length = h.box_length;
-      layout::read_checkpoint_root(root, c);
-      if (c.box_length != dec.box()) throw io::IoError(file, "/ attribute 'box_length'", "the box is not the decomposition's");
+      read_root(root, c, dec, file);
       if (!c.displacement_bound) throw io::IoError(file, "/ attribute 'displacement_bound'", "missing");
       if (!h5::has_link(root, "process_state"))
         throw io::IoError(file, "/process_state", "missing: the file holds no process's exact state");
@@ -1211,12 +1197,7 @@ ExactPart read_exact(const Decomposition& dec, const fs::path& file, MpiHalo& ha
   st.history_active = std::move(active);
   st.nl_first = std::move(nl_first);
   st.nl_partner = std::move(nl_partner);
-  st.time = c.time;
-  st.displacement_bound = *c.displacement_bound;
-  st.steps = c.step;
-  st.rebuilds = c.rebuilds;
-  st.dt = c.dt;
-  st.skin = c.skin;
+  io::set_state_scalars(st, c);
   return out;
 }
 
