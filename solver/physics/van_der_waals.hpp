@@ -9,11 +9,18 @@ namespace cgcm::physics {
 // r_i, r_k whose surfaces are a distance s > 0 apart, Hamaker constant A [J].
 // For s << r this tends to A r* / (6 s^2) (= A d / (24 s^2) for equal spheres, eq. 3.25).
 [[nodiscard]] constexpr double vdw_force(double hamaker, double s, double r_i, double r_k) noexcept {
-  const double rs = r_i + r_k;
-  const double two_rs_s = 2.0 * rs + s;
-  const double rd = r_i - r_k;
-  const double bracket = s * two_rs_s / ((rs + s) * (rs + s) - rd * rd) - 1.0;
-  return hamaker / 3.0 * (2.0 * r_i * r_k * (rs + s)) / (s * s * two_rs_s * two_rs_s) * bracket * bracket;
+  // Hamaker's F = (A/3) 2 r_i r_k D / (s^2 (2(r_i + r_k) + s)^2) [s(2(r_i + r_k) + s) / (D^2 -
+  // (r_i - r_k)^2) - 1]^2, D = r_i + r_k + s the centre distance. The bracket is
+  // -4 r_i r_k / (D^2 - (r_i - r_k)^2) exactly, so with a = D^2 - (r_i - r_k)^2 =
+  // (2 r_i + s)(2 r_k + s) and b = D^2 - (r_i + r_k)^2 = s (2 (r_i + r_k) + s)
+  //   F = (32/3) A (r_i r_k)^3 D / (a b)^2:
+  // one division, no cancellation as s grows (the bracket's 1 - 1 form lost digits there).
+  const double D = r_i + r_k + s;
+  const double a = (2.0 * r_i + s) * (2.0 * r_k + s);
+  const double b = s * (D + r_i + r_k);
+  const double rr = r_i * r_k;
+  const double ab = a * b;
+  return (32.0 / 3.0) * hamaker * (rr * rr * rr) * D / (ab * ab);
 }
 
 // Cut-off separation of eq. (2.8): s_max = (r_i + r_k) / 4 (Aarons & Sundaresan 2006).
