@@ -93,7 +93,7 @@ void panel_03b(const Context& ctx, FigureResult& res) {
     const auto pr = r->params();
     for (const auto& m : source_meta(*r, 3, "pressure.csv", *t)) p.data.meta.push_back(m);
     for (const auto& [g, rows] : group_rows(*t, "i_phi")) {
-      RatioGroup rg{fmt::format("{} phi {:.3f}", r->name, at(*t, rows.front(), "phi")), {}, {}, 0.0};
+      RatioGroup rg{fmt::format("{} phi {:.3f}", r->name, at(*t, rows.front(), "phi")), {}, {}, 0.0, {}};
       for (std::size_t i : rows) {
         const double phi = at(*t, i, "phi"), H = closures::pressure_factor(phi, pr);
         const double y = at(*t, i, "p_over_rho_s_T"), s = at(*t, i, "p_over_rho_s_T_se");
@@ -101,6 +101,7 @@ void panel_03b(const Context& ctx, FigureResult& res) {
                                at(*t, i, "count")});
         rg.r.push_back(y / H);
         rg.se.push_back(s / H);
+        rg.count.push_back(count_at(*t, i));
         rg.phi += phi / static_cast<double>(rows.size());  // the bin's mean phi: the domain test
       }
       groups.push_back(std::move(rg));

@@ -83,9 +83,13 @@ struct BulkScaled {
 };
 
 // (b), one run (series 2 k + b): mu_b/(rho_s d sqrt T) per bin and branch against eq. (3.8).
-void bulk_vs_phi_run(Panel& p, BulkScaled& out, const RunEntry* r, const CsvTable* t, const closures::Parameters& pr,
-                     int k) {
+// The collapse weights: the cell samples behind each branch's fit, from bins_phi_T_div.csv
+// (div_t; bulk_viscosity.csv has no count). Without div_t the groups have no counts.
+void bulk_vs_phi_run(Panel& p, BulkScaled& out, const RunEntry* r, const CsvTable* t, const CsvTable* div_t,
+                     const closures::Parameters& pr, int k) {
   for (const auto& m : source_meta(*r, 3, "bulk_viscosity.csv", *t)) p.data.meta.push_back(m);
+  std::map<std::pair<long, long>, DivCounts> dc;
+  if (div_t) dc = div_counts(*div_t);
   for (const auto& [g, rows] : group_rows(*t, "i_phi")) {
     RatioGroup rg[2];
     rg[0].phi = rg[1].phi = 0.0;
@@ -104,6 +108,8 @@ void bulk_vs_phi_run(Panel& p, BulkScaled& out, const RunEntry* r, const CsvTabl
         rg[b].label = fmt::format("{} phi {:.3f} {}", r->name, phi, br);
         rg[b].r.push_back(v[b] / model);
         rg[b].se.push_back(sv[b] / model);
+        const auto it = dc.find({g, std::lround(at(*t, i, "i_T"))});
+        rg[b].count.push_back(it == dc.end() ? nan : b == 0 ? it->second.compaction : it->second.dilation);
       }
       if (std::isfinite(v[0]) && std::isfinite(v[1]) && Domain{}.contains_phi(phi)) {
         out.diff.push_back(v[0] - v[1]);
@@ -137,7 +143,7 @@ void panel_05b(const Context& ctx, FigureResult& res) {
     if (!t) continue;
     const auto pr = r->params();
     pr0 = pr;
-    bulk_vs_phi_run(p, sc, r, t, pr, k);
+    bulk_vs_phi_run(p, sc, r, t, ctx.table(*r, 3, "bins_phi_T_div.csv"), pr, k);
     ++k;
   }
   if (k == 0) {

@@ -67,6 +67,7 @@ std::vector<RatioGroup> slip_groups_by_T(const Panel& p, const SlipPoints& sp) {
       rg.label = fmt::format("u_slip bin {}", std::lround(p.data.rows[row][0]));
       rg.r.push_back(y / m.value);
       rg.se.push_back(p.data.rows[row][5] / m.value);
+      rg.count.push_back(p.data.rows[row][6]);  // the (phi, T, u_slip) bin's cell samples
     }
   }
   std::vector<RatioGroup> sg;

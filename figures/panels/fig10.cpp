@@ -29,6 +29,7 @@ FigureResult figure_10(const Context& ctx) {
   a.claim = "J_0 of different T and Fr_p collapses onto eq. (3.15)";
   a.why = "e_eff (3.16) is a fit and the local balance (3.14) approximate";
   a.tol = 0.3;
+  a.count_from_div_bins = true;  // pte_balance.csv has no count: the fit's div bins' cells
   vs_phi_panel(ctx, non_cohesive(std::nullopt, 0.3), a, res);
 
   VsPhiSpec b = a;

@@ -40,7 +40,7 @@ void panel(const Context& ctx, double bo, const std::string& id, FigureResult& r
     if (g < 0) continue;
     std::vector<double> xs, lx, ly, ls;
     double phibar = phis[k];
-    RatioGroup rg{fmt::format("phi {:g}", phis[k]), {}, {}, phis[k]};
+    RatioGroup rg{fmt::format("phi {:g}", phis[k]), {}, {}, phis[k], {}};
     for (std::size_t i : rows_where(*t, "i_phi", g)) {
       const double phi = at(*t, i, "phi"), T = at(*t, i, "T"), rho = at(*t, i, "rho_s");
       const double v = at(*t, i, "p"), se = at(*t, i, "p_se");
@@ -50,7 +50,7 @@ void panel(const Context& ctx, double bo, const std::string& id, FigureResult& r
       xs.push_back(T / vt2);
       const double Tc = cohesive_T(phi, pr);
       const double kin = pr.rho_s * closures::pressure_factor(phi, pr) * T;
-      if (T > 10 * Tc) rg.r.push_back(v / kin), rg.se.push_back(se / kin);
+      if (T > 10 * Tc) rg.r.push_back(v / kin), rg.se.push_back(se / kin), rg.count.push_back(count_at(*t, i));
       const double dp = std::abs(closures::cohesive_pressure(phi, 0.0, pr));
       if (T < Tc / 10 && dp > 0) lx.push_back(std::log10(T)), ly.push_back(v / dp), ls.push_back(se / dp);
     }

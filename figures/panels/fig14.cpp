@@ -77,7 +77,9 @@ FigureResult figure_14(const Context& ctx) {
         if (phi >= 0.42 && dom.contains_phi(phi)) hi.push_back(v), his.push_back(se);
         rg.label = fmt::format("{} phi {:.3f}", r.name, phi);
         rg.phi = phi;  // one phi bin
-        if (!(std::abs(phi - phi0) < 0.05)) rg.r.push_back(v / model), rg.se.push_back(se / std::abs(model));
+        if (!(std::abs(phi - phi0) < 0.05)) {
+          rg.r.push_back(v / model), rg.se.push_back(se / std::abs(model)), rg.count.push_back(count_at(*t, i));
+        }
       }
       if (!rg.r.empty()) groups.push_back(rg);
     }

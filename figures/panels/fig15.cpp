@@ -39,13 +39,13 @@ void panel(const Context& ctx, double bo, const std::string& id, FigureResult& r
   for (std::size_t k = 0; k < phis.size(); ++k) {
     const long g = phi_group_near(*t, phis[k]);
     if (g < 0) continue;
-    RatioGroup rg{fmt::format("phi {:g}", phis[k]), {}, {}, phis[k]};
+    RatioGroup rg{fmt::format("phi {:g}", phis[k]), {}, {}, phis[k], {}};
     for (std::size_t i : rows_where(*t, "i_phi", g)) {
       const double phi = at(*t, i, "phi"), T = at(*t, i, "T"), gd = at(*t, i, "gamma_dot"), rho = at(*t, i, "rho_s");
       const double v = at(*t, i, "mu_s") * gd, se = at(*t, i, "mu_s_se") * gd;
       const double model = closures::cohesive_shear_stress(phi, T, gd, pr);
       p.data.rows.push_back({static_cast<double>(k), phi, T / vt2, v / (rho * vt2), se / (rho * vt2), model / (pr.rho_s * vt2)});
-      rg.r.push_back(v / model), rg.se.push_back(se / model);
+      rg.r.push_back(v / model), rg.se.push_back(se / model), rg.count.push_back(count_at(*t, i));
       if (bo > 0 && k == 4) {
         const double ex = closures::cohesive_excess_shear_stress(phi, T, pr);
         if (closures::fluidity_argument(phi, T, pr) < 0.1 && ex > 10 * closures::shear_viscosity(phi, T, pr) * gd) {

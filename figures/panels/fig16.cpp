@@ -77,7 +77,7 @@ FigureResult figure_16(const Context& ctx) {
       auto& g = groups[ip];
       g.label = fmt::format("phi {:.3f}", phi);
       phi_sum[ip].first += phi, ++phi_sum[ip].second;
-      g.r.push_back(ex * xw * F / ty), g.se.push_back(se * xw * F / ty);
+      g.r.push_back(ex * xw * F / ty), g.se.push_back(se * xw * F / ty), g.count.push_back(count_at(*t, i));
       sl[ip].first.push_back(std::log10(T)), sl[ip].second.push_back(ex), sls[ip].push_back(se);
     }
     for (Panel* p : {&a, &b}) {

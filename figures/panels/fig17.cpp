@@ -38,7 +38,7 @@ FigureResult figure_17(const Context& ctx) {
   for (std::size_t k = 0; k < phis.size(); ++k) {
     const long g = phi_group_near(*t, phis[k]);
     if (g < 0) continue;
-    RatioGroup ra{fmt::format("phi {:g}", phis[k]), {}, {}, phis[k]}, rh = ra;
+    RatioGroup ra{fmt::format("phi {:g}", phis[k]), {}, {}, phis[k], {}}, rh = ra;
     for (std::size_t i : rows_where(*t, "i_phi", g)) {
       if (!(at(*t, i, "div_u_s_lo") <= 0.0 && at(*t, i, "div_u_s_hi") > 0.0)) continue;
       const double phi = at(*t, i, "phi"), T = at(*t, i, "T"), div = at(*t, i, "div_u_s"), gd = at(*t, i, "gamma_dot");
@@ -47,8 +47,9 @@ FigureResult figure_17(const Context& ctx) {
       const double m334 = closures::cohesive_dissipation(phi, T, div, gd, pr334);
       const double mnc = closures::dissipation(phi, T, div, pr);
       p.data.rows.push_back({static_cast<double>(k), phi, T / (vt * vt), v / sc, se / sc, m2 / sc, m334 / sc, mnc / sc});
-      ra.r.push_back(v / m2), ra.se.push_back(se / m2);
-      if (std::abs(m2 / mnc - 1) < 0.05) rh.r.push_back(v / mnc), rh.se.push_back(se / mnc);
+      const double n = count_at(*t, i);  // the cells of the div bin holding 0
+      ra.r.push_back(v / m2), ra.se.push_back(se / m2), ra.count.push_back(n);
+      if (std::abs(m2 / mnc - 1) < 0.05) rh.r.push_back(v / mnc), rh.se.push_back(se / mnc), rh.count.push_back(n);
     }
     all.push_back(ra);
     if (!rh.r.empty()) high.push_back(rh);

@@ -22,17 +22,18 @@ FigureResult figure_18(const Context& ctx) {
   std::vector<double> zphi, zval, zse;
   const Domain dom;  // the paper's phi range: the zz slope is fitted to the phi bins inside it
   Domain high_dom;
-  high_dom.rows = "phi >= 0.3, each component's T-weighted ratio per (run, phi bin)";
+  high_dom.rows = "phi >= 0.3, each component's ratio over the T bins of a (run, phi bin)";
   int k = 0;
   for (const RunEntry* r : ctx.select(s)) {
     const CsvTable* t = ctx.table(*r, 3, "bins_phi_T.csv");
     if (!t) continue;
     for (const auto& m : source_meta(*r, 3, "bins_phi_T.csv", *t)) p.data.meta.push_back(m);
     for (const auto& [g, rows] : group_rows(*t, "i_phi")) {
-      std::vector<double> v[3], se[3], rxy, sxy;
+      std::vector<double> v[3], se[3], rxy, sxy, cnt;
       double phi = 0.0;
       for (std::size_t i : rows) {
         phi = at(*t, i, "phi");
+        cnt.push_back(count_at(*t, i));
         const double tr = at(*t, i, "p"), str = at(*t, i, "p_se");
         for (int c = 0; c < 3; ++c) {
           const std::string n = comp[c];
@@ -43,11 +44,13 @@ FigureResult figure_18(const Context& ctx) {
         sxy.push_back(ratio_se(at(*t, i, "sigma_xx"), at(*t, i, "sigma_xx_se"), at(*t, i, "sigma_yy"),
                                at(*t, i, "sigma_yy_se")));
       }
-      xy.push_back({fmt::format("{} phi {:.3f}", r->name, phi), rxy, sxy, phi});
+      xy.push_back({fmt::format("{} phi {:.3f}", r->name, phi), rxy, sxy, phi, cnt});
       for (int c = 0; c < 3; ++c) {
         const Mean m = weighted_mean(v[c], se[c]);
         p.data.rows.push_back({3.0 * k + c, static_cast<double>(c), phi, m.value, m.se, static_cast<double>(m.n)});
-        if (phi >= 0.3) high.push_back({fmt::format("{} phi {:.3f} {}", r->name, phi, comp[c]), {m.value}, {m.se}, phi});
+        // The check's group: the component's T bins with their cell counts (collapse_check
+        // takes their count-weighted mean); the panel row above stays the 1/se^2 mean.
+        if (phi >= 0.3) high.push_back({fmt::format("{} phi {:.3f} {}", r->name, phi, comp[c]), v[c], se[c], phi, cnt});
         if (c == 2 && dom.contains_phi(phi)) zphi.push_back(phi), zval.push_back(m.value), zse.push_back(m.se);
       }
     }

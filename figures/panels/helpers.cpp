@@ -130,6 +130,24 @@ Mean weighted_mean(const std::vector<double>& v, const std::vector<double>& se) 
   return m;
 }
 
+Mean count_weighted_mean(const std::vector<double>& v, const std::vector<double>& se, const std::vector<double>& w) {
+  Mean m;
+  double sw = 0.0, swx = 0.0, sw2s2 = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double s = i < se.size() ? se[i] : nan, wi = i < w.size() ? w[i] : nan;
+    if (!std::isfinite(v[i]) || !std::isfinite(s) || !(std::isfinite(wi) && wi > 0.0)) continue;
+    sw += wi;
+    swx += wi * v[i];
+    sw2s2 += wi * wi * s * s;
+    ++m.n;
+  }
+  if (m.n == 0) return m;
+  m.value = swx / sw;
+  m.se = std::sqrt(sw2s2) / sw;
+  m.weighted = true;
+  return m;
+}
+
 namespace {
 SlopeFit fit(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& se, bool log) {
   std::vector<double> fx, fy, fs;
@@ -357,13 +375,42 @@ Check slope_check(const std::string& fig, const std::string& name, const std::st
   return c;
 }
 
+bool has_counts(const RatioGroup& g) {
+  if (g.count.size() != g.r.size()) return false;
+  for (std::size_t i = 0; i < g.r.size(); ++i) {
+    if (std::isfinite(g.r[i]) && !(std::isfinite(g.count[i]) && g.count[i] > 0.0)) return false;
+  }
+  return true;
+}
+
+double count_at(const CsvTable& t, std::size_t i) { return t.has_column("count") ? at(t, i, "count") : nan; }
+
+std::map<std::pair<long, long>, DivCounts> div_counts(const CsvTable& t) {
+  std::map<std::pair<long, long>, DivCounts> out;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    DivCounts& c = out[{std::lround(at(t, i, "i_phi")), std::lround(at(t, i, "i_T"))}];
+    const double n = at(t, i, "count");
+    c.all += n;
+    if (at(t, i, "div_u_s_hi") <= 0.0) c.compaction += n;
+    if (at(t, i, "div_u_s_lo") > 0.0) c.dilation += n;
+  }
+  return out;
+}
+
 Check collapse_check(const std::string& fig, const std::string& name, const std::string& claim,
                      const std::vector<RatioGroup>& groups, double tol, const std::string& why, std::size_t min_groups,
                      const Domain& dom) {
+  std::size_t n_uncounted = 0;
+  for (const RatioGroup& g : groups) n_uncounted += has_counts(g) ? 0 : 1;
+  const std::string mean_text =
+      n_uncounted == 0 ? std::string("count-weighted mean over T bins")
+      : n_uncounted == groups.size()
+          ? std::string("1/se^2-weighted mean over T bins: the tables give no cell counts")
+          : fmt::format("count-weighted mean over T bins; 1/se^2-weighted for the {} of {} groups without cell counts",
+                        n_uncounted, groups.size());
   const std::string rule = fmt::format(
-      "every group (run, phi bin; weighted mean over T) within {:g} + 2 se of 1; groups with se > {:g} left out; "
-      ">= {} groups ({})",
-      tol, tol, min_groups, why);
+      "every group (run, phi bin; {}) within {:g} + 2 se of 1; groups with se > {:g} left out; >= {} groups ({})",
+      mean_text, tol, tol, min_groups, why);
   if (const std::string o = dom.outside(); !o.empty()) return not_applicable(fig, name, claim, rule, o, dom);
   std::size_t used = 0, n_outside = 0;
   double worst = -HUGE_VAL;
@@ -371,7 +418,7 @@ Check collapse_check(const std::string& fig, const std::string& name, const std:
   std::size_t n_fail = 0;
   std::vector<GroupResult> results;
   for (const RatioGroup& g : groups) {
-    const Mean m = weighted_mean(g.r, g.se);
+    const Mean m = has_counts(g) ? count_weighted_mean(g.r, g.se, g.count) : weighted_mean(g.r, g.se);
     GroupResult gr{g.label, m.value, m.se, GroupResult::Outcome::uninformative};
     if (!dom.contains_phi(g.phi)) {
       gr.outcome = GroupResult::Outcome::outside_domain;
@@ -496,6 +543,16 @@ void vs_phi_panel(const Context& ctx, const Selector& sel, const VsPhiSpec& spec
     const auto pr = r->params();
     if (!pr0) pr0 = pr;
     for (const auto& m : source_meta(*r, sel.mesh_d, spec.file, *t)) p.data.meta.push_back(m);
+    // The bins' cell counts (collapse weights): the table's own, or its (phi, T) bins' div
+    // bins (a table of fits); none when the table that holds them is missing.
+    std::map<std::pair<long, long>, DivCounts> dc;
+    const CsvTable* div_t = spec.count_from_div_bins ? ctx.table(*r, sel.mesh_d, "bins_phi_T_div.csv") : nullptr;
+    if (div_t) dc = div_counts(*div_t);
+    auto count_of = [&](std::size_t i) {
+      if (!spec.count_from_div_bins) return count_at(*t, i);
+      const auto it = dc.find({std::lround(at(*t, i, "i_phi")), std::lround(at(*t, i, "i_T"))});
+      return it == dc.end() ? nan : it->second.all;
+    };
     for (const auto& [g, rows] : group_rows(*t, "i_phi")) {
       RatioGroup rg;
       double sphi = 0.0;
@@ -509,6 +566,7 @@ void vs_phi_panel(const Context& ctx, const Selector& sel, const VsPhiSpec& spec
         rg.label = fmt::format("{} phi {:.3f}", r->name, phi);
         rg.r.push_back(v / sc / m);
         rg.se.push_back(se / sc / std::abs(m));
+        rg.count.push_back(count_of(i));
         sphi += phi;
       }
       rg.phi = sphi / static_cast<double>(rg.r.size());  // the bin's mean phi: the domain test

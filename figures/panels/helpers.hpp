@@ -46,6 +46,14 @@ struct Mean {
 // Inverse-variance weighted mean of v when every se is finite and > 0; otherwise the plain
 // mean with se = s/sqrt(n) (NaN for n < 2). NaN values are left out.
 [[nodiscard]] Mean weighted_mean(const std::vector<double>& v, const std::vector<double>& se);
+// Count-weighted mean of v, weights w = the number of cell samples behind each value (the
+// `count` column of cgcm-analyze's bin tables): the mean over the cells of all the bins, not
+// over the bins' se. value = sum w v / sum w, se = sqrt(sum w^2 se^2) / sum w (the bins are
+// independent estimates). Entries with a non-finite v or se, or a weight that is not finite
+// and > 0, are left out (n counts the rest). Unlike 1/se^2 weights, a bin of near-constant
+// value (tiny se) but few cells does not set the mean (issue 16 section 2).
+[[nodiscard]] Mean count_weighted_mean(const std::vector<double>& v, const std::vector<double>& se,
+                                       const std::vector<double>& w);
 
 struct SlopeFit {
   double slope = nan, se = nan, intercept = nan;
@@ -129,15 +137,31 @@ struct Fluidization {
                                 const std::string& why, const Domain& dom = {});
 
 // Collapse onto a model: groups (e.g. a run's phi bin) of ratios data/model with se; each
-// group's weighted mean must lie within tol + 2 se of 1. Groups whose se exceeds tol are
-// uninformative and left out; fewer than min_groups informative groups: not enough data.
-// Groups whose phi (the mean phi of its bins; NaN: not a phi group) is outside the domain
-// are left out; if every group is outside: not applicable.
+// group's mean must lie within tol + 2 se of 1. The group's mean is count-weighted
+// (count_weighted_mean: each T bin by its number of cell samples, `count`), i.e. the mean
+// over the group's cells; a group without counts (count not one finite value > 0 per finite
+// r) falls back to the 1/se^2-weighted mean, and the tolerance text says how many groups did.
+// Groups whose se exceeds tol are uninformative and left out; fewer than min_groups
+// informative groups: not enough data. Groups whose phi (the mean phi of its bins; NaN: not
+// a phi group) is outside the domain are left out; if every group is outside: not applicable.
 struct RatioGroup {
   std::string label;
   std::vector<double> r, se;
   double phi = nan;
+  std::vector<double> count;  // cell samples behind each r (the bin table's `count`); empty: none
 };
+// Whether g carries a usable count for every finite ratio (collapse_check weights by count).
+[[nodiscard]] bool has_counts(const RatioGroup& g);
+// The `count` column of t at row i (NaN when t has none: the group then has no counts).
+[[nodiscard]] double count_at(const CsvTable& t, std::size_t i);
+// Cell samples behind the fits of bulk_viscosity.csv and pte_balance.csv, per (i_phi, i_T):
+// the summed `count` of bins_phi_T_div.csv's div bins on the compaction side (div_hi <= 0),
+// the dilation side (div_lo > 0) and of all of them (the J fit uses every div bin), as
+// cgcm-analyze's extract_div_groups splits them.
+struct DivCounts {
+  double compaction = 0.0, dilation = 0.0, all = 0.0;
+};
+[[nodiscard]] std::map<std::pair<long, long>, DivCounts> div_counts(const CsvTable& div_table);
 [[nodiscard]] Check collapse_check(const std::string& fig, const std::string& name, const std::string& claim,
                                    const std::vector<RatioGroup>& groups, double tol, const std::string& why,
                                    std::size_t min_groups = 3, const Domain& dom = {});
@@ -195,6 +219,10 @@ struct VsPhiSpec {
   std::function<bool(double phi, double T, const closures::Parameters&)> keep;
   std::string model_label, model_style = "dashed", check_name, claim, why, keep_text;
   double tol = 0.2;
+  // The collapse weights (cell samples per bin): the table's `count` column, or, for a table
+  // of per-(phi, T) fits without one (pte_balance.csv), the summed count of the (phi, T)
+  // bin's div bins in bins_phi_T_div.csv (DivCounts::all).
+  bool count_from_div_bins = false;
 };
 void vs_phi_panel(const Context& ctx, const Selector& sel, const VsPhiSpec& spec, FigureResult& res);
 

@@ -5,7 +5,7 @@ target_link_libraries(cgcm_figures_synthetic PUBLIC cgcm_figures cgcm_analysis c
 target_include_directories(cgcm_figures_synthetic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 cgcm_warnings(cgcm_figures_synthetic)
 
-cgcm_add_gtest(test_figures LABELS unit SOURCES figures_test.cpp deviations_test.cpp fig20_paired_test.cpp LIBS cgcm_figures_synthetic cgcm_app)
+cgcm_add_gtest(test_figures LABELS unit SOURCES figures_test.cpp deviations_test.cpp fig20_paired_test.cpp count_weighting_test.cpp LIBS cgcm_figures_synthetic cgcm_app)
 add_dependencies(test_figures cgcm)
 target_compile_definitions(test_figures PRIVATE CGCM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}" CGCM_EXE="$<TARGET_FILE:cgcm>")
 

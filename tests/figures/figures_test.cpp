@@ -68,7 +68,9 @@ TEST(FiguresStats, LogSlopeOfAPowerLaw) {
 }
 
 TEST(FiguresStats, CollapseAndSignRules) {
-  std::vector<fg::RatioGroup> g{{"a", {1.05}, {0.02}}, {"b", {0.95}, {0.02}}, {"c", {1.0}, {0.5}}};
+  std::vector<fg::RatioGroup> g{{"a", {1.05}, {0.02}, fg::nan, {10}},
+                                {"b", {0.95}, {0.02}, fg::nan, {10}},
+                                {"c", {1.0}, {0.5}, fg::nan, {10}}};
   // c is uninformative (se 0.5 > tol 0.1): only 2 groups remain
   EXPECT_EQ(fg::collapse_check("t", "c", "", g, 0.1, "", 3).status, fg::Status::not_enough_data);
   EXPECT_EQ(fg::collapse_check("t", "c", "", g, 0.1, "", 2).status, fg::Status::pass);
