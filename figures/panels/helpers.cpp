@@ -409,8 +409,9 @@ Check collapse_check(const std::string& fig, const std::string& name, const std:
           : fmt::format("count-weighted mean over T bins; 1/se^2-weighted for the {} of {} groups without cell counts",
                         n_uncounted, groups.size());
   const std::string rule = fmt::format(
-      "every group (run, phi bin; {}) within {:g} + 2 se of 1; groups with se > {:g} left out; >= {} groups ({})",
-      mean_text, tol, tol, min_groups, why);
+      "every group (run, phi bin; {}) within {:g} + 2 se of 1; groups with se > {:g} left out unless beyond {:g} + 3 se "
+      "of 1; >= {} groups to pass ({})",
+      mean_text, tol, tol, tol, min_groups, why);
   if (const std::string o = dom.outside(); !o.empty()) return not_applicable(fig, name, claim, rule, o, dom);
   std::size_t used = 0, n_outside = 0;
   double worst = -HUGE_VAL;
@@ -427,12 +428,16 @@ Check collapse_check(const std::string& fig, const std::string& name, const std:
       results.push_back(gr);
       continue;
     }
-    if (m.n == 0 || !std::isfinite(m.se) || m.se > tol) {
+    // A group with se > tol cannot show that it collapses (a pass would mean nothing), but
+    // one beyond tol + 3 se of 1 deviates significantly whatever its se: it is tested. 3 se
+    // as the slope and sign rules: such wide groups are many, so 2 se would fail checks on noise.
+    const double excess = std::abs(m.value - 1.0) - 2.0 * m.se;
+    const bool significant = std::abs(m.value - 1.0) - 3.0 * m.se > tol;
+    if (m.n == 0 || !std::isfinite(m.se) || (m.se > tol && !significant)) {
       results.push_back(gr);
       continue;
     }
     ++used;
-    const double excess = std::abs(m.value - 1.0) - 2.0 * m.se;
     if (excess > worst) {
       worst = excess;
       worst_label = fmt::format("{}: {:.3f} +- {:.3f}", g.label, m.value, m.se);
@@ -457,7 +462,7 @@ Check collapse_check(const std::string& fig, const std::string& name, const std:
     c.groups = std::move(results);
     return c;
   }
-  if (used < min_groups) {
+  if (used < min_groups && n_fail == 0) {  // too few groups to pass; a significant failure fails anyway
     Check c = not_enough(fig, name, claim, rule,
                          fmt::format("{} informative groups of {} (needs {}){}", used, groups.size() - n_outside,
                                      min_groups, out_note),

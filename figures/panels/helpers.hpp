@@ -141,8 +141,9 @@ struct Fluidization {
 // (count_weighted_mean: each T bin by its number of cell samples, `count`), i.e. the mean
 // over the group's cells; a group without counts (count not one finite value > 0 per finite
 // r) falls back to the 1/se^2-weighted mean, and the tolerance text says how many groups did.
-// Groups whose se exceeds tol are uninformative and left out; fewer than min_groups
-// informative groups: not enough data. Groups whose phi (the mean phi of its bins; NaN: not
+// Groups whose se exceeds tol are uninformative and left out (their pass would mean
+// nothing), unless they lie beyond tol + 3 se of 1: a significant deviation fails whatever
+// its se. Fewer than min_groups informative groups and none failing: not enough data. Groups whose phi (the mean phi of its bins; NaN: not
 // a phi group) is outside the domain are left out; if every group is outside: not applicable.
 struct RatioGroup {
   std::string label;

@@ -103,6 +103,13 @@ TEST(CountWeighting, CollapseFailsWhereMostCellsDeviate) {
   const fg::Check n = fg::collapse_check("t", "c", "claim", {noisy}, 0.1, "why", 1);
   EXPECT_EQ(n.status, fg::Status::not_enough_data) << n.detail;
   EXPECT_EQ(n.groups[0].outcome, fg::GroupResult::Outcome::uninformative);
+  // ... unless it lies beyond tol + 2 se of 1: a significant deviation is tested whatever its
+  // se (a dense slug's bins: 9.04 +- 0.35 against tol 0.15 must fail, not be left out).
+  const fg::RatioGroup far{"slug phi 0.56", {9.0, 9.1}, {0.5, 0.5}, 0.56, {100.0, 100.0}};
+  const fg::Check f = fg::collapse_check("t", "c", "claim", {far}, 0.15, "why", 1);
+  EXPECT_GT(f.groups[0].se, 0.15);
+  EXPECT_EQ(f.groups[0].outcome, fg::GroupResult::Outcome::fail);
+  EXPECT_EQ(f.status, fg::Status::fail) << f.detail;
 }
 
 // bulk_viscosity.csv and pte_balance.csv carry no count: their weights are the cells of the
