@@ -8,9 +8,14 @@
 // attraction does as the pair closes from s_max to s), so that f . n = -f_v = dU/d(delta).
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include "solver/dem/contact.hpp"
+#include "solver/math/lanes.hpp"
 #include "solver/physics/van_der_waals.hpp"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // lane vectors by value between inline functions only
 
 namespace cgcm::dem {
 
@@ -61,10 +66,14 @@ struct PlainVdw {
     if (!(p.hamaker >= 0.0) || !(p.s_min > 0.0))
       throw std::invalid_argument("PlainVdw: need hamaker >= 0 and s_min > 0");
   }
-  [[nodiscard]] double force(double s, double r_i, double r_k) const noexcept {
-    return physics::vdw_force(params.hamaker, s > params.s_min ? s : params.s_min, r_i, r_k);
+  // T = double or lanes::V4 (one pair per lane)
+  template <class T>
+  [[nodiscard, gnu::always_inline]] T force(T s, std::type_identity_t<T> r_i, std::type_identity_t<T> r_k) const noexcept {
+    return physics::vdw_force<T>(params.hamaker, lanes::select(s > params.s_min, s, lanes::splat<T>(params.s_min)),
+                                 r_i, r_k);
   }
-  [[nodiscard]] double force(const Contact& c) const noexcept { return force(-c.delta, c.r_i, c.r_j); }
+  template <class T>
+  [[nodiscard, gnu::always_inline]] T force(const ContactOf<T>& c) const noexcept { return force<T>(-c.delta, c.r_i, c.r_j); }
   // exact: Hamaker's potential above s_min, linear (the saturated force) below
   [[nodiscard]] double elastic_energy(const Contact& c) const noexcept {
     const double f_sat = physics::vdw_force(params.hamaker, params.s_min, c.r_i, c.r_j);
@@ -92,12 +101,19 @@ struct ModifiedVdw {
         !(p.s_min_soft > p.s_o))
       throw std::invalid_argument("ModifiedVdw: need A^R >= 0, theta > 0, s_min^R > 0, s_min^S > s_o >= 0");
   }
-  [[nodiscard]] double force(double s, double r_i, double r_k) const noexcept {
-    if (s <= params.s_min_soft)
-      return physics::vdw_force(params.theta * params.hamaker_real, params.s_min_real, r_i, r_k);
-    return physics::vdw_force(params.hamaker_real, s - params.s_o, r_i, r_k);
+  // T = double or lanes::V4 (one pair per lane: both branches, selected per lane)
+  template <class T>
+  [[nodiscard, gnu::always_inline]] T force(T s, std::type_identity_t<T> r_i, std::type_identity_t<T> r_k) const noexcept {
+    return lanes::choose(
+        s <= params.s_min_soft,
+        [&] {
+          return physics::vdw_force<T>(params.theta * params.hamaker_real, lanes::splat<T>(params.s_min_real), r_i,
+                                       r_k);
+        },
+        [&] { return physics::vdw_force<T>(params.hamaker_real, s - params.s_o, r_i, r_k); });
   }
-  [[nodiscard]] double force(const Contact& c) const noexcept { return force(-c.delta, c.r_i, c.r_j); }
+  template <class T>
+  [[nodiscard, gnu::always_inline]] T force(const ContactOf<T>& c) const noexcept { return force<T>(-c.delta, c.r_i, c.r_j); }
   // exact as well: above s_min^S the force is Hamaker's shifted by s_o, so its potential
   // is Hamaker's at s - s_o; below, linear in the saturated force F_vdw(A^S, s_min^R)
   [[nodiscard]] double elastic_energy(const Contact& c) const noexcept {
@@ -108,3 +124,5 @@ struct ModifiedVdw {
 };
 
 }  // namespace cgcm::dem
+
+#pragma GCC diagnostic pop

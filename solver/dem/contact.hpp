@@ -21,44 +21,68 @@
 // elastic_energy is the potential whose derivative is the part's elastic force:
 // f . n = dU/d(delta) along the normal, f_t = -dU/dt in the tangent plane.
 #include <concepts>
+#include <type_traits>
 
 #include "solver/dem/material.hpp"
+#include "solver/math/lanes.hpp"
 #include "solver/math/vec3.hpp"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // lane vectors by value between inline functions only
 
 namespace cgcm::dem {
 
+// Lane constants: PairConstants' fields that the formulas read, one material pair per lane
+// (the kernel gathers them; lanes.hpp). The parts' formulas take either (`C::y_eff` ...).
+template <class T>
+struct LanePairConstants {
+  T y_eff, g_eff, friction, damp_n, damp_t;
+};
+
+// The number type T is double (Contact: one pair, what every part must accept) or a lane
+// vector lanes::V4 (ContactOf<V4>: four pairs, lane l = pair l, for the lane kernel, which
+// uses it when the law's parts are written generically, as Hertz, Mindlin and vdW are).
 // No default member initializers on the scalars: the kernel builds one per pair in range
 // and zeroing the kinematic fields of every one costs ~1 % of the kernel's instructions
 // (callgrind); contact_geometry and contact_kinematics set what each phase promises.
-struct Contact {
+template <class T>
+struct ContactOf {
+  using Real = T;
+  using Vec = lanes::vec3_t<T>;
+  using Constants = std::conditional_t<std::is_same_v<T, double>, PairConstants, LanePairConstants<T>>;
   // geometry: set for every pair within the law's range
-  Vec3 n;           // unit normal from j to i
-  double delta;     // overlap r_i + r_j - |x_i - x_j| (< 0: surface gap s = -delta)
-  double r_i, r_j;
+  Vec n;            // unit normal from j to i
+  T delta;          // overlap r_i + r_j - |x_i - x_j| (< 0: surface gap s = -delta)
+  T r_i, r_j;
   // kinematics: set for touching pairs (delta > 0) only, indeterminate otherwise
-  const PairConstants* pc;  // the material pair's constants, eqs. (2.5)-(2.7)
-  double r_eff, m_eff;      // r* = r_i r_j / (r_i + r_j), m* = m_i m_j / (m_i + m_j)
-  double vn;        // (v_i - v_j) . n (< 0 approaching; the spin adds nothing to it)
-  Vec3 v_ij;        // relative velocity of the contact point (spin included with rotation)
-  Vec3 vt;          // its tangential part v_ij - (v_ij . n) n (tangential parts only)
-  double a_i, a_j;  // arms: R_i = -a_i n, R_j = +a_j n, a = r - delta/2 (one point)
+  const Constants* pc;  // the material pair's constants, eqs. (2.5)-(2.7)
+  T r_eff, m_eff;       // r* = r_i r_j / (r_i + r_j), m* = m_i m_j / (m_i + m_j)
+  T vn;             // (v_i - v_j) . n (< 0 approaching; the spin adds nothing to it)
+  Vec v_ij;         // relative velocity of the contact point (spin included with rotation)
+  Vec vt;           // its tangential part v_ij - (v_ij . n) n (tangential parts only)
+  T a_i, a_j;       // arms: R_i = -a_i n, R_j = +a_j n, a = r - delta/2 (one point)
   double dt;        // history increment of this evaluation (0 when forces are refreshed)
 };
+using Contact = ContactOf<double>;
 
 // What the normal part hands to the tangential one (Mindlin's stiffness, damping and
 // Coulomb cap are built from Hertz's quantities, eqs. 2.4, 2.7). A non-Hertz normal part
 // fills sqrt_r_delta = sqrt(r* delta) and sqrt_srd_m = sqrt(sqrt(r* delta) m*) if it is
 // to be combined with MindlinTangential.
-struct NormalResult {
-  double elastic = 0;       // elastic normal force along n (> 0 repulsive)
-  double total = 0;         // elastic + damping, along n: the force on i is total * n
-  double sqrt_r_delta = 0;  // sqrt(r* delta)
-  double sqrt_srd_m = 0;    // sqrt(sqrt(r* delta) m*)
+template <class T>
+struct NormalResultOf {
+  T elastic{};       // elastic normal force along n (> 0 repulsive)
+  T total{};         // elastic + damping, along n: the force on i is total * n
+  T sqrt_r_delta{};  // sqrt(r* delta)
+  T sqrt_srd_m{};    // sqrt(sqrt(r* delta) m*)
 };
+using NormalResult = NormalResultOf<double>;
 
 // Geometry of a pair from d = x_i - x_j and |d| (the kernel has both).
-[[nodiscard]] inline Contact contact_geometry(const Vec3& d, double dist, double r_i, double r_j) noexcept {
-  Contact c;
+template <class T>
+[[nodiscard]] inline ContactOf<T> contact_geometry(const lanes::vec3_t<T>& d, T dist, std::type_identity_t<T> r_i,
+                                                   std::type_identity_t<T> r_j) noexcept {
+  ContactOf<T> c;
   c.n = (1.0 / dist) * d;
   c.delta = (r_i + r_j) - dist;
   c.r_i = r_i;
@@ -68,15 +92,17 @@ struct NormalResult {
 
 // Kinematics of a touching pair; Rotation adds the spin to v_ij, Tangential computes
 // v_ij and vt at all (a law without a tangential part reads neither).
-template <bool Rotation, bool Tangential>
-[[gnu::always_inline]] inline void contact_kinematics(Contact& c, const PairConstants& pc, double inv_m_i,
-                                                      double inv_m_j, const Vec3& v_i, const Vec3& v_j,
-                                                      [[maybe_unused]] const Vec3& w_i,
-                                                      [[maybe_unused]] const Vec3& w_j, double dt) noexcept {
+template <bool Rotation, bool Tangential, class T>
+[[gnu::always_inline]] inline void contact_kinematics(ContactOf<T>& c, const typename ContactOf<T>::Constants& pc,
+                                                      std::type_identity_t<T> inv_m_i, std::type_identity_t<T> inv_m_j,
+                                                      const lanes::vec3_t<T>& v_i, const lanes::vec3_t<T>& v_j,
+                                                      [[maybe_unused]] const lanes::vec3_t<T>& w_i,
+                                                      [[maybe_unused]] const lanes::vec3_t<T>& w_j,
+                                                      double dt) noexcept {
   c.pc = &pc;
   c.r_eff = c.r_i * c.r_j / (c.r_i + c.r_j);
   c.m_eff = 1.0 / (inv_m_i + inv_m_j);
-  const Vec3 vij = v_i - v_j;
+  const lanes::vec3_t<T> vij = v_i - v_j;
   c.vn = dot(vij, c.n);
   c.a_i = c.r_i - 0.5 * c.delta;
   c.a_j = c.r_j - 0.5 * c.delta;
@@ -115,3 +141,5 @@ concept CohesionPart = requires {
 });
 
 }  // namespace cgcm::dem
+
+#pragma GCC diagnostic pop

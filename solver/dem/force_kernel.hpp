@@ -2,8 +2,14 @@
 // The pair-force loop, instantiated once per effect set: PairLaw<...> x rotation x
 // recording. No run-time test of which effects are on happens inside the loop. The loop
 // owns the geometry, Newton's third law, the torques and the history storage; the law's
-// parts only turn a Contact into forces (contact.hpp).
+// parts only turn a Contact into forces (contact.hpp). The non-recording kernel evaluates
+// the pairs in range four at a time in lanes (accumulate_pair_forces_lanes), bit for bit
+// the scalar kernel (accumulate_pair_forces_scalar), whenever the law's parts are written
+// over the number type (LaneLaw; Hertz, Mindlin and both vdW models are).
 #include <cmath>
+#include <concepts>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "solver/dem/contact.hpp"
@@ -13,6 +19,7 @@
 #include "solver/dem/pair_force.hpp"
 #include "solver/dem/pair_law.hpp"
 #include "solver/dem/particles.hpp"
+#include "solver/math/lanes.hpp"
 
 namespace cgcm::dem {
 
@@ -29,6 +36,9 @@ inline void clear_history(std::uint8_t& active, Vec3& h) noexcept {
 // updated and flagged) and the torque of its force about both centres from the arms,
 // T_i = R_i x f_t, T_j = R_j x (-f_t), R_i = -a_i n, R_j = a_j n. Cohesion is added by the
 // caller (it also acts across gaps).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // lane vectors by value between inline functions only
+
 template <class Law, bool Rotation>
 [[gnu::always_inline]] inline Vec3 touching_force(const Law& law, const Contact& c, [[maybe_unused]] Vec3& hist,
                                                   [[maybe_unused]] std::uint8_t& active,
@@ -53,9 +63,10 @@ template <class Law, bool Rotation>
 // p.torque of both partners (ghost partners included: fold them afterwards). Updates the
 // tangential history (one entry per list entry) when Law has one. The pair's Contact is
 // built once (geometry for every pair in range, kinematics for touching ones) and handed
-// to each part; the parts never see the particle arrays.
+// to each part; the parts never see the particle arrays. One pair at a time; Record
+// appends every pair in range to *record (the stress virial at snapshots).
 template <class Law, bool Rotation, bool Record>
-void accumulate_pair_forces(Particles& p, const NeighbourList& nl, ContactHistory& history,
+void accumulate_pair_forces_scalar(Particles& p, const NeighbourList& nl, ContactHistory& history,
                             const MaterialTable& materials, [[maybe_unused]] const Law& law,
                             [[maybe_unused]] double dt, [[maybe_unused]] std::vector<PairForce>* record) {
   const std::uint32_t* first = nl.first().data();
@@ -109,5 +120,197 @@ void accumulate_pair_forces(Particles& p, const NeighbourList& nl, ContactHistor
     if constexpr (Rotation) torque[i] += ti;
   }
 }
+
+// The law's parts accept a ContactOf<V4> (four pairs, one per lane) and return lanes.
+template <class Law>
+concept LaneLaw =
+    requires(const Law& law, const ContactOf<lanes::V4>& c) {
+      { law.normal.force(c) } -> std::same_as<NormalResultOf<lanes::V4>>;
+    } &&
+    (!Law::Tangential::active ||
+     requires(const Law& law, const ContactOf<lanes::V4>& c, const NormalResultOf<lanes::V4>& fn, lanes::Vec3V& h) {
+       { law.tangential.force(c, fn, h) } -> std::same_as<lanes::Vec3V>;
+     }) &&
+    (!Law::cohesive || requires(const Law& law, const ContactOf<lanes::V4>& c) {
+      { law.cohesion.force(c) } -> std::same_as<lanes::V4>;
+    });
+
+// accumulate_pair_forces_scalar<Law, Rotation, false>, bit for bit, with the pairs in range
+// evaluated four at a time. The list is scanned in order (the range test and clear_history
+// of pairs out of range as in the scalar loop); the pairs in range fill a block of four
+// lanes (across particles i), whose Contact, normal, tangential and cohesive forces are the
+// parts' own formulas on lanes (the scalar arithmetic per lane; every branch both sides
+// then a select); the lanes are then added one by one in list order to f_i, force[j],
+// torque[j], and f_i, t_i go to force[i], torque[i] at the point of the list where the
+// scalar loop adds them, so every sum is formed in the same order.
+template <class Law, bool Rotation>
+CGCM_LANE_CLONES void accumulate_pair_forces_lanes(Particles& p, const NeighbourList& nl, ContactHistory& history,
+                                                   const MaterialTable& materials, const Law& law, double dt) {
+  using lanes::V4;
+  using lanes::Vec3V;
+  constexpr int W = lanes::width;
+  constexpr bool Tangential = Law::Tangential::active;
+  const std::uint32_t* first = nl.first().data();
+  const std::uint32_t* partner = nl.partner().data();
+  const Vec3* x = p.x.data();
+  const Vec3* v = p.v.data();
+  const Vec3* w = p.omega.data();
+  const double* rad = p.radius.data();
+  const double* inv_mass = p.inv_mass.data();
+  const std::uint32_t* mat = p.material.data();
+  Vec3* force = p.force.data();
+  Vec3* torque = p.torque.data();
+  [[maybe_unused]] Vec3* hist = history.values.data();
+  [[maybe_unused]] std::uint8_t* active = history.active.data();
+  const std::size_t n_own = p.n_owned;
+  if (n_own == 0) return;
+
+  // the block: pairs in range, in list order
+  alignas(32) double bdx[W], bdy[W], bdz[W], br2[W], bri[W], brj[W];
+  std::uint32_t bi[W], bj[W], bk[W];
+  // lane results
+  alignas(32) double fx[W], fy[W], fz[W];
+  alignas(32) double hx[W], hy[W], hz[W], tix[W], tiy[W], tiz[W], tjx[W], tjy[W], tjz[W];
+  alignas(32) std::int64_t touch[W];
+
+  // The running sums of the particle `next`, the first whose force[i] += f_i is to come.
+  std::size_t next = 0;
+  Vec3 fi{}, ti{};
+  const auto flush_before = [&](std::size_t end) __attribute__((always_inline)) {  // every i < end is complete
+    for (; next < end; ++next) {
+      force[next] += fi;
+      if constexpr (Rotation) torque[next] += ti;
+      fi = {};
+      ti = {};
+    }
+  };
+  const auto gather = [&](auto f) __attribute__((always_inline)) { return V4{f(0), f(1), f(2), f(3)}; };
+  const auto gather3 = [&](const Vec3* a, const std::uint32_t* idx) __attribute__((always_inline)) {
+    return Vec3V{gather([&](int l) { return a[idx[l]].x; }), gather([&](int l) { return a[idx[l]].y; }),
+                 gather([&](int l) { return a[idx[l]].z; })};
+  };
+
+  int n = 0;  // pairs in the block
+  const auto evaluate = [&]() __attribute__((always_inline)) {
+    for (int l = n; l < W; ++l) {  // idle lanes: copies of lane 0, never applied
+      bdx[l] = bdx[0];
+      bdy[l] = bdy[0];
+      bdz[l] = bdz[0];
+      br2[l] = br2[0];
+      bri[l] = bri[0];
+      brj[l] = brj[0];
+      bi[l] = bi[0];
+      bj[l] = bj[0];
+      bk[l] = bk[0];
+    }
+
+    const Vec3V dv{lanes::load(bdx), lanes::load(bdy), lanes::load(bdz)};
+    ContactOf<V4> c = contact_geometry<V4>(dv, lanes::sqrt(lanes::load(br2)), lanes::load(bri), lanes::load(brj));
+    const lanes::M4 touching = c.delta > 0.0;
+    Vec3V f{};
+    if (touching[0] | touching[1] | touching[2] | touching[3]) {
+      const PairConstants* pcl[W];
+      for (int l = 0; l < W; ++l) pcl[l] = &materials(mat[bi[l]], mat[bj[l]]);
+      const LanePairConstants<V4> pc{gather([&](int l) { return pcl[l]->y_eff; }),
+                                     gather([&](int l) { return pcl[l]->g_eff; }),
+                                     gather([&](int l) { return pcl[l]->friction; }),
+                                     gather([&](int l) { return pcl[l]->damp_n; }),
+                                     gather([&](int l) { return pcl[l]->damp_t; })};
+      contact_kinematics<Rotation, Tangential>(c, pc, gather([&](int l) { return inv_mass[bi[l]]; }),
+                                               gather([&](int l) { return inv_mass[bj[l]]; }), gather3(v, bi),
+                                               gather3(v, bj), gather3(w, bi), gather3(w, bj), dt);
+      const NormalResultOf<V4> fn = law.normal.force(c);
+      Vec3V ft = fn.total * c.n;
+      if constexpr (Tangential) {
+        Vec3V h = gather3(hist, bk);
+        const Vec3V t = law.tangential.force(c, fn, h);
+        ft += t;
+        lanes::store(hx, h.x);
+        lanes::store(hy, h.y);
+        lanes::store(hz, h.z);
+        if constexpr (Rotation) {
+          const Vec3V nxft = cross(c.n, t);
+          const Vec3V tq_i = c.a_i * nxft, tq_j = c.a_j * nxft;
+          lanes::store(tix, tq_i.x);
+          lanes::store(tiy, tq_i.y);
+          lanes::store(tiz, tq_i.z);
+          lanes::store(tjx, tq_j.x);
+          lanes::store(tjy, tq_j.y);
+          lanes::store(tjz, tq_j.z);
+        }
+      }
+      f = lanes::select(touching, ft, f);
+    }
+    if constexpr (Law::cohesive) f -= law.cohesion.force(c) * c.n;  // eqs. (2.8)/(2.10)
+    lanes::store(fx, f.x);
+    lanes::store(fy, f.y);
+    lanes::store(fz, f.z);
+    std::memcpy(touch, &touching, sizeof touch);
+
+    for (int l = 0; l < n; ++l) {  // in list order
+      const std::uint32_t j = bj[l];
+      flush_before(bi[l]);
+      if (touch[l]) {
+        if constexpr (Law::has_history) {
+          hist[bk[l]] = Vec3{hx[l], hy[l], hz[l]};
+          active[bk[l]] = 1;
+          if constexpr (Rotation) {
+            ti -= Vec3{tix[l], tiy[l], tiz[l]};
+            torque[j] -= Vec3{tjx[l], tjy[l], tjz[l]};
+          }
+        }
+      } else if constexpr (Law::has_history) {
+        clear_history(active[bk[l]], hist[bk[l]]);
+      }
+      const Vec3 fl{fx[l], fy[l], fz[l]};
+      fi += fl;
+      force[j] -= fl;
+    }
+    n = 0;
+  };
+
+  for (std::size_t i = 0; i < n_own; ++i) {
+    const Vec3 xi = x[i];
+    const double ri = rad[i];
+    const std::uint32_t end = first[i + 1];
+    for (std::uint32_t k = first[i]; k < end; ++k) {
+      const std::uint32_t j = partner[k];
+      const Vec3 d = xi - x[j];
+      const double r2 = norm2(d);
+      const double rj = rad[j];
+      const double range = Law::range_factor * (ri + rj);
+      const bool out = r2 >= range * range;
+      // written in any case and kept (n advanced) only in range: no branch on the range test
+      bdx[n] = d.x;
+      bdy[n] = d.y;
+      bdz[n] = d.z;
+      br2[n] = r2;
+      bri[n] = ri;
+      brj[n] = rj;
+      bi[n] = static_cast<std::uint32_t>(i);
+      bj[n] = j;
+      bk[n] = k;
+      if constexpr (Law::has_history) {
+        if (out & (active[k] != 0)) clear_history(active[k], hist[k]);
+      }
+      n += out ? 0 : 1;
+      if (n == W) evaluate();
+    }
+    if (n == 0) flush_before(i + 1);  // every pair of i applied: f_i, t_i go where the scalar loop adds them
+  }
+  if (n > 0) evaluate();
+  flush_before(n_own);
+}
+
+// The kernel System runs: lanes without recording when the law allows, else scalar.
+template <class Law, bool Rotation, bool Record>
+void accumulate_pair_forces(Particles& p, const NeighbourList& nl, ContactHistory& history,
+                            const MaterialTable& materials, const Law& law, double dt,
+                            std::vector<PairForce>* record) {
+  if constexpr (!Record && LaneLaw<Law>) accumulate_pair_forces_lanes<Law, Rotation>(p, nl, history, materials, law, dt);
+  else accumulate_pair_forces_scalar<Law, Rotation, Record>(p, nl, history, materials, law, dt, record);
+}
+
+#pragma GCC diagnostic pop
 
 }  // namespace cgcm::dem

@@ -24,3 +24,6 @@ cgcm_add_gtest(dem_contact_contract_test LABELS unit SOURCES contact_contract_te
 # Total energy (kinetic + rotational + the parts' elastic energies) through elastic binary
 # contacts: frictionless, sticking frictional (less the Mindlin stiffness work), cohesive
 cgcm_add_gtest(dem_contact_energy_test LABELS unit SOURCES contact_energy_test.cpp LIBS cgcm_dem)
+# The lane kernel (four pairs per evaluation) against the scalar kernel, bit for bit, for
+# every law and rotation on/off
+cgcm_add_gtest(dem_lane_kernel_test LABELS unit SOURCES lane_kernel_test.cpp LIBS cgcm_dem)
