@@ -23,6 +23,28 @@
 
 namespace cgcm::dem {
 
+// The arrays both pair kernels read and write, taken once per call (one list of them).
+struct PairArrays {
+  const std::uint32_t* first;
+  const std::uint32_t* partner;
+  const Vec3* x;
+  const Vec3* v;
+  const Vec3* w;
+  const double* rad;
+  const double* inv_mass;
+  const std::uint32_t* mat;
+  Vec3* force;
+  Vec3* torque;
+  Vec3* hist;
+  std::uint8_t* active;
+  std::size_t n_own;
+};
+[[nodiscard]] inline PairArrays pair_arrays(Particles& p, const NeighbourList& nl, ContactHistory& history) noexcept {
+  return {nl.first().data(),  nl.partner().data(),   p.x.data(),      p.v.data(),         p.omega.data(),
+          p.radius.data(),    p.inv_mass.data(),     p.material.data(), p.force.data(),   p.torque.data(),
+          history.values.data(), history.active.data(), p.n_owned};
+}
+
 // End a contact's history: most listed pairs are not touching, so only the flag byte is
 // read for them and the displacement is written only when a contact actually ends.
 inline void clear_history(std::uint8_t& active, Vec3& h) noexcept {
@@ -69,21 +91,10 @@ template <class Law, bool Rotation, bool Record>
 void accumulate_pair_forces_scalar(Particles& p, const NeighbourList& nl, ContactHistory& history,
                             const MaterialTable& materials, [[maybe_unused]] const Law& law,
                             [[maybe_unused]] double dt, [[maybe_unused]] std::vector<PairForce>* record) {
-  const std::uint32_t* first = nl.first().data();
-  const std::uint32_t* partner = nl.partner().data();
-  const Vec3* x = p.x.data();
-  const Vec3* v = p.v.data();
-  const Vec3* w = p.omega.data();
-  const double* rad = p.radius.data();
-  const double* inv_mass = p.inv_mass.data();
-  const std::uint32_t* mat = p.material.data();
-  Vec3* force = p.force.data();
-  Vec3* torque = p.torque.data();
-  [[maybe_unused]] Vec3* hist = history.values.data();
-  [[maybe_unused]] std::uint8_t* active = history.active.data();
+  [[maybe_unused]] const auto [first, partner, x, v, w, rad, inv_mass, mat, force, torque, hist, active, n_own] =
+      pair_arrays(p, nl, history);
   [[maybe_unused]] Vec3 no_hist{};
   [[maybe_unused]] std::uint8_t no_flag = 0;
-  const std::size_t n_own = p.n_owned;
 
   for (std::size_t i = 0; i < n_own; ++i) {
     const Vec3 xi = x[i];
@@ -150,19 +161,8 @@ CGCM_LANE_CLONES void accumulate_pair_forces_lanes(Particles& p, const Neighbour
   using lanes::Vec3V;
   constexpr int W = lanes::width;
   constexpr bool Tangential = Law::Tangential::active;
-  const std::uint32_t* first = nl.first().data();
-  const std::uint32_t* partner = nl.partner().data();
-  const Vec3* x = p.x.data();
-  const Vec3* v = p.v.data();
-  const Vec3* w = p.omega.data();
-  const double* rad = p.radius.data();
-  const double* inv_mass = p.inv_mass.data();
-  const std::uint32_t* mat = p.material.data();
-  Vec3* force = p.force.data();
-  Vec3* torque = p.torque.data();
-  [[maybe_unused]] Vec3* hist = history.values.data();
-  [[maybe_unused]] std::uint8_t* active = history.active.data();
-  const std::size_t n_own = p.n_owned;
+  [[maybe_unused]] const auto [first, partner, x, v, w, rad, inv_mass, mat, force, torque, hist, active, n_own] =
+      pair_arrays(p, nl, history);
   if (n_own == 0) return;
 
   // the block: pairs in range, in list order
