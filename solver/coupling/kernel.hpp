@@ -328,8 +328,9 @@ inline bool particle_stencil(ParticleStencil& p, const Grid& g, const PaddedLayo
 // (V4: tsc's three nodes and a fourth of weight 0, which adds +0.0 to the next node and is
 // left out of every gather; V2 for cic), or, in the *_pair forms, on two fields interleaved per
 // node (f[2 node], f[2 node + 1]) with the same weights. Lane-wise vector arithmetic is the
-// scalar arithmetic per lane (no contraction in ISO C++ mode), so the results do not depend on
-// the instruction set the sweeps are compiled for (CGCM_SIMD_CLONES). The weights are copied
+// scalar arithmetic per lane (no FMA contraction: GCC contracts in C++ wherever FMA is enabled,
+// and the "avx" clone has none), so the results do not depend on the instruction set the
+// sweeps are compiled for (CGCM_SIMD_CLONES). The weights are copied
 // into locals: stores into double fields could otherwise alias them.
 using W3 = std::array<double, 3>;
 using V2 = double __attribute__((vector_size(16)));  // GCC / Clang vector extensions

@@ -5,7 +5,8 @@
 // the few helpers that let one source serve both a double and a V4:
 //   sqrt, abs, select(mask, a, b), both(m1, m2), splat<T>(double), choose and apply_if.
 // Lane-wise vector arithmetic is the scalar arithmetic per lane as long as nothing is
-// contracted (ISO C++ mode: -ffp-contract=off; the "avx" clone target has no FMA), so a
+// contracted into FMA: GCC contracts in C++ even with -std=c++20 wherever FMA is enabled
+// (measured: -mfma changed the kernel's results), so the clones stay "avx", which has none; a
 // formula written once gives the same bits per lane as its double instantiation. The Vec3V
 // operators repeat Vec3's operation order (dot = x x' + y y' + z z', cross as vec3.hpp).
 // apply_if(cond, f, refs...) is the branch `if (cond) f(refs...)` for a bool and, for a lane
