@@ -95,8 +95,12 @@ mkdir -p div
 printf '4e-4,4e-4,4.2e-4,5e-5\n4.3e-4,4e-4,4.2e-4,5e-5\n' >div/pair.csv
 printf '[domain]\nsize = [8, 8, 8]\n[material]\nd = 1e-4\nY_soft = 1e6\n[initial]\nkind = "file"\nfile = "pair.csv"\n[time_step]\nrule = "explicit"\ndt = 1e-5\nallow_dt_above_limit = true\n[run]\nduration = 1e-3\n' >div/scene.toml
 out=$("$mpiexec" -n 2 "$cgcm" run div/scene.toml --out div/run --quiet 2>&1); rc=$?
+fail_before=$fail fail=0
 check "a divergence on one process: exit 3, summary 'diverged' with its particle and step, on 2 processes" \
   "test $rc -eq 3 && test \"\$(field div/run \"s['status'] == 'diverged' and 'exploded: speed' in s['error'] and '(process 1)' in s['error'] and s['processes'] == 2\")\" = True && test \$(grep -c 'the run diverged: DEM: particle id' <<<\"\$out\") -eq 1"
+# this check once failed on a fresh machine and never here: on a failure, show what it saw
+[ "$fail" = 0 ] || { echo "  exit $rc; output:"; sed 's/^/  | /' <<<"$out"; echo "  summary: $(field div/run "s.get('status'), s.get('error'), s.get('processes')")"; }
+[ "$fail_before" = 0 ] || fail=1
 
 # a write that fails inside the run (the third snapshot's path taken by a directory): every
 # process stops, exit 4, summary.json says failed with the message and the last checkpoint
