@@ -454,7 +454,8 @@ void write_pte_balance(const AnalysisResult& r, const std::vector<std::string>& 
   csv.write(out / "pte_balance.csv");
 }
 
-// shear_viscosity.csv: mu_s = <tau:2S>/<2S:2S> per snapshot (eq. 3.9), bins (phi, T).
+// shear_viscosity.csv: mu_s = <tau:2S>/<2S:2S> per snapshot (eq. 3.9), bins (phi, T), and the
+// bin mean of the per-cell shear stress tau_s = mu_s,c gamma_dot_c.
 void write_shear_viscosity(const AnalysisResult& r, const std::vector<std::string>& meta, const fs::path& out) {
   CsvTable csv = table_head(
       "cgcm-analyze: shear viscosity mu_s = <tau:2S>/<2S:2S> per snapshot (eq. 3.9), bins (phi, T)", meta,
@@ -463,12 +464,15 @@ void write_shear_viscosity(const AnalysisResult& r, const std::vector<std::strin
        {"count", "1"},        {"n_snapshots", "1"},   {"mu_s", "Pa s"},
        {"mu_s_se", "Pa s"},   {"mu_s_cell", "Pa s"},  {"mu_s_cell_se", "Pa s"},
        {"p", "Pa"},           {"p_se", "Pa"},         {"production", "W/m^3"},
-       {"production_se", "W/m^3"}, {"p_over_rho_s_T", "1"}, {"p_over_rho_s_T_se", "1"}});
+       {"production_se", "W/m^3"}, {"p_over_rho_s_T", "1"}, {"p_over_rho_s_T_se", "1"},
+       {"tau_s", "Pa"},       {"tau_s_se", "Pa"},     {"tau_s_kin", "Pa"},
+       {"tau_s_kin_se", "Pa"}, {"tau_s_gap", "Pa"},    {"tau_s_gap_se", "Pa"}});
   for (const ShearPoint& s : r.shear) {
     csv.rows.push_back({static_cast<double>(s.i_phi), static_cast<double>(s.i_T), s.phi, s.T, s.rho_s, s.gamma_dot,
                         static_cast<double>(s.count), static_cast<double>(s.n_snapshots), s.mu_s.value, s.mu_s.se,
                         s.mu_s_cell.value, s.mu_s_cell.se, s.p.value, s.p.se, s.production.value, s.production.se,
-                        s.p_over_rho_T.value, s.p_over_rho_T.se});
+                        s.p_over_rho_T.value, s.p_over_rho_T.se, s.tau_s.value, s.tau_s.se,
+                        s.tau_s_kin.value, s.tau_s_kin.se, s.tau_s_gap.value, s.tau_s_gap.se});
   }
   csv.write(out / "shear_viscosity.csv");
 }

@@ -29,6 +29,9 @@ constexpr std::array<QInfo, n_quantities> info{{{"phi", "1"},
                                                  {"tau_2S", "Pa/s"},
                                                  {"2S_2S", "1/s^2"},
                                                  {"mu_s_cell", "Pa s"},
+                                                 {"tau_s", "Pa"},
+                                                 {"tau_s_kin", "Pa"},
+                                                 {"tau_s_gap", "Pa"},
                                                  {"Z", "1"}}};
 }  // namespace
 
@@ -61,6 +64,9 @@ void append_samples(const CellFields& f, std::size_t snapshot, std::vector<Sampl
     set(Q::mu_s_num, f.mu_s_num[c]);
     set(Q::mu_s_den, f.mu_s_den[c]);
     set(Q::mu_s, f.mu_s[c]);
+    set(Q::tau_s, f.tau_s[c]);
+    set(Q::tau_s_kin, f.tau_s_kin[c]);
+    set(Q::tau_s_gap, f.tau_s_gap[c]);
     set(Q::Z, f.Z[c]);
     out.push_back(s);
   }

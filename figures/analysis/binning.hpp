@@ -38,6 +38,9 @@ enum class Q : std::size_t {
   mu_s_num,    // Pa/s, tau : (2S)
   mu_s_den,    // 1/s^2, (2S) : (2S)
   mu_s,        // Pa s, per-cell eq. (3.9)
+  tau_s,       // Pa, per-cell shear stress mu_s,c gamma_dot_c = tau:(2S) / (2 gamma_dot)
+  tau_s_kin,   // Pa, its kinetic part (sigma_kin)
+  tau_s_gap,   // Pa, its part from pairs not in contact (cohesion across a gap)
   Z,           // 1
   count        // number of quantities
 };

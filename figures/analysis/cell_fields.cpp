@@ -45,6 +45,7 @@ void allocate_fields(CellFields& f, std::size_t nc, double cell_volume) {
   f.u_s.assign(nc, Vec3{});
   f.sigma_kin.assign(nc, Tensor::Zero());
   f.sigma_col.assign(nc, Tensor::Zero());
+  f.sigma_gap.assign(nc, Tensor::Zero());
   f.sigma.assign(nc, Tensor::Zero());
 }
 
@@ -141,14 +142,20 @@ std::vector<double> contact_sums(const io::Snapshot& snapshot, const MappingMesh
       z[j] += 1.0;
     }
     const Tensor X = outer(cl.branch[p], cl.force_normal[p] + cl.force_tangential[p]);
+    const bool gap = cl.in_contact[p] == 0;
     if (pair_split == PairSplit::half_half) {
       for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) f.sigma_col[weights[k].cell] += (0.5 * weights[k].weight) * X;
       for (std::size_t k = offset[j]; k < offset[j + 1]; ++k) f.sigma_col[weights[k].cell] += (0.5 * weights[k].weight) * X;
+      if (gap) {
+        for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) f.sigma_gap[weights[k].cell] += (0.5 * weights[k].weight) * X;
+        for (std::size_t k = offset[j]; k < offset[j + 1]; ++k) f.sigma_gap[weights[k].cell] += (0.5 * weights[k].weight) * X;
+      }
       ++f.pairs_used;
     } else {
       const std::size_t ci = mesh.cell_of(snapshot.position[i]);
       if (ci == mesh.cell_of(snapshot.position[j])) {
         f.sigma_col[ci] += X;
+        if (gap) f.sigma_gap[ci] += X;
         ++f.pairs_used;
       } else {
         ++f.pairs_dropped;
@@ -168,6 +175,7 @@ void cell_means(CellFields& f, const std::vector<double>& tsum, const std::vecto
   for (std::size_t c = 0; c < f.n_cells; ++c) {
     f.sigma_kin[c] /= f.cell_volume;
     f.sigma_col[c] /= f.cell_volume;
+    f.sigma_gap[c] /= f.cell_volume;
     f.sigma[c] = f.sigma_kin[c] + f.sigma_col[c];
     if (f.mass[c] > 0.0) {
       f.T[c] = tsum[c] / (3.0 * f.mass[c]);
@@ -190,6 +198,9 @@ void gradients(const MappingMesh& mesh, CellFields& f) {
   f.mu_s_num.assign(nc, nan);
   f.mu_s_den.assign(nc, nan);
   f.mu_s.assign(nc, nan);
+  f.tau_s.assign(nc, nan);
+  f.tau_s_kin.assign(nc, nan);
+  f.tau_s_gap.assign(nc, nan);
   const auto& h = mesh.spacing();
   for (std::size_t c = 0; c < nc; ++c) {
     if (!(f.mass[c] > 0.0)) continue;
@@ -218,6 +229,17 @@ void gradients(const MappingMesh& mesh, CellFields& f) {
     f.mu_s_num[c] = (tau.array() * twoS.array()).sum();
     f.mu_s_den[c] = (twoS.array() * twoS.array()).sum();
     f.mu_s[c] = f.mu_s_den[c] > 0.0 ? f.mu_s_num[c] / f.mu_s_den[c] : nan;
+    // The cell's shear stress tau = mu_s,c gamma_dot (sec. 3.2.2): the deviatoric stress
+    // projected on the direction of its strain rate, bounded by |tau| as S -> 0. Its bin mean
+    // is unbiased for a stress affine in gamma_dot (eq. 3.29's yield term), which the ratio
+    // <tau:2S>/<2S:2S> times <gamma_dot> is not (it gives tau_y <gamma_dot>^2/<gamma_dot^2>).
+    f.tau_s[c] = f.gamma_dot[c] > 0.0 ? f.mu_s_num[c] / (2.0 * f.gamma_dot[c]) : nan;
+    const auto shear_part = [&](const Tensor& s) {  // tau_s of one part of sigma
+      const Tensor t = -s + third_trace(s) * Tensor::Identity();
+      return f.gamma_dot[c] > 0.0 ? (t.array() * twoS.array()).sum() / (2.0 * f.gamma_dot[c]) : nan;
+    };
+    f.tau_s_kin[c] = shear_part(f.sigma_kin[c]);
+    f.tau_s_gap[c] = shear_part(f.sigma_gap[c]);
   }
 }
 

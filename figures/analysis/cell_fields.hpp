@@ -19,6 +19,8 @@
 //   div u    = tr(grad u);  S = (grad u + grad u^T)/2 - (div u / 3) I   (3.2);  gamma_dot = sqrt(2 S:S)
 //   production = -sigma : grad u = -sum_ab sigma_ab (grad u)_ab         (3.14)
 //   tau = -sigma + (1/3) tr(sigma) I;  mu_s,c = tau:(2S) / (2S):(2S)    (3.9)
+//   tau_s,c = mu_s,c gamma_dot = tau:(2S) / (2 gamma_dot)              (the shear stress of 3.29)
+//             and its parts of sigma_kin and of sigma_gap (the pairs not in contact: cohesion alone)
 //   Z_c      = sum_i w_ic z_i / N_c, z_i = recorded pairs of i with in_contact = 1
 //   u_slip,c = |u_g,c - u_s,c| when a gas velocity per cell is given (NaN otherwise)
 #include <cstddef>
@@ -55,10 +57,12 @@ struct CellFields {
   std::vector<double> count, mass, phi, rho_s, T, Z, u_slip;
   std::vector<Vec3> u_s;
   std::vector<Tensor> sigma_kin, sigma_col, sigma;
+  std::vector<Tensor> sigma_gap;  // the part of sigma_col from pairs not in contact (cohesion across a gap)
   // Valid where the cell and its 6 neighbours hold particles (gradient_valid = 1); NaN else.
   std::vector<unsigned char> gradient_valid;
   std::vector<Tensor> grad_u, S;
-  std::vector<double> div_u, gamma_dot, production, mu_s_num, mu_s_den, mu_s;
+  std::vector<double> div_u, gamma_dot, production, mu_s_num, mu_s_den, mu_s, tau_s;
+  std::vector<double> tau_s_kin, tau_s_gap;  // tau_s of sigma_kin and of sigma_gap alone
   // Diagnostics.
   std::size_t pairs_used = 0, pairs_dropped = 0;  // same_cell_only drops straddling pairs
   std::size_t particles_interpolation_fallback = 0;  // stencil of 8 empty cells (see README)

@@ -98,6 +98,9 @@ std::vector<ShearPoint> extract_shear(const BinTable& table) {
     s.gamma_dot = b[Q::gamma_dot].mean;
     s.mu_s = derived(b, [](const auto& m) { return m[qi(Q::mu_s_num)] / m[qi(Q::mu_s_den)]; });
     s.mu_s_cell = from_stat(b, Q::mu_s);
+    s.tau_s = from_stat(b, Q::tau_s);
+    s.tau_s_kin = from_stat(b, Q::tau_s_kin);
+    s.tau_s_gap = from_stat(b, Q::tau_s_gap);
     s.p = from_stat(b, Q::p);
     s.production = from_stat(b, Q::production);
     s.p_over_rho_T = derived(b, [](const auto& m) { return m[qi(Q::p)] / (m[qi(Q::rho_s)] * m[qi(Q::T)]); });

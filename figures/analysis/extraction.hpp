@@ -62,6 +62,8 @@ struct ShearPoint {  // one bin of the (phi, T) binning
   std::size_t count = 0, n_snapshots = 0;
   double phi = 0.0, T = 0.0, rho_s = 0.0, gamma_dot = 0.0;
   Estimate mu_s, mu_s_cell, p, production, p_over_rho_T;
+  Estimate tau_s;  // bin mean of the per-cell shear stress mu_s,c gamma_dot_c [Pa]
+  Estimate tau_s_kin, tau_s_gap;  // its kinetic part and its part from pairs not in contact
 };
 // table.axes must start with (phi, T).
 [[nodiscard]] std::vector<ShearPoint> extract_shear(const BinTable& table);

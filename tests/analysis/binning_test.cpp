@@ -166,3 +166,36 @@ TEST(Extraction, ShearViscosityIsTheRatioOfSnapshotMeans) {
   EXPECT_NEAR(pts[0].mu_s.se, 0.25, 1e-14);
   EXPECT_NEAR(pts[0].mu_s_cell.value, 11.0 / 6.0, 1e-14);
 }
+
+TEST(Extraction, PerCellShearStressKeepsAYieldStressTheRatioEstimateShrinks) {
+  // Cells of a yield-stress material, tau = 2 tau_y S / gamma_dot (|tau| = tau_y at any
+  // gamma_dot), with gamma_dot = 1, 2, 3, 6 in one bin of one snapshot: tau:2S = 2 tau_y
+  // gamma_dot and 2S:2S = 2 gamma_dot^2. The bin mean of the per-cell stress tau_s = tau:2S /
+  // (2 gamma_dot) is tau_y; the ratio estimate times the mean gamma_dot is
+  // tau_y <gamma_dot>^2 / <gamma_dot^2> = tau_y 9 / 12.5 = 0.72 tau_y (eq. 3.29's yield term
+  // read through the Newtonian estimator). A Newtonian cell population (tau = mu 2S) gives
+  // mu <gamma_dot> both ways.
+  const double tau_y = 0.04, mu = 2e-3;
+  std::vector<Sample> yield, newtonian;
+  for (double g : {1.0, 2.0, 3.0, 6.0}) {
+    Sample s = make(0, 0.3, 1e-3, 1.0);
+    s.q[static_cast<std::size_t>(Q::gamma_dot)] = g;
+    s.q[static_cast<std::size_t>(Q::mu_s_den)] = 2.0 * g * g;
+    Sample y = s, n = s;
+    y.q[static_cast<std::size_t>(Q::mu_s_num)] = 2.0 * tau_y * g;
+    y.q[static_cast<std::size_t>(Q::tau_s)] = y[Q::mu_s_num] / (2.0 * g);  // as cell_fields computes it
+    n.q[static_cast<std::size_t>(Q::mu_s_num)] = mu * 2.0 * g * g;
+    n.q[static_cast<std::size_t>(Q::tau_s)] = n[Q::mu_s_num] / (2.0 * g);
+    yield.push_back(y);
+    newtonian.push_back(n);
+  }
+  const std::vector<Axis> axes{{Q::phi, 0.0, 0.6, 1, false}, {Q::T, 1e-4, 1e-2, 1, true}};
+  const auto py = extract_shear(bin_samples(yield, axes, 1));
+  const auto pn = extract_shear(bin_samples(newtonian, axes, 1));
+  ASSERT_EQ(py.size(), 1u);
+  ASSERT_EQ(pn.size(), 1u);
+  EXPECT_NEAR(py[0].tau_s.value, tau_y, 1e-15);
+  EXPECT_NEAR(py[0].mu_s.value * py[0].gamma_dot, 0.72 * tau_y, 1e-15);
+  EXPECT_NEAR(pn[0].tau_s.value, mu * 3.0, 1e-15);
+  EXPECT_NEAR(pn[0].mu_s.value * pn[0].gamma_dot, mu * 3.0, 1e-15);
+}

@@ -89,6 +89,30 @@ TEST(CellFields, LatticeAtRestWithPrescribedPairForces) {
   for (std::size_t c = 0; c < 27; ++c) EXPECT_NEAR(lit.sigma_col[c](0, 0), 4 * 1.5 * d * F / Vc, 1e-9);
 }
 
+TEST(CellFields, GapPairsAreTheCohesivePartOfTheVirial) {
+  // The lattice's x-pairs pull together (F < 0, cohesion) and are flagged in contact on every
+  // other plane c: sigma_gap holds the virial of the pairs not in contact alone, Z counts only
+  // the contacts.
+  const Lattice L{3};
+  cgcm::io::Snapshot s = lattice_snapshot(L);
+  const double F = -1e-3;
+  for (int c = 0; c < L.sites(); ++c) {
+    for (int b = 0; b < L.sites(); ++b) {
+      for (int a = 0; a < L.sites(); ++a)
+        add_pair(s, L.id(a + 1, b, c), L.id(a, b, c), {1.5 * d, 0, 0}, {F, 0, 0}, {}, c % 2 == 0);
+    }
+  }
+  const MappingMesh mesh(s.box_length, 3 * d);
+  const CellFields f = compute_cell_fields(s, mesh, {Mapping::centre, PairSplit::half_half});
+  const double Vc = 27 * d * d * d;
+  for (std::size_t c = 0; c < 27; ++c) {
+    // each cell holds two planes of the lattice, one of them in contact
+    EXPECT_NEAR(f.sigma_col[c](0, 0), 8 * 2 * 0.5 * 1.5 * d * F / Vc, 1e-9);
+    EXPECT_NEAR(f.sigma_gap[c](0, 0), 0.5 * f.sigma_col[c](0, 0), 1e-9);
+    EXPECT_NEAR(f.Z[c], 1.0, 1e-12);
+  }
+}
+
 TEST(CellFields, VolumeIsConserved) {
   // Random polydisperse spheres, some across the periodic faces: sum_c phi_c V_c = sum V_p
   // for both mappings, and the cell mass equals the particle mass.
@@ -192,6 +216,10 @@ TEST(CellFields, LinearVelocityFieldWithKnownFluctuations) {
     const Eigen::Matrix3d tau = -kin + kin.trace() / 3.0 * Eigen::Matrix3d::Identity();
     EXPECT_NEAR(f.mu_s[c] / ((tau.array() * 2.0 * S.array()).sum() / (4.0 * (S.array() * S.array()).sum())), 1.0,
                 1e-10);
+    // the cell's shear stress: mu_s,c gamma_dot_c
+    EXPECT_NEAR(f.tau_s[c] / (f.mu_s[c] * f.gamma_dot[c]), 1.0, 1e-12);
+    EXPECT_NEAR(f.tau_s_kin[c] / f.tau_s[c], 1.0, 1e-12);  // no pairs: all kinetic
+    EXPECT_EQ(f.tau_s_gap[c], 0.0);
     // kinetic identity: rho_s phi T = (1/3) tr sigma_kin
     EXPECT_NEAR(f.rho_s[c] * f.phi[c] * f.T[c] / third_trace(f.sigma_kin[c]), 1.0, 1e-12);
   }
