@@ -20,6 +20,7 @@
 #include <cstring>
 #include <optional>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "solver/gas/cell_layout.hpp"
@@ -293,55 +294,80 @@ inline long fill_axis(std::array<double, 3>& w, double xi, MappingKernel kernel)
 }
 }  // namespace detail
 
-// The particle's weights and first padded nodes. Returns false (a block only) when a node lies
-// outside the padded block: the particle is farther from its block than the layout reaches.
-inline bool particle_stencil(ParticleStencil& p, const Grid& g, const PaddedLayout& pad, const Vec3& x,
-                             MappingKernel kernel) noexcept {
-  const std::array<std::size_t, 3> stride = pad.strides();
-  const long last = kernel == MappingKernel::tsc ? 2 : 1;
+// What particle_stencil reads of the grid and the padded layout, copied once per sweep into a
+// local (the stencil's stores could otherwise alias them and force a reload per particle).
+struct StencilFrame {
+  double h = 1.0;
+  std::array<long, 3> n{}, origin{}, extent{};  // cells; block: padded origin and extent
+  std::array<std::size_t, 3> stride{};
+  bool block = false;
+  StencilFrame(const Grid& g, const PaddedLayout& pad) noexcept : h(g.h()), stride(pad.strides()), block(pad.is_block()) {
+    for (std::size_t d = 0; d < 3; ++d) {
+      n[d] = g.n(static_cast<int>(d));
+      origin[d] = -pad.block_node(d, 0);
+      extent[d] = pad.extent(d);
+    }
+  }
+};
+
+// The particle's weights and first padded nodes, for the kernel with N nodes per direction
+// (3 tsc, 2 cic) on the whole grid (Block false) or a block. Returns false (a block only) when
+// a node lies outside the padded block: the particle is farther from its block than the
+// layout reaches.
+template <int N, bool Block>
+inline bool particle_stencil(ParticleStencil& out, const StencilFrame& fr, const Vec3& x) noexcept {
+  constexpr MappingKernel kernel = N == 3 ? MappingKernel::tsc : MappingKernel::cic;
+  constexpr long last = N - 1;
+  ParticleStencil p;
   std::array<std::size_t, 3> face{}, centre{};
   bool inside = true;
+#pragma GCC unroll 3
   for (std::size_t d = 0; d < 3; ++d) {
-    const long n = g.n(static_cast<int>(d));
-    const double xi = x[d] / g.h();
+    const long n = fr.n[d];
+    const double xi = x[d] / fr.h;
     const long f0 = detail::fill_axis(p.face[d], xi, kernel), c0 = detail::fill_axis(p.centre[d], xi - 0.5, kernel);
-    if (pad.is_block()) {
-      const long fp = pad.block_node(d, f0), cp = pad.block_node(d, c0), e = pad.extent(d);
+    if constexpr (Block) {
+      const long fp = f0 - fr.origin[d], cp = c0 - fr.origin[d], e = fr.extent[d];
       inside = inside && fp >= 0 && cp >= 0 && fp + last < e && cp + last < e;
-      face[d] = stride[d] * static_cast<std::size_t>(std::max(fp, 0L));
-      centre[d] = stride[d] * static_cast<std::size_t>(std::max(cp, 0L));
+      face[d] = fr.stride[d] * static_cast<std::size_t>(std::max(fp, 0L));
+      centre[d] = fr.stride[d] * static_cast<std::size_t>(std::max(cp, 0L));
     } else {  // padded index of the first node: node i -> padded (i mod n) + 1, tsc's node i0 - 1 -> i0 mod n
-      face[d] = stride[d] * (kernel == MappingKernel::tsc ? detail::wrap(f0 + 1, n) : detail::wrap(f0, n) + 1);
-      centre[d] = stride[d] * (kernel == MappingKernel::tsc ? detail::wrap(c0 + 1, n) : detail::wrap(c0, n) + 1);
+      face[d] = fr.stride[d] * (N == 3 ? detail::wrap(f0 + 1, n) : detail::wrap(f0, n) + 1);
+      centre[d] = fr.stride[d] * (N == 3 ? detail::wrap(c0 + 1, n) : detail::wrap(c0, n) + 1);
     }
   }
   p.base = {static_cast<std::uint32_t>(face[0] + centre[1] + centre[2]), static_cast<std::uint32_t>(centre[0] + face[1] + centre[2]),
             static_cast<std::uint32_t>(centre[0] + centre[1] + face[2]), static_cast<std::uint32_t>(centre[0] + centre[1] + centre[2])};
+  out = p;
   return inside;
 }
-
 // Scatter and gather on the N^3 padded nodes from f (the stencil's first node), rows sy, sz
-// apart (N = 3 tsc, 2 cic), in the factored form
-//   scatter: f[node] += w_x (w_y (w_z q)),   gather: sum_x w_x sum_(y,z) (w_y w_z) f[node]
-// (the tensor product of kernel.hpp with one multiplication per node instead of two; summed
-// in a different order than Stencil3D, so equal to it to round-off). Lane-wise on a whole row
-// (V4: tsc's three nodes and a fourth of weight 0, which adds +0.0 to the next node and is
-// left out of every gather; V2 for cic), or, in the *_pair forms, on two fields interleaved per
-// node (f[2 node], f[2 node + 1]) with the same weights. Lane-wise vector arithmetic is the
-// scalar arithmetic per lane (no FMA contraction: GCC contracts in C++ wherever FMA is enabled,
-// and the "avx" clone has none), so the results do not depend on the instruction set the
-// sweeps are compiled for (CGCM_SIMD_CLONES). The weights are copied
-// into locals: stores into double fields could otherwise alias them.
+// apart (N = 3 tsc, 2 cic), in the separable form of the tensor product
+//   scatter: f[a, b, c] += ((w_x[a] q) w_y[b]) w_z[c]
+//   gather:  sum_a w_x[a] sum_c w_z[c] sum_b w_y[b] f[a, b, c]
+// one multiplication per node, the x lanes (w_x q) w_y[b] of a scatter formed once per y row
+// and every weight broadcast once per call, where the form w_x (w_y w_z) needs one broadcast
+// and one scalar product per row (summed in a different order than Stencil3D, so equal to it
+// to round-off). Lane-wise on a whole row (V4: tsc's three nodes and a fourth of weight 0,
+// which adds +0.0 to the next node and is left out of every gather; V2 for cic), or, in the
+// *_pair forms, on two fields interleaved per node (f[2 node], f[2 node + 1]) with the same
+// weights. Lane-wise vector arithmetic is the scalar arithmetic per lane (no FMA contraction:
+// GCC contracts in C++ wherever FMA is enabled, and the "avx" clone has none), so the results
+// do not depend on the instruction set the sweeps are compiled for (CGCM_SIMD_CLONES). The
+// weights are passed by value: stores into double fields could otherwise alias them.
 using W3 = std::array<double, 3>;
 using V2 = double __attribute__((vector_size(16)));  // GCC / Clang vector extensions
 using V4 = double __attribute__((vector_size(32)));
 
 // The sweeps are compiled twice on x86-64, for AVX (four lanes per instruction) and for the
 // SSE2 baseline, and the loader picks one per machine (GCC/Clang function multi-versioning).
+// (-DCGCM_SIMD_CLONES= builds the baseline alone, e.g. to compare it with the AVX clone.)
+#ifndef CGCM_SIMD_CLONES
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define CGCM_SIMD_CLONES __attribute__((target_clones("avx", "default")))
 #else
 #define CGCM_SIMD_CLONES
+#endif
 #endif
 
 #pragma GCC diagnostic push
@@ -359,83 +385,95 @@ inline void store(double* p, const V& v) noexcept {
 }
 }  // namespace detail
 
+// One row of N nodes as lanes: V4 (three nodes and a fourth) for tsc, V2 for cic.
 template <int N>
-inline void scatter1(double* __restrict f, std::size_t sy, std::size_t sz, const W3& wx, const W3& wy_, const W3& wz_, double q) noexcept {
+using Row = std::conditional_t<N == 3, V4, V2>;
+// s in every lane, spelled out: the SSE2 baseline otherwise builds a V4 times scalar through
+// the stack (stores of one lane, a load of two: a store-forwarding stall per product).
+template <class V>
+[[nodiscard]] inline V splat(double s) noexcept {
+  if constexpr (sizeof(V) == sizeof(V4)) return V4{s, s, s, s};
+  else return V2{s, s};
+}
+
+// f[a, b, c] += ((w_x[a] q) w_y[b]) w_z[c] over the N^3 nodes.
+template <int N>
+inline void scatter1(double* __restrict f, std::size_t sy, std::size_t sz, W3 wx, W3 wy, W3 wz, double q) noexcept {
   using detail::load, detail::store;
-  const W3 wy = wy_, wz = wz_;
-  const V4 w4{wx[0], wx[1], wx[2], 0.0};
-  const V2 w2{wx[0], wx[1]};
+  Row<N> x;
+  if constexpr (N == 3) x = V4{wx[0], wx[1], wx[2], 0.0} * splat<V4>(q);
+  else x = V2{wx[0], wx[1]} * splat<V2>(q);
+  std::array<Row<N>, N> xy;
 #pragma GCC unroll 3
-  for (std::size_t c = 0; c < N; ++c) {
-    const double qc = q * wz[c];
+  for (std::size_t b = 0; b < N; ++b) xy[b] = x * splat<Row<N>>(wy[b]);
+#pragma GCC unroll 3
+  for (std::size_t c = 0; c < N; ++c)
 #pragma GCC unroll 3
     for (std::size_t b = 0; b < N; ++b) {
-      const double qbc = qc * wy[b];
       double* row = f + c * sz + b * sy;
-      if constexpr (N == 3) store(row, load<V4>(row) + w4 * qbc);
-      else store(row, load<V2>(row) + w2 * qbc);
+      store(row, load<Row<N>>(row) + xy[b] * splat<Row<N>>(wz[c]));
     }
-  }
 }
 
+// (f[2 node], f[2 node + 1]) += ((w_x[a] (qa, qb)) w_y[b]) w_z[c] over the N^3 nodes.
 template <int N>
-inline void scatter_pair(double* __restrict f, std::size_t sy, std::size_t sz, const W3& wx, const W3& wy_, const W3& wz_, double qa,
-                         double qb) noexcept {
+inline void scatter_pair(double* __restrict f, std::size_t sy, std::size_t sz, W3 wx, W3 wy, W3 wz, double qa, double qb) noexcept {
   using detail::load, detail::store;
-  const W3 wy = wy_, wz = wz_;
-  const V4 w01{wx[0], wx[0], wx[1], wx[1]};
-  const V2 w2{wx[N - 1], wx[N - 1]};
-  const V4 q4{qa, qb, qa, qb};
-  const V2 q2{qa, qb};
+  const V4 x01 = V4{qa, qb, qa, qb} * V4{wx[0], wx[0], wx[1], wx[1]};  // nodes 0 and 1
+  const V2 x2 = V2{qa, qb} * splat<V2>(wx[N - 1]);                                // node 2 (tsc)
+  std::array<V4, N> xy01;
+  std::array<V2, N> xy2;
 #pragma GCC unroll 3
-  for (std::size_t c = 0; c < N; ++c) {
+  for (std::size_t b = 0; b < N; ++b) {
+    xy01[b] = x01 * splat<V4>(wy[b]);
+    xy2[b] = x2 * splat<V2>(wy[b]);
+  }
+#pragma GCC unroll 3
+  for (std::size_t c = 0; c < N; ++c)
 #pragma GCC unroll 3
     for (std::size_t b = 0; b < N; ++b) {
-      const double wbc = wy[b] * wz[c];
       double* row = f + 2 * (c * sz + b * sy);
-      if constexpr (N == 3) {
-        store(row, load<V4>(row) + (q4 * wbc) * w01);
-        store(row + 4, load<V2>(row + 4) + (q2 * wbc) * w2);
-      } else {
-        store(row, load<V4>(row) + (q4 * wbc) * w01);
-      }
+      store(row, load<V4>(row) + xy01[b] * splat<V4>(wz[c]));
+      if constexpr (N == 3) store(row + 4, load<V2>(row + 4) + xy2[b] * splat<V2>(wz[c]));
     }
-  }
 }
 
+// sum_a w_x[a] sum_c w_z[c] sum_b w_y[b] f[a, b, c].
 template <int N>
-inline double gather1(const double* f, std::size_t sy, std::size_t sz, const W3& wx, const W3& wy, const W3& wz) noexcept {
+[[nodiscard]] inline double gather1(const double* f, std::size_t sy, std::size_t sz, W3 wx, W3 wy, W3 wz) noexcept {
   using detail::load;
-  V4 s4{0.0, 0.0, 0.0, 0.0};
-  V2 s2{0.0, 0.0};
+  Row<N> s{};
 #pragma GCC unroll 3
   for (std::size_t c = 0; c < N; ++c) {
+    Row<N> t = load<Row<N>>(f + c * sz) * splat<Row<N>>(wy[0]);
 #pragma GCC unroll 3
-    for (std::size_t b = 0; b < N; ++b) {
-      const double wbc = wy[b] * wz[c];
-      const double* row = f + c * sz + b * sy;
-      if constexpr (N == 3) s4 += load<V4>(row) * wbc;
-      else s2 += load<V2>(row) * wbc;
-    }
+    for (std::size_t b = 1; b < N; ++b) t += load<Row<N>>(f + c * sz + b * sy) * splat<Row<N>>(wy[b]);
+    s = c == 0 ? t * splat<Row<N>>(wz[0]) : s + t * splat<Row<N>>(wz[c]);
   }
-  if constexpr (N == 3) return wx[0] * s4[0] + wx[1] * s4[1] + wx[2] * s4[2];
-  else return wx[0] * s2[0] + wx[1] * s2[1];
+  if constexpr (N == 3) return wx[0] * s[0] + wx[1] * s[1] + wx[2] * s[2];
+  else return wx[0] * s[0] + wx[1] * s[1];
 }
 
+// The pair (sum w f[2 node], sum w f[2 node + 1]) in gather1's order.
 template <int N>
-inline std::array<double, 2> gather_pair(const double* f, std::size_t sy, std::size_t sz, const W3& wx, const W3& wy, const W3& wz) noexcept {
+[[nodiscard]] inline std::array<double, 2> gather_pair(const double* f, std::size_t sy, std::size_t sz, W3 wx, W3 wy, W3 wz) noexcept {
   using detail::load;
-  V4 s01{0.0, 0.0, 0.0, 0.0};  // nodes 0 and 1, both fields
-  V2 s2{0.0, 0.0};             // node 2
+  V4 s01{};  // nodes 0 and 1, both fields
+  V2 s2{};   // node 2
 #pragma GCC unroll 3
   for (std::size_t c = 0; c < N; ++c) {
+    const double* row = f + 2 * c * sz;
+    V4 t01 = load<V4>(row) * splat<V4>(wy[0]);
+    V2 t2{};
+    if constexpr (N == 3) t2 = load<V2>(row + 4) * wy[0];
 #pragma GCC unroll 3
-    for (std::size_t b = 0; b < N; ++b) {
-      const double wbc = wy[b] * wz[c];
-      const double* row = f + 2 * (c * sz + b * sy);
-      s01 += load<V4>(row) * wbc;
-      if constexpr (N == 3) s2 += load<V2>(row + 4) * wbc;
+    for (std::size_t b = 1; b < N; ++b) {
+      row = f + 2 * (c * sz + b * sy);
+      t01 += load<V4>(row) * splat<V4>(wy[b]);
+      if constexpr (N == 3) t2 += load<V2>(row + 4) * wy[b];
     }
+    s01 = c == 0 ? t01 * splat<V4>(wz[0]) : s01 + t01 * splat<V4>(wz[c]);
+    if constexpr (N == 3) s2 = c == 0 ? t2 * wz[0] : s2 + t2 * wz[c];
   }
   V2 r = V2{s01[0], s01[1]} * wx[0] + V2{s01[2], s01[3]} * wx[1];
   if constexpr (N == 3) r += s2 * wx[2];

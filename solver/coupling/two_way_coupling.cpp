@@ -52,10 +52,11 @@ void TwoWayCoupling::require_whole_grid(const char* what) const {
 }
 
 // Three sweeps over the particles per coupling step, all with the weights the first one
-// evaluates (particle_stencil, once per particle per gas step): map_solid (phi), map_drag (eps
-// and u^n at the particle, the drag law once per particle, K and S) and particle_forces
-// (u^{n+1} and grad p_g at the particle). phi must be complete before eps can be read back,
-// hence two mapping sweeps. All three work on padded lattices (kernel.hpp).
+// evaluates (particle_stencil, once per particle per gas step): map_solid (phi, and u^n at the
+// particle, which needs no phi), map_drag (eps at the particle, the drag law once per particle,
+// K and S) and particle_forces (u^{n+1} and grad p_g at the particle). phi must be complete
+// before eps can be read back, hence two mapping sweeps. All three work on padded lattices
+// (kernel.hpp).
 void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
   const Grid& g = grid_;
   if (gas.grid().dims() != g.dims() || gas.grid().h() != g.h() || gas.layout().size() != layout_.size() ||
@@ -80,15 +81,19 @@ void TwoWayCoupling::map(const ParticleView& p, const GasSolver& gas) {
 }
 
 // phi on the cell centres and on each face family (eq. 2.13's 1 - eps), V_p, rho_bar (§2.2),
-// and every particle's kernel weights for the two later sweeps.
+// u^n at each particle, and every particle's kernel weights for the two later sweeps.
 template <int N>
 CGCM_SIMD_CLONES void TwoWayCoupling::map_solid(const ParticleView& p, const GasSolver& gas) {
   const Grid& g = grid_;
   const std::size_t np = p.size(), sy = pad_.sy(), sz = pad_.sz();
   const double inv_vc = 1.0 / g.cell_volume();
+  const auto& ug = gas.velocity();
+  for (int d = 0; d < 3; ++d) pad_.fill<1>({ug[u(d)].data()}, pad_u_[u(d)]);  // u^n on faces d
   for (auto& f : pad_one_) f.assign(pad_.size() + kPaddedTail, 0.0);
   std::size_t outside = np;  // the first particle out of the block's reach
   const std::array<double*, 4> f{pad_one_[0].data(), pad_one_[1].data(), pad_one_[2].data(), pad_one_[3].data()};
+  const std::array<const double*, 3> un{pad_u_[0].data(), pad_u_[1].data(), pad_u_[2].data()};
+  const StencilFrame frame(g, pad_);
   double vsum = 0.0, msum = 0.0;
   for (std::size_t i = 0; i < np; ++i) {
     const double r = p.radius[i];
@@ -97,7 +102,7 @@ CGCM_SIMD_CLONES void TwoWayCoupling::map_solid(const ParticleView& p, const Gas
     msum += p.mass[i];
     const double q = vol_[i] * inv_vc;
     ParticleStencil& s = st_[i];
-    if (!particle_stencil(s, g, pad_, p.x[i], params_.kernel)) {
+    if (!(frame.block ? particle_stencil<N, true>(s, frame, p.x[i]) : particle_stencil<N, false>(s, frame, p.x[i]))) {
       outside = std::min(outside, i);
       continue;
     }
@@ -105,6 +110,8 @@ CGCM_SIMD_CLONES void TwoWayCoupling::map_solid(const ParticleView& p, const Gas
     scatter_at<N, kFaceY>(f[kFaceY], s, sy, sz, q);
     scatter_at<N, kFaceZ>(f[kFaceZ], s, sy, sz, q);
     scatter_at<N, kCellCentre>(f[kCellCentre], s, sy, sz, q);
+    u_old_[i] = Vec3{gather_at<N, kFaceX>(un[kFaceX], s, sy, sz), gather_at<N, kFaceY>(un[kFaceY], s, sy, sz),
+                     gather_at<N, kFaceZ>(un[kFaceZ], s, sy, sz)};
   }
   if (dist_ && dist_->max(outside < np ? 1.0 : 0.0) > 0.0) {  // collective: every process throws
     std::string where = "another process";
@@ -128,8 +135,11 @@ CGCM_SIMD_CLONES void TwoWayCoupling::map_solid(const ParticleView& p, const Gas
   fields_.mixture_density = rho_g * (1.0 - vsum / g.volume()) + msum / g.volume();
 }
 
-// eps and u^n at each particle, gamma_i = DragLaw::coefficient (once per particle per gas
+// eps at each particle, gamma_i = DragLaw::coefficient (once per particle per gas
 // step), and K = sum W gamma / V_c, S = sum W gamma (v - u^n(x_i)) / V_c + K u^n (coupling.hpp).
+// Three loops: the drag law runs in one of its own, where its two pow calls follow each other
+// without the vector state of the gathers and scatters around them (measured: the mapping
+// 12 % faster than with the law between the gather and the scatters of each particle).
 template <int N>
 CGCM_SIMD_CLONES void TwoWayCoupling::map_drag(const ParticleView& p, const GasSolver& gas) {
   const Grid& g = grid_;
@@ -137,13 +147,12 @@ CGCM_SIMD_CLONES void TwoWayCoupling::map_drag(const ParticleView& p, const GasS
   const double inv_vc = 1.0 / g.cell_volume();
   const auto& ug = gas.velocity();
   const double rho_g = gas.params().gas.rho, mu_g = gas.params().gas.mu;
-  for (int d = 0; d < 3; ++d) pad_.fill<1>({ug[u(d)].data()}, pad_one_[u(d)]);  // u^n on faces d
   pad_.fill<1>({phi_c_.data()}, pad_one_[kCellCentre]);
   for (auto& f : pad_pair_) f.assign(2 * pad_.size() + kPaddedTail, 0.0);  // (K, S) interleaved per node
+  const double* phi = pad_one_[kCellCentre].data();
+  for (std::size_t i = 0; i < np; ++i) eps_p_[i] = 1.0 - gather_at<N, kCellCentre>(phi, st_[i], sy, sz);
   for (std::size_t i = 0; i < np; ++i) {
-    const ParticleStencil& s = st_[i];
-    const Vec3 uo{gather_at<N, kFaceX>(pad_one_[kFaceX].data(), s, sy, sz), gather_at<N, kFaceY>(pad_one_[kFaceY].data(), s, sy, sz),
-                   gather_at<N, kFaceZ>(pad_one_[kFaceZ].data(), s, sy, sz)};
+    const Vec3 uo = u_old_[i];
     double slip2 = 0.0;
     for (int d = 0; d < 3; ++d) {
       const double w = uo[u(d)] - v_[i][u(d)];
@@ -151,15 +160,16 @@ CGCM_SIMD_CLONES void TwoWayCoupling::map_drag(const ParticleView& p, const GasS
     }
     physics::DragState ds;
     ds.d = 2.0 * p.radius[i];
-    ds.eps = 1.0 - gather_at<N, kCellCentre>(pad_one_[kCellCentre].data(), s, sy, sz);
+    ds.eps = eps_p_[i];
     ds.slip = std::sqrt(slip2);
     ds.rho_g = rho_g;
     ds.mu_g = mu_g;
-    const double gam = params_.drag.coefficient(ds);  // clamps eps to the law's floor itself
-    gamma_[i] = gam;
-    eps_p_[i] = ds.eps;
-    u_old_[i] = uo;
-    const double k = gam * inv_vc;
+    gamma_[i] = params_.drag.coefficient(ds);  // clamps eps to the law's floor itself
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    const ParticleStencil& s = st_[i];
+    const Vec3 uo = u_old_[i];
+    const double gam = gamma_[i], k = gam * inv_vc;
     scatter_pair_at<N, kFaceX>(pad_pair_[kFaceX].data(), s, sy, sz, k, gam * (v_[i][0] - uo[0]) * inv_vc);
     scatter_pair_at<N, kFaceY>(pad_pair_[kFaceY].data(), s, sy, sz, k, gam * (v_[i][1] - uo[1]) * inv_vc);
     scatter_pair_at<N, kFaceZ>(pad_pair_[kFaceZ].data(), s, sy, sz, k, gam * (v_[i][2] - uo[2]) * inv_vc);

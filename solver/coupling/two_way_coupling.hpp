@@ -108,10 +108,11 @@ class TwoWayCoupling {
   ScalarField phi_c_;
   FaceField phi_f_;
   PaddedLayout pad_;
-  // padded scratch lattices (kernel.hpp), per MAC location: phi (map_solid), u^n and phi_c
-  // (map_drag); per face family, two fields interleaved: (K, S) (map_drag), (grad p_g'', u_g)
-  // (particle_forces)
+  // padded scratch lattices (kernel.hpp), per MAC location: phi (map_solid), phi_c (map_drag);
+  // per face family: u^n (map_solid) and two fields interleaved: (K, S) (map_drag),
+  // (grad p_g'', u_g) (particle_forces)
   std::array<std::vector<double>, 4> pad_one_;
+  std::array<std::vector<double>, 3> pad_u_;
   mutable std::array<std::vector<double>, 3> pad_pair_;
   std::vector<ParticleStencil> st_;  // kernel weights of the last map(), one evaluation per particle
   std::vector<Vec3> v_, u_old_;
