@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "closures/parameters.hpp"
@@ -52,6 +54,10 @@ struct Selector {
 // claim is not tested here; the detail says why, with numbers. Never counts as a pass.
 enum class Status { pass, fail, not_enough_data, not_applicable };
 [[nodiscard]] const char* status_name(Status s);
+// The end of a not_enough() detail, replaced after the figure is built by what would give the
+// data: the cases missing from the profile, or more samples of the runs it used
+// (Context::more_data_note).
+inline constexpr std::string_view kNeedsMoreData = " (needs more data)";
 
 // One group of a collapse check (a run's phi bin, a slip bin, ...): what the rule found for
 // it. A documented deviation may name groups (expected_deviations.csv, column group), so
@@ -132,8 +138,17 @@ class Context {
   };
   [[nodiscard]] Source first_table(const Selector& s, const std::string& file, double mesh_d = 3.0) const;
 
+  // What a figure selected, from begin_figure() on: each selector once, with the runs it
+  // matched. more_data_note() says what the figure's "not enough data" checks lack, for the
+  // figure as a whole (its panels may use some of these only): the selected cases that are
+  // not in the profile, and the runs that gave too few samples, with the bigger box that would
+  // give more (quick -> workstation -> paper profile).
+  void begin_figure() const { selections_.clear(); }
+  [[nodiscard]] std::string more_data_note() const;
+
  private:
   Index index_;
+  mutable std::vector<std::pair<std::string, std::vector<std::string>>> selections_;  // describe, run names
   mutable std::map<std::string, std::unique_ptr<CsvTable>> cache_;
   mutable std::map<std::string, bool> missing_;
 };

@@ -47,7 +47,35 @@ std::vector<const RunEntry*> Context::select(const Selector& s) const {
   for (const auto& r : index_.runs) {
     if (s.matches(r)) out.push_back(&r);
   }
+  const std::string what = s.describe();
+  if (std::none_of(selections_.begin(), selections_.end(), [&](const auto& e) { return e.first == what; })) {
+    std::vector<std::string> names;
+    for (const RunEntry* r : out) names.push_back(r->name);
+    selections_.emplace_back(what, std::move(names));
+  }
   return out;
+}
+
+std::string Context::more_data_note() const {
+  const auto join = [](const std::vector<std::string>& v, const char* sep) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
+    return s;
+  };
+  std::vector<std::string> missing, used;
+  for (const auto& [what, names] : selections_) {
+    if (names.empty()) missing.push_back(what);
+    for (const std::string& n : names)
+      if (std::find(used.begin(), used.end(), n) == used.end()) used.push_back(n);
+  }
+  const std::string bigger = index_.profile == "quick"        ? "the workstation profile's larger box or "
+                             : index_.profile == "workstation" ? "the paper profile's larger box or "
+                                                                 : "";
+  std::vector<std::string> parts;
+  if (!missing.empty()) parts.push_back("no run with " + join(missing, "; no run with ") + " in this profile");
+  if (!used.empty())
+    parts.push_back("too few samples from " + join(used, ", ") + ": " + bigger + "more snapshots would give more");
+  return parts.empty() ? std::string(kNeedsMoreData) : " (this figure's data: " + join(parts, "; ") + ")";
 }
 
 Context::Source Context::first_table(const Selector& s, const std::string& file, double mesh_d) const {
@@ -182,7 +210,14 @@ Tools find_tools(const Options& opt, Summary& sum) {
 // A figure that throws is one failed check "built" (its message the detail), not the end of the run.
 FigureResult build_figure(const FigureDef& def, const Context& ctx) {
   try {
-    return def.build(ctx);
+    ctx.begin_figure();
+    FigureResult res = def.build(ctx);
+    const std::string note = ctx.more_data_note();
+    for (Check& c : res.checks) {
+      if (c.status == Status::not_enough_data && c.detail.ends_with(kNeedsMoreData))
+        c.detail = c.detail.substr(0, c.detail.size() - kNeedsMoreData.size()) + note;
+    }
+    return res;
   } catch (const std::exception& e) {
     FigureResult res;
     Check c{fmt::format("fig{:02d}", def.number), "built", "the figure can be built from the tables", "no error"};

@@ -326,7 +326,7 @@ Check not_enough(const std::string& fig, const std::string& name, const std::str
     return c;
   }
   c.status = Status::not_enough_data;
-  c.detail = reason + " (needs the workstation profile)";
+  c.detail = reason + std::string(kNeedsMoreData);
   return c;
 }
 

@@ -64,7 +64,7 @@ TEST(FiguresStats, LogSlopeOfAPowerLaw) {
   // two points: never a vacuous pass
   const auto n = fg::slope_check("t", "s", "claim", {1.0, 10.0}, {1.0, 10.0}, {0.01, 0.1}, 1.0, 0.1, "why");
   EXPECT_EQ(n.status, fg::Status::not_enough_data);
-  EXPECT_NE(n.detail.find("needs the workstation profile"), std::string::npos);
+  EXPECT_TRUE(n.detail.ends_with(fg::kNeedsMoreData)) << n.detail;  // run_figures says what data
 }
 
 TEST(FiguresStats, CollapseAndSignRules) {
@@ -179,6 +179,43 @@ TEST(FiguresOutput, AbsentRunsAreSkippedNotErrors) {
   EXPECT_TRUE(sk.count("fig12a"));
   EXPECT_FALSE(sk.count("fig02"));
   for (const auto& k : s.skipped) EXPECT_NE(k.find("skipped: needs runs with"), std::string::npos) << k;
+  // A check without data names what is missing: a case not in the profile, or more samples of
+  // the runs it used (with the bigger box that gives them); never the bare placeholder.
+  for (const auto& c : s.checks) {
+    if (c.status != fg::Status::not_enough_data) continue;
+    EXPECT_FALSE(c.detail.ends_with(fg::kNeedsMoreData)) << c.figure << "/" << c.name << ": " << c.detail;
+    EXPECT_NE(c.detail.find(" (this figure's data: "), std::string::npos) << c.figure << "/" << c.name << ": " << c.detail;
+  }
+}
+
+TEST(FiguresOutput, NotEnoughDataNamesTheMissingCaseAndTheBiggerBox) {
+  const fs::path d = scratch("note");
+  auto runs = cgcm::test::paper_runs();
+  runs.resize(1);  // Fr 799, <phi> = 0.1
+  fg::Index index = fg::load_index(cgcm::test::write_synthetic_index(d / "in", runs, {}));
+  const std::string name = index.runs.front().name;
+  for (const auto& [profile, bigger] : std::vector<std::pair<std::string, std::string>>{
+           {"quick", "the workstation profile's larger box or more snapshots"},
+           {"workstation", "the paper profile's larger box or more snapshots"},
+           {"paper", ": more snapshots"}}) {
+    index.profile = profile;
+    const fg::Context ctx(index);
+    ctx.begin_figure();
+    EXPECT_EQ(ctx.more_data_note(), std::string(fg::kNeedsMoreData));  // nothing selected yet
+    fg::Selector present, absent;
+    present.Fr_p = 799.0;
+    absent.Fr_p = 65.0;
+    absent.Bo = 960.0;
+    (void)ctx.select(present);
+    (void)ctx.select(absent);
+    (void)ctx.select(present);  // each selector once
+    const std::string note = ctx.more_data_note();
+    EXPECT_EQ(note, " (this figure's data: no run with " + absent.describe() + " in this profile; too few samples from " +
+                        name + ": " + (profile == "paper" ? "more snapshots" : bigger) + " would give more)")
+        << note;
+    ctx.begin_figure();
+    EXPECT_EQ(ctx.more_data_note(), std::string(fg::kNeedsMoreData));
+  }
 }
 
 TEST(FiguresOutput, GnuplotScriptAndPng) {
