@@ -26,6 +26,7 @@
 #include "solver/gas/cell_layout.hpp"
 #include "solver/gas/distribution.hpp"
 #include "solver/gas/grid.hpp"
+#include "solver/math/simd.hpp"
 
 namespace cgcm::coupling {
 
@@ -351,50 +352,25 @@ inline bool particle_stencil(ParticleStencil& out, const StencilFrame& fr, const
 // to round-off). Lane-wise on a whole row (V4: tsc's three nodes and a fourth of weight 0,
 // which adds +0.0 to the next node and is left out of every gather; V2 for cic), or, in the
 // *_pair forms, on two fields interleaved per node (f[2 node], f[2 node + 1]) with the same
-// weights. Lane-wise vector arithmetic is the scalar arithmetic per lane (no FMA contraction:
-// GCC contracts in C++ wherever FMA is enabled, and the "avx" clone has none), so the results
-// do not depend on the instruction set the sweeps are compiled for (CGCM_SIMD_CLONES). The
-// weights are passed by value: stores into double fields could otherwise alias them.
+// weights. Lane-wise vector arithmetic is the scalar arithmetic per lane (solver/math/simd.hpp),
+// so the results do not depend on the instruction set the sweeps are compiled for
+// (CGCM_SIMD_CLONES). The weights are passed by value: stores into double fields could
+// otherwise alias them.
 using W3 = std::array<double, 3>;
-using V2 = double __attribute__((vector_size(16)));  // GCC / Clang vector extensions
-using V4 = double __attribute__((vector_size(32)));
-
-// The sweeps are compiled twice on x86-64, for AVX (four lanes per instruction) and for the
-// SSE2 baseline, and the loader picks one per machine (GCC/Clang function multi-versioning).
-// (-DCGCM_SIMD_CLONES= builds the baseline alone, e.g. to compare it with the AVX clone.)
-#ifndef CGCM_SIMD_CLONES
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define CGCM_SIMD_CLONES __attribute__((target_clones("avx", "default")))
-#else
-#define CGCM_SIMD_CLONES
-#endif
-#endif
+using simd::splat;
+using simd::V2;
+using simd::V4;
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"  // V4 by value between inline functions only
 namespace detail {
-template <class V>
-[[nodiscard]] inline V load(const double* p) noexcept {
-  V v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-template <class V>
-inline void store(double* p, const V& v) noexcept {
-  std::memcpy(p, &v, sizeof v);
-}
+using simd::load;
+using simd::store;
 }  // namespace detail
 
 // One row of N nodes as lanes: V4 (three nodes and a fourth) for tsc, V2 for cic.
 template <int N>
 using Row = std::conditional_t<N == 3, V4, V2>;
-// s in every lane, spelled out: the SSE2 baseline otherwise builds a V4 times scalar through
-// the stack (stores of one lane, a load of two: a store-forwarding stall per product).
-template <class V>
-[[nodiscard]] inline V splat(double s) noexcept {
-  if constexpr (sizeof(V) == sizeof(V4)) return V4{s, s, s, s};
-  else return V2{s, s};
-}
 
 // f[a, b, c] += ((w_x[a] q) w_y[b]) w_z[c] over the N^3 nodes.
 template <int N>

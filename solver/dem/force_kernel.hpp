@@ -155,7 +155,7 @@ concept LaneLaw =
 // torque[j], and f_i, t_i go to force[i], torque[i] at the point of the list where the
 // scalar loop adds them, so every sum is formed in the same order.
 template <class Law, bool Rotation>
-CGCM_LANE_CLONES void accumulate_pair_forces_lanes(Particles& p, const NeighbourList& nl, ContactHistory& history,
+CGCM_SIMD_CLONES void accumulate_pair_forces_lanes(Particles& p, const NeighbourList& nl, ContactHistory& history,
                                                    const MaterialTable& materials, const Law& law, double dt) {
   using lanes::V4;
   using lanes::Vec3V;
@@ -204,8 +204,8 @@ CGCM_LANE_CLONES void accumulate_pair_forces_lanes(Particles& p, const Neighbour
       bk[l] = bk[0];
     }
 
-    const Vec3V dv{lanes::load(bdx), lanes::load(bdy), lanes::load(bdz)};
-    ContactOf<V4> c = contact_geometry<V4>(dv, lanes::sqrt(lanes::load(br2)), lanes::load(bri), lanes::load(brj));
+    const Vec3V dv{lanes::load<V4>(bdx), lanes::load<V4>(bdy), lanes::load<V4>(bdz)};
+    ContactOf<V4> c = contact_geometry<V4>(dv, lanes::sqrt(lanes::load<V4>(br2)), lanes::load<V4>(bri), lanes::load<V4>(brj));
     const lanes::M4 touching = c.delta > 0.0;
     Vec3V f{};
     if (touching[0] | touching[1] | touching[2] | touching[3]) {

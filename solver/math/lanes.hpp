@@ -1,13 +1,10 @@
 #pragma once
 // Lanes of doubles for kernels that evaluate one formula on several independent items at
-// once (the DEM pair kernel): V4 = four doubles (GCC / Clang vector extensions, as in
-// solver/coupling/kernel.hpp), Vec3V = a Vec3 of V4 (lane l is the Vec3 of item l), and
-// the few helpers that let one source serve both a double and a V4:
+// once (the DEM pair kernel): V4 = four doubles (solver/math/simd.hpp, with the clones of
+// CGCM_SIMD_CLONES and why they give the same bits), Vec3V = a Vec3 of V4 (lane l is the
+// Vec3 of item l), and the few helpers that let one source serve both a double and a V4:
 //   sqrt, abs, select(mask, a, b), both(m1, m2), splat<T>(double), choose and apply_if.
-// Lane-wise vector arithmetic is the scalar arithmetic per lane as long as nothing is
-// contracted into FMA: GCC contracts in C++ even with -std=c++20 wherever FMA is enabled
-// (measured: -mfma changed the kernel's results), so the clones stay "avx", which has none; a
-// formula written once gives the same bits per lane as its double instantiation. The Vec3V
+// A formula written once gives the same bits per lane as its double instantiation. The Vec3V
 // operators repeat Vec3's operation order (dot = x x' + y y' + z z', cross as vec3.hpp).
 // apply_if(cond, f, refs...) is the branch `if (cond) f(refs...)` for a bool and, for a lane
 // mask, f on copies of refs then a per-lane select: both sides computed, never anything else.
@@ -21,18 +18,8 @@
 #include <emmintrin.h>
 #endif
 
+#include "solver/math/simd.hpp"
 #include "solver/math/vec3.hpp"
-
-// Compiled twice on x86-64, for AVX (four lanes per instruction) and for the SSE2 baseline
-// (2 x 2 lanes), the loader picking one per machine (GCC/Clang function multi-versioning).
-// (-DCGCM_LANE_CLONES= builds the baseline alone, e.g. to test it on an AVX machine.)
-#ifndef CGCM_LANE_CLONES
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define CGCM_LANE_CLONES __attribute__((target_clones("avx", "default")))
-#else
-#define CGCM_LANE_CLONES
-#endif
-#endif
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"  // V4 by value between inline functions only
@@ -40,25 +27,15 @@
 namespace cgcm::lanes {
 
 inline constexpr int width = 4;
-using V4 = double __attribute__((vector_size(32)));
-using V2 = double __attribute__((vector_size(16)));
+using simd::V2;
+using simd::V4;
+using simd::load;
+using simd::splat;
+using simd::store;
 using M4 = decltype(V4{} < V4{});  // lane mask: all bits set where true
 
 template <class T>
 inline constexpr bool is_lane = std::is_same_v<T, V4>;
-
-[[nodiscard, gnu::always_inline]] inline V4 load(const double* p) noexcept {
-  V4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-[[gnu::always_inline]] inline void store(double* p, const V4& v) noexcept { std::memcpy(p, &v, sizeof v); }
-
-template <class T>
-[[nodiscard, gnu::always_inline]] inline T splat(double s) noexcept {
-  if constexpr (is_lane<T>) return V4{s, s, s, s};
-  else return s;
-}
 
 [[nodiscard, gnu::always_inline]] inline double sqrt(double a) noexcept { return std::sqrt(a); }
 // correctly rounded per lane, as std::sqrt (IEEE 754 square root)
