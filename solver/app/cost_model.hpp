@@ -24,13 +24,13 @@ namespace cgcm::app {
 struct CostModel {
   // bench/cost_model/calibrate.py bench/cost_model/quick_segments/index.json: 0.5 tau_p^St of
   // each quick-profile run from its final state (bench/cost_model/measure.py), CPU-timed, at
-  // commit 09b8db5 on the 2-core development machine; ctest reproduce.cost_model_calibration
+  // commit 87140de on the 2-core development machine; ctest reproduce.cost_model_calibration
   // keeps this block equal to what those data give.
-  double t_dem_phi_lo = 4.3e-08;
-  double t_dem_phi_hi = 1.26e-07;
-  double cohesion_factor = 3.03;
-  double t_couple = 3.38e-07;
-  double t_gas = 4.61e-07;
+  double t_dem_phi_lo = 3.04e-08;
+  double t_dem_phi_hi = 8.22e-08;
+  double cohesion_factor = 2.57;
+  double t_couple = 1.78e-07;
+  double t_gas = 3.17e-07;
   double overhead = 1.01;
 };
 

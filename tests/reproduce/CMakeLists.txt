@@ -24,14 +24,11 @@ set_tests_properties(reproduce.rendering_tools PROPERTIES LABELS unit TIMEOUT 12
 # on (bench/cost_model/quick_segments: CPU-timed steady-state segments of the quick runs): its
 # coefficients are those bench/cost_model/calibrate.py fits, and cgcm info's estimate of each
 # segment is within 30 % of its measured CPU time (numbers recorded in the data, not timed
-# here). One documented deviation: the 18 d box at <phi> = 0.1 runs 1.5x faster per
-# particle-step than the 24 d box of the same case (fewer collisions and list rebuilds in its
-# state), which a model in <phi> alone cannot know.
+# here).
 add_test(NAME reproduce.cost_model_calibration
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/cost_model/calibrate.py
                  ${PROJECT_SOURCE_DIR}/bench/cost_model/quick_segments/index.json
-                 --check ${PROJECT_SOURCE_DIR}/solver/app/cost_model.hpp --cgcm $<TARGET_FILE:cgcm>
-                 --deviation quick-segments/Fr65_phi0.1_box18)
+                 --check ${PROJECT_SOURCE_DIR}/solver/app/cost_model.hpp --cgcm $<TARGET_FILE:cgcm>)
 set_tests_properties(reproduce.cost_model_calibration PROPERTIES LABELS unit TIMEOUT 120)
 
 # The sheared-box checks (beyond the paper, reproduce/shear/run_shear.py) on the committed
