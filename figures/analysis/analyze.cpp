@@ -466,13 +466,15 @@ void write_shear_viscosity(const AnalysisResult& r, const std::vector<std::strin
        {"p", "Pa"},           {"p_se", "Pa"},         {"production", "W/m^3"},
        {"production_se", "W/m^3"}, {"p_over_rho_s_T", "1"}, {"p_over_rho_s_T_se", "1"},
        {"tau_s", "Pa"},       {"tau_s_se", "Pa"},     {"tau_s_kin", "Pa"},
-       {"tau_s_kin_se", "Pa"}, {"tau_s_gap", "Pa"},    {"tau_s_gap_se", "Pa"}});
+       {"tau_s_kin_se", "Pa"}, {"tau_s_gap", "Pa"},    {"tau_s_gap_se", "Pa"},
+       {"gas_work", "W/m^3"}, {"gas_work_se", "W/m^3"}});
   for (const ShearPoint& s : r.shear) {
     csv.rows.push_back({static_cast<double>(s.i_phi), static_cast<double>(s.i_T), s.phi, s.T, s.rho_s, s.gamma_dot,
                         static_cast<double>(s.count), static_cast<double>(s.n_snapshots), s.mu_s.value, s.mu_s.se,
                         s.mu_s_cell.value, s.mu_s_cell.se, s.p.value, s.p.se, s.production.value, s.production.se,
                         s.p_over_rho_T.value, s.p_over_rho_T.se, s.tau_s.value, s.tau_s.se,
-                        s.tau_s_kin.value, s.tau_s_kin.se, s.tau_s_gap.value, s.tau_s_gap.se});
+                        s.tau_s_kin.value, s.tau_s_kin.se, s.tau_s_gap.value, s.tau_s_gap.se,
+                        s.gas_work.value, s.gas_work.se});
   }
   csv.write(out / "shear_viscosity.csv");
 }

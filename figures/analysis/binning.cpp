@@ -32,6 +32,7 @@ constexpr std::array<QInfo, n_quantities> info{{{"phi", "1"},
                                                  {"tau_s", "Pa"},
                                                  {"tau_s_kin", "Pa"},
                                                  {"tau_s_gap", "Pa"},
+                                                 {"gas_work", "W/m^3"},
                                                  {"Z", "1"}}};
 }  // namespace
 
@@ -67,6 +68,7 @@ void append_samples(const CellFields& f, std::size_t snapshot, std::vector<Sampl
     set(Q::tau_s, f.tau_s[c]);
     set(Q::tau_s_kin, f.tau_s_kin[c]);
     set(Q::tau_s_gap, f.tau_s_gap[c]);
+    set(Q::gas_work, f.gas_work[c]);
     set(Q::Z, f.Z[c]);
     out.push_back(s);
   }

@@ -41,6 +41,7 @@ enum class Q : std::size_t {
   tau_s,       // Pa, per-cell shear stress mu_s,c gamma_dot_c = tau:(2S) / (2 gamma_dot)
   tau_s_kin,   // Pa, its kinetic part (sigma_kin)
   tau_s_gap,   // Pa, its part from pairs not in contact (cohesion across a gap)
+  gas_work,    // W/m^3, Phi_g,c: the gas's work on the fluctuations (cell_fields.hpp)
   Z,           // 1
   count        // number of quantities
 };

@@ -47,6 +47,7 @@ void allocate_fields(CellFields& f, std::size_t nc, double cell_volume) {
   f.sigma_col.assign(nc, Tensor::Zero());
   f.sigma_gap.assign(nc, Tensor::Zero());
   f.sigma.assign(nc, Tensor::Zero());
+  f.gas_work.assign(nc, 0.0);
 }
 
 // 1. Mapping weights w_ic, particle volume, mass and momentum per cell; phi_c, u_s,c, rho_s,c.
@@ -83,11 +84,12 @@ ParticleWeights map_particles(const io::Snapshot& snapshot, const MappingMesh& m
 // 2. Fluctuations about u_s interpolated to the particle centre: trilinear from the cell
 //    centres, renormalised over the stencil cells that hold particles (an empty cell has
 //    no u_s); if all 8 are empty, the particle's own cells (its weights) are used. Adds
-//    w_ic m_i c_i (x) c_i to sigma_kin (not yet / V_c) and returns sum_i w_ic m_i |c_i|^2.
+//    w_ic m_i c_i (x) c_i to sigma_kin (not yet / V_c), stores c_i and returns sum_i w_ic m_i |c_i|^2.
 std::vector<double> kinetic_sums(const io::Snapshot& snapshot, const MappingMesh& mesh, const ParticleWeights& pw,
-                                 CellFields& f) {
+                                 CellFields& f, std::vector<Vec3>& c) {
   const auto& [offset, weights] = pw;
   std::vector<double> tsum(f.n_cells, 0.0);
+  c.assign(snapshot.n_particles(), Vec3{});
   for (std::size_t i = 0; i < snapshot.n_particles(); ++i) {
     const Stencil st = mesh.trilinear(snapshot.position[i]);
     Vec3 u{};
@@ -106,6 +108,7 @@ std::vector<double> kinetic_sums(const io::Snapshot& snapshot, const MappingMesh
       for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) u += weights[k].weight * f.u_s[weights[k].cell];
     }
     const Vec3 ci = snapshot.velocity[i] - u;
+    c[i] = ci;
     const Tensor cc = outer(ci, ci);
     for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) {
       const double wm = weights[k].weight * snapshot.mass[i];
@@ -127,12 +130,14 @@ std::size_t locate(const io::Snapshot& snapshot, std::uint32_t id) {
 }
 
 // 3. Contact/cohesion virial r_ij (x) f_ij (added to sigma_col, not yet / V_c; split by
-//    options.pair_split) and contacts per particle; returns sum_i w_ic z_i.
+//    options.pair_split), contacts per particle and each particle's sum of pair forces;
+//    returns sum_i w_ic z_i.
 std::vector<double> contact_sums(const io::Snapshot& snapshot, const MappingMesh& mesh, PairSplit pair_split,
-                                 const ParticleWeights& pw, CellFields& f) {
+                                 const ParticleWeights& pw, CellFields& f, std::vector<Vec3>& pair_force) {
   const auto& [offset, weights] = pw;
   const std::size_t np = snapshot.n_particles();
   std::vector<double> z(np, 0.0);
+  pair_force.assign(np, Vec3{});
   const io::ContactList& cl = snapshot.contacts;
   for (std::size_t p = 0; p < cl.size(); ++p) {
     const std::size_t i = locate(snapshot, cl.id_i[p]);
@@ -141,7 +146,10 @@ std::vector<double> contact_sums(const io::Snapshot& snapshot, const MappingMesh
       z[i] += 1.0;
       z[j] += 1.0;
     }
-    const Tensor X = outer(cl.branch[p], cl.force_normal[p] + cl.force_tangential[p]);
+    const Vec3 fij = cl.force_normal[p] + cl.force_tangential[p];
+    pair_force[i] += fij;
+    pair_force[j] -= fij;
+    const Tensor X = outer(cl.branch[p], fij);
     const bool gap = cl.in_contact[p] == 0;
     if (pair_split == PairSplit::half_half) {
       for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) f.sigma_col[weights[k].cell] += (0.5 * weights[k].weight) * X;
@@ -169,13 +177,36 @@ std::vector<double> contact_sums(const io::Snapshot& snapshot, const MappingMesh
   return zsum;
 }
 
-// The per-cell means of steps 2-3: sigma_kin, sigma_col / V_c (2.15), T_c (2.16), Z_c, u_slip,c.
+// 4. The gas's work on the fluctuations, sum_i w_ic (f_ext,i - m_i a_c) . c_i (not yet / V_c):
+//    f_ext,i = force_i - pair_force_i is what acts on i besides its pairs (gas, gravity), a_c
+//    its mass-weighted mean acceleration in the cell, so that uniform accelerations do no work.
+void gas_work_sums(const io::Snapshot& snapshot, const ParticleWeights& pw, std::span<const Vec3> c,
+                   std::span<const Vec3> pair_force, CellFields& f) {
+  const auto& [offset, weights] = pw;
+  const std::size_t np = snapshot.n_particles();
+  std::vector<Vec3> fsum(f.n_cells, Vec3{});
+  for (std::size_t i = 0; i < np; ++i) {
+    const Vec3 fe = snapshot.force[i] - pair_force[i];
+    for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) fsum[weights[k].cell] += weights[k].weight * fe;
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    const Vec3 fe = snapshot.force[i] - pair_force[i];
+    for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) {
+      const std::size_t cell = weights[k].cell;
+      const Vec3 a = (1.0 / f.mass[cell]) * fsum[cell];
+      f.gas_work[cell] += weights[k].weight * dot(fe - snapshot.mass[i] * a, c[i]);
+    }
+  }
+}
+
+// The per-cell means of steps 2-4: sigma_kin, sigma_col / V_c (2.15), T_c (2.16), Z_c, u_slip,c.
 void cell_means(CellFields& f, const std::vector<double>& tsum, const std::vector<double>& zsum,
                 std::span<const Vec3> u_gas) {
   for (std::size_t c = 0; c < f.n_cells; ++c) {
     f.sigma_kin[c] /= f.cell_volume;
     f.sigma_col[c] /= f.cell_volume;
     f.sigma_gap[c] /= f.cell_volume;
+    f.gas_work[c] /= f.cell_volume;
     f.sigma[c] = f.sigma_kin[c] + f.sigma_col[c];
     if (f.mass[c] > 0.0) {
       f.T[c] = tsum[c] / (3.0 * f.mass[c]);
@@ -255,8 +286,10 @@ CellFields compute_cell_fields(const io::Snapshot& snapshot, const MappingMesh& 
   CellFields f;
   allocate_fields(f, nc, mesh.cell_volume());
   const ParticleWeights pw = map_particles(snapshot, mesh, options.mapping, f);
-  const std::vector<double> tsum = kinetic_sums(snapshot, mesh, pw, f);
-  const std::vector<double> zsum = contact_sums(snapshot, mesh, options.pair_split, pw, f);
+  std::vector<Vec3> c, pair_force;
+  const std::vector<double> tsum = kinetic_sums(snapshot, mesh, pw, f, c);
+  const std::vector<double> zsum = contact_sums(snapshot, mesh, options.pair_split, pw, f, pair_force);
+  gas_work_sums(snapshot, pw, c, pair_force, f);
   cell_means(f, tsum, zsum, u_gas);
   gradients(mesh, f);
   return f;

@@ -22,6 +22,11 @@
 //   tau_s,c = mu_s,c gamma_dot = tau:(2S) / (2 gamma_dot)              (the shear stress of 3.29)
 //             and its parts of sigma_kin and of sigma_gap (the pairs not in contact: cohesion alone)
 //   Z_c      = sum_i w_ic z_i / N_c, z_i = recorded pairs of i with in_contact = 1
+//   Phi_g,c  = (1/V_c) sum_i w_ic (f_ext,i - m_i a_c) . c_i   (the gas's work on the fluctuations,
+//              the gas-particle term of the PTE balance that eq. 3.14 leaves out: production +
+//              Phi_g = J_coll + transport; f_ext,i = force_i - sum of its pair forces (gas,
+//              gravity), a_c = sum_i w_ic f_ext,i / sum_i w_ic m_i, so that uniform accelerations
+//              such as gravity do no work on c)
 //   u_slip,c = |u_g,c - u_s,c| when a gas velocity per cell is given (NaN otherwise)
 #include <cstddef>
 #include <span>
@@ -58,6 +63,7 @@ struct CellFields {
   std::vector<Vec3> u_s;
   std::vector<Tensor> sigma_kin, sigma_col, sigma;
   std::vector<Tensor> sigma_gap;  // the part of sigma_col from pairs not in contact (cohesion across a gap)
+  std::vector<double> gas_work;  // Phi_g,c [W/m^3]
   // Valid where the cell and its 6 neighbours hold particles (gradient_valid = 1); NaN else.
   std::vector<unsigned char> gradient_valid;
   std::vector<Tensor> grad_u, S;

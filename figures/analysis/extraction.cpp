@@ -101,6 +101,7 @@ std::vector<ShearPoint> extract_shear(const BinTable& table) {
     s.tau_s = from_stat(b, Q::tau_s);
     s.tau_s_kin = from_stat(b, Q::tau_s_kin);
     s.tau_s_gap = from_stat(b, Q::tau_s_gap);
+    s.gas_work = from_stat(b, Q::gas_work);
     s.p = from_stat(b, Q::p);
     s.production = from_stat(b, Q::production);
     s.p_over_rho_T = derived(b, [](const auto& m) { return m[qi(Q::p)] / (m[qi(Q::rho_s)] * m[qi(Q::T)]); });

@@ -64,6 +64,7 @@ struct ShearPoint {  // one bin of the (phi, T) binning
   Estimate mu_s, mu_s_cell, p, production, p_over_rho_T;
   Estimate tau_s;  // bin mean of the per-cell shear stress mu_s,c gamma_dot_c [Pa]
   Estimate tau_s_kin, tau_s_gap;  // its kinetic part and its part from pairs not in contact
+  Estimate gas_work;  // Phi_g,c [W/m^3], the gas's work on the fluctuations (cell_fields.hpp)
 };
 // table.axes must start with (phi, T).
 [[nodiscard]] std::vector<ShearPoint> extract_shear(const BinTable& table);

@@ -113,6 +113,37 @@ TEST(CellFields, GapPairsAreTheCohesivePartOfTheVirial) {
   }
 }
 
+TEST(CellFields, GasWorkOnTheFluctuationsByHand) {
+  // The lattice with velocities +-delta along x alternating with a (zero mean in every cell,
+  // so u_s = 0 and c_i = v_i), the pairs (a + 1, a) inside each cell (a even) pushing apart
+  // with F along x. Besides its pair force each particle feels m g and a drag -gamma v_i:
+  // the pair forces and gravity do no gas work, the drag -gamma sum |v|^2 = -8 gamma delta^2
+  // per cell.
+  const Lattice L{3};
+  cgcm::io::Snapshot s = lattice_snapshot(L);
+  const double F = 2e-3, delta = 0.05, gamma = 3e-6;
+  const Vec3 g{0.0, 0.0, -9.81};
+  for (int c = 0; c < L.sites(); ++c) {
+    for (int b = 0; b < L.sites(); ++b) {
+      for (int a = 0; a < L.sites(); ++a) {
+        const std::uint32_t k = L.id(a, b, c);
+        s.velocity[k] = {a % 2 == 0 ? delta : -delta, 0.0, 0.0};
+        s.force[k] = s.mass[k] * g - gamma * s.velocity[k] + Vec3{a % 2 == 0 ? -F : F, 0.0, 0.0};
+        if (a % 2 == 0) add_pair(s, L.id(a + 1, b, c), k, {1.5 * d, 0, 0}, {F, 0, 0});
+      }
+    }
+  }
+  const MappingMesh mesh(s.box_length, 3 * d);
+  const double Vc = 27 * d * d * d;
+  for (Mapping mapping : {Mapping::centre, Mapping::divided}) {
+    const CellFields f = compute_cell_fields(s, mesh, {mapping, PairSplit::half_half});
+    for (std::size_t c = 0; c < 27; ++c) {
+      EXPECT_NEAR(f.u_s[c].x, 0.0, 1e-15);
+      EXPECT_NEAR(f.gas_work[c] * Vc / (-8 * gamma * delta * delta), 1.0, 1e-9);
+    }
+  }
+}
+
 TEST(CellFields, VolumeIsConserved) {
   // Random polydisperse spheres, some across the periodic faces: sum_c phi_c V_c = sum V_p
   // for both mappings, and the cell mass equals the particle mass.
