@@ -30,6 +30,13 @@ add_test(NAME reproduce.cost_model_calibration
                  ${PROJECT_SOURCE_DIR}/bench/cost_model/quick_segments/index.json
                  --check ${PROJECT_SOURCE_DIR}/solver/app/cost_model.hpp --cgcm $<TARGET_FILE:cgcm>)
 set_tests_properties(reproduce.cost_model_calibration PROPERTIES LABELS unit TIMEOUT 120)
+# The same model on data it was not fitted to (bench/cost_model/workstation_segments: the
+# finished workstation runs, 24 d boxes, 10-32 k particles, Fr_p 19-799, Beetstra, Bo* = 96):
+# cgcm info's estimate of each segment within 30 % of its measured CPU time.
+add_test(NAME reproduce.cost_model_validation
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/cost_model/calibrate.py
+                 ${PROJECT_SOURCE_DIR}/bench/cost_model/workstation_segments/index.json --cgcm $<TARGET_FILE:cgcm>)
+set_tests_properties(reproduce.cost_model_validation PROPERTIES LABELS unit TIMEOUT 120)
 
 # The sheared-box checks (beyond the paper, reproduce/shear/run_shear.py) on the committed
 # table figures/reference/shear/: every check passes, is not applicable (a shear-banded box)
