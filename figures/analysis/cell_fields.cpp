@@ -289,7 +289,7 @@ CellFields compute_cell_fields(const io::Snapshot& snapshot, const MappingMesh& 
   std::vector<Vec3> c, pair_force;
   const std::vector<double> tsum = kinetic_sums(snapshot, mesh, pw, f, c);
   const std::vector<double> zsum = contact_sums(snapshot, mesh, options.pair_split, pw, f, pair_force);
-  gas_work_sums(snapshot, pw, c, pair_force, f);
+  if (snapshot.gas) gas_work_sums(snapshot, pw, c, pair_force, f);  // no gas: no gas work (0, not round-off)
   cell_means(f, tsum, zsum, u_gas);
   gradients(mesh, f);
   return f;

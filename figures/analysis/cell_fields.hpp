@@ -26,7 +26,7 @@
 //              the gas-particle term of the PTE balance that eq. 3.14 leaves out: production +
 //              Phi_g = J_coll + transport; f_ext,i = force_i - sum of its pair forces (gas,
 //              gravity), a_c = sum_i w_ic f_ext,i / sum_i w_ic m_i, so that uniform accelerations
-//              such as gravity do no work on c)
+//              such as gravity do no work on c); 0 in a snapshot without gas fields
 //   u_slip,c = |u_g,c - u_s,c| when a gas velocity per cell is given (NaN otherwise)
 #include <cstddef>
 #include <span>

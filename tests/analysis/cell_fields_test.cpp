@@ -118,7 +118,8 @@ TEST(CellFields, GasWorkOnTheFluctuationsByHand) {
   // so u_s = 0 and c_i = v_i), the pairs (a + 1, a) inside each cell (a even) pushing apart
   // with F along x. Besides its pair force each particle feels m g and a drag -gamma v_i:
   // the pair forces and gravity do no gas work, the drag -gamma sum |v|^2 = -8 gamma delta^2
-  // per cell.
+  // per cell. A snapshot without gas fields has none (0, not the round-off of force less
+  // pair forces).
   const Lattice L{3};
   cgcm::io::Snapshot s = lattice_snapshot(L);
   const double F = 2e-3, delta = 0.05, gamma = 3e-6;
@@ -135,6 +136,8 @@ TEST(CellFields, GasWorkOnTheFluctuationsByHand) {
   }
   const MappingMesh mesh(s.box_length, 3 * d);
   const double Vc = 27 * d * d * d;
+  for (std::size_t c = 0; c < 27; ++c) EXPECT_EQ(compute_cell_fields(s, mesh).gas_work[c], 0.0);
+  s.gas.emplace();
   for (Mapping mapping : {Mapping::centre, Mapping::divided}) {
     const CellFields f = compute_cell_fields(s, mesh, {mapping, PairSplit::half_half});
     for (std::size_t c = 0; c < 27; ++c) {
