@@ -147,7 +147,16 @@ TEST(Checkpoint, WrittenFromTheSystemsArraysEqualsTheCopy) {
     std::ifstream(f, std::ios::binary).read(data.data(), static_cast<std::streamsize>(data.size()));
     return data;
   };
-  const std::string a = bytes(dir / "copy.h5"), b = bytes(dir / "view.h5");
+  std::string a = bytes(dir / "copy.h5"), b = bytes(dir / "view.h5");
+  // HDF5 stamps each object with its creation time, to the second: two writes that straddle a
+  // second differ there (it failed so once on a fresh machine). Written again, both fall in
+  // one second; a real difference persists.
+  if (a != b) {
+    write_checkpoint(dir / "copy.h5", make_checkpoint(s, run));
+    write_checkpoint(dir / "view.h5", checkpoint_data(s, run));
+    a = bytes(dir / "copy.h5");
+    b = bytes(dir / "view.h5");
+  }
   EXPECT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b) << "the two files differ (" << a.size() << " and " << b.size() << " bytes)";
 }
