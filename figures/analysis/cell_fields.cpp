@@ -152,11 +152,12 @@ std::vector<double> contact_sums(const io::Snapshot& snapshot, const MappingMesh
     const Tensor X = outer(cl.branch[p], fij);
     const bool gap = cl.in_contact[p] == 0;
     if (pair_split == PairSplit::half_half) {
-      for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) f.sigma_col[weights[k].cell] += (0.5 * weights[k].weight) * X;
-      for (std::size_t k = offset[j]; k < offset[j + 1]; ++k) f.sigma_col[weights[k].cell] += (0.5 * weights[k].weight) * X;
-      if (gap) {
-        for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) f.sigma_gap[weights[k].cell] += (0.5 * weights[k].weight) * X;
-        for (std::size_t k = offset[j]; k < offset[j + 1]; ++k) f.sigma_gap[weights[k].cell] += (0.5 * weights[k].weight) * X;
+      for (const std::size_t n : {i, j}) {  // half with each particle's weights
+        for (std::size_t k = offset[n]; k < offset[n + 1]; ++k) {
+          const Tensor half = (0.5 * weights[k].weight) * X;
+          f.sigma_col[weights[k].cell] += half;
+          if (gap) f.sigma_gap[weights[k].cell] += half;
+        }
       }
       ++f.pairs_used;
     } else {
@@ -184,19 +185,16 @@ void gas_work_sums(const io::Snapshot& snapshot, const ParticleWeights& pw, std:
                    std::span<const Vec3> pair_force, CellFields& f) {
   const auto& [offset, weights] = pw;
   const std::size_t np = snapshot.n_particles();
-  std::vector<Vec3> fsum(f.n_cells, Vec3{});
+  std::vector<Vec3> fe(np), a(f.n_cells, Vec3{});  // f_ext,i; then sum_i w_ic f_ext,i -> a_c
   for (std::size_t i = 0; i < np; ++i) {
-    const Vec3 fe = snapshot.force[i] - pair_force[i];
-    for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) fsum[weights[k].cell] += weights[k].weight * fe;
+    fe[i] = snapshot.force[i] - pair_force[i];
+    for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) a[weights[k].cell] += weights[k].weight * fe[i];
   }
-  for (std::size_t i = 0; i < np; ++i) {
-    const Vec3 fe = snapshot.force[i] - pair_force[i];
-    for (std::size_t k = offset[i]; k < offset[i + 1]; ++k) {
-      const std::size_t cell = weights[k].cell;
-      const Vec3 a = (1.0 / f.mass[cell]) * fsum[cell];
-      f.gas_work[cell] += weights[k].weight * dot(fe - snapshot.mass[i] * a, c[i]);
-    }
-  }
+  for (std::size_t cell = 0; cell < f.n_cells; ++cell)
+    if (f.mass[cell] > 0.0) a[cell] = (1.0 / f.mass[cell]) * a[cell];
+  for (std::size_t i = 0; i < np; ++i)
+    for (std::size_t k = offset[i]; k < offset[i + 1]; ++k)
+      f.gas_work[weights[k].cell] += weights[k].weight * dot(fe[i] - snapshot.mass[i] * a[weights[k].cell], c[i]);
 }
 
 // The per-cell means of steps 2-4: sigma_kin, sigma_col / V_c (2.15), T_c (2.16), Z_c, u_slip,c.

@@ -19,6 +19,14 @@
 
 namespace cgcm::figures {
 
+namespace {
+std::string join(const std::vector<std::string>& parts, const char* sep) {
+  std::string s;
+  for (const auto& p : parts) s += (s.empty() ? "" : sep) + p;
+  return s;
+}
+}  // namespace
+
 // ---------------------------------------------------------------- selection
 bool Selector::matches(const RunEntry& r) const {
   if (Fr_p && !(std::abs(r.c.Fr_p / *Fr_p - 1.0) <= 0.15)) return false;
@@ -37,9 +45,7 @@ std::string Selector::describe() const {
   if (Bo) parts.push_back(fmt::format("Bo* = {:g}", *Bo));
   if (drag) parts.push_back("drag " + *drag);
   parts.push_back(fmt::format("an analysis on the {:g} d mesh", mesh_d));
-  std::string s;
-  for (const auto& p : parts) s += (s.empty() ? "" : ", ") + p;
-  return s;
+  return join(parts, ", ");
 }
 
 std::vector<const RunEntry*> Context::select(const Selector& s) const {
@@ -57,11 +63,6 @@ std::vector<const RunEntry*> Context::select(const Selector& s) const {
 }
 
 std::string Context::more_data_note() const {
-  const auto join = [](const std::vector<std::string>& v, const char* sep) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
-    return s;
-  };
   std::vector<std::string> missing, used;
   for (const auto& [what, names] : selections_) {
     if (names.empty()) missing.push_back(what);
