@@ -8,3 +8,5 @@ cgcm_add_bench_program(dem_gas_scene SOURCES dem_gas_scene.cpp LIBS cgcm_paralle
 # definitions also catch libHYPRE's calls)
 cgcm_add_bench_program(coupled_scene SOURCES coupled_scene.cpp LIBS cgcm_parallel_simulation ${CMAKE_DL_LIBS})
 set_target_properties(coupled_scene PROPERTIES ENABLE_EXPORTS ON)
+# A checkpoint's particles as a cgcm particle list and a LIGGGHTS data file (bench/dense_packing.sh)
+cgcm_add_bench_program(checkpoint_particles SOURCES checkpoint_particles.cpp LIBS cgcm_io)
