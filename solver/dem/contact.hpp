@@ -90,18 +90,29 @@ template <class T>
   return c;
 }
 
-// Kinematics of a touching pair; Rotation adds the spin to v_ij, Tangential computes
-// v_ij and vt at all (a law without a tangential part reads neither).
+// r* and m* of a pair (the one formula; constant for equal particles, which the lane
+// kernel then evaluates once).
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T effective_radius(T r_i, std::type_identity_t<T> r_j) noexcept {
+  return r_i * r_j / (r_i + r_j);
+}
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T effective_mass(T inv_m_i, std::type_identity_t<T> inv_m_j) noexcept {
+  return 1.0 / (inv_m_i + inv_m_j);
+}
+
+// Kinematics of a touching pair with its r* and m*; Rotation adds the spin to v_ij,
+// Tangential computes v_ij and vt at all (a law without a tangential part reads neither).
 template <bool Rotation, bool Tangential, class T>
-[[gnu::always_inline]] inline void contact_kinematics(ContactOf<T>& c, const typename ContactOf<T>::Constants& pc,
-                                                      std::type_identity_t<T> inv_m_i, std::type_identity_t<T> inv_m_j,
+[[gnu::always_inline]] inline void contact_kinematics_given(ContactOf<T>& c, const typename ContactOf<T>::Constants& pc,
+                                                      std::type_identity_t<T> r_eff, std::type_identity_t<T> m_eff,
                                                       const lanes::vec3_t<T>& v_i, const lanes::vec3_t<T>& v_j,
                                                       [[maybe_unused]] const lanes::vec3_t<T>& w_i,
                                                       [[maybe_unused]] const lanes::vec3_t<T>& w_j,
                                                       double dt) noexcept {
   c.pc = &pc;
-  c.r_eff = c.r_i * c.r_j / (c.r_i + c.r_j);
-  c.m_eff = 1.0 / (inv_m_i + inv_m_j);
+  c.r_eff = r_eff;
+  c.m_eff = m_eff;
   const lanes::vec3_t<T> vij = v_i - v_j;
   c.vn = dot(vij, c.n);
   c.a_i = c.r_i - 0.5 * c.delta;
@@ -112,6 +123,17 @@ template <bool Rotation, bool Tangential, class T>
     if constexpr (Rotation) c.v_ij -= cross(c.a_i * w_i + c.a_j * w_j, c.n);
     c.vt = c.v_ij - dot(c.v_ij, c.n) * c.n;
   }
+}
+
+// The same from the two inverse masses (every caller but the lane kernel of equal particles).
+template <bool Rotation, bool Tangential, class T>
+[[gnu::always_inline]] inline void contact_kinematics(ContactOf<T>& c, const typename ContactOf<T>::Constants& pc,
+                                                      std::type_identity_t<T> inv_m_i, std::type_identity_t<T> inv_m_j,
+                                                      const lanes::vec3_t<T>& v_i, const lanes::vec3_t<T>& v_j,
+                                                      const lanes::vec3_t<T>& w_i, const lanes::vec3_t<T>& w_j,
+                                                      double dt) noexcept {
+  contact_kinematics_given<Rotation, Tangential>(c, pc, effective_radius(c.r_i, c.r_j),
+                                                 effective_mass(inv_m_i, inv_m_j), v_i, v_j, w_i, w_j, dt);
 }
 
 template <class P>

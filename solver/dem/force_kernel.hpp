@@ -19,6 +19,7 @@
 #include "solver/dem/pair_force.hpp"
 #include "solver/dem/pair_law.hpp"
 #include "solver/dem/particles.hpp"
+#include "solver/dem/uniform_particles.hpp"
 #include "solver/math/lanes.hpp"
 
 namespace cgcm::dem {
@@ -148,30 +149,52 @@ concept LaneLaw =
 
 // accumulate_pair_forces_scalar<Law, Rotation, false>, bit for bit, with the pairs in range
 // evaluated four at a time. The list is scanned in order (the range test and clear_history
-// of pairs out of range as in the scalar loop); the pairs in range fill a block of four
-// lanes (across particles i), whose Contact, normal, tangential and cohesive forces are the
-// parts' own formulas on lanes (the scalar arithmetic per lane; every branch both sides
-// then a select); the lanes are then added one by one in list order to f_i, force[j],
-// torque[j], and f_i, t_i go to force[i], torque[i] at the point of the list where the
-// scalar loop adds them, so every sum is formed in the same order.
-template <class Law, bool Rotation>
+// of pairs out of range as in the scalar loop) into a buffer of the pairs in range; the
+// buffer is then evaluated in blocks of four lanes (across particles i), whose Contact,
+// normal, tangential and cohesive forces are the parts' own formulas on lanes (the scalar
+// arithmetic per lane; every branch both sides then a select); the lanes are then added one
+// by one in list order to f_i, force[j], torque[j], and f_i, t_i go to force[i], torque[i]
+// after the last pair of i and before any pair of a later particle (no later pair touches
+// force[i]: an owned partner j > i), so every sum is formed in the same order. Scanning and
+// evaluating in separate loops keeps the scan's few values in registers. Uniform: every
+// particle is `u` (UniformParticles).
+template <class Law, bool Rotation, bool Uniform>
 CGCM_SIMD_CLONES void accumulate_pair_forces_lanes(Particles& p, const NeighbourList& nl, ContactHistory& history,
-                                                   const MaterialTable& materials, const Law& law, double dt) {
+                                                   const MaterialTable& materials, const Law& law, double dt,
+                                                   [[maybe_unused]] const UniformParticles& u) {
   using lanes::V4;
   using lanes::Vec3V;
   constexpr int W = lanes::width;
+  constexpr int B = 16 * W;  // the buffer of pairs in range, a whole number of blocks
   constexpr bool Tangential = Law::Tangential::active;
   [[maybe_unused]] const auto [first, partner, x, v, w, rad, inv_mass, mat, force, torque, hist, active, n_own] =
       pair_arrays(p, nl, history);
   if (n_own == 0) return;
+  const std::uint32_t n_pairs = first[n_own];
 
-  // the block: pairs in range, in list order
-  alignas(32) double bdx[W], bdy[W], bdz[W], br2[W], bri[W], brj[W];
-  std::uint32_t bi[W], bj[W], bk[W];
-  // lane results
+  // the buffer: pairs in range, in list order
+  alignas(32) double bdx[B], bdy[B], bdz[B], br2[B], bri[B], brj[B];
+  std::uint32_t bi[B], bj[B], bk[B];
+  // lane results of one block
   alignas(32) double fx[W], fy[W], fz[W];
   alignas(32) double hx[W], hy[W], hz[W], tix[W], tiy[W], tiz[W], tjx[W], tjy[W], tjz[W];
   alignas(32) std::int64_t touch[W];
+
+  // Uniform: the radius and the squared range as locals (a reference could alias the
+  // history stores, so the compiler would reload it per pair), the range once,
+  const double r_u = u.radius;
+  const double range_u = Law::range_factor * (r_u + r_u);
+  [[maybe_unused]] const double range2_u = range_u * range_u;
+  // and the pair's constants, r* and m* once (the same formulas on the same values)
+  [[maybe_unused]] LanePairConstants<V4> uniform_constants;
+  [[maybe_unused]] V4 uniform_r_eff{}, uniform_m_eff{};
+  if constexpr (Uniform) {
+    const PairConstants& c = materials(u.material, u.material);
+    uniform_constants = {lanes::splat<V4>(c.y_eff), lanes::splat<V4>(c.g_eff), lanes::splat<V4>(c.friction),
+                         lanes::splat<V4>(c.damp_n), lanes::splat<V4>(c.damp_t)};
+    uniform_r_eff = lanes::splat<V4>(effective_radius(r_u, r_u));
+    uniform_m_eff = lanes::splat<V4>(effective_mass(u.inv_mass, u.inv_mass));
+  }
 
   // The running sums of the particle `next`, the first whose force[i] += f_i is to come.
   std::size_t next = 0;
@@ -184,41 +207,44 @@ CGCM_SIMD_CLONES void accumulate_pair_forces_lanes(Particles& p, const Neighbour
       ti = {};
     }
   };
-  const auto gather = [&](auto f) __attribute__((always_inline)) { return V4{f(0), f(1), f(2), f(3)}; };
-  const auto gather3 = [&](const Vec3* a, const std::uint32_t* idx) __attribute__((always_inline)) {
-    return Vec3V{gather([&](int l) { return a[idx[l]].x; }), gather([&](int l) { return a[idx[l]].y; }),
-                 gather([&](int l) { return a[idx[l]].z; })};
-  };
 
-  int n = 0;  // pairs in the block
-  const auto evaluate = [&]() __attribute__((always_inline)) {
-    for (int l = n; l < W; ++l) {  // idle lanes: copies of lane 0, never applied
-      bdx[l] = bdx[0];
-      bdy[l] = bdy[0];
-      bdz[l] = bdz[0];
-      br2[l] = br2[0];
-      bri[l] = bri[0];
-      brj[l] = brj[0];
-      bi[l] = bi[0];
-      bj[l] = bj[0];
-      bk[l] = bk[0];
-    }
+  // The block of buffer entries o .. o + m - 1 (m <= W; idle lanes copy lane o, never applied).
+  const auto evaluate = [&](int o, int m) __attribute__((always_inline)) {
+    const auto lane = [&](int l) __attribute__((always_inline)) { return o + (l < m ? l : 0); };
+    const auto gather = [&](auto f) __attribute__((always_inline)) { return V4{f(0), f(1), f(2), f(3)}; };
+    const auto from = [&](const double* a) __attribute__((always_inline)) {
+      return m == W ? lanes::load<V4>(a + o) : gather([&](int l) { return a[lane(l)]; });
+    };
+    const auto gather3 = [&](const Vec3* a, const std::uint32_t* idx) __attribute__((always_inline)) {
+      return Vec3V{gather([&](int l) { return a[idx[lane(l)]].x; }), gather([&](int l) { return a[idx[lane(l)]].y; }),
+                   gather([&](int l) { return a[idx[lane(l)]].z; })};
+    };
 
-    const Vec3V dv{lanes::load<V4>(bdx), lanes::load<V4>(bdy), lanes::load<V4>(bdz)};
-    ContactOf<V4> c = contact_geometry<V4>(dv, lanes::sqrt(lanes::load<V4>(br2)), lanes::load<V4>(bri), lanes::load<V4>(brj));
+    const Vec3V dv{from(bdx), from(bdy), from(bdz)};
+    const V4 r_i = Uniform ? lanes::splat<V4>(r_u) : from(bri);
+    const V4 r_j = Uniform ? r_i : from(brj);
+    ContactOf<V4> c = contact_geometry<V4>(dv, lanes::sqrt(from(br2)), r_i, r_j);
     const lanes::M4 touching = c.delta > 0.0;
     Vec3V f{};
     if (touching[0] | touching[1] | touching[2] | touching[3]) {
-      const PairConstants* pcl[W];
-      for (int l = 0; l < W; ++l) pcl[l] = &materials(mat[bi[l]], mat[bj[l]]);
-      const LanePairConstants<V4> pc{gather([&](int l) { return pcl[l]->y_eff; }),
-                                     gather([&](int l) { return pcl[l]->g_eff; }),
-                                     gather([&](int l) { return pcl[l]->friction; }),
-                                     gather([&](int l) { return pcl[l]->damp_n; }),
-                                     gather([&](int l) { return pcl[l]->damp_t; })};
-      contact_kinematics<Rotation, Tangential>(c, pc, gather([&](int l) { return inv_mass[bi[l]]; }),
-                                               gather([&](int l) { return inv_mass[bj[l]]; }), gather3(v, bi),
-                                               gather3(v, bj), gather3(w, bi), gather3(w, bj), dt);
+      LanePairConstants<V4> pc;
+      V4 r_eff, m_eff;
+      if constexpr (Uniform) {
+        pc = uniform_constants;
+        r_eff = uniform_r_eff;
+        m_eff = uniform_m_eff;
+      } else {
+        const PairConstants* pcl[W];
+        for (int l = 0; l < W; ++l) pcl[l] = &materials(mat[bi[lane(l)]], mat[bj[lane(l)]]);
+        pc = {gather([&](int l) { return pcl[l]->y_eff; }), gather([&](int l) { return pcl[l]->g_eff; }),
+              gather([&](int l) { return pcl[l]->friction; }), gather([&](int l) { return pcl[l]->damp_n; }),
+              gather([&](int l) { return pcl[l]->damp_t; })};
+        r_eff = effective_radius(c.r_i, c.r_j);
+        m_eff = effective_mass(gather([&](int l) { return inv_mass[bi[lane(l)]]; }),
+                               gather([&](int l) { return inv_mass[bj[lane(l)]]; }));
+      }
+      contact_kinematics_given<Rotation, Tangential>(c, pc, r_eff, m_eff, gather3(v, bi), gather3(v, bj),
+                                                     gather3(w, bi), gather3(w, bj), dt);
       const NormalResultOf<V4> fn = law.normal.force(c);
       Vec3V ft = fn.total * c.n;
       if constexpr (Tangential) {
@@ -247,68 +273,77 @@ CGCM_SIMD_CLONES void accumulate_pair_forces_lanes(Particles& p, const Neighbour
     lanes::store(fz, f.z);
     std::memcpy(touch, &touching, sizeof touch);
 
-    for (int l = 0; l < n; ++l) {  // in list order
-      const std::uint32_t j = bj[l];
-      flush_before(bi[l]);
+    for (int l = 0; l < m; ++l) {  // in list order
+      const std::uint32_t j = bj[o + l], k = bk[o + l];
+      flush_before(bi[o + l]);
       if (touch[l]) {
         if constexpr (Law::has_history) {
-          hist[bk[l]] = Vec3{hx[l], hy[l], hz[l]};
-          active[bk[l]] = 1;
+          hist[k] = Vec3{hx[l], hy[l], hz[l]};
+          active[k] = 1;
           if constexpr (Rotation) {
             ti -= Vec3{tix[l], tiy[l], tiz[l]};
             torque[j] -= Vec3{tjx[l], tjy[l], tjz[l]};
           }
         }
       } else if constexpr (Law::has_history) {
-        clear_history(active[bk[l]], hist[bk[l]]);
+        clear_history(active[k], hist[k]);
       }
       const Vec3 fl{fx[l], fy[l], fz[l]};
       fi += fl;
       force[j] -= fl;
     }
-    n = 0;
   };
 
-  for (std::size_t i = 0; i < n_own; ++i) {
-    const Vec3 xi = x[i];
-    const double ri = rad[i];
-    const std::uint32_t end = first[i + 1];
-    for (std::uint32_t k = first[i]; k < end; ++k) {
-      const std::uint32_t j = partner[k];
-      const Vec3 d = xi - x[j];
-      const double r2 = norm2(d);
-      const double rj = rad[j];
-      const double range = Law::range_factor * (ri + rj);
-      const bool out = r2 >= range * range;
-      // written in any case and kept (n advanced) only in range: no branch on the range test
-      bdx[n] = d.x;
-      bdy[n] = d.y;
-      bdz[n] = d.z;
-      br2[n] = r2;
-      bri[n] = ri;
-      brj[n] = rj;
-      bi[n] = static_cast<std::uint32_t>(i);
-      bj[n] = j;
-      bk[n] = k;
-      if constexpr (Law::has_history) {
-        if (out & (active[k] != 0)) clear_history(active[k], hist[k]);
+  std::size_t i = 0;
+  std::uint32_t k = 0;
+  while (k < n_pairs) {
+    // scan the list from k into the buffer until it holds B pairs in range or the list ends
+    int n = 0;
+    while (k < n_pairs && n < B) {
+      while (first[i + 1] <= k) ++i;  // the particle of entry k (particles without entries skipped)
+      const Vec3 xi = x[i];
+      const double ri = Uniform ? r_u : rad[i];
+      const std::uint32_t end = first[i + 1];
+      for (; k < end && n < B; ++k) {
+        const std::uint32_t j = partner[k];
+        const Vec3 d = xi - x[j];
+        const double r2 = norm2(d);
+        const double rj = Uniform ? r_u : rad[j];
+        const double range = Law::range_factor * (ri + rj);
+        const bool out = Uniform ? r2 >= range2_u : r2 >= range * range;
+        // written in any case and kept (n advanced) only in range: no branch on the range test
+        bdx[n] = d.x;
+        bdy[n] = d.y;
+        bdz[n] = d.z;
+        br2[n] = r2;
+        if constexpr (!Uniform) {
+          bri[n] = ri;
+          brj[n] = rj;
+        }
+        bi[n] = static_cast<std::uint32_t>(i);
+        bj[n] = j;
+        bk[n] = k;
+        if constexpr (Law::has_history) {
+          if (out & (active[k] != 0)) clear_history(active[k], hist[k]);
+        }
+        n += out ? 0 : 1;
       }
-      n += out ? 0 : 1;
-      if (n == W) evaluate();
     }
-    if (n == 0) flush_before(i + 1);  // every pair of i applied: f_i, t_i go where the scalar loop adds them
+    for (int o = 0; o < n; o += W) evaluate(o, n - o < W ? n - o : W);
   }
-  if (n > 0) evaluate();
   flush_before(n_own);
 }
 
-// The kernel System runs: lanes without recording when the law allows, else scalar.
-template <class Law, bool Rotation, bool Record>
+// The kernel System runs: lanes without recording when the law allows (Uniform: every
+// particle is `u`), else scalar.
+template <class Law, bool Rotation, bool Record, bool Uniform = false>
 void accumulate_pair_forces(Particles& p, const NeighbourList& nl, ContactHistory& history,
                             const MaterialTable& materials, const Law& law, double dt,
-                            std::vector<PairForce>* record) {
-  if constexpr (!Record && LaneLaw<Law>) accumulate_pair_forces_lanes<Law, Rotation>(p, nl, history, materials, law, dt);
-  else accumulate_pair_forces_scalar<Law, Rotation, Record>(p, nl, history, materials, law, dt, record);
+                            std::vector<PairForce>* record, const UniformParticles& u = {}) {
+  if constexpr (!Record && LaneLaw<Law>)
+    accumulate_pair_forces_lanes<Law, Rotation, Uniform>(p, nl, history, materials, law, dt, u);
+  else
+    accumulate_pair_forces_scalar<Law, Rotation, Record>(p, nl, history, materials, law, dt, record);
 }
 
 #pragma GCC diagnostic pop

@@ -24,19 +24,47 @@ std::string num(double v) {
 }
 }  // namespace
 
-template <class Law, bool Rotation, bool Record>
+template <class Law, bool Rotation, bool Record, bool Uniform>
 void System::kernel(System& s, std::vector<PairForce>* rec) {
   const Law law = make_law<Law>(s.config_);  // effects_law.hpp: the parameters each part takes
-  accumulate_pair_forces<Law, Rotation, Record>(s.p_, s.nl_, s.history_, s.materials_, law, s.history_dt_, rec);
+  accumulate_pair_forces<Law, Rotation, Record, Uniform>(s.p_, s.nl_, s.history_, s.materials_, law, s.history_dt_,
+                                                         rec, s.uniform_);
 }
 
 // The kernel of the effect set: the law from visit_law (the one map from effects to law
-// types), times rotation on/off.
+// types), times rotation on/off, times uniform particles or not.
 template <bool Record>
-System::Kernel System::select_kernel(const Effects& e) {
+System::Kernel System::select_kernel(const Effects& e, bool uniform) {
   return visit_law(e, [&]<class Law>() -> Kernel {
-    return e.rotation ? &System::kernel<Law, true, Record> : &System::kernel<Law, false, Record>;
+    if constexpr (!Record)  // the recording kernel is scalar, which gathers in any case
+      if (uniform) return e.rotation ? &System::kernel<Law, true, false, true> : &System::kernel<Law, false, false, true>;
+    return e.rotation ? &System::kernel<Law, true, Record, false> : &System::kernel<Law, false, Record, false>;
   });
+}
+
+bool System::find_uniform_particles() {
+  const std::size_t n = p_.n_owned;
+  double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                  std::numeric_limits<double>::infinity()};
+  double hi[3] = {-lo[0], -lo[1], -lo[2]};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double q[3] = {p_.radius[i], p_.inv_mass[i], static_cast<double>(p_.material[i])};
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], q[k]);
+      hi[k] = std::max(hi[k], q[k]);
+    }
+  }
+  bool uniform = true;
+  for (int k = 0; k < 3; ++k) {
+    if (halo_) {
+      lo[k] = halo_->min_over_ranks(lo[k]);
+      hi[k] = halo_->max_over_ranks(hi[k]);
+    }
+    uniform = uniform && lo[k] == hi[k];
+  }
+  if (uniform) uniform_ = {lo[0], lo[1], static_cast<std::uint32_t>(lo[2])};
+  is_uniform_ = uniform;
+  return uniform;
 }
 
 System::System(SystemConfig config, Particles particles, std::shared_ptr<Halo> halo)
@@ -105,8 +133,9 @@ System::System(Unbuilt, SystemConfig config, Particles particles, std::shared_pt
   ghost_cut_ = ghost_range(config_, r_max);
   cell_ = ghost_cut_;
   if (halo_) halo_->check_range(ghost_cut_);
-  kernel_ = select_kernel<false>(config_.effects);
-  record_kernel_ = select_kernel<true>(config_.effects);
+  const bool uniform = find_uniform_particles();
+  kernel_ = select_kernel<false>(config_.effects, uniform);
+  record_kernel_ = select_kernel<true>(config_.effects, uniform);
   if (!config_.effects.rotation)
     for (std::size_t i = 0; i < p_.n_owned; ++i) p_.omega[i] = {};
   history_dt_ = dt_;  // as refresh_forces leaves it

@@ -18,6 +18,7 @@
 #include "solver/dem/particles.hpp"
 #include "solver/dem/periodic_box.hpp"
 #include "solver/dem/time_step.hpp"
+#include "solver/dem/uniform_particles.hpp"
 
 namespace cgcm::dem {
 
@@ -95,6 +96,10 @@ class System {
   // process. A null halo is the serial restore above.
   [[nodiscard]] static System restore(SystemConfig config, SystemState state, std::shared_ptr<Halo> halo);
 
+  // The one radius, 1/m and material of every particle (on every process), or null when
+  // they differ: then the pair kernel gathers them per pair (uniform_particles.hpp).
+  [[nodiscard]] const UniformParticles* uniform_particles() const noexcept { return is_uniform_ ? &uniform_ : nullptr; }
+
   // One velocity-Verlet step.
   void step();
   void run(std::size_t n_steps) { for (std::size_t s = 0; s < n_steps; ++s) step(); }
@@ -158,10 +163,13 @@ class System {
   System(Unbuilt, SystemConfig config, Particles particles, std::shared_ptr<Halo> halo);
 
   using Kernel = void (*)(System&, std::vector<PairForce>*);
-  template <class Law, bool Rotation, bool Record>
+  template <class Law, bool Rotation, bool Record, bool Uniform>
   static void kernel(System& s, std::vector<PairForce>* rec);
   template <bool Record>
-  static Kernel select_kernel(const Effects& e);
+  static Kernel select_kernel(const Effects& e, bool uniform);
+  // Whether every particle, on every process, has one radius, mass and material
+  // (uniform_particles.hpp); sets uniform_ and is_uniform_.
+  [[nodiscard]] bool find_uniform_particles();
 
   void rebuild();
   void refresh_ghosts();  // forward copy into the ghosts (the halo's, or the periodic images')
@@ -184,6 +192,8 @@ class System {
   TimeStepLimit limits_;
   Kernel kernel_ = nullptr;
   Kernel record_kernel_ = nullptr;
+  UniformParticles uniform_;  // the particles' one radius, 1/m and material, when is_uniform_
+  bool is_uniform_ = false;
   double range_factor_ = 1.0;
   double skin_ = 0.0;
   double ghost_cut_ = 0.0;

@@ -106,6 +106,16 @@ struct ShearSpec {
   bool operator==(const ShearSpec&) const = default;
 };
 
+// The Verlet skin of the neighbour list, in particle diameters (largest): pairs within the
+// interaction range plus the skin are listed, and the list is rebuilt once some particle
+// may have moved half a skin. A cost knob only: results differ by round-off (another order
+// of the force sums). A thinner skin lists fewer pairs and rebuilds more often; the best
+// value depends on the state (solver/dem/README.md, "Skin").
+struct NeighbourSpec {
+  double skin = dem::SystemConfig{}.skin_fraction;  // [d_max] (0.3)
+  bool operator==(const NeighbourSpec&) const = default;
+};
+
 struct RunSpec {
   double duration = 0.0;           // [s]
   double snapshot_interval = 0.0;  // [s]; 0 (the key left out) = only the final state
@@ -136,6 +146,7 @@ struct Scene {
   InitialSpec initial;
   TimeStepSpec time_step;
   ShearSpec shear;
+  NeighbourSpec neighbour;
   RunSpec run;
 };
 
@@ -145,7 +156,7 @@ struct Scene {
 [[nodiscard]] inline bool same_physics(const Scene& a, const Scene& b) {
   return a.seed == b.seed && a.domain == b.domain && a.material == b.material && a.gas == b.gas &&
          a.gravity == b.gravity && a.effects == b.effects && a.initial == b.initial && a.time_step == b.time_step &&
-         a.shear == b.shear;
+         a.shear == b.shear && a.neighbour == b.neighbour;
 }
 
 // Random close packing: the largest target phi a scene may ask for.

@@ -137,6 +137,7 @@ Scene parse_scene(const std::string& text, const std::string& file_name, const s
   detail::read_initial(top, s);
   detail::read_time_step(top, s);
   detail::read_shear(top, s, tau);
+  detail::read_neighbour(top, s);
   detail::read_run(top, s, tau);
   top.finish();
 

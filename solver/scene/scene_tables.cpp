@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
+#include "solver/dem/effects_law.hpp"
 #include "solver/dem/material.hpp"
 #include "solver/dem/time_step.hpp"
 #include "solver/physics/modified_cohesion.hpp"
@@ -253,6 +255,21 @@ void read_shear(TableReader& top, Scene& s, double tau) {
                      " with [effects] gravity = true is not supported (a gas-free periodic box "
                      "would fall as a whole): a sheared scene has no gravity");
   sh->finish();
+}
+
+// [neighbour] skin (in particle diameters): the ghost shell of range + skin must fit twice in
+// every box length (PeriodicBox::make_ghosts), which bounds the skin from above.
+void read_neighbour(TableReader& top, Scene& s) {
+  auto nb = top.table("neighbour");
+  if (!nb) return;
+  dem::Effects e;
+  e.friction = s.effects.friction;
+  e.cohesion = s.effects.cohesion == Cohesion::none ? dem::CohesionModel::none : dem::CohesionModel::plain;
+  const double range = dem::range_factor(e);  // interaction range / (r_i + r_j): 1, or 1.25 with cohesion
+  const double shortest = std::min({s.domain.size[0], s.domain.size[1], s.domain.size[2]}) / s.material.d;
+  const double most = 0.5 * shortest - range;
+  s.neighbour.skin = nb->number("skin", s.neighbour.skin, {0.0, most, true, false});
+  nb->finish();
 }
 
 void read_run(TableReader& top, Scene& s, double tau) {

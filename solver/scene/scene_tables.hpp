@@ -4,7 +4,8 @@
 // before it. parse_scene calls them in this order, which is the order of the checks
 // (tests/scene and the fuzzer pin the messages):
 //   [material] first (lengths elsewhere may be given in units of d), [gas] (rho_g for the
-//   settling check), [domain], [gravity], [effects], [initial], [time_step], [shear], [run].
+//   settling check), [domain], [gravity], [effects], [initial], [time_step], [shear],
+//   [neighbour], [run].
 
 #include <string>
 #include <vector>
@@ -29,6 +30,8 @@ void read_initial(TableReader& top, Scene& s);
 void read_time_step(TableReader& top, Scene& s);
 // tau = tau_p^St (stokes_time), the unit "1/tau_st" of the rate and "tau_st" of the run.
 void read_shear(TableReader& top, Scene& s, double tau);
+// [neighbour] skin, after [domain] and [effects] (the box bounds it).
+void read_neighbour(TableReader& top, Scene& s);
 void read_run(TableReader& top, Scene& s, double tau);
 
 }  // namespace cgcm::scene::detail

@@ -41,6 +41,7 @@ dem::SystemConfig make_system_config(const Scene& s) {
   c.max_impact_speed = s.time_step.max_impact_speed;
   c.safety = s.time_step.safety;
   c.allow_dt_above_limit = s.time_step.allow_dt_above_limit;
+  c.skin_fraction = s.neighbour.skin;
   return c;
 }
 

@@ -47,7 +47,8 @@ SystemConfig config_for(bool friction, bool rotation, CohesionModel cohesion, Co
   return c;
 }
 
-Particles packing(std::uint64_t seed) {
+// Uniform: every particle of radius r0, material 0 (the kernel that broadcasts them).
+Particles packing(std::uint64_t seed, bool uniform = false) {
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Particles p;
@@ -60,8 +61,9 @@ Particles packing(std::uint64_t seed) {
         Vec3 vel{0.01 * u(g), 0.01 * u(g), 0.01 * u(g)};
         if (id % 4 == 1) vel += Vec3{1.0 * u(g), 1.0 * u(g), 0.0};  // sliding
         const Vec3 spin = (0.02 / r0) * Vec3{u(g), u(g), u(g)};
-        const std::uint32_t mat = id % 3 == 0 ? 1u : 0u;
-        p.add(pos, vel, r0 * (1.0 + 0.03 * u(g)), mat == 0 ? 1500.0 : 2500.0, mat, id, spin);
+        const std::uint32_t mat = id % 3 == 0 && !uniform ? 1u : 0u;
+        const double jitter = 0.03 * u(g);
+        p.add(pos, vel, uniform ? r0 : r0 * (1.0 + jitter), mat == 0 ? 1500.0 : 2500.0, mat, id, spin);
         ++id;
       }
   return p;
@@ -97,10 +99,15 @@ struct Counts {
   std::size_t touching = 0, gaps = 0, sliding_seen = 0;
 };
 
-template <class Law, bool Rotation>
+// Uniform: a packing of equal particles, which the lane kernel also runs as
+// accumulate_pair_forces_lanes<Law, Rotation, true> (broadcast radius, mass and material).
+template <class Law, bool Rotation, bool Uniform = false>
 void compare(const SystemConfig& cfg, std::uint64_t seed) {
   static_assert(LaneLaw<Law>);
-  System s(cfg, packing(seed));
+  System s(cfg, packing(seed, Uniform));
+  const UniformParticles* found = s.uniform_particles();
+  ASSERT_EQ(found != nullptr, Uniform);
+  const UniformParticles equal = found ? *found : UniformParticles{};
   const Law law = make_law<Law>(cfg);
   std::mt19937_64 g(seed + 7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -125,12 +132,21 @@ void compare(const SystemConfig& cfg, std::uint64_t seed) {
       Copy scalar = base, lanes = base;
       accumulate_pair_forces_scalar<Law, Rotation, false>(scalar.p, s.neighbours(), scalar.h, s.materials(), law,
                                                           s.dt(), nullptr);
-      accumulate_pair_forces_lanes<Law, Rotation>(lanes.p, s.neighbours(), lanes.h, s.materials(), law, s.dt());
+      accumulate_pair_forces_lanes<Law, Rotation, false>(lanes.p, s.neighbours(), lanes.h, s.materials(), law, s.dt(),
+                                                         equal);
       expect_same(scalar, lanes, "step " + std::to_string(step) + " pass " + std::to_string(pass));
       if (::testing::Test::HasFailure()) return;
+      if constexpr (Uniform) {
+        Copy broadcast = base;
+        accumulate_pair_forces_lanes<Law, Rotation, true>(broadcast.p, s.neighbours(), broadcast.h, s.materials(), law,
+                                                          s.dt(), equal);
+        expect_same(scalar, broadcast, "uniform, step " + std::to_string(step) + " pass " + std::to_string(pass));
+        if (::testing::Test::HasFailure()) return;
+      }
       // the dispatcher of System's kernels takes the lanes
       Copy via = base;
-      accumulate_pair_forces<Law, Rotation, false>(via.p, s.neighbours(), via.h, s.materials(), law, s.dt(), nullptr);
+      accumulate_pair_forces<Law, Rotation, false, Uniform>(via.p, s.neighbours(), via.h, s.materials(), law, s.dt(),
+                                                            nullptr, equal);
       expect_same(scalar, via, "dispatched, step " + std::to_string(step));
       for (const std::uint8_t a : scalar.h.active) touching += a;
     }
@@ -216,6 +232,57 @@ TEST(LaneKernel, MindlinModifiedVdw) {
       config_for(true, true, CohesionModel::modified, CoulombCap::total_normal), 14);
   compare<L<MindlinTangential, ModifiedVdw>, true>(
       config_for(true, true, CohesionModel::modified, CoulombCap::elastic_normal), 15);
+}
+
+// Equal particles: the lanes with broadcast radius, mass and pair constants (the kernel
+// System picks for them) against the scalar kernel, for every law and rotation on/off.
+TEST(LaneKernel, UniformParticlesBroadcastBitForBit) {
+  for (const bool rotation : {false, true}) {
+    const auto cfg = [&](bool friction, CohesionModel c) {
+      SystemConfig k = config_for(friction, rotation, c, CoulombCap::total_normal);
+      k.materials.resize(1);
+      return k;
+    };
+    if (rotation) {
+      compare<L<NoTangential, NoCohesion>, true, true>(cfg(false, CohesionModel::none), 21);
+      compare<L<NoTangential, ModifiedVdw>, true, true>(cfg(false, CohesionModel::modified), 22);
+      compare<L<MindlinTangential, NoCohesion>, true, true>(cfg(true, CohesionModel::none), 23);
+      compare<L<MindlinTangential, PlainVdw>, true, true>(cfg(true, CohesionModel::plain), 24);
+      compare<L<MindlinTangential, ModifiedVdw>, true, true>(cfg(true, CohesionModel::modified), 25);
+    } else {
+      compare<L<NoTangential, PlainVdw>, false, true>(cfg(false, CohesionModel::plain), 26);
+      compare<L<MindlinTangential, NoCohesion>, false, true>(cfg(true, CohesionModel::none), 27);
+      compare<L<MindlinTangential, ModifiedVdw>, false, true>(cfg(true, CohesionModel::modified), 28);
+    }
+  }
+}
+
+// System finds equal particles once per run: one radius, mass and material, or not.
+TEST(LaneKernel, SystemFindsUniformParticles) {
+  SystemConfig one = config_for(true, true, CohesionModel::none, CoulombCap::total_normal);
+  one.materials.resize(1);
+  const System uniform(one, packing(31, true));
+  const UniformParticles* found = uniform.uniform_particles();
+  ASSERT_TRUE(found != nullptr);
+  if (found) {
+    EXPECT_EQ(found->radius, r0);
+    EXPECT_EQ(found->material, 0u);
+    EXPECT_EQ(found->inv_mass, uniform.particles().inv_mass[0]);
+  }
+  // one particle differs in radius, in density (mass) or in material: gathered per pair
+  for (int what = 0; what < 3; ++what) {
+    const Particles equal = packing(31, true);
+    SystemConfig c = config_for(true, true, CohesionModel::none, CoulombCap::total_normal);
+    if (what != 2) c.materials.resize(1);  // what == 2: particle 5 of the second material, same density
+    Particles p;
+    for (std::size_t i = 0; i < equal.n_owned; ++i) {
+      const bool odd = i == 5;
+      p.add(equal.x[i], equal.v[i], odd && what == 0 ? 0.99 * r0 : r0, odd && what == 1 ? 1600.0 : 1500.0,
+            odd && what == 2 ? 1u : 0u, equal.id[i], equal.omega[i]);
+    }
+    const System mixed(c, std::move(p));
+    EXPECT_TRUE(mixed.uniform_particles() == nullptr) << "case " << what;
+  }
 }
 
 }  // namespace

@@ -138,6 +138,29 @@ TEST(SceneReader, ShearRateUnitsAndLimits) {
   EXPECT_NE(error_of(kMinimal + "\n[shear]\nrate = 100.0\nspeed = 1.0\n").find("speed"), std::string::npos);
 }
 
+// [neighbour] skin, in particle diameters: a cost knob (results change by round-off), so a
+// run resumes only with its own skin; the ghost shell of range + skin must fit twice in the
+// shortest box length (10 d here: skin <= 5 - 1).
+TEST(SceneReader, NeighbourSkinInDiametersWithinTheBox) {
+  const auto s = cs::parse_scene(kMinimal + "\n[neighbour]\nskin = 0.1\n", "scene.toml");
+  EXPECT_EQ(s.neighbour.skin, 0.1);
+  const auto plain = cs::parse_scene(kMinimal, "scene.toml");
+  EXPECT_EQ(plain.neighbour.skin, 0.3);  // dem::SystemConfig's skin_fraction
+  EXPECT_FALSE(cs::same_physics(s, plain));
+  EXPECT_EQ(error_of(kMinimal + "\n[neighbour]\nskin = 4.0\n"), "");
+  const std::string e = error_of(kMinimal + "\n[neighbour]\nskin = 4.5\n");
+  EXPECT_NE(e.find("scene.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("[neighbour] skin"), std::string::npos) << e;
+  EXPECT_NE(e.find("4.5"), std::string::npos) << e;
+  EXPECT_NE(e.find("4]"), std::string::npos) << e;  // the allowed range (0, 4]
+  EXPECT_NE(error_of(kMinimal + "\n[neighbour]\nskin = 0.0\n").find("[neighbour] skin"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "\n[neighbour]\nskin = -0.1\n").find("[neighbour] skin"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal + "\n[neighbour]\nskn = 0.1\n").find("skin"), std::string::npos);  // did you mean
+  // the effective scene keeps it and reads back to the same value
+  EXPECT_NE(s.text.find("[neighbour]"), std::string::npos) << s.text;
+  EXPECT_EQ(cs::parse_scene(s.text, "effective.toml").neighbour.skin, 0.1);
+}
+
 TEST(SceneReader, CohesionNeedsAHamakerConstant) {
   const std::string e = error_of(kMinimal + "\n[effects]\ncohesion = \"plain\"\n");
   EXPECT_NE(e.find("A_real is 0"), std::string::npos) << e;
