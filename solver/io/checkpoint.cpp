@@ -1,5 +1,6 @@
 #include "solver/io/checkpoint.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -234,8 +235,10 @@ void write_pair_state(const h5::Node& root, const CheckpointData& c, const PairS
     h5::write_dataset<std::uint32_t>(g, "first", c.nl_first, rows.first.part());
     h5::write_dataset<std::uint32_t>(g, "partner", c.nl_partner, rows.partner.part());
   }
+  // Per list entry only the flag: the values of the active entries are the keyed
+  // displacements in list order (read_contact_history), and most listed pairs are not in
+  // contact (the values were a third of a dense packing's checkpoint).
   h5::Node g = h5::create_group(root, "contact_history");
-  h5::write_vec3(g, "values", c.history_values, "m", rows.history);
   h5::write_dataset<std::uint8_t>(g, "active", c.history_active, rows.history.part());
   h5::write_dataset<std::uint32_t>(g, "id_a", c.history_id_a, rows.keyed.part());
   h5::write_dataset<std::uint32_t>(g, "id_b", c.history_id_b, rows.keyed.part());
@@ -301,15 +304,49 @@ long long read_neighbour_list(const h5::Node& root, Checkpoint& c, long long n, 
   return np;
 }
 
-// /contact_history: values and flags per list entry (np of them, or none without friction).
+// The per-entry values from the keyed histories, which are the active entries in list order
+// (checkpoint_data): value = the keyed displacement oriented from the entry's i to its j.
+void history_values_from_keyed(const fs::path& file, Checkpoint& c) {
+  const dem::Particles& p = c.particles;
+  const std::size_t n = p.n_owned;
+  const auto id_of = [&](std::uint32_t entry) { return entry < n ? p.id[entry] : p.id[c.ghost_owner[entry - n]]; };
+  c.history_values.assign(c.history_active.size(), Vec3{});
+  std::size_t e = 0;
+  for (std::size_t i = 0; !c.history_active.empty() && i < n; ++i)
+    for (std::uint32_t k = c.nl_first[i]; k < c.nl_first[i + 1]; ++k) {
+      if (!c.history_active[k]) continue;
+      const std::uint32_t a = p.id[i], b = id_of(c.nl_partner[k]);
+      if (e >= c.history_id_a.size() || c.history_id_a[e] != std::min(a, b) || c.history_id_b[e] != std::max(a, b))
+        throw IoError(file, "/contact_history/id_a, id_b", "the keyed histories are not the active contacts in list order");
+      c.history_values[k] = a < b ? c.history_displacement[e] : -c.history_displacement[e];
+      ++e;
+    }
+  if (e != c.history_id_a.size())
+    throw IoError(file, "/contact_history/id_a, id_b", std::to_string(c.history_id_a.size()) + " keyed histories for " +
+                                                           std::to_string(e) + " active contacts");
+}
+
+// /contact_history: a flag per list entry (np of them, or none without friction) and the
+// keyed histories; the per-entry values from those, or as stored (files written before
+// 2026-12-18 hold /contact_history/values).
 void read_contact_history(const h5::Node& root, Checkpoint& c, long long np) {
   h5::Node g = h5::open_group(root, "contact_history");
-  c.history_values = h5::read_vec3(g, "values", -1);
-  if (!c.history_values.empty() && static_cast<long long>(c.history_values.size()) != np)
-    throw IoError(root.file, "/contact_history/values", std::to_string(c.history_values.size()) +
-                                                            " entries for " + std::to_string(np) + " neighbour-list pairs");
-  c.history_active = h5::read_dataset<std::uint8_t>(g, "active", {static_cast<long long>(c.history_values.size())});
+  const bool stored = h5::has_link(g, "values");
+  if (stored) {
+    c.history_values = h5::read_vec3(g, "values", -1);
+    if (!c.history_values.empty() && static_cast<long long>(c.history_values.size()) != np)
+      throw IoError(root.file, "/contact_history/values", std::to_string(c.history_values.size()) + " entries for " +
+                                                              std::to_string(np) + " neighbour-list pairs");
+  }
+  std::vector<hsize_t> dims;
+  c.history_active = h5::read_dataset<std::uint8_t>(
+      g, "active", {stored ? static_cast<long long>(c.history_values.size()) : -1}, &dims);
+  if (!c.history_active.empty() && static_cast<long long>(c.history_active.size()) != np)
+    throw IoError(root.file, "/contact_history/active", std::to_string(c.history_active.size()) + " flags for " +
+                                                            std::to_string(np) + " neighbour-list pairs");
   layout::read_keyed_history(root, c, h5::Rows::all(layout::checkpoint_keyed_count(root)));
+  // a decomposition's checkpoint keeps its per-process lists in /process_state (P = 0 here)
+  if (!stored && !c.processes) history_values_from_keyed(root.file, c);
 }
 
 }  // namespace

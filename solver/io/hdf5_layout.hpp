@@ -54,7 +54,7 @@ struct PairStateRows {
   Rows ghosts;    // /ghosts/owner, shift
   Rows first;     // /neighbour_list/first (n + 1 rows)
   Rows partner;   // /neighbour_list/partner
-  Rows history;   // /contact_history/values, active (as partner, or none without friction)
+  Rows history;   // /contact_history/active (as partner, or none without friction)
   Rows keyed;     // /contact_history/id_a, id_b, displacement
   [[nodiscard]] static PairStateRows all(const CheckpointData& c) noexcept;
 };

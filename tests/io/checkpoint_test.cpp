@@ -9,6 +9,8 @@
 
 #include "solver/io/checkpoint.hpp"
 #include "solver/io/error.hpp"
+#include "solver/io/hdf5_handles.hpp"
+#include "solver/io/hdf5_layout.hpp"
 #include "tests/io/sample_system.hpp"
 #include "tests/io/test_helpers.hpp"
 
@@ -159,6 +161,40 @@ TEST(Checkpoint, WrittenFromTheSystemsArraysEqualsTheCopy) {
   }
   EXPECT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b) << "the two files differ (" << a.size() << " and " << b.size() << " bytes)";
+}
+
+// The history is stored once: a flag per list entry and the active contacts keyed by ids;
+// the per-entry values are rebuilt from the keyed ones. Files of the earlier layout, which
+// also held /contact_history/values, read to the same state.
+TEST(Checkpoint, PerEntryHistoryComesFromTheKeyedOnesAndTheEarlierLayoutReads) {
+  const fs::path dir = testing::scratch_dir();
+  std::vector<dem::PairForce> pairs;
+  const dem::System s = testing::sample_system(pairs, 60);
+  const RunInfo run{"run-A", "scene", "h"};
+  const CheckpointData d = checkpoint_data(s, run);
+  ASSERT_GT(d.history_id_a.size(), 20u);
+  const fs::path slim = dir / "slim.h5", earlier = dir / "earlier.h5";
+  write_checkpoint(slim, d);
+  {  // the earlier layout: the same file with the values per list entry
+    h5::Node root = h5::create_file(earlier);
+    layout::write_checkpoint_root(root, d);
+    layout::write_checkpoint_particles(root, d, h5::Rows::all(d.n_owned));
+    layout::write_pair_state(root, d, layout::PairStateRows::all(d));
+    h5::Node g = h5::open_group(root, "contact_history");
+    h5::write_vec3(g, "values", d.history_values, "m");
+    h5::close_file(root);
+  }
+  {
+    h5::QuietErrors quiet;
+    h5::Node root = h5::open_file(slim);
+    EXPECT_FALSE(h5::has_link(h5::open_group(root, "contact_history"), "values"));
+  }
+  EXPECT_LT(fs::file_size(slim) + 24 * d.history_values.size() / 2, fs::file_size(earlier));
+  for (const fs::path& f : {slim, earlier}) {
+    const Checkpoint r = read_checkpoint(f);
+    EXPECT_TRUE(bitwise_equal(s.history().values, r.history_values)) << f;
+    EXPECT_TRUE(bitwise_equal(s.history().active, r.history_active)) << f;
+  }
 }
 
 TEST(Checkpoint, FrictionlessSystemHasNoHistory) {
