@@ -47,6 +47,12 @@ CheckpointData checkpoint_data(const dem::System& system, const RunInfo& run, co
   d.history_active = system.history().active;
   d.gas = gas;
   const bool flags = d.history_active.size() == d.history_values.size();
+  if (flags) {  // one allocation each (they were a twentieth of a checkpoint's peak memory, grown by doubling)
+    const auto active = static_cast<std::size_t>(std::count_if(d.history_active.begin(), d.history_active.end(), [](std::uint8_t a) { return a != 0; }));
+    d.history_id_a.reserve(active);
+    d.history_id_b.reserve(active);
+    d.history_displacement.reserve(active);
+  }
   if (d.history_values.size() == d.nl_partner.size())  // empty when friction is off
     for (std::size_t i = 0; i + 1 < d.nl_first.size(); ++i)
       for (std::uint32_t k = d.nl_first[i]; k < d.nl_first[i + 1]; ++k) {
