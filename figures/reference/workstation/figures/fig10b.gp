@@ -12,5 +12,6 @@ set key outside right top box
 set grid
 set bars small
 plot 'fig10b.csv' using (column(2)):((abs(column(1)-0)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'Fr_p = 65, <phi> = 0.3 (Fr65_phi0.3)', \
-     'fig10b.csv' using (column(2)):((abs(column(1)-1)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'Fr_p = 19, <phi> = 0.3 (Fr19_phi0.3)', \
+     'fig10b.csv' using (column(2)):((abs(column(1)-1)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'Fr_p = 286, <phi> = 0.3 (Fr286_phi0.3)', \
+     'fig10b.csv' using (column(2)):((abs(column(1)-2)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'Fr_p = 19, <phi> = 0.3 (Fr19_phi0.3)', \
      'fig10b_curves.csv' using (column(2)):((abs(column(1)-0)<0.5)?column(3):NaN) with lines lw 2 dt 2 lc 0 title 'eq. (3.19), alpha_Ju = 3.5'
