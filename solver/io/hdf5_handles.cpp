@@ -43,8 +43,11 @@ namespace {
 // infinite loop closing library" and a line of package codes after cgcm's error message.
 // Every file is closed explicitly (close_file, RAII handles), so that clean-up has nothing
 // left to flush: skip it. Must run before the first HDF5 call, hence at static
-// initialisation; it does not initialise the library.
-[[maybe_unused]] const bool no_atexit_cleanup = H5dont_atexit() >= 0;
+// initialisation; it does not initialise the library. It also lets create_file write to disk
+// directly: a file whose writes failed (a full disk, a file-size limit) cannot be closed,
+// and the clean-up's attempt to close it crashed the process (H5F__close_cb, 1.10.8); it
+// is left to the exit instead.
+const bool no_atexit_cleanup = H5dont_atexit() >= 0;
 
 std::string shape_text(const std::vector<hsize_t>& d) {
   std::string s = "(";
@@ -186,14 +189,14 @@ Handle file_access(const fs::path& file) {
 
 Node create_file(const fs::path& file) {
   Handle fapl = file_access(file);
-  // Built in memory (the core driver) and written to disk by the flush in close_file. With
-  // HDF5 1.10's default sec2 driver, a write that fails (a full disk, a file-size limit)
-  // leaves a file that cannot be closed and crashes the process at exit (H5F__close_cb);
-  // the core driver reports the same failure as one error and exits cleanly. Costs one copy
-  // of the file in memory while it is written. (An image taken with H5Fget_file_image and
-  // written by hand would do too, but 1.10.8 gives the 1.10-format image a wrong superblock
-  // checksum.)
-  if (H5Pset_fapl_core(fapl.get(), std::size_t{1} << 20, /*backing_store=*/1) < 0)
+  // Written to disk as it is built (the default sec2 driver): a write that fails is an
+  // error here and, with no_atexit_cleanup, no crash at exit. Without it, the file is built in
+  // memory (the core driver) and written by the flush in close_file, which fails cleanly but
+  // holds a copy of the whole file in memory meanwhile: at the end of a run, a checkpoint's
+  // image was the run's peak memory (~9 MB of a 31 k particle packing's 65 MB). (An image
+  // taken with H5Fget_file_image and written by hand would do too, but 1.10.8 gives the
+  // 1.10-format image a wrong superblock checksum.)
+  if (!no_atexit_cleanup && H5Pset_fapl_core(fapl.get(), std::size_t{1} << 20, /*backing_store=*/1) < 0)
     fail(file, "", "cannot set up file access");
   return create_file(file, fapl);
 }

@@ -30,10 +30,9 @@ check "bad input: exit 2" test $rc -eq 2
 check "bad input: names the key" grep -q "snapshot_interval" bad.out
 check "bad input: nothing written" test ! -e bad
 
-# failed, file-size limit: in a 22^3 d box the first snapshot (0.8 MB, 1 MiB in HDF5's
-# in-memory image) fits under 1.5 MiB, its checkpoint (1.3 MB, 2 MiB) does not: exit 4, the
-# snapshot stays readable
-(ulimit -f 1500; run --out lim --set 'domain.size=[22, 22, 22]' >lim.out 2>&1); rc=$?
+# failed, file-size limit: in a 22^3 d box the first snapshot (0.81 MB) fits under 1000 KiB,
+# its checkpoint (1.3 MB) does not: exit 4, the snapshot stays readable
+(ulimit -f 1000; run --out lim --set 'domain.size=[22, 22, 22]' >lim.out 2>&1); rc=$?
 check "file-size limit: exit 4 (no crash: $rc)" test $rc -eq 4
 check "file-size limit: status failed" test "$(status_of lim)" = failed
 check "file-size limit: error names the file" grep -q "checkpoint.h5.*File too large" lim/summary.json
