@@ -14,21 +14,16 @@ A wrong closure that is off by a constant factor everywhere must not hide behind
 documented deviations (issue 16 section 2).
 
 mu_b is not detectable with the quick data, and the test asserts why rather than
-loosening anything: the quick runs give mu_b only through fig05b, where no (run, phi) group
-has se below the 0.25 tolerance (every mu_b collapse check is "not enough data"), and
-fig05a needs the Fr_p = 799 run, which the quick profile does not have; the remaining mu_b
-claim, compaction above dilation, is a sign and unchanged by a common factor. If the data
-ever decide a mu_b collapse check, the assertion fails and the perturbation must be moved to
-the detectable list.
+loosening anything: the quick runs give mu_b only through fig05b, whose eq. (3.8) checks have
+at most one (run, phi) group each, a listed deviation far off the model (a dilute run's cells
+at phi 0.10-0.14, where div u_s nearly vanishes), which a common factor keeps failing as
+listed; fig05a needs the Fr_p = 799 run, which the quick profile does not have; the remaining
+mu_b claim, compaction above dilation, is a sign and unchanged by a common factor. If the data
+ever decide a mu_b collapse check otherwise (a passing group), the assertion fails and the
+perturbation must be moved to the detectable list.
 
-sigma_zz x 0.67 alone is not detectable either since collapse groups are count-weighted over
-their T bins (issue 16 section 2), and the test asserts that too, by recomputing the one group
-that could catch it: sigma_zz/(tr sigma/3) of Fr65_phi0.3's phi bin at 0.587 (fig18
-high_phi_within_20pct; the other informative sigma_zz groups at phi >= 0.3 are the slug's,
-listed deviations). Its count-weighted mean moves from 1.05 to 0.71, beyond the 0.2 tolerance,
-but with se 0.055 (0.038 under the 1/se^2 weights that caught it by 0.01) the shift lies within
-0.2 + 2 se; fig18 anisotropy_grows_as_phi_falls is a sign (still negative) and xx_equals_yy
-does not read sigma_zz. sigma_zz x 1.5 is caught.
+sigma_zz x 1.5 and x 0.67 are both caught (x 0.67 was not in the realisation before the tables
+were regenerated on 2026-12-18: its one non-slug group then moved within 0.2 + 2 se).
 
 Not perturbed: the coordination number Z (fig13) has no Table 2 closure and the paper's
 claims on it are signs (Z falls with T, rises with phi), which a common factor leaves
@@ -59,52 +54,9 @@ QUANTITIES = {
 }
 FACTORS = [1.5, 0.67]
 # perturbation -> why the quick data cannot tell (asserted below)
-NOT_DETECTABLE = {"mu_b": "no mu_b collapse check is decided by the quick data (se above tolerance), fig05a needs "
-                          "the Fr_p = 799 run, and compaction > dilation is a sign"}
+NOT_DETECTABLE = {"mu_b": "the quick data decide no mu_b collapse check beyond the listed fig05b deviations, fig05a "
+                          "needs the Fr_p = 799 run, and compaction > dilation is a sign"}
 
-
-def ratio_se(a, sa, b, sb):
-    return abs(a / b) * ((sa / a) ** 2 + (sb / b) ** 2) ** 0.5
-
-
-def sigma_zz_group(copy: Path, phi_lo: float, phi_hi: float):
-    """Count-weighted mean and se of sigma_zz/p over the T bins of Fr65_phi0.3's phi bin whose
-    mean phi lies in [phi_lo, phi_hi] (figures/panels/helpers.cpp count_weighted_mean)."""
-    t = copy / "analysis" / "Fr65_phi0.3" / "mesh3" / "bins_phi_T.csv"
-    rows = [{k: float(v) for k, v in r.items()} for r in checks_csv(t)]
-    by_phi = {}
-    for r in rows:
-        by_phi.setdefault(int(r["i_phi"]), []).append(r)
-    for bins in by_phi.values():
-        if not phi_lo <= sum(b["phi"] for b in bins) / len(bins) <= phi_hi:
-            continue
-        w = [b["count"] for b in bins]
-        v = [b["sigma_zz"] / b["p"] for b in bins]
-        se = [ratio_se(b["sigma_zz"], b["sigma_zz_se"], b["p"], b["p_se"]) for b in bins]
-        sw = sum(w)
-        return (sum(wi * vi for wi, vi in zip(w, v)) / sw,
-                sum((wi * si) ** 2 for wi, si in zip(w, se)) ** 0.5 / sw)
-    return None
-
-
-def sigma_zz_067_undetectable(name: str, copy: Path, rows) -> None:
-    g = sigma_zz_group(copy, 0.58, 0.6)
-    check(g is not None, f"{name}: Fr65_phi0.3 has a phi bin at 0.58-0.60 in bins_phi_T.csv")
-    if g is None:
-        return
-    m, se = g
-    check(abs(m - 1) > 0.2 and abs(m - 1) - 2 * se <= 0.2,
-          f"{name}: fig18 group Fr65_phi0.3 phi 0.587 sigma_zz {m:.3f} +- {se:.3f}: shifted beyond the 0.2 tolerance "
-          "but within 0.2 + 2 se (count-weighted se)")
-    check(rows.get(("fig18", "anisotropy_grows_as_phi_falls")) == "pass",
-          f"{name}: fig18/anisotropy_grows_as_phi_falls still negative (a sign)")
-
-
-# perturbation name -> (why the quick data cannot tell, the assertion of it)
-NOT_DETECTABLE_FACTOR = {
-    "sigma_zz_x0.67": ("the one non-slug sigma_zz group at phi >= 0.3 (Fr65_phi0.3 phi 0.587) moves by 0.3, within "
-                       "0.2 + 2 se of its count-weighted mean", sigma_zz_067_undetectable),
-}
 
 failures = []
 
@@ -161,14 +113,11 @@ def main(cgcm: Path, source: Path, work: Path) -> None:
                 check(r.returncode == 0, f"{name}: not detectable with quick data (exit {r.returncode}): "
                                          f"{NOT_DETECTABLE[q]}")
                 rows = {(c["figure"], c["name"]): c["status"] for c in checks_csv(out / "checks.csv")}
+                listed = {(d["figure"], d["name"]) for d in checks_csv(copy / "expected_deviations.csv")}
                 for key in [("fig05b", "compaction_eq3.8"), ("fig05b", "dilation_eq3.8")]:
-                    check(rows.get(key) in ("not enough data", "not applicable"),
-                          f"{name}: {key[0]}/{key[1]} undecided on the quick data ({rows.get(key)})")
+                    check(rows.get(key) in ("not enough data", "not applicable") or (rows.get(key) == "fail" and key in listed),
+                          f"{name}: {key[0]}/{key[1]} undecided or a listed deviation on the quick data ({rows.get(key)})")
                 check(not any(f == "fig05a" for f, _ in rows), f"{name}: no fig05a checks (no Fr_p = 799 run)")
-            elif name in NOT_DETECTABLE_FACTOR:
-                why, assertion = NOT_DETECTABLE_FACTOR[name]
-                check(r.returncode == 0, f"{name}: not detectable with quick data (exit {r.returncode}): {why}")
-                assertion(name, copy, {(c["figure"], c["name"]): c["status"] for c in checks_csv(out / "checks.csv")})
             else:
                 unexpected = "\n".join(r.stdout.split("UNEXPECTED", 1)[1:])[:600] if "UNEXPECTED" in r.stdout else ""
                 # caught by a guarded check or group that fails, not only by a listed one going stale

@@ -16,5 +16,6 @@ set grid
 set bars small
 plot 'fig19b.csv' using (column(3)):((abs(column(1)-0)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'W-Y, phi = 0.105', \
      'fig19b.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'W-Y, phi = 0.195', \
+     'fig19b.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'W-Y, phi = 0.315', \
      'fig19b.csv' using (column(3)):((abs(column(1)-10)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 6 ps 1.1 lc 1 title 'B, phi = 0.105', \
      'fig19b.csv' using (column(3)):((abs(column(1)-11)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 6 ps 1.1 lc 2 title 'B, phi = 0.195'
