@@ -32,7 +32,6 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SKIN_FRACTION = 0.3  # dem::SystemConfig::skin_fraction, the scene default ([neighbour] skin)
 
 
 def run(cmd, **kw):
@@ -82,13 +81,10 @@ def main():
         run([export, f"{out}/start/checkpoint.h5", f"{out}/start.csv", f"{out}/start.data"])
         scene = file_scene(a.scene, out)
         n = sum(1 for line in open(f"{out}/start.csv") if line[:1].isdigit() or line[:1] == "-")
-        d = json.load(open(f"{out}/start/summary.json"))
-        text = open(f"{out}/start/scene.toml").read()
-        diameter = float(re.search(r"^d = ([0-9.eE+-]+)", text, re.M).group(1))
-        # dt and the number of steps from one short run; LIGGGHTS takes the same
+        # dt, skin and the number of steps from one short run; LIGGGHTS takes the same
         run([cgcm, "run", scene, "--out", f"{out}/probe", "--quiet", "--set", f"run.duration={a.duration}"] + sets)
         probe = json.load(open(f"{out}/probe/summary.json"))
-        dt, steps, skin = probe["dt"], probe["steps"], SKIN_FRACTION * diameter
+        dt, steps, skin = probe["dt"], probe["steps"], probe["skin_m"]
         variants = [("cgcm", [])] + [(v[0], [x for kv in v[1:] for x in ("--set", kv)]) for v in a.variant]
         names = [v[0] for v in variants] + (["LIGGGHTS"] if liggghts is not None else [])
         print(f"{a.label or os.path.basename(a.scene)}: {n} particles, {steps} steps of dt = {dt!r} s, skin {skin:.3g} m; "

@@ -47,6 +47,7 @@ nlohmann::json summary_start(const scene::Scene& scene, const simulation::Simula
   summary["run_id"] = info.run_id;
   summary["particles"] = static_cast<std::uint64_t>(total(sys, static_cast<double>(sys.particles().n_owned)));
   summary["dt"] = sys.dt();
+  summary["skin_m"] = sys.skin();  // the Verlet skin ([neighbour] skin x the largest diameter)
   if (sim.has_gas())
     summary["gas"] = {{"cells", sim.gas()->grid().dims()}, {"dem_steps_per_gas_step", scene.gas.dem_steps_per_gas_step}};
   summary["budget_initial"] = budget(sys);

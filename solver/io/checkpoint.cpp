@@ -163,6 +163,28 @@ void set_state_scalars(dem::SystemState& st, const Checkpoint& c) {
   st.skin = c.skin;
 }
 
+std::vector<Vec3> history_values_from_keyed(const fs::path& file, std::span<const std::uint32_t> first,
+                                            std::span<const std::uint32_t> partner,
+                                            std::span<const std::uint32_t> entry_id, std::span<const std::uint8_t> active,
+                                            std::span<const std::uint32_t> id_a, std::span<const std::uint32_t> id_b,
+                                            std::span<const Vec3> displacement) {
+  std::vector<Vec3> values(active.size(), Vec3{});
+  std::size_t e = 0;
+  for (std::size_t i = 0; !active.empty() && i + 1 < first.size(); ++i)
+    for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+      if (!active[k]) continue;
+      const std::uint32_t a = entry_id[i], b = entry_id[partner[k]];
+      if (e >= id_a.size() || id_a[e] != std::min(a, b) || id_b[e] != std::max(a, b))
+        throw IoError(file, "/contact_history/id_a, id_b", "the keyed histories are not the active contacts in list order");
+      values[k] = a < b ? displacement[e] : -displacement[e];
+      ++e;
+    }
+  if (e != id_a.size())
+    throw IoError(file, "/contact_history/id_a, id_b",
+                  std::to_string(id_a.size()) + " keyed histories for " + std::to_string(e) + " active contacts");
+  return values;
+}
+
 fs::path checkpoint_path(const fs::path& dir) { return dir / "checkpoint.h5"; }
 
 namespace layout {
@@ -310,28 +332,6 @@ long long read_neighbour_list(const h5::Node& root, Checkpoint& c, long long n, 
   return np;
 }
 
-// The per-entry values from the keyed histories, which are the active entries in list order
-// (checkpoint_data): value = the keyed displacement oriented from the entry's i to its j.
-void history_values_from_keyed(const fs::path& file, Checkpoint& c) {
-  const dem::Particles& p = c.particles;
-  const std::size_t n = p.n_owned;
-  const auto id_of = [&](std::uint32_t entry) { return entry < n ? p.id[entry] : p.id[c.ghost_owner[entry - n]]; };
-  c.history_values.assign(c.history_active.size(), Vec3{});
-  std::size_t e = 0;
-  for (std::size_t i = 0; !c.history_active.empty() && i < n; ++i)
-    for (std::uint32_t k = c.nl_first[i]; k < c.nl_first[i + 1]; ++k) {
-      if (!c.history_active[k]) continue;
-      const std::uint32_t a = p.id[i], b = id_of(c.nl_partner[k]);
-      if (e >= c.history_id_a.size() || c.history_id_a[e] != std::min(a, b) || c.history_id_b[e] != std::max(a, b))
-        throw IoError(file, "/contact_history/id_a, id_b", "the keyed histories are not the active contacts in list order");
-      c.history_values[k] = a < b ? c.history_displacement[e] : -c.history_displacement[e];
-      ++e;
-    }
-  if (e != c.history_id_a.size())
-    throw IoError(file, "/contact_history/id_a, id_b", std::to_string(c.history_id_a.size()) + " keyed histories for " +
-                                                           std::to_string(e) + " active contacts");
-}
-
 // /contact_history: a flag per list entry (np of them, or none without friction) and the
 // keyed histories; the per-entry values from those, or as stored (files written before
 // 2026-12-18 hold /contact_history/values).
@@ -344,15 +344,19 @@ void read_contact_history(const h5::Node& root, Checkpoint& c, long long np) {
       throw IoError(root.file, "/contact_history/values", std::to_string(c.history_values.size()) + " entries for " +
                                                               std::to_string(np) + " neighbour-list pairs");
   }
-  std::vector<hsize_t> dims;
-  c.history_active = h5::read_dataset<std::uint8_t>(
-      g, "active", {stored ? static_cast<long long>(c.history_values.size()) : -1}, &dims);
+  c.history_active =
+      h5::read_dataset<std::uint8_t>(g, "active", {stored ? static_cast<long long>(c.history_values.size()) : -1});
   if (!c.history_active.empty() && static_cast<long long>(c.history_active.size()) != np)
     throw IoError(root.file, "/contact_history/active", std::to_string(c.history_active.size()) + " flags for " +
                                                             std::to_string(np) + " neighbour-list pairs");
   layout::read_keyed_history(root, c, h5::Rows::all(layout::checkpoint_keyed_count(root)));
   // a decomposition's checkpoint keeps its per-process lists in /process_state (P = 0 here)
-  if (!stored && !c.processes) history_values_from_keyed(root.file, c);
+  if (stored || c.processes) return;
+  const dem::Particles& p = c.particles;
+  std::vector<std::uint32_t> entry_id(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(p.n_owned));
+  for (const std::uint32_t o : c.ghost_owner) entry_id.push_back(p.id[o]);  // a ghost carries its owner's id
+  c.history_values = history_values_from_keyed(root.file, c.nl_first, c.nl_partner, entry_id, c.history_active,
+                                               c.history_id_a, c.history_id_b, c.history_displacement);
 }
 
 }  // namespace

@@ -111,6 +111,15 @@ void write_checkpoint(const std::filesystem::path& file, const CheckpointData& d
 // The clock, counters, rebuild trigger, dt and skin of a SystemState from a checkpoint
 // (its displacement_bound must be present).
 void set_state_scalars(dem::SystemState& state, const Checkpoint& checkpoint);
+// ContactHistory's per-entry values (one per list entry) from the keyed histories, which
+// are the active entries of the list in list order (checkpoint_data, and each process's rows
+// of a decomposition's checkpoint): entry k of owned particle i gets the keyed displacement
+// oriented from entry_id[i] to entry_id[partner[k]]. entry_id: the id of every entry, owned
+// and ghost. IoError naming `file` when the keyed rows are not those active entries.
+[[nodiscard]] std::vector<cgcm::Vec3> history_values_from_keyed(
+    const std::filesystem::path& file, std::span<const std::uint32_t> first, std::span<const std::uint32_t> partner,
+    std::span<const std::uint32_t> entry_id, std::span<const std::uint8_t> active, std::span<const std::uint32_t> id_a,
+    std::span<const std::uint32_t> id_b, std::span<const cgcm::Vec3> displacement);
 
 // DIR/checkpoint.h5 (one per run, replaced atomically: the previous one stays valid
 // until the new one is complete).

@@ -1179,20 +1179,8 @@ ExactPart read_exact(const Decomposition& dec, const fs::path& file, MpiHalo& ha
       throw io::IoError(file, "/process_state/history_active", "not one flag per neighbour-list pair");
     for (const std::uint32_t j : nl_partner)
       if (j >= p.size()) throw io::IoError(file, "/process_state/nl_partner", "an entry past this process's particles");
-    st.history_values.assign(active.size(), Vec3{});
-    std::size_t e = 0;
-    for (std::size_t i = 0; !active.empty() && i < owned; ++i)
-      for (std::uint32_t k = nl_first[i]; k < nl_first[i + 1]; ++k) {
-        if (!active[k]) continue;
-        const std::uint32_t a = p.id[i], b = p.id[nl_partner[k]];
-        if (e >= keyed.history_id_a.size() || keyed.history_id_a[e] != std::min(a, b) || keyed.history_id_b[e] != std::max(a, b))
-          throw io::IoError(file, "/contact_history/id_a, id_b",
-                            "the keyed histories of this process are not its active contacts in list order");
-        st.history_values[k] = a < b ? keyed.history_displacement[e] : -keyed.history_displacement[e];
-        ++e;
-      }
-    if (e != keyed.history_id_a.size())
-      throw io::IoError(file, "/contact_history/id_a, id_b", "more keyed histories than active contacts on this process");
+    st.history_values = io::history_values_from_keyed(file, nl_first, nl_partner, p.id, active, keyed.history_id_a,
+                                                      keyed.history_id_b, keyed.history_displacement);
   });
   st.history_active = std::move(active);
   st.nl_first = std::move(nl_first);
