@@ -12,6 +12,7 @@
 #include "solver/dem/effects_law.hpp"
 #include "solver/dem/force_kernel.hpp"
 #include "solver/dem/pair_law.hpp"
+#include "solver/dem/verlet.hpp"
 
 namespace cgcm::dem {
 
@@ -44,25 +45,27 @@ System::Kernel System::select_kernel(const Effects& e, bool uniform) {
 
 bool System::find_uniform_particles() {
   const std::size_t n = p_.n_owned;
-  double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                  std::numeric_limits<double>::infinity()};
-  double hi[3] = {-lo[0], -lo[1], -lo[2]};
+  constexpr int nq = 5;
+  double lo[nq], hi[nq];
+  std::fill(lo, lo + nq, std::numeric_limits<double>::infinity());
+  std::fill(hi, hi + nq, -std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n; ++i) {
-    const double q[3] = {p_.radius[i], p_.inv_mass[i], static_cast<double>(p_.material[i])};
-    for (int k = 0; k < 3; ++k) {
+    const double q[nq] = {p_.radius[i], p_.inv_mass[i], static_cast<double>(p_.material[i]), p_.mass[i],
+                          p_.inv_inertia[i]};
+    for (int k = 0; k < nq; ++k) {
       lo[k] = std::min(lo[k], q[k]);
       hi[k] = std::max(hi[k], q[k]);
     }
   }
   bool uniform = true;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < nq; ++k) {
     if (halo_) {
       lo[k] = halo_->min_over_ranks(lo[k]);
       hi[k] = halo_->max_over_ranks(hi[k]);
     }
     uniform = uniform && lo[k] == hi[k];
   }
-  if (uniform) uniform_ = {lo[0], lo[1], static_cast<std::uint32_t>(lo[2])};
+  if (uniform) uniform_ = {lo[0], lo[1], static_cast<std::uint32_t>(lo[2]), lo[3], lo[4]};
   is_uniform_ = uniform;
   return uniform;
 }
@@ -346,7 +349,9 @@ void System::advance(std::vector<PairForce>* rec) {
   const double* mass = p_.mass.data();
   const Vec3 g = config_.gravity;
   const double rate = config_.box.shear_rate;
-  if (rate == 0.0) {
+  if (rate == 0.0 && is_uniform_) {  // the same loop element-wise (verlet.hpp)
+    max_v2 = verlet::kick_drift(v, x, fw, ext, n, h * uniform_.inv_mass, dt_, uniform_.mass * g);
+  } else if (rate == 0.0) {
     for (std::size_t i = 0; i < n; ++i) {  // half kick + drift; then start the new force sum
       v[i] += (h * inv_m[i]) * f[i];
       x[i] += dt_ * v[i];
@@ -363,7 +368,9 @@ void System::advance(std::vector<PairForce>* rec) {
     }
     p_.shear.offset += dt_ * p_.shear.velocity;
   }
-  if (config_.effects.rotation)
+  if (config_.effects.rotation && is_uniform_)
+    verlet::kick_reset(p_.omega.data(), p_.torque.data(), n, h * uniform_.inv_inertia);
+  else if (config_.effects.rotation)
     for (std::size_t i = 0; i < n; ++i) {
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
       p_.torque[i] = {};
@@ -389,11 +396,17 @@ void System::advance(std::vector<PairForce>* rec) {
   f = p_.force.data();
   inv_m = p_.inv_mass.data();
   double sum = 0.0;
-  for (std::size_t i = 0; i < n_after; ++i) {
-    v[i] += (h * inv_m[i]) * f[i];
-    sum += (v[i].x + v[i].y + v[i].z) + (x[i].x + x[i].y + x[i].z);
+  if (is_uniform_) {
+    sum = verlet::kick_sum(v, f, x, n_after, h * uniform_.inv_mass);
+    if (config_.effects.rotation)
+      sum += verlet::kick_sum(p_.omega.data(), p_.torque.data(), nullptr, n_after, h * uniform_.inv_inertia);
+  } else {
+    for (std::size_t i = 0; i < n_after; ++i) {
+      v[i] += (h * inv_m[i]) * f[i];
+      sum += (v[i].x + v[i].y + v[i].z) + (x[i].x + x[i].y + x[i].z);
+    }
   }
-  if (config_.effects.rotation)
+  if (config_.effects.rotation && !is_uniform_)
     for (std::size_t i = 0; i < n_after; ++i) {
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
       sum += p_.omega[i].x + p_.omega[i].y + p_.omega[i].z;

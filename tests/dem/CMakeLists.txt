@@ -27,3 +27,6 @@ cgcm_add_gtest(dem_contact_energy_test LABELS unit SOURCES contact_energy_test.c
 # The lane kernel (four pairs per evaluation) against the scalar kernel, bit for bit, for
 # every law and rotation on/off
 cgcm_add_gtest(dem_lane_kernel_test LABELS unit SOURCES lane_kernel_test.cpp LIBS cgcm_dem)
+# The element-wise velocity-Verlet kicks of equal particles against the per-particle loops,
+# bit for bit (solver/dem/verlet.hpp)
+cgcm_add_gtest(dem_verlet_test LABELS unit SOURCES verlet_test.cpp LIBS cgcm_dem)
