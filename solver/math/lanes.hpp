@@ -40,13 +40,7 @@ inline constexpr bool is_lane = std::is_same_v<T, V4>;
 [[nodiscard, gnu::always_inline]] inline double sqrt(double a) noexcept { return std::sqrt(a); }
 // correctly rounded per lane, as std::sqrt (IEEE 754 square root)
 [[nodiscard, gnu::always_inline]] inline V4 sqrt(const V4& a) noexcept {
-#if defined(__SSE2__)
-  const V2 lo = _mm_sqrt_pd(__builtin_shufflevector(a, a, 0, 1));
-  const V2 hi = _mm_sqrt_pd(__builtin_shufflevector(a, a, 2, 3));
-  return __builtin_shufflevector(lo, hi, 0, 1, 2, 3);
-#else
   return V4{std::sqrt(a[0]), std::sqrt(a[1]), std::sqrt(a[2]), std::sqrt(a[3])};
-#endif
 }
 [[nodiscard, gnu::always_inline]] inline double abs(double a) noexcept { return std::fabs(a); }
 // the sign bit cleared, as std::fabs
