@@ -14,10 +14,6 @@
 #include <type_traits>
 #include <utility>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "solver/math/simd.hpp"
 #include "solver/math/vec3.hpp"
 
@@ -38,7 +34,8 @@ template <class T>
 inline constexpr bool is_lane = std::is_same_v<T, V4>;
 
 [[nodiscard, gnu::always_inline]] inline double sqrt(double a) noexcept { return std::sqrt(a); }
-// correctly rounded per lane, as std::sqrt (IEEE 754 square root)
+// correctly rounded per lane, as std::sqrt (IEEE 754 square root); with -fno-math-errno
+// (cgcm_dem) GCC makes the four one vsqrtpd in the AVX clone, two sqrtpd in the baseline
 [[nodiscard, gnu::always_inline]] inline V4 sqrt(const V4& a) noexcept {
   return V4{std::sqrt(a[0]), std::sqrt(a[1]), std::sqrt(a[2]), std::sqrt(a[3])};
 }
