@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 #include <fstream>
+#include <cmath>
 #include <map>
+#include <optional>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -48,6 +51,41 @@ bool split_fields(const std::string& line, std::size_t n, std::vector<std::strin
   }
   rest = unquote(i, true);
   return true;
+}
+
+// "<run> phi <x>[ <rest>]": the run, the rest and the group's phi; nullopt for a label
+// without a phi value ("phi bin 4", "3-4 d").
+struct PhiLabel {
+  std::string head, tail;
+  double phi = 0.0;
+};
+std::optional<PhiLabel> parse_phi_label(const std::string& label) {
+  static const std::regex re(R"(^(|.* )phi ([0-9]*\.?[0-9]+)((?: .*)?)$)");
+  std::smatch m;
+  if (!std::regex_match(label, m, re)) return std::nullopt;
+  return PhiLabel{m[1].str(), m[3].str(), std::stod(m[2].str())};
+}
+
+// The group of c a listed label names: the one with that label, else (phi labels) the
+// nearest with the same run and rest within group_phi_tolerance; none already claimed.
+const GroupResult* find_group(const Check& c, const std::string& label, const std::set<std::string>& claimed,
+                              bool tolerant) {
+  if (!tolerant) {
+    for (const GroupResult& r : c.groups)
+      if (r.label == label && !claimed.count(r.label)) return &r;
+    return nullptr;
+  }
+  const auto want = parse_phi_label(label);
+  if (!want) return nullptr;
+  const GroupResult* best = nullptr;
+  double best_d = group_phi_tolerance;
+  for (const GroupResult& r : c.groups) {
+    const auto got = parse_phi_label(r.label);
+    if (!got || got->head != want->head || got->tail != want->tail || claimed.count(r.label)) continue;
+    const double d = std::abs(got->phi - want->phi);
+    if (d <= best_d && (best == nullptr || d < best_d)) best = &r, best_d = d;
+  }
+  return best;
 }
 
 }  // namespace
@@ -113,14 +151,21 @@ DeviationVerdict judge_deviations(const Summary& s, const std::vector<Deviation>
       else v.untestable.push_back(key + " (" + status_name(c.status) + "): " + c.detail);
       continue;
     }
-    // Listed by groups: each listed group must fail, every other group must not.
-    std::set<std::string> listed;
-    for (const Deviation* d : list) listed.insert(d->group);
+    // Listed by groups: each listed group must fail, every other group must not. Exact
+    // labels first, then the phi labels that moved within group_phi_tolerance.
+    std::set<std::string> listed;  // the labels of the check's groups the list names
+    std::map<const Deviation*, const GroupResult*> group_of;
+    for (bool tolerant : {false, true})
+      for (const Deviation* d : list)
+        if (!group_of.count(d))
+          if (const GroupResult* g = find_group(c, d->group, listed, tolerant)) {
+            group_of[d] = g;
+            listed.insert(g->label);
+          }
     for (const Deviation* d : list) {
-      const GroupResult* g = nullptr;
-      for (const GroupResult& r : c.groups)
-        if (r.label == d->group) g = &r;
-      const std::string gkey = d->key();
+      const auto found = group_of.find(d);
+      const GroupResult* g = found == group_of.end() ? nullptr : found->second;
+      const std::string gkey = d->key() + (g && g->label != d->group ? " (now " + g->label + ")" : "");
       if (!g) {
         // A check without groups here (not enough data, not applicable) cannot say; a check
         // whose groups do not include it names a group that does not exist.

@@ -9,8 +9,12 @@
 // `group` names one group of a collapse check exactly as the check's detail prints it
 // (Check::groups); empty, the deviation covers the whole check. A check with listed groups
 // is judged group by group: a listed group must fail, every other group must not, so the
-// part of the check that agrees with the paper stays guarded. One row per group; a check is
-// listed either whole or by groups. The older header `figure,name,reason` (no group
+// part of the check that agrees with the paper stays guarded. A group's label carries its
+// phi, the mean phi of its bins ("Fr65_phi0.3 phi 0.593 sigma_zz"), which moves in the third
+// digit from one realisation of a run to the next: a listed "<run> phi <x>[ <rest>]" also
+// names the group of the same run and rest whose phi is within group_phi_tolerance of x
+// (the nearest not named exactly by another row; the verdict says "(now <label>)"). One row
+// per group; a check is listed either whole or by groups. The older header `figure,name,reason` (no group
 // column, every row a whole check) is still read.
 #include <filesystem>
 #include <string>
@@ -19,6 +23,10 @@
 #include "figures/panels/figure.hpp"
 
 namespace cgcm::figures {
+
+// A third of a phi bin of the analysis (21 bins over 0-0.63: 0.03 wide), so that no listed
+// group can be taken for its neighbour.
+inline constexpr double group_phi_tolerance = 0.01;
 
 struct Deviation {
   std::string figure, name, group, reason;

@@ -152,6 +152,76 @@ TEST(ExpectedDeviations, NarrowedToGroups) {
   EXPECT_THROW((void)app::read_expected_deviations(f.string()), std::runtime_error);  // listed twice
 }
 
+// A group's phi label moves in the third digit with the realisation: a listed phi label
+// names the group of the same run and rest within group_phi_tolerance (the nearest), never a
+// neighbour a bin away, another run's or another component's, nor one named exactly already.
+TEST(ExpectedDeviations, PhiLabelsWithinTolerance) {
+  const auto f = std::filesystem::path(CGCM_TEST_OUT) / "deviations_phi.csv";
+  {
+    std::ofstream os(f);
+    os << "figure,name,group,reason\n"
+       << "fig03b,H_eq3.5,run1 phi 0.593,slug cell\n"
+       << "fig03b,H_eq3.5,run1 phi 0.563,second slug cell\n"
+       << "fig18,high_phi_within_20pct,run1 phi 0.315 sigma_zz,plug\n";
+  }
+  const auto expected = app::read_expected_deviations(f.string());
+  ASSERT_EQ(expected.size(), 3u);
+  using O = figures::GroupResult::Outcome;
+  auto collapse = [](const std::string& fig, const std::string& name, std::vector<std::pair<std::string, O>> gs) {
+    figures::Check c = check(fig, name, figures::Status::pass);
+    for (auto& [l, o] : gs) {
+      c.groups.push_back({l, 1.0, 0.1, o});
+      if (o == O::fail) c.status = figures::Status::fail;
+    }
+    return c;
+  };
+  figures::Summary s;
+  s.checks = {collapse("fig03b", "H_eq3.5", {{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::fail},
+                                              {"run1 phi 0.589", O::fail}}),
+              collapse("fig18", "high_phi_within_20pct", {{"run1 phi 0.318 sigma_xx", O::pass},
+                                                          {"run1 phi 0.318 sigma_zz", O::fail}})};
+  auto v = app::judge_deviations(s, expected);
+  EXPECT_TRUE(v.ok());
+  ASSERT_EQ(v.expected_fail.size(), 3u);
+  EXPECT_NE(v.expected_fail[0].find("[run1 phi 0.593] (now run1 phi 0.589)"), std::string::npos) << v.expected_fail[0];
+  EXPECT_EQ(v.expected_fail[1].find("(now"), std::string::npos) << v.expected_fail[1];  // named exactly
+  EXPECT_NE(v.expected_fail[2].find("(now run1 phi 0.318 sigma_zz)"), std::string::npos) << v.expected_fail[2];
+
+  s.checks[0] = collapse("fig03b", "H_eq3.5", {{"run1 phi 0.563", O::fail}, {"run1 phi 0.610", O::fail}});
+  v = app::judge_deviations(s, expected);  // 0.017 away: a neighbour, not the listed group
+  EXPECT_FALSE(v.ok());
+  EXPECT_EQ(v.unknown.size(), 1u);
+  EXPECT_EQ(v.unexpected_fail.size(), 1u);
+
+  s.checks[0] = collapse("fig03b", "H_eq3.5", {{"run1 phi 0.563", O::fail}, {"run2 phi 0.593", O::fail}});
+  v = app::judge_deviations(s, expected);  // another run's group
+  EXPECT_FALSE(v.ok());
+  EXPECT_EQ(v.unknown.size(), 1u);
+
+  s.checks[0] = collapse("fig03b", "H_eq3.5", {{"run1 phi 0.563", O::fail}, {"run1 phi 0.589", O::fail}});
+  s.checks[1] = collapse("fig18", "high_phi_within_20pct", {{"run1 phi 0.318 sigma_xx", O::fail}});
+  v = app::judge_deviations(s, expected);  // another component's group
+  EXPECT_FALSE(v.ok());
+  EXPECT_EQ(v.unknown.size(), 1u);
+  EXPECT_EQ(v.unexpected_fail.size(), 1u);
+
+  {
+    std::ofstream os(f);
+    os << "figure,name,group,reason\nfig03b,H_eq3.5,run1 phi 0.590,a\nfig03b,H_eq3.5,run1 phi 0.595,b\n";
+  }
+  const auto two = app::read_expected_deviations(f.string());
+  s.checks = {collapse("fig03b", "H_eq3.5", {{"run1 phi 0.592", O::fail}})};
+  v = app::judge_deviations(s, two);  // one group cannot stand for two rows
+  EXPECT_FALSE(v.ok());
+  EXPECT_EQ(v.expected_fail.size(), 1u);
+  EXPECT_EQ(v.unknown.size(), 1u);
+
+  s.checks = {collapse("fig03b", "H_eq3.5", {{"run1 phi 0.595", O::fail}, {"run1 phi 0.592", O::fail}})};
+  v = app::judge_deviations(s, two);  // the exact label first, the other row takes the one left
+  EXPECT_TRUE(v.ok());
+  EXPECT_EQ(v.expected_fail.size(), 2u);
+}
+
 TEST(ExpectedDeviations, SummaryCountsNotApplicable) {
   figures::Summary s;
   s.checks = {check("fig14", "eq3.26_3.27", figures::Status::not_applicable)};
