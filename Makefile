@@ -42,7 +42,7 @@ test-sanitize: deps $(SAN_BUILD)/build.ninja
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	$(SAN_ENV) ctest --test-dir $(SAN_BUILD) -j $(JOBS) --output-on-failure -L 'unit|physics' -LE slow $(CTEST_ARGS)
 
-# PROFILE=quick (default, ~25 min on 2 cores, measured), workstation (hours) or paper (a cluster job);
+# PROFILE=quick (default, ~10 min on 2 cores, measured: 9 min 11 s), workstation (hours) or paper (a cluster job);
 # reproduce/profiles/README.md. Resumable: run it again and only what is missing is computed.
 reproduce: build
 	PROFILE=$(PROFILE) ./reproduce/run.sh $(abspath $(BUILD))

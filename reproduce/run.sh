@@ -8,7 +8,7 @@
 #   shear/      (workstation and paper) sheared boxes against Table 2 (reproduce/shear/run_shear.py)
 #   <profile>/  the fluidization runs of the profile, their analysis tables, index.json,
 #               the accuracy-cost table, cgcm fit and cgcm figures (reproduce/profiles/README.md)
-# PROFILE=quick (default: ~25 minutes on 2 cores, measured), workstation (hours; the complete accuracy
+# PROFILE=quick (default: ~10 minutes on 2 cores, measured: 9 min 11 s), workstation (hours; the complete accuracy
 # sweeps too) or paper (Table 1 sizes: prints its cost, writes one Slurm batch script per case and
 # stops unless CGCM_PAPER_PROFILE=run).
 # `full` is the old name of workstation. Resumable: finished runs and analyses are kept.
