@@ -5,6 +5,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "solver/app/figures_command.hpp"
 
@@ -15,6 +18,22 @@ figures::Check check(const std::string& fig, const std::string& name, figures::S
   figures::Check c{fig, name, "claim", "rule"};
   c.status = st;
   c.detail = "detail";
+  return c;
+}
+// The deviations listed by a file of this text, written to the test's output folder.
+auto deviations_from(const std::string& file_name, const std::string& text) {
+  const auto f = std::filesystem::path(CGCM_TEST_OUT) / file_name;
+  std::ofstream(f) << text;
+  return app::read_expected_deviations(f.string());
+}
+// A collapse check with these groups (value 1 +- 0.1 each), failing when one of them fails.
+figures::Check collapse(const std::string& fig, const std::string& name,
+                        const std::vector<std::pair<std::string, figures::GroupResult::Outcome>>& groups) {
+  figures::Check c = check(fig, name, figures::Status::pass);
+  for (const auto& [label, outcome] : groups) {
+    c.groups.push_back({label, 1.0, 0.1, outcome});
+    if (outcome == figures::GroupResult::Outcome::fail) c.status = figures::Status::fail;
+  }
   return c;
 }
 }  // namespace
@@ -94,39 +113,32 @@ TEST(ExpectedDeviations, NarrowedToGroups) {
   EXPECT_TRUE(expected[2].group.empty());
 
   using O = figures::GroupResult::Outcome;
-  auto collapse = [](std::vector<std::pair<std::string, O>> gs) {
-    figures::Check c = check("fig03b", "H_eq3.5", figures::Status::pass);
-    for (auto& [l, o] : gs) {
-      c.groups.push_back({l, 1.0, 0.1, o});
-      if (o == O::fail) c.status = figures::Status::fail;
-    }
-    return c;
-  };
+  const auto h_collapse = [](const std::vector<std::pair<std::string, O>>& gs) { return collapse("fig03b", "H_eq3.5", gs); };
   figures::Summary s;
-  s.checks = {collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::fail}, {"run1 phi 0.593", O::fail}}),
+  s.checks = {h_collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::fail}, {"run1 phi 0.593", O::fail}}),
               check("fig21", "used_bins_have_100_samples", figures::Status::fail)};
   auto v = app::judge_deviations(s, expected);
   EXPECT_TRUE(v.ok());
   EXPECT_EQ(v.expected_fail.size(), 3u);
 
-  s.checks[0] = collapse({{"run1 phi 0.105", O::fail}, {"run1 phi 0.563", O::fail}, {"run1 phi 0.593", O::fail}});
+  s.checks[0] = h_collapse({{"run1 phi 0.105", O::fail}, {"run1 phi 0.563", O::fail}, {"run1 phi 0.593", O::fail}});
   v = app::judge_deviations(s, expected);  // e.g. p wrong by a constant factor: the bins off the slug fail too
   EXPECT_FALSE(v.ok());
   ASSERT_EQ(v.unexpected_fail.size(), 1u);
   EXPECT_NE(v.unexpected_fail[0].find("run1 phi 0.105"), std::string::npos);
 
-  s.checks[0] = collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::pass}, {"run1 phi 0.593", O::fail}});
+  s.checks[0] = h_collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::pass}, {"run1 phi 0.593", O::fail}});
   v = app::judge_deviations(s, expected);  // one listed group agrees with the paper now: the list is stale
   EXPECT_FALSE(v.ok());
   EXPECT_EQ(v.unexpected_pass.size(), 1u);
 
-  s.checks[0] = collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::uninformative},
+  s.checks[0] = h_collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::uninformative},
                           {"run1 phi 0.593", O::outside_domain}});
   v = app::judge_deviations(s, expected);  // cannot say here: neither passes nor fails
   EXPECT_TRUE(v.ok());
   EXPECT_EQ(v.untestable.size(), 2u);
 
-  s.checks[0] = collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::fail}});
+  s.checks[0] = h_collapse({{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::fail}});
   v = app::judge_deviations(s, expected);  // a listed group the check does not have
   EXPECT_FALSE(v.ok());
   EXPECT_EQ(v.unknown.size(), 1u);
@@ -156,25 +168,13 @@ TEST(ExpectedDeviations, NarrowedToGroups) {
 // names the group of the same run and rest within group_phi_tolerance (the nearest), never a
 // neighbour a bin away, another run's or another component's, nor one named exactly already.
 TEST(ExpectedDeviations, PhiLabelsWithinTolerance) {
-  const auto f = std::filesystem::path(CGCM_TEST_OUT) / "deviations_phi.csv";
-  {
-    std::ofstream os(f);
-    os << "figure,name,group,reason\n"
-       << "fig03b,H_eq3.5,run1 phi 0.593,slug cell\n"
-       << "fig03b,H_eq3.5,run1 phi 0.563,second slug cell\n"
-       << "fig18,high_phi_within_20pct,run1 phi 0.315 sigma_zz,plug\n";
-  }
-  const auto expected = app::read_expected_deviations(f.string());
+  const auto expected = deviations_from("deviations_phi.csv",
+                                        "figure,name,group,reason\n"
+                                        "fig03b,H_eq3.5,run1 phi 0.593,slug cell\n"
+                                        "fig03b,H_eq3.5,run1 phi 0.563,second slug cell\n"
+                                        "fig18,high_phi_within_20pct,run1 phi 0.315 sigma_zz,plug\n");
   ASSERT_EQ(expected.size(), 3u);
   using O = figures::GroupResult::Outcome;
-  auto collapse = [](const std::string& fig, const std::string& name, std::vector<std::pair<std::string, O>> gs) {
-    figures::Check c = check(fig, name, figures::Status::pass);
-    for (auto& [l, o] : gs) {
-      c.groups.push_back({l, 1.0, 0.1, o});
-      if (o == O::fail) c.status = figures::Status::fail;
-    }
-    return c;
-  };
   figures::Summary s;
   s.checks = {collapse("fig03b", "H_eq3.5", {{"run1 phi 0.105", O::pass}, {"run1 phi 0.563", O::fail},
                                               {"run1 phi 0.589", O::fail}}),
@@ -205,11 +205,8 @@ TEST(ExpectedDeviations, PhiLabelsWithinTolerance) {
   EXPECT_EQ(v.unknown.size(), 1u);
   EXPECT_EQ(v.unexpected_fail.size(), 1u);
 
-  {
-    std::ofstream os(f);
-    os << "figure,name,group,reason\nfig03b,H_eq3.5,run1 phi 0.590,a\nfig03b,H_eq3.5,run1 phi 0.595,b\n";
-  }
-  const auto two = app::read_expected_deviations(f.string());
+  const auto two = deviations_from("deviations_phi2.csv", "figure,name,group,reason\nfig03b,H_eq3.5,run1 phi 0.590,a\n"
+                                                          "fig03b,H_eq3.5,run1 phi 0.595,b\n");
   s.checks = {collapse("fig03b", "H_eq3.5", {{"run1 phi 0.592", O::fail}})};
   v = app::judge_deviations(s, two);  // one group cannot stand for two rows
   EXPECT_FALSE(v.ok());
