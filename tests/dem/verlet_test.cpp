@@ -5,6 +5,8 @@
 // of the four-wide and twelve-wide loops (0-13 particles and 1000). The largest |v|^2 must
 // be the scalar loop's, and the sum of kick_sum must be non-finite exactly when one kicked
 // value or one element of the extra array is.
+#include "solver/dem/verlet.hpp"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -13,8 +15,6 @@
 #include <limits>
 #include <random>
 #include <vector>
-
-#include "solver/dem/verlet.hpp"
 
 namespace cgcm::dem {
 namespace {
