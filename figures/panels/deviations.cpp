@@ -66,15 +66,16 @@ std::optional<PhiLabel> parse_phi_label(const std::string& label) {
   return PhiLabel{m[1].str(), m[3].str(), std::stod(m[2].str())};
 }
 
-// The group of c a listed label names: the one with that label, else (phi labels) the
-// nearest with the same run and rest within group_phi_tolerance; none already claimed.
-const GroupResult* find_group(const Check& c, const std::string& label, const std::set<std::string>& claimed,
-                              bool tolerant) {
-  if (!tolerant) {
-    for (const GroupResult& r : c.groups)
-      if (r.label == label && !claimed.count(r.label)) return &r;
-    return nullptr;
-  }
+// The group of c with exactly this label, unless already claimed.
+const GroupResult* exact_group(const Check& c, const std::string& label, const std::set<std::string>& claimed) {
+  for (const GroupResult& r : c.groups)
+    if (r.label == label && !claimed.count(r.label)) return &r;
+  return nullptr;
+}
+
+// For a phi label: the unclaimed group of c with the same run and rest whose phi is nearest,
+// within group_phi_tolerance; null for none or for a label without a phi.
+const GroupResult* nearest_phi_group(const Check& c, const std::string& label, const std::set<std::string>& claimed) {
   const auto want = parse_phi_label(label);
   if (!want) return nullptr;
   const GroupResult* best = nullptr;
@@ -83,7 +84,7 @@ const GroupResult* find_group(const Check& c, const std::string& label, const st
     const auto got = parse_phi_label(r.label);
     if (!got || got->head != want->head || got->tail != want->tail || claimed.count(r.label)) continue;
     const double d = std::abs(got->phi - want->phi);
-    if (d <= best_d && (best == nullptr || d < best_d)) best = &r, best_d = d;
+    if (best == nullptr ? d <= best_d : d < best_d) best = &r, best_d = d;
   }
   return best;
 }
@@ -155,10 +156,11 @@ DeviationVerdict judge_deviations(const Summary& s, const std::vector<Deviation>
     // labels first, then the phi labels that moved within group_phi_tolerance.
     std::set<std::string> listed;  // the labels of the check's groups the list names
     std::map<const Deviation*, const GroupResult*> group_of;
-    for (bool tolerant : {false, true})
+    using Find = const GroupResult* (*)(const Check&, const std::string&, const std::set<std::string>&);
+    for (Find find : {Find{&exact_group}, Find{&nearest_phi_group}})
       for (const Deviation* d : list)
         if (!group_of.count(d))
-          if (const GroupResult* g = find_group(c, d->group, listed, tolerant)) {
+          if (const GroupResult* g = find(c, d->group, listed)) {
             group_of[d] = g;
             listed.insert(g->label);
           }
