@@ -93,10 +93,14 @@ struct Particles {
     f(external_force);
   }
 
-  // Reserve room for n entries (owned + ghosts) in the per-entry arrays.
+  // Room for n entries (owned + ghosts) in the per-entry arrays, and not much more: an
+  // array filled by push_back holds up to twice its size (at 37 k particles that was 3 MB
+  // of the run's 18 MB peak heap), so room beyond n by more than a quarter is given back.
   void reserve(std::size_t n) {
-    visit_entry_arrays([n](auto& a) { a.reserve(n); });
-    ghost_owner.reserve(n - std::min(n, n_owned)); ghost_shift.reserve(n - std::min(n, n_owned));
+    visit_entry_arrays([n](auto& a) { fit_capacity(a, n); });
+    fit_capacity(external_force, n_owned);
+    fit_capacity(ghost_owner, n - std::min(n, n_owned));
+    fit_capacity(ghost_shift, n - std::min(n, n_owned));
   }
 
   // Drop all ghosts (back to the owned entries only).
@@ -221,6 +225,19 @@ struct Particles {
       x[n_owned + g] = x[o] + ghost_shift[g] + Vec3{s * shear.offset, 0.0, 0.0};
       v[n_owned + g] = v[o] + Vec3{s * shear.velocity, 0.0, 0.0};
       omega[n_owned + g] = omega[o];
+    }
+  }
+  // The capacity of `a` set to n (at least its size), unless it lies within [n, 1.25 n + 64].
+  template <class T>
+  static void fit_capacity(std::vector<T>& a, std::size_t n) {
+    n = std::max(n, a.size());
+    if (a.capacity() < n) {
+      a.reserve(n);
+    } else if (a.capacity() > n + n / 4 + 64) {
+      std::vector<T> fitted;
+      fitted.reserve(n);
+      fitted.assign(a.begin(), a.end());
+      a.swap(fitted);
     }
   }
   // a[k] = old a[order[k]] in place, following each cycle of the permutation once: every

@@ -49,6 +49,14 @@ namespace {
 // is left to the exit instead.
 const bool no_atexit_cleanup = H5dont_atexit() >= 0;
 
+// HDF5 keeps the blocks it frees in free lists of its own, without limit by default (~0.8 MB
+// held at the end of a 37 k particle run): at most 256 KiB per kind of list, 1 MiB in all,
+// are kept, the rest goes back to the allocator. Called before the first file is opened.
+void limit_free_lists() {
+  static const bool done = H5set_free_list_limits(1 << 20, 1 << 18, 1 << 20, 1 << 18, 1 << 20, 1 << 18) >= 0;
+  (void)done;
+}
+
 std::string shape_text(const std::vector<hsize_t>& d) {
   std::string s = "(";
   for (std::size_t k = 0; k < d.size(); ++k) s += (k ? ", " : "") + std::to_string(d[k]);
@@ -175,6 +183,7 @@ Part Rows::part(const std::vector<hsize_t>& rest) const {
 }
 
 Handle file_access(const fs::path& file) {
+  limit_free_lists();
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   // strong close: closing the file closes every object still open in it
   if (!fapl.valid() || H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0) fail(file, "", "cannot set up file access");
@@ -286,7 +295,9 @@ void write_dataset_impl(const Node& parent, std::string_view name, std::span<con
   Handle space = file_space(parent.file, obj, dims, part);
   const std::string n(name);
   // Chunked with a Fletcher-32 checksum on the data (a flipped bit in a checkpoint is an
-  // error, not a silently different restart); chunks of at most ~1 MiB. Empty datasets
+  // error, not a silently different restart); chunks of at most 256 KiB: the filter
+  // pipeline holds ~3 copies of a chunk while it writes one, which with 1 MiB chunks was
+  // 2.6 MB of a 37 k particle run's peak memory, at the end, writing the checkpoint. Empty datasets
   // (no contacts) stay contiguous: a chunk cannot be larger than a fixed extent. The
   // chunks follow from the whole shape only, so a file written in parts is laid out alike.
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
@@ -295,7 +306,7 @@ void write_dataset_impl(const Node& parent, std::string_view name, std::span<con
     std::vector<hsize_t> chunk = dims;
     hsize_t row = 1;
     for (std::size_t k = 1; k < dims.size(); ++k) row *= dims[k];
-    const hsize_t rows = std::max<hsize_t>(1, (hsize_t{1} << 20) / (sizeof(T) * row));
+    const hsize_t rows = std::max<hsize_t>(1, (hsize_t{1} << 18) / (sizeof(T) * row));
     if (!chunk.empty()) chunk[0] = std::min(dims[0], rows);
     if (!chunk.empty() && (H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
                            H5Pset_fletcher32(dcpl.get()) < 0))

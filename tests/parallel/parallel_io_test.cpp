@@ -696,9 +696,9 @@ TEST(ParallelIo, AForeignFileIsTheSameIoErrorOnEveryRank) {
   }
 }
 
-// A damaged chunk that only some ranks read (the last rows of /particles/x, a second chunk:
-// 50 000 rows of 24 B, 43 690 to a chunk) stops every rank at that dataset, each with the
-// error of the rank whose read failed.
+// A damaged chunk that only some ranks read (the last rows of /particles/x, its last chunk:
+// 50 000 rows of 24 B, 10 922 to a 256 KiB chunk, so the fifth from row 43 688) stops every
+// rank at that dataset, each with the error of the rank whose read failed.
 TEST(ParallelIo, ADamagedChunkReadBySomeRanksIsTheSameIoErrorOnEveryRank) {
   const Scene scene = gas_scene();
   const SharedDir dir("damaged");
@@ -723,14 +723,16 @@ TEST(ParallelIo, ADamagedChunkReadBySomeRanksIsTheSameIoErrorOnEveryRank) {
   unsigned long mine = read_checkpoint(dec, file).particles.n_owned, total = 0;
   MPI_Allreduce(&mine, &total, 1, MPI_UNSIGNED_LONG, MPI_SUM, MPI_COMM_WORLD);
   ASSERT_EQ(total, n);  // intact, it reads
-  if (world_rank() == 0) {  // flip a byte in the middle of the second chunk of /particles/x
+  if (world_rank() == 0) {  // flip a byte in the middle of the last chunk of /particles/x
     haddr_t address = 0;
-    hsize_t bytes = 0, offset[2] = {0, 0};
+    hsize_t bytes = 0, offset[2] = {0, 0}, chunks = 0;
     unsigned mask = 0;
     const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     const hid_t x = H5Dopen2(f, "/particles/x", H5P_DEFAULT), space = H5Dget_space(x);
-    EXPECT_GE(H5Dget_chunk_info(x, space, 1, offset, &mask, &address, &bytes), 0);  // no ASSERT: the others wait
-    EXPECT_EQ(offset[0], 43690u);
+    EXPECT_GE(H5Dget_num_chunks(x, space, &chunks), 0);  // no ASSERT: the others wait
+    EXPECT_EQ(chunks, 5u);
+    EXPECT_GE(H5Dget_chunk_info(x, space, chunks - 1, offset, &mask, &address, &bytes), 0);
+    EXPECT_EQ(offset[0], 43688u);
     H5Sclose(space), H5Dclose(x), H5Fclose(f);
     std::fstream io(file, std::ios::in | std::ios::out | std::ios::binary);
     io.seekg(static_cast<std::streamoff>(address + bytes / 2));
