@@ -103,6 +103,11 @@ struct Particles {
     fit_capacity(ghost_shift, n - std::min(n, n_owned));
   }
 
+  // Room for n owned particles before they are added (no ghosts yet), allocated once.
+  void reserve_owned(std::size_t n) {
+    visit_owned_arrays([n](auto& a) { fit_capacity(a, n); });
+  }
+
   // Drop all ghosts (back to the owned entries only).
   void clear_ghosts() { resize_entries(n_owned); ghost_owner.clear(); ghost_shift.clear(); }
 

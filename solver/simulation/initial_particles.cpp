@@ -148,9 +148,17 @@ dem::Particles read_particle_file(const Scene& s) {
   dem::Particles p;
   std::ifstream in(s.initial.file);
   if (!in) throw SceneError(s.initial.file.string() + ": cannot open the particle list");
+  // One pass to count the lines, so that the particle arrays are allocated once at their
+  // size rather than grown by doubling (up to twice the memory, kept for the whole run).
+  const auto lines = static_cast<std::size_t>(
+      std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n') + 1);
+  in.clear();
+  in.seekg(0);
+  p.reserve_owned(lines);
   std::string line;
   std::size_t lineno = 0;
   std::vector<std::size_t> line_of;  // per particle, for the coincidence check
+  line_of.reserve(lines);
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty() || line[0] == '#' || (lineno == 1 && std::isalpha(static_cast<unsigned char>(line[0])))) continue;
@@ -236,6 +244,7 @@ dem::Particles make_initial_particles(const Scene& s) {
         break;
       }
     }
+    p.reserve_owned(d.size());  // allocated once at its size, not grown by doubling
     for (std::size_t i = 0; i < d.size(); ++i)
       p.add(x[i], {}, 0.5 * d[i], s.material.rho_p, 0, static_cast<std::uint32_t>(i));
   }
