@@ -32,7 +32,8 @@ std::string run_label(std::size_t k, const fs::path& dir) {
 }
 }  // namespace
 
-SnapshotStats snapshot_stats(const CellFields& f, std::size_t run, double time, bool analysed) {
+SnapshotStats snapshot_stats(const CellFields& f, const std::array<std::size_t, 3>& n_cells, std::size_t run,
+                             double time, bool analysed) {
   SnapshotStats st;
   st.run = run;
   st.time = time;
@@ -60,6 +61,22 @@ SnapshotStats snapshot_stats(const CellFields& f, std::size_t run, double time, 
   st.T_mean = m > 0.0 ? mT / m : nan;
   st.u_slip_mean = ms > 0.0 ? msl / ms : nan;
   st.Z_mean = n > 0.0 ? nz / n : nan;
+  const std::size_t per_layer = n_cells[0] * n_cells[1];
+  if (per_layer > 0 && per_layer * n_cells[2] == f.n_cells) {
+    double between = 0.0, densest = 0.0;
+    for (std::size_t k = 0; k < n_cells[2]; ++k) {
+      double sum = 0.0;
+      for (std::size_t c = k * per_layer; c < (k + 1) * per_layer; ++c) sum += f.phi[c];
+      const double layer = sum / static_cast<double>(per_layer);
+      densest = std::max(densest, layer);
+      between += (layer - st.phi_mean) * (layer - st.phi_mean);
+    }
+    const double var = st.phi_std * st.phi_std;
+    st.phi_layer_max = densest;
+    st.layer_share = var > 0.0 ? between / static_cast<double>(n_cells[2]) / var : nan;
+  } else {
+    st.phi_layer_max = st.layer_share = nan;
+  }
   return st;
 }
 
@@ -125,7 +142,7 @@ bool analyse_run(AnalysisResult& res, std::size_t r, const std::optional<fs::pat
     const std::vector<Vec3> ug = gas_velocity(snap, mesh);
     any_gas = any_gas || !ug.empty();
     const CellFields f = compute_cell_fields(snap, mesh, options.fields, ug);
-    res.series.push_back(snapshot_stats(f, r, snap.time, analysed));
+    res.series.push_back(snapshot_stats(f, mesh.n(), r, snap.time, analysed));
     if (!analysed) continue;
     res.pairs_dropped += f.pairs_dropped;
     res.interpolation_fallbacks += f.particles_interpolation_fallback;
@@ -317,10 +334,12 @@ void write_snapshot_series(const AnalysisResult& r, const std::vector<std::strin
        {"phi_std", "1"},
        {"T_mean", "m^2/s^2"},
        {"u_slip_mean", "m/s"},
-       {"Z_mean", "1"}});
+       {"Z_mean", "1"},
+       {"phi_layer_max", "1"},
+       {"layer_share", "1"}});
   for (const SnapshotStats& st : r.series) {
     csv.rows.push_back({static_cast<double>(st.run), st.time, st.analysed ? 1.0 : 0.0, st.phi_mean, st.phi_std,
-                        st.T_mean, st.u_slip_mean, st.Z_mean});
+                        st.T_mean, st.u_slip_mean, st.Z_mean, st.phi_layer_max, st.layer_share});
   }
   csv.write(out / "snapshot_series.csv");
 }

@@ -61,9 +61,16 @@ struct SnapshotStats {
   double T_mean = 0.0;                   // mass-weighted cell T [m^2/s^2]
   double u_slip_mean = 0.0;              // mass-weighted |u_g - u_s| [m/s] (NaN without gas)
   double Z_mean = 0.0;                   // particle-weighted coordination number
+  // Horizontal layers (one cell thick, normal to z, the gravity axis of the fluidization
+  // scenes): the mean phi of the densest layer, and the share of the cell phi variance that
+  // lies between the layers' means. A slug, plugs spanning the cross-section, puts nearly
+  // all of its variance between layers; clusters narrower than the box do not.
+  double phi_layer_max = 0.0, layer_share = 0.0;
 };
 
-[[nodiscard]] SnapshotStats snapshot_stats(const CellFields& f, std::size_t run, double time, bool analysed);
+// `n`: the mesh's cells per direction (x fastest, MappingMesh::index).
+[[nodiscard]] SnapshotStats snapshot_stats(const CellFields& f, const std::array<std::size_t, 3>& n, std::size_t run,
+                                           double time, bool analysed);
 
 struct AnalysisResult {
   AnalysisOptions options;

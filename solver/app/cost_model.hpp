@@ -23,14 +23,15 @@ namespace cgcm::app {
 
 struct CostModel {
   // bench/cost_model/calibrate.py bench/cost_model/quick_segments/index.json: 0.5 tau_p^St of
-  // each quick-profile run from its final state (bench/cost_model/measure.py), CPU-timed, at
-  // commit 87140de on the 2-core development machine; ctest reproduce.cost_model_calibration
-  // keeps this block equal to what those data give.
-  double t_dem_phi_lo = 3.04e-08;
-  double t_dem_phi_hi = 8.22e-08;
-  double cohesion_factor = 2.57;
-  double t_couple = 1.78e-07;
-  double t_gas = 3.17e-07;
+  // each quick-profile run from its final state (bench/cost_model/measure.py), CPU-timed, on
+  // the 2-core development machine of 2026-12-18 with that day's integrator (bit for bit
+  // the quick reference); ctest reproduce.cost_model_calibration keeps this block equal to
+  // what those data give.
+  double t_dem_phi_lo = 1.42e-08;
+  double t_dem_phi_hi = 4.62e-08;
+  double cohesion_factor = 2.84;
+  double t_couple = 1.43e-07;
+  double t_gas = 2.54e-07;
   double overhead = 1.01;
 };
 

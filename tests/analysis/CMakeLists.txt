@@ -2,7 +2,7 @@
 # extraction against hand calculations; one test on an actual `cgcm run`.
 cgcm_add_gtest(test_analysis LABELS unit
   SOURCES mapping_mesh_test.cpp cell_fields_test.cpp binning_test.cpp slip_pipeline_test.cpp csv_table_test.cpp
-    per_snapshot_test.cpp
+    per_snapshot_test.cpp snapshot_stats_test.cpp
   LIBS cgcm_analysis)
 target_compile_definitions(test_analysis PRIVATE CGCM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
 
