@@ -19,6 +19,11 @@ and its scenes), profile_runs.py (run states, cgcm run, scheduling), profile_ana
 reference copy), profile_slurm.py (the Slurm batch scripts); their names are importable from
 here too (bench/cost_model/measure.py).
 
+--export-reference DIR copies index.json and the tables (no snapshots) to DIR; with
+--merge-reference the runs of DIR's index that this output lacks stay in it (a profile redone
+case by case, --only, after its earlier run folders were lost), and cgcm fit and cgcm figures
+--check run again on the merged copy.
+
 --ranks N runs every run as N processes (`mpirun -np N cgcm run ...`, or the launcher of
 --launcher / $CGCM_MPIRUN), after `cgcm info SCENE --ranks N` has accepted the decomposition
 of every run (one refused: the whole profile is refused, nothing run). --slurm DIR writes one
@@ -58,6 +63,9 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     ap.add_argument("--only", help="comma-separated run names")
     ap.add_argument("--export-reference", metavar="DIR",
                     help="after the run, copy index.json and every table (no snapshots) to DIR, e.g. figures/reference/quick")
+    ap.add_argument("--merge-reference", action="store_true",
+                    help="with --export-reference: keep the reference's runs this output lacks (a profile redone case "
+                         "by case), then cgcm fit and cgcm figures --check again on the merged copy")
     ap.add_argument("--no-fit-figures", action="store_true", help="stop after index.json and the accuracy-cost table")
     ap.add_argument("--ranks", type=int, default=None, metavar="N",
                     help="run every run as N MPI processes (checked first with `cgcm info SCENE --ranks N`); "
@@ -73,7 +81,10 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
                          "that fit it in one job with ideal scaling")
     ap.add_argument("--sbatch", action="append", default=[], metavar="OPTION",
                     help="an extra #SBATCH line of every script, e.g. --sbatch=--account=abc (repeatable)")
-    return ap.parse_args(argv)
+    args = ap.parse_args(argv)
+    if args.merge_reference and not args.export_reference:
+        ap.error("--merge-reference needs --export-reference DIR")
+    return args
 
 
 def executables(build_dir: str) -> tuple[Path, Path]:
@@ -143,7 +154,10 @@ def run_profile(args: argparse.Namespace) -> int:
     # 6. fit and figures (when this build has them)
     rc = 0 if args.no_fit_figures else fit_and_figures(cgcm, out, name)
     if args.export_reference:
-        export_reference(out, Path(args.export_reference).resolve())
+        dest = Path(args.export_reference).resolve()
+        export_reference(out, dest, merge=args.merge_reference)
+        if args.merge_reference and not args.no_fit_figures:
+            rc = fit_and_figures(cgcm, dest, name)
     return rc
 
 

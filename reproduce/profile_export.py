@@ -59,23 +59,47 @@ def fit_and_figures(cgcm: Path, out: Path, name: str) -> int:
     return rc
 
 
-def export_reference(out: Path, dest: Path) -> None:
+def kept_runs(out_index: dict, dest: Path) -> tuple[list[dict], list[str]]:
+    """For a merge: the reference's runs (index entries, paths already relative to dest) that
+    the output's index lacks, and the reference's accuracy-cost rows of those runs."""
+    old_file = dest / "index.json"
+    if not old_file.is_file():
+        raise ProfileError(f"--merge-reference: {old_file} does not exist: nothing to merge into")
+    new_names = {r["name"] for r in out_index["runs"]}
+    kept = [r for r in json.loads(old_file.read_text())["runs"] if r["name"] not in new_names]
+    names = {r["name"] for r in kept}
+    acc = dest / "accuracy_cost.csv"
+    rows = [line for line in acc.read_text().splitlines(keepends=True)
+            if not line.startswith("#") and line.split(",", 1)[0] in names] if acc.is_file() else []
+    return kept, rows
+
+
+def export_reference(out: Path, dest: Path, merge: bool = False) -> None:
     """Copy what figure checks and readers need without the snapshots: index.json, every
     analysis table (CSV, no .vti), the accuracy-cost table, the fit and the figure tables and
     plots. The copy is a self-contained index: the analysis tables keep their paths relative to
     the index, run_dir keeps naming the (not copied) run folder of that layout, and the paths
     that point outside the output folder (profile file, scene files, where it was exported
-    from) are rewritten relative to the copy's folder."""
+    from) are rewritten relative to the copy's folder. With `merge`, the reference's runs that
+    this output lacks stay (their index entries, tables and accuracy-cost rows), after this
+    output's: a profile redone case by case keeps the cases it did not redo. The fit and the
+    figures are then the caller's to redo on the merged copy (fit_and_figures)."""
     if not (out / "index.json").is_file():
         raise ProfileError(f"--export-reference: {out / 'index.json'} does not exist: run the profile first")
+    index = json.loads((out / "index.json").read_text())
+    kept, kept_rows = kept_runs(index, dest) if merge else ([], [])
     keep = {"expected_deviations.csv", "README.md"}  # written by hand beside the tables
+    if merge:  # the kept runs' tables stay where their index entries name them
+        keep |= {"analysis"}
     if dest.exists():
         for f in dest.iterdir():
             if f.name in keep:
                 continue
             shutil.rmtree(f) if f.is_dir() else f.unlink()
+    if merge:  # the redone runs' old tables go (a run's meshes may differ)
+        for r in index["runs"]:
+            shutil.rmtree(dest / "analysis" / r["name"], ignore_errors=True)
     dest.mkdir(parents=True, exist_ok=True)
-    index = json.loads((out / "index.json").read_text())
 
     def rebase(p: str) -> str:
         return os.path.relpath(os.path.join(out, p), dest)
@@ -87,6 +111,9 @@ def export_reference(out: Path, dest: Path) -> None:
             scene["file"] = rebase(scene["file"])
     index["exported_from"] = rebase(".")
     index["note"] = "analysis tables of a profile run, without the snapshots (run_dir is not included)"
+    if kept:
+        index["runs"] += kept
+        index["note"] += f"; merged: {', '.join(r['name'] for r in kept)} kept from an earlier export"
     (dest / "index.json").write_text(json.dumps(index, indent=1))
     n = 0
     for run in index["runs"]:
@@ -100,6 +127,9 @@ def export_reference(out: Path, dest: Path) -> None:
         if (out / extra).is_file():
             shutil.copy2(out / extra, dest / extra)
             n += 1
+    if kept_rows:
+        with open(dest / "accuracy_cost.csv", "a") as f:
+            f.writelines(kept_rows)
     for sub in ("fit", "figures"):
         for f in sorted((out / sub).glob("*")) if (out / sub).is_dir() else []:
             if f.suffix in (".csv", ".png", ".json", ".txt", ".gp") and f.is_file():

@@ -115,6 +115,33 @@ absolute = [str(f.relative_to(ref)) for f in ref.rglob("*")
             if f.is_file() and f.suffix in (".csv", ".json", ".txt", ".gp") and re.search(r"""(?:^|[\s'"(=:,;\[{])/[A-Za-z0-9_.~+-]+/""", f.read_text(), re.M)]
 check(not absolute, f"reference export: no absolute path in any text file ({absolute[:3]})")
 
+# a profile redone case by case after its run folders were lost: run b alone in another
+# output folder, merged into the reference, which keeps a, c and d (entries, tables, rows)
+out2 = work / "out_b"
+r = subprocess.run([sys.executable, str(root / "reproduce" / "profile.py"), str(here / "tiny_profile.toml"), "--build",
+                    str(build), "--out", str(out2), "--no-fit-figures", "--only", "b", "--export-reference", str(ref),
+                    "--merge-reference"], capture_output=True, text=True)
+print(r.stdout + r.stderr)
+merged = json.loads((ref / "index.json").read_text())
+check(r.returncode == 0 and [x["name"] for x in merged["runs"]] == ["b", "a", "c", "d"] and "merged: a, c, d" in merged["note"],
+      "merged reference: the redone run first, the others kept")
+check(next(x for x in merged["runs"] if x["name"] == "b")["cost"] == json.loads((out2 / "index.json").read_text())["runs"][0]["cost"]
+      and next(x for x in merged["runs"] if x["name"] == "a") == exported["runs"][0],
+      "merged reference: b's entry from the new output, a's as exported before")
+check(all((ref / m["dir"] / "pressure.csv").is_file() for x in merged["runs"] for m in x["analysis"]),
+      "merged reference: every run's tables at its index's paths")
+def accuracy_runs(f):
+    return [line.split(",", 1)[0] for line in f.read_text().splitlines()
+            if line and not line.startswith("#") and not line.startswith("run,")]
+
+
+rows, rows_b = accuracy_runs(ref / "accuracy_cost.csv"), accuracy_runs(out2 / "accuracy_cost.csv")
+check("a" in rows and rows.count("b") == rows_b.count("b") > 0,
+      f"merged reference: the accuracy-cost rows of b once, from the new output, and those of a kept ({rows})")
+r = subprocess.run([sys.executable, str(root / "reproduce" / "profile.py"), str(here / "tiny_profile.toml"), "--build",
+                    str(build), "--out", str(out2), "--merge-reference"], capture_output=True, text=True)
+check(r.returncode == 2 and "--merge-reference needs --export-reference" in r.stderr, "--merge-reference alone is refused")
+
 # an interrupted run (its summary says so, its checkpoint at half its duration): the plan
 # counts only the half left
 sb = json.loads((out / "runs" / "b" / "summary.json").read_text())
