@@ -33,8 +33,10 @@ std::string cost_model_basis(const CostModel& m) {
   return fmt::format(
       "model calibrated on the quick profile's runs (bench/cost_model): DEM {:.3g} / {:.3g} particle-steps/s at "
       "phi = 0.1 / 0.3 (x {:.3g} slower with cohesion), mapping + interpolation {:.3g} s per particle per gas step, "
-      "gas {:.3g} s per cell per gas step, x {:.3g} for output; a slugging or agglomerating flow can cost ~2x more",
-      1.0 / m.t_dem_phi_lo, 1.0 / m.t_dem_phi_hi, m.cohesion_factor, m.t_couple, m.t_gas, m.overhead);
+      "gas {:.3g} s per cell per gas step, x {:.3g} for output; at <phi> = 0.3 the flow state decides: a "
+      "suspension took {:.2g}x, a slug up to {:.2g}x this estimate (24 d boxes; an agglomerating cohesive flow more)",
+      1.0 / m.t_dem_phi_lo, 1.0 / m.t_dem_phi_hi, m.cohesion_factor, m.t_couple, m.t_gas, m.overhead,
+      m.dense_suspension, m.dense_slug);
 }
 
 }  // namespace cgcm::app

@@ -24,15 +24,21 @@ namespace cgcm::app {
 struct CostModel {
   // bench/cost_model/calibrate.py bench/cost_model/quick_segments/index.json: 0.5 tau_p^St of
   // each quick-profile run from its final state (bench/cost_model/measure.py), CPU-timed, on
-  // the 2-core development machine of 2026-12-18 with that day's integrator (bit for bit
-  // the quick reference); ctest reproduce.cost_model_calibration keeps this block equal to
-  // what those data give.
-  double t_dem_phi_lo = 1.42e-08;
-  double t_dem_phi_hi = 4.62e-08;
-  double cohesion_factor = 2.84;
-  double t_couple = 1.43e-07;
-  double t_gas = 2.54e-07;
+  // the 2-core development machine of 2026-12-18 (the day's build, bit for bit the quick
+  // reference), in one session with the validation segments of workstation_segments;
+  // ctest reproduce.cost_model_calibration keeps this block equal to what those data give.
+  double t_dem_phi_lo = 1.4e-08;
+  double t_dem_phi_hi = 4.32e-08;
+  double cohesion_factor = 2.85;
+  double t_couple = 1.35e-07;
+  double t_gas = 2.4e-07;
   double overhead = 1.01;
+  // What the model cannot know, measured on data it was not fitted to
+  // (bench/cost_model/workstation_segments, 24 d boxes at <phi> = 0.3, 32 k particles):
+  // measured / estimated CPU time of a suspension (Fr19_phi0.3) and the largest of two slugs
+  // (Fr65_phi0.3 1.51, Fr799_phi0.3 1.67). Printed with the estimate.
+  double dense_suspension = 0.62;
+  double dense_slug = 1.67;
 };
 
 struct CostInputs {

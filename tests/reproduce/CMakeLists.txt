@@ -30,12 +30,17 @@ add_test(NAME reproduce.cost_model_calibration
                  ${PROJECT_SOURCE_DIR}/bench/cost_model/quick_segments/index.json
                  --check ${PROJECT_SOURCE_DIR}/solver/app/cost_model.hpp --cgcm $<TARGET_FILE:cgcm>)
 set_tests_properties(reproduce.cost_model_calibration PROPERTIES LABELS unit TIMEOUT 120)
-# The same model on data it was not fitted to (bench/cost_model/workstation_segments: the
-# finished workstation runs, 24 d boxes, 10-32 k particles, Fr_p 19-799, Beetstra, Bo* = 96):
-# cgcm info's estimate of each segment within 30 % of its measured CPU time.
+# The same model on data it was not fitted to (bench/cost_model/workstation_segments: 24 d
+# boxes, 10.6-32 k particles, Fr_p 19-799, measured in one session with the calibration
+# data): cgcm info's estimate of each segment within 30 % of its measured CPU time, except the
+# <phi> = 0.3 segments, whose flow state the model cannot know: the suspension and the two
+# slugs are listed deviations (cost_model.hpp prints their factors with every estimate), and
+# the test fails if one of them comes within 30 %, so the list stays current.
 add_test(NAME reproduce.cost_model_validation
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/cost_model/calibrate.py
-                 ${PROJECT_SOURCE_DIR}/bench/cost_model/workstation_segments/index.json --cgcm $<TARGET_FILE:cgcm>)
+                 ${PROJECT_SOURCE_DIR}/bench/cost_model/workstation_segments/index.json --cgcm $<TARGET_FILE:cgcm>
+                 --deviation workstation-segments/Fr19_phi0.3 --deviation workstation-segments/Fr65_phi0.3
+                 --deviation workstation-segments/Fr799_phi0.3)
 set_tests_properties(reproduce.cost_model_validation PROPERTIES LABELS unit TIMEOUT 120)
 
 # The sheared-box checks (beyond the paper, reproduce/shear/run_shear.py) on the committed
