@@ -51,6 +51,10 @@ class ContactHistory {
     const auto& first = nl.first();
     const auto& partner = nl.partner();
     const std::size_t n = nl.n_pairs();
+    // The old entries are in the store: a list that outgrew them gives them back before the
+    // new ones are allocated (assign would hold both, the peak memory of a dense packing).
+    if (n > values.capacity()) std::vector<Vec3>().swap(values);
+    if (n > active.capacity()) std::vector<std::uint8_t>().swap(active);
     values.assign(n, Vec3{});
     active.assign(n, 0);
     if (!store_.empty())
