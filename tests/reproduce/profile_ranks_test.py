@@ -133,12 +133,12 @@ mesh_d = [2]
 [[run]]
 name = "a"
 scene = "{here / 'tiny_fluidization.toml'}"
-set = ["run.duration=60"]
+set = ["run.duration=150"]
 
 [[run]]
 name = "c"
 scene = "{here / 'tiny_fluidization.toml'}"
-set = ["run.duration=60", "material.A_real=1e-18", "effects.cohesion=\\"modified\\""]
+set = ["run.duration=150", "material.A_real=1e-18", "effects.cohesion=\\"modified\\""]
 start_from = "a"
 """)
 sout = work / "slurm_out"
@@ -151,7 +151,7 @@ check(r.returncode == 0 and str(sdir) in r.stdout and "total estimated cost" in 
 infos = {}
 for name, extra in (("a", []), ("c", ["--set", "material.A_real=1e-18", "--set", 'effects.cohesion="modified"'])):
     infos[name] = json.loads(subprocess.run([str(build / "cgcm"), "info", str(here / "tiny_fluidization.toml"),
-                                             "--set", "run.duration=60", *extra, "--json"],
+                                             "--set", "run.duration=150", *extra, "--json"],
                                             capture_output=True, text=True, check=True).stdout)
 usable_s = 60 - 6  # one minute, less the TERM sent a tenth of it before the limit
 total_h = 0.0
@@ -163,14 +163,14 @@ for name in ("a", "c"):
     n = int(m.group(1)) if m else 0
     need = math.ceil(hours * 3600 / usable_s)
     accepted = n > 0 and "error" not in json.loads(subprocess.run(
-        [str(build / "cgcm"), "info", str(here / "tiny_fluidization.toml"), "--set", "run.duration=60", "--json",
+        [str(build / "cgcm"), "info", str(here / "tiny_fluidization.toml"), "--set", "run.duration=150", "--json",
          "--ranks", str(n)], capture_output=True, text=True).stdout).get("decomposition", {"error": "none"})
     check(need > 1 and need <= n <= 1.25 * need + 1 and accepted,
           f"{name}: --ntasks {n} fits {hours:.3g} core-h into one minute with ideal scaling (need {need}), a count cgcm info accepts")
     check(re.search(r"^#SBATCH --time=1:00$", text, re.M) and f"#SBATCH --job-name=cgcm-tinyslurm-{name}\n" in text
           and f"#SBATCH --output={sout / 'runs' / name}.slurm-%j.log\n" in text and "#SBATCH --account=test\n" in text
           and "#SBATCH --signal=B:TERM@6\n" in text, f"{name}: --time, job name, log, signal and the extra option")
-    check(f"cmd=(srun -n {n} {build / 'cgcm'} run {here / 'tiny_fluidization.toml'} --set run.duration=60" in text,
+    check(f"cmd=(srun -n {n} {build / 'cgcm'} run {here / 'tiny_fluidization.toml'} --set run.duration=150" in text,
           f"{name}: the body srun's cgcm run on its ranks")
     check(subprocess.run(["bash", "-n", str(sdir / f"{name}.sbatch")]).returncode == 0, f"{name}: bash syntax")
 m = re.search(r"total estimated cost: (\S+) core-hours", r.stdout)
