@@ -3,6 +3,7 @@
 #include <csignal>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "solver/app/closures_command.hpp"
 #include "solver/app/figures_command.hpp"
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {
-    std::cerr << "cgcm: error: " << e.what() << "\n";
+    std::cerr << std::string("cgcm: error: ") + e.what() + "\n";  // one write (see run_command.cpp)
     return cgcm::app::kExitBadInput;
   }
   return 0;

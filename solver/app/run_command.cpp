@@ -83,12 +83,14 @@ void register_run_command(CLI::App& app) {
                                summary["checkpoint"]["step"].get<std::uint64_t>())
                  : std::string("; no checkpoint was written");
     };
+    // One write per line: under mpirun each << of the unbuffered stderr was a write of its
+    // own, and the other stream's lines landed between them.
     if (status == "diverged") {
-      if (root) std::cerr << "cgcm: error: the run diverged: " << summary["error"].get<std::string>() << resume_point() << "\n";
+      if (root) std::cerr << "cgcm: error: the run diverged: " + summary["error"].get<std::string>() + resume_point() + "\n";
       leave(kExitDiverged);
     }
     if (status == "failed") {
-      if (root) std::cerr << "cgcm: error: the run failed: " << summary["error"].get<std::string>() << resume_point() << "\n";
+      if (root) std::cerr << "cgcm: error: the run failed: " + summary["error"].get<std::string>() + resume_point() + "\n";
       leave(kExitFailed);
     }
     if (status == "interrupted") leave(kExitInterrupted);
