@@ -118,10 +118,13 @@ void panel_03b(const Context& ctx, FigureResult& res) {
     const auto pr = rb.front()->params();
     add_curve(*p.curves, 0, grid(0.01, 0.6, 120, false), [&](double f) { return closures::pressure_factor(f, pr); });
     p.series.push_back({true, "phi", "p_over_rho_s_T", "", 0, "eq. (3.5)", "dashed", 0});
+    Domain dom;
+    dom.exclude_slugs(ctx, rb);
     res.checks.push_back(collapse_check(
         "fig03b", "H_eq3.5", "p/(rho_s T) of all runs collapses onto H(phi), eq. (3.5)", groups, 0.15,
         "e_eff of eq. (3.16) instead of e_p in eta lowers H by 5-7 % for frictional spheres, as in the cooling-gas "
-        "check of figures/analysis"));
+        "check of figures/analysis",
+        3, dom));
     res.panels.push_back(std::move(p));
   }
 }

@@ -3,6 +3,8 @@
 // combined over T per phi bin (weighted mean of the per-bin ratios).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "figures/panels/figures.hpp"
 #include "figures/panels/helpers.hpp"
 
@@ -20,11 +22,17 @@ FigureResult figure_18(const Context& ctx) {
   const char* comp[] = {"sigma_xx", "sigma_yy", "sigma_zz"};
   std::vector<RatioGroup> xy, high;
   std::vector<double> zphi, zval, zse;
-  const Domain dom;  // the paper's phi range: the zz slope is fitted to the phi bins inside it
+  // The paper's phi range and suspensions only: the zz slope is fitted to the phi bins of
+  // the runs inside them.
+  Domain dom, xy_dom;
+  dom.exclude_slugs(ctx, ctx.select(s));
+  xy_dom.exclude_slugs(ctx, ctx.select(s));
   Domain high_dom;
   high_dom.rows = "phi >= 0.3, each component's ratio over the T bins of a (run, phi bin)";
+  high_dom.exclude_slugs(ctx, ctx.select(s));
   int k = 0;
   for (const RunEntry* r : ctx.select(s)) {
+    const bool slug = std::find(dom.slug_runs.begin(), dom.slug_runs.end(), r->name) != dom.slug_runs.end();
     const CsvTable* t = ctx.table(*r, 3, "bins_phi_T.csv");
     if (!t) continue;
     for (const auto& m : source_meta(*r, 3, "bins_phi_T.csv", *t)) p.data.meta.push_back(m);
@@ -51,7 +59,7 @@ FigureResult figure_18(const Context& ctx) {
         // The check's group: the component's T bins with their cell counts (collapse_check
         // takes their count-weighted mean); the panel row above stays the 1/se^2 mean.
         if (phi >= 0.3) high.push_back({fmt::format("{} phi {:.3f} {}", r->name, phi, comp[c]), v[c], se[c], phi, cnt});
-        if (c == 2 && dom.contains_phi(phi)) zphi.push_back(phi), zval.push_back(m.value), zse.push_back(m.se);
+        if (c == 2 && !slug && dom.contains_phi(phi)) zphi.push_back(phi), zval.push_back(m.value), zse.push_back(m.se);
       }
     }
     for (int c = 0; c < 3; ++c) {
@@ -65,7 +73,7 @@ FigureResult figure_18(const Context& ctx) {
     return res;
   }
   res.checks.push_back(collapse_check("fig18", "xx_equals_yy", "sigma_xx and sigma_yy are indistinguishable", xy, 0.05,
-                                      "'to within computational accuracy' read as 5 %"));
+                                      "'to within computational accuracy' read as 5 %", 3, xy_dom));
   res.checks.push_back(collapse_check("fig18", "high_phi_within_20pct",
                                       "at higher volume fractions (phi >= 0.3) every component is within +-20 % of the "
                                       "mean normal stress",

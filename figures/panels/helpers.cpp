@@ -227,6 +227,9 @@ std::string Domain::text() const {
   if (fluidized_runs)
     s += fmt::format("; fluidized runs only (sqrt(<T>) tau_st / d >= {:g}; a static clump is not applicable)",
                      fluidized_lambda_min);
+  if (suspension_runs)
+    s += fmt::format("; suspensions only (a slug, whose densest horizontal layer has phi >= {:g}, is not applicable)",
+                     slug_layer_phi_min);
   return s;
 }
 
@@ -234,6 +237,7 @@ std::string Domain::spec() const {
   std::string s = fmt::format("phi={:g}:{:g}", phi_min, phi_max);
   if (!rows.empty()) s += ";rows=" + rows;
   if (fluidized_runs) s += fmt::format(";runs=fluidized(sqrt(T)tau_st/d>={:g})", fluidized_lambda_min);
+  if (suspension_runs) s += fmt::format(";runs=suspension(layer_phi<{:g})", slug_layer_phi_min);
   return s;
 }
 
@@ -241,15 +245,32 @@ bool Domain::admit(const Context& ctx, const RunEntry& r) {
   ++n_runs;
   if (!fluidized_runs) return true;
   const Fluidization f = fluidization(ctx, r);
-  if (f.fluidized) return true;
+  if (f.fluidized && !f.slug) return true;
   ++n_static;
+  if (f.slug && f.fluidized) slug_runs.push_back(r.name);
   excluded += (excluded.empty() ? "" : "; ") + f.text;
   return false;
 }
 
+bool Domain::slug_group(const std::string& label) const {
+  for (const std::string& run : slug_runs)
+    if (label.size() > run.size() && label.compare(0, run.size(), run) == 0 && label[run.size()] == ' ') return true;
+  return false;
+}
+
+void Domain::exclude_slugs(const Context& ctx, const std::vector<const RunEntry*>& runs) {
+  suspension_runs = true;
+  for (const RunEntry* r : runs) {
+    const Fluidization f = fluidization(ctx, *r);
+    if (!f.slug) continue;
+    slug_runs.push_back(r->name);
+    slug_text += (slug_text.empty() ? "" : "; ") + f.text;
+  }
+}
+
 std::string Domain::outside() const {
   if (fluidized_runs && n_runs > 0 && n_static == n_runs)
-    return fmt::format("every run of the check is a static clump, not a fluidized suspension: {}", excluded);
+    return fmt::format("every run of the check is a static clump or a slug, not a fluidized suspension: {}", excluded);
   return "";
 }
 
@@ -257,6 +278,7 @@ Domain cohesive_domain(std::string rows) {
   Domain d;
   d.rows = std::move(rows);
   d.fluidized_runs = true;
+  d.suspension_runs = true;
   return d;
 }
 
@@ -267,12 +289,22 @@ Fluidization fluidization(const Context& ctx, const RunEntry& r, double mesh_d) 
     double sT = 0.0, sZ = 0.0;
     std::size_t n = 0, nz = 0;
     const bool has_a = t->has_column("analysed"), has_z = t->has_column("Z_mean");
+    const bool has_layer = t->has_column("phi_layer_max");
+    std::vector<double> layers;
     for (std::size_t i = 0; i < t->rows.size(); ++i) {
       if (has_a && !(at(*t, i, "analysed") > 0.5)) continue;  // warm-up snapshots
+      if (has_layer && std::isfinite(at(*t, i, "phi_layer_max"))) layers.push_back(at(*t, i, "phi_layer_max"));
       const double T = at(*t, i, "T_mean");
       if (!std::isfinite(T)) continue;
       sT += T, ++n;
       if (has_z && std::isfinite(at(*t, i, "Z_mean"))) sZ += at(*t, i, "Z_mean"), ++nz;
+    }
+    if (!layers.empty()) {
+      std::sort(layers.begin(), layers.end());
+      const std::size_t m = layers.size();
+      f.layer_phi = m % 2 ? layers[m / 2] : 0.5 * (layers[m / 2 - 1] + layers[m / 2]);
+      f.layer_known = true;
+      f.slug = f.layer_phi >= slug_layer_phi_min;
     }
     if (n > 0) {
       f.T_mean = sT / static_cast<double>(n);
@@ -307,6 +339,9 @@ Fluidization fluidization(const Context& ctx, const RunEntry& r, double mesh_d) 
   f.text = fmt::format("{}: sqrt(<T>) tau_st / d = {:.3g} ({} {:g}), <T> = {:.3g} m^2/s^2 = {:.3g} v_t^2, Z = {:.3g} ({})",
                        r.name, f.lambda, f.fluidized ? ">=" : "<", fluidized_lambda_min, f.T_mean,
                        f.T_mean / (r.c.v_t * r.c.v_t), f.Z_mean, source);
+  if (f.layer_known)
+    f.text += fmt::format("; densest horizontal layer phi {:.3g} (median), {} {:g}: {}", f.layer_phi,
+                          f.slug ? ">=" : "<", slug_layer_phi_min, f.slug ? "a slug" : "no plug spans the box");
   return f;
 }
 
@@ -413,7 +448,7 @@ Check collapse_check(const std::string& fig, const std::string& name, const std:
       "of 1; >= {} groups to pass ({})",
       mean_text, tol, tol, tol, min_groups, why);
   if (const std::string o = dom.outside(); !o.empty()) return not_applicable(fig, name, claim, rule, o, dom);
-  std::size_t used = 0, n_outside = 0;
+  std::size_t used = 0, n_outside = 0, n_slug = 0;
   double worst = -HUGE_VAL;
   std::string worst_label, failing, outside;
   std::size_t n_fail = 0;
@@ -425,6 +460,12 @@ Check collapse_check(const std::string& fig, const std::string& name, const std:
       gr.outcome = GroupResult::Outcome::outside_domain;
       ++n_outside;
       if (outside.size() < 200) outside += fmt::format("{} {}", outside.empty() ? "" : ";", g.label);
+      results.push_back(gr);
+      continue;
+    }
+    if (dom.slug_group(g.label)) {
+      gr.outcome = GroupResult::Outcome::outside_domain;
+      ++n_slug;
       results.push_back(gr);
       continue;
     }
@@ -450,10 +491,16 @@ Check collapse_check(const std::string& fig, const std::string& name, const std:
     }
     results.push_back(gr);
   }
-  const std::string out_note =
+  std::string out_note =
       n_outside ? fmt::format("; {} groups outside {:g} <= phi <= {:g} left out:{}", n_outside, dom.phi_min, dom.phi_max,
                               outside)
                 : "";
+  if (n_slug) out_note += fmt::format("; {} groups of slug runs left out ({})", n_slug, dom.slug_text);
+  if (n_slug > 0 && n_outside + n_slug == groups.size()) {
+    Check c = not_applicable(fig, name, claim, rule, fmt::format("every group lies outside the domain{}", out_note), dom);
+    c.groups = std::move(results);
+    return c;
+  }
   if (n_outside > 0 && n_outside == groups.size()) {
     Check c = not_applicable(fig, name, claim, rule,
                              fmt::format("all {} groups lie outside {:g} <= phi <= {:g}:{}", n_outside, dom.phi_min,
@@ -464,7 +511,7 @@ Check collapse_check(const std::string& fig, const std::string& name, const std:
   }
   if (used < min_groups && n_fail == 0) {  // too few groups to pass; a significant failure fails anyway
     Check c = not_enough(fig, name, claim, rule,
-                         fmt::format("{} informative groups of {} (needs {}){}", used, groups.size() - n_outside,
+                         fmt::format("{} informative groups of {} (needs {}){}", used, groups.size() - n_outside - n_slug,
                                      min_groups, out_note),
                          dom);
     c.groups = std::move(results);
@@ -589,6 +636,7 @@ void vs_phi_panel(const Context& ctx, const Selector& sel, const VsPhiSpec& spec
   p.series.push_back({true, "phi", spec.yname, "", 0, spec.model_label, spec.model_style, 0});
   Domain dom;
   dom.rows = spec.keep_text;
+  dom.exclude_slugs(ctx, ctx.select(sel));
   res.checks.push_back(collapse_check(spec.id, spec.check_name, spec.claim, groups, spec.tol, spec.why, 3, dom));
   res.panels.push_back(std::move(p));
 }

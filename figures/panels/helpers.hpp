@@ -96,8 +96,19 @@ struct Domain {
   bool fluidized_runs = false;  // cohesive checks: only runs that are not a static clump
   std::size_t n_runs = 0, n_static = 0;  // runs offered to admit() / found static
   std::string excluded;         // the static runs left out, with their numbers
+  // Runs that are slugs (slug_layer_phi_min), whose groups lie outside the domain: the
+  // paper's suspensions have no plug spanning the cross-section. Filled by exclude_slugs or
+  // by admit (cohesive checks); labels of per-run groups begin with the run's name.
+  bool suspension_runs = false;  // set by exclude_slugs and for cohesive checks
+  std::vector<std::string> slug_runs;
+  std::string slug_text;
   [[nodiscard]] bool contains_phi(double phi) const { return !(phi < phi_min) && !(phi > phi_max); }  // NaN: in
-  // With fluidized_runs: whether run r counts (not a static clump); a static one is recorded.
+  // Whether a per-run group ("<run> phi 0.434 ...") belongs to a slug run.
+  [[nodiscard]] bool slug_group(const std::string& label) const;
+  // Records every run of `runs` that is a slug.
+  void exclude_slugs(const Context& ctx, const std::vector<const RunEntry*>& runs);
+  // With fluidized_runs: whether run r counts (neither a static clump nor a slug); one that
+  // does not is recorded.
   bool admit(const Context& ctx, const RunEntry& r);
   // Non-empty when the check's data lie outside the domain as a whole (every run static).
   [[nodiscard]] std::string outside() const;
@@ -116,10 +127,18 @@ struct Domain {
 // Bo* = 960 slug has lambda ~ 0.01 (Z ~ 4.3, enduring contacts), the fluidized runs
 // lambda ~ 2-6 (non-cohesive <phi> = 0.3: 2.4, Bo* = 96: ~2).
 inline constexpr double fluidized_lambda_min = 0.1;
+// A run is a slug when, over its analysed snapshots (median), the densest horizontal layer
+// of mapping cells has a mean phi of at least 0.55: a packed plug spans the cross-section
+// (snapshot_series.csv phi_layer_max). Measured: every slug 0.56-0.62 (quick <phi> = 0.3
+// runs 0.61-0.62, workstation Fr65_phi0.3 0.60, Fr799_phi0.3 0.62, the cohesive Bo960
+// 0.56-0.59), every suspension at most 0.49 (Fr65_phi0.3's fluidized window 0.42-0.49,
+// Fr19_phi0.3 0.43, dilute runs <= 0.25).
+inline constexpr double slug_layer_phi_min = 0.55;
 struct Fluidization {
   bool known = false;      // a table to judge from was found (unknown: counted as fluidized)
   bool fluidized = true;
-  double T_mean = nan, Z_mean = nan, lambda = nan;
+  bool layer_known = false, slug = false;  // from phi_layer_max (absent in older tables: not a slug)
+  double T_mean = nan, Z_mean = nan, lambda = nan, layer_phi = nan;
   std::string text;  // "Fr65_phi0.3_Bo960: sqrt(<T>) tau_st / d = 0.011 (< 0.1), <T> = ..., Z = 4.3 (snapshot_series.csv)"
 };
 [[nodiscard]] Fluidization fluidization(const Context& ctx, const RunEntry& r, double mesh_d = 3.0);

@@ -117,11 +117,76 @@ TEST(FigureChecks, OutsideTheDomainIsNotApplicable) {
   const auto& h = *m.at("fig03b/H_eq3.5");
   EXPECT_EQ(h.status, Status::not_applicable) << h.detail;
   EXPECT_NE(h.detail.find("outside 0.1 <= phi <= 0.6"), std::string::npos) << h.detail;
-  EXPECT_EQ(h.domain, "phi=0.1:0.6");
+  EXPECT_EQ(h.domain, "phi=0.1:0.6;runs=suspension(layer_phi<0.55)");
   ASSERT_FALSE(h.groups.empty());
   for (const auto& g : h.groups) EXPECT_EQ(g.outcome, cgcm::figures::GroupResult::Outcome::outside_domain) << g.label;
   EXPECT_GE(s.n_not_applicable, 11u);
   EXPECT_EQ(s.n_fail, 0u);
+}
+
+// A slug (a packed plug spanning the box: the densest horizontal layer's phi >= 0.55 in
+// snapshot_series.csv) is not the paper's suspension. (a) Fr65_phi0.3 as a slug whose every
+// table is wrong (p 5x the model): fig. 3(b)'s groups of that run lie outside the domain and
+// the check passes on the other runs; a layer phi of 0.49 (a suspension) makes the same
+// tables fail it. (b) The cohesive Bo* = 96 run as a slug beside the static Bo* = 960 clump:
+// fig. 14's checks are not applicable and say "slug" with the layer phi.
+TEST(FigureChecks, ASlugIsOutsideTheDomain) {
+  namespace an = cgcm::analysis;
+  for (const double layer : {0.60, 0.49}) {
+    const fs::path d = scratch(layer > 0.55 ? "slug" : "suspension");
+    const fs::path idx = cgcm::test::write_synthetic_index(d / "in", cgcm::test::paper_runs(), {});
+    const cgcm::figures::Index index = cgcm::figures::load_index(idx);
+    for (const auto& r : index.runs) {
+      const fs::path dir = r.mesh(3.0)->dir;
+      auto series = [&](double T, double Z) {
+        an::CsvTable t;
+        t.title = "domain statistics per snapshot";
+        t.columns = {{"run", "1"},     {"time", "s"},   {"analysed", "1"},      {"phi_mean", "1"},
+                     {"T_mean", "m^2/s^2"}, {"Z_mean", "1"}, {"phi_layer_max", "1"}, {"layer_share", "1"}};
+        for (int i = 0; i < 10; ++i)
+          t.rows.push_back({0, 0.01 * i, i >= 2 ? 1.0 : 0.0, 0.3, T, Z, i >= 2 ? layer : 0.3, i >= 2 ? 0.85 : 0.2});
+        t.write(dir / "snapshot_series.csv");
+      };
+      if (r.name == "Fr65_phi0.3") {
+        series(1e-3 * r.c.v_t * r.c.v_t, 2.1);
+        an::CsvTable t = an::read_csv_table(dir / "pressure.csv");
+        for (auto& row : t.rows) row[t.column("p_over_rho_s_T")] *= 5.0;
+        t.write(dir / "pressure.csv");
+      }
+      if (r.name == "Bo96_phi0.3") series(1e-3 * r.c.v_t * r.c.v_t, 3.5);
+      if (r.name == "Bo960_phi0.3") series(1e-9 * r.c.v_t * r.c.v_t, 4.3);
+    }
+    cgcm::figures::Options opt;
+    opt.check = true;
+    opt.png = false;
+    opt.only = {3, 14};
+    const auto s = cgcm::figures::run_figures(idx, d / "out", opt);
+    std::map<std::string, const cgcm::figures::Check*> m;
+    for (const auto& c : s.checks) m[c.figure + "/" + c.name] = &c;
+    ASSERT_TRUE(m.count("fig03b/H_eq3.5"));
+    const auto& h = *m.at("fig03b/H_eq3.5");
+    if (layer > 0.55) {
+      EXPECT_EQ(h.status, Status::pass) << h.detail;
+      EXPECT_NE(h.detail.find("groups of slug runs left out (Fr65_phi0.3:"), std::string::npos) << h.detail;
+      std::size_t slug_groups = 0;
+      for (const auto& g : h.groups)
+        if (g.label.rfind("Fr65_phi0.3 ", 0) == 0) {
+          ++slug_groups;
+          EXPECT_EQ(g.outcome, cgcm::figures::GroupResult::Outcome::outside_domain) << g.label;
+        }
+      EXPECT_GE(slug_groups, 3u);
+      for (const char* k : {"fig14/negative_below_phi_a", "fig14/positive_at_high_phi"}) {
+        ASSERT_TRUE(m.count(k)) << k;
+        EXPECT_EQ(m.at(k)->status, Status::not_applicable) << k << ": " << m.at(k)->detail;
+        EXPECT_NE(m.at(k)->detail.find("Bo96_phi0.3: "), std::string::npos) << m.at(k)->detail;
+        EXPECT_NE(m.at(k)->detail.find("densest horizontal layer phi 0.6 (median), >= 0.55: a slug"), std::string::npos)
+            << m.at(k)->detail;
+      }
+    } else {
+      EXPECT_EQ(h.status, Status::fail) << h.detail;
+      EXPECT_EQ(h.detail.find("slug runs"), std::string::npos) << h.detail;
+    }
+  }
 }
 
 struct WrongCase {

@@ -22,8 +22,10 @@ mu_b claim, compaction above dilation, is a sign and unchanged by a common facto
 ever decide a mu_b collapse check otherwise (a passing group), the assertion fails and the
 perturbation must be moved to the detectable list.
 
-sigma_zz x 1.5 and x 0.67 are both caught (x 0.67 was not in the realisation before the tables
-were regenerated on 2026-12-18: its one non-slug group then moved within 0.2 + 2 se).
+sigma_zz is not detectable with the quick data either, since slugs are outside the checks'
+domain: the quick runs' only phi >= 0.3 bins, which fig18's "within 20 %" check tests, are the
+slug Fr65_phi0.3's, and fig18's anisotropy claim is a sign over the dilute runs (a listed
+deviation: undecided at 2.1 se), unchanged by a common factor. The workstation data decide it.
 
 Not perturbed: the coordination number Z (fig13) has no Table 2 closure and the paper's
 claims on it are signs (Z falls with T, rises with phi), which a common factor leaves
@@ -54,8 +56,14 @@ QUANTITIES = {
 }
 FACTORS = [1.5, 0.67]
 # perturbation -> why the quick data cannot tell (asserted below)
-NOT_DETECTABLE = {"mu_b": "the quick data decide no mu_b collapse check beyond the listed fig05b deviations, fig05a "
-                          "needs the Fr_p = 799 run, and compaction > dilation is a sign"}
+NOT_DETECTABLE = {
+    "mu_b": ("the quick data decide no mu_b collapse check beyond the listed fig05b deviations, fig05a needs the "
+             "Fr_p = 799 run, and compaction > dilation is a sign",
+             [("fig05b", "compaction_eq3.8"), ("fig05b", "dilation_eq3.8")]),
+    "sigma_zz": ("the quick runs' phi >= 0.3 bins are the slug's, outside the domain, and the anisotropy claim is a "
+                 "sign over the dilute runs",
+                 [("fig18", "high_phi_within_20pct"), ("fig18", "anisotropy_grows_as_phi_falls")]),
+}
 
 
 failures = []
@@ -110,14 +118,15 @@ def main(cgcm: Path, source: Path, work: Path) -> None:
                                 "--expect-deviations", str(copy / "expected_deviations.csv")],
                                capture_output=True, text=True)
             if q in NOT_DETECTABLE:
-                check(r.returncode == 0, f"{name}: not detectable with quick data (exit {r.returncode}): "
-                                         f"{NOT_DETECTABLE[q]}")
+                why, keys = NOT_DETECTABLE[q]
+                check(r.returncode == 0, f"{name}: not detectable with quick data (exit {r.returncode}): {why}")
                 rows = {(c["figure"], c["name"]): c["status"] for c in checks_csv(out / "checks.csv")}
                 listed = {(d["figure"], d["name"]) for d in checks_csv(copy / "expected_deviations.csv")}
-                for key in [("fig05b", "compaction_eq3.8"), ("fig05b", "dilation_eq3.8")]:
+                for key in keys:
                     check(rows.get(key) in ("not enough data", "not applicable") or (rows.get(key) == "fail" and key in listed),
                           f"{name}: {key[0]}/{key[1]} undecided or a listed deviation on the quick data ({rows.get(key)})")
-                check(not any(f == "fig05a" for f, _ in rows), f"{name}: no fig05a checks (no Fr_p = 799 run)")
+                if q == "mu_b":
+                    check(not any(f == "fig05a" for f, _ in rows), f"{name}: no fig05a checks (no Fr_p = 799 run)")
             else:
                 unexpected = "\n".join(r.stdout.split("UNEXPECTED", 1)[1:])[:600] if "UNEXPECTED" in r.stdout else ""
                 # caught by a guarded check or group that fails, not only by a listed one going stale
