@@ -22,8 +22,10 @@ void panel(const Context& ctx, double bo, const std::string& id, FigureResult& r
   const auto pr = r.params();
   const double vt2 = r.c.v_t * r.c.v_t;
   // Cohesive panels need a fluidized run (helpers.hpp fluidization); the non-cohesive one the phi range.
+  // The non-cohesive one the phi range and a suspension (a slug's groups are outside).
   Domain dom = bo == 0 ? Domain{} : cohesive_domain(), dom_plateau = cohesive_domain(
       "phi = 0.465, x = alpha_w rho_s T/tau_y < 0.1 and tau_y W(x)/x > 10 mu_s^* gammadot");
+  if (bo == 0) dom.exclude_slugs(ctx, {&r});
   dom.admit(ctx, r), dom_plateau.admit(ctx, r);
   Panel p = make_panel(id, fmt::format("Fig. 15: dimensionless shear stress vs dimensionless T, {}",
                                        bo == 0 ? std::string("non-cohesive") : fmt::format("Bo* = {:g}", bo)),
@@ -39,7 +41,7 @@ void panel(const Context& ctx, double bo, const std::string& id, FigureResult& r
   for (std::size_t k = 0; k < phis.size(); ++k) {
     const long g = phi_group_near(*t, phis[k]);
     if (g < 0) continue;
-    RatioGroup rg{fmt::format("phi {:g}", phis[k]), {}, {}, phis[k], {}};
+    RatioGroup rg{fmt::format("{} phi {:g}", r.name, phis[k]), {}, {}, phis[k], {}};
     for (std::size_t i : rows_where(*t, "i_phi", g)) {
       const double phi = at(*t, i, "phi"), T = at(*t, i, "T"), gd = at(*t, i, "gamma_dot"), rho = at(*t, i, "rho_s");
       const double v = at(*t, i, "mu_s") * gd, se = at(*t, i, "mu_s_se") * gd;
