@@ -3,8 +3,6 @@
 // combined over T per phi bin (weighted mean of the per-bin ratios).
 #include <fmt/format.h>
 
-#include <algorithm>
-
 #include "figures/panels/figures.hpp"
 #include "figures/panels/helpers.hpp"
 
@@ -24,15 +22,13 @@ FigureResult figure_18(const Context& ctx) {
   std::vector<double> zphi, zval, zse;
   // The paper's phi range and suspensions only: the zz slope is fitted to the phi bins of
   // the runs inside them.
-  Domain dom, xy_dom;
+  Domain dom;
   dom.exclude_slugs(ctx, ctx.select(s));
-  xy_dom.exclude_slugs(ctx, ctx.select(s));
-  Domain high_dom;
+  Domain high_dom = dom;
   high_dom.rows = "phi >= 0.3, each component's ratio over the T bins of a (run, phi bin)";
-  high_dom.exclude_slugs(ctx, ctx.select(s));
   int k = 0;
   for (const RunEntry* r : ctx.select(s)) {
-    const bool slug = std::find(dom.slug_runs.begin(), dom.slug_runs.end(), r->name) != dom.slug_runs.end();
+    const bool slug = dom.slug_run(r->name);
     const CsvTable* t = ctx.table(*r, 3, "bins_phi_T.csv");
     if (!t) continue;
     for (const auto& m : source_meta(*r, 3, "bins_phi_T.csv", *t)) p.data.meta.push_back(m);
@@ -73,7 +69,7 @@ FigureResult figure_18(const Context& ctx) {
     return res;
   }
   res.checks.push_back(collapse_check("fig18", "xx_equals_yy", "sigma_xx and sigma_yy are indistinguishable", xy, 0.05,
-                                      "'to within computational accuracy' read as 5 %", 3, xy_dom));
+                                      "'to within computational accuracy' read as 5 %", 3, dom));
   res.checks.push_back(collapse_check("fig18", "high_phi_within_20pct",
                                       "at higher volume fractions (phi >= 0.3) every component is within +-20 % of the "
                                       "mean normal stress",

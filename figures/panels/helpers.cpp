@@ -252,10 +252,13 @@ bool Domain::admit(const Context& ctx, const RunEntry& r) {
   return false;
 }
 
+bool Domain::slug_run(const std::string& name) const {
+  return std::find(slug_runs.begin(), slug_runs.end(), name) != slug_runs.end();
+}
+
 bool Domain::slug_group(const std::string& label) const {
-  for (const std::string& run : slug_runs)
-    if (label.size() > run.size() && label.compare(0, run.size(), run) == 0 && label[run.size()] == ' ') return true;
-  return false;
+  const std::size_t space = label.find(' ');
+  return space != std::string::npos && slug_run(label.substr(0, space));
 }
 
 void Domain::exclude_slugs(const Context& ctx, const std::vector<const RunEntry*>& runs) {

@@ -103,7 +103,9 @@ struct Domain {
   std::vector<std::string> slug_runs;
   std::string slug_text;
   [[nodiscard]] bool contains_phi(double phi) const { return !(phi < phi_min) && !(phi > phi_max); }  // NaN: in
-  // Whether a per-run group ("<run> phi 0.434 ...") belongs to a slug run.
+  // Whether run `name` is one of slug_runs, and whether a per-run group ("<run> phi 0.434
+  // ...") belongs to one.
+  [[nodiscard]] bool slug_run(const std::string& name) const;
   [[nodiscard]] bool slug_group(const std::string& label) const;
   // Records every run of `runs` that is a slug.
   void exclude_slugs(const Context& ctx, const std::vector<const RunEntry*>& runs);
