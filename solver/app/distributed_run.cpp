@@ -13,6 +13,7 @@
 #include "solver/app/run_steps.hpp"
 #include "solver/app/run_summary.hpp"
 #include "solver/dem/diverged.hpp"
+#include "solver/dem/shear.hpp"
 #include "solver/io/coordination.hpp"
 #include "solver/io/run_files.hpp"
 #include "solver/parallel/distributed_simulation.hpp"
@@ -330,7 +331,15 @@ nlohmann::json run_scene_distributed(const scene::Scene& scene, const RunOptions
   const std::uint64_t step_start = sim.dem().steps();
   std::string status, error;
   try {
-    status = step_loop(scene, sim, rec, summary, options, stop);
+    const BoxMeter meter{[&](const std::vector<dem::PairForce>& pairs) {
+                           return parallel::shear_record(comm, parts.simulation->dem(), pairs).shear_stress;
+                         },
+                         [&] {
+                           double mine = dem::particle_mass(parts.simulation->dem().particles()), all = 0.0;
+                           MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, comm);
+                           return all;
+                         }};
+    status = step_loop(scene, sim, rec, summary, options, stop, meter);
     rec.checkpoint(true);
   } catch (const dem::DivergedError& e) {  // on every process at the same step: no checkpoint of this state
     status = "diverged";

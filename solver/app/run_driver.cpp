@@ -10,6 +10,7 @@
 #include "solver/app/run_steps.hpp"
 #include "solver/app/run_summary.hpp"
 #include "solver/dem/diverged.hpp"
+#include "solver/dem/shear.hpp"
 #include "solver/io/run_files.hpp"
 #include "solver/io/run_output.hpp"
 #include "solver/simulation/gas_checkpoint.hpp"
@@ -96,7 +97,11 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
     write_scene_files(dir, scene);
     rec.emplace(scene, sim, start.info, dir, options.force);
     if (options.resume) rec->resumed_at(sim.dem().time());
-    outcome.status = step_loop(scene, sim, *rec, summary, options, interrupted);
+    const BoxMeter meter{[&sim](const std::vector<dem::PairForce>& pairs) {
+                           return dem::stress_tensor(sim.dem().particles(), pairs, sim.dem().box()).shear_stress();
+                         },
+                         [&sim] { return particle_mass(sim.dem().particles()); }};
+    outcome.status = step_loop(scene, sim, *rec, summary, options, interrupted, meter);
     rec->checkpoint(true);
   } catch (const dem::DivergedError& e) {
     outcome = {"diverged", e.what()};

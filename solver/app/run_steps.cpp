@@ -3,10 +3,15 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <fmt/format.h>
+
 #include <iostream>
+#include <optional>
+#include <stdexcept>
 #include <unistd.h>
 
 #include "solver/app/progress_line.hpp"
+#include "solver/dem/shear_control.hpp"
 #include "solver/io/run_files.hpp"
 #include "solver/simulation/system_builder.hpp"
 
@@ -58,8 +63,38 @@ void warn(nlohmann::json& summary, const scene::Scene& scene, const simulation::
   }
 }
 
+namespace {
+
+// The plate of a stress-controlled scene: M = plate_mass x the particles' mass per area of
+// the sliding face (shear_control.hpp).
+std::optional<dem::ShearStressControl> shear_control(const scene::Scene& scene, const dem::System& sys,
+                                                     const BoxMeter& meter) {
+  if (!scene.shear.controlled()) return std::nullopt;
+  const dem::PeriodicBox& box = sys.box();
+  return dem::ShearStressControl{*scene.shear.stress,
+                                 scene.shear.plate_mass * meter.particle_mass() / (box.length.x * box.length.y),
+                                 scene.shear.control_interval};
+}
+
+// One control update from the measured tau. A rate beyond what the time step resolves ends
+// the run with an error that says so (the checkpoint before it stays the resume point).
+void steer(const dem::ShearStressControl& control, const scene::Scene& scene, dem::System& sys, double tau) {
+  const double u = control.next_velocity(sys.particles().shear.velocity, tau, sys.dt());
+  const double rate = sys.box().rate_of_image_speed(u);
+  if (!(std::abs(rate) <= scene::resolved_shear_rate(scene)))
+    throw std::runtime_error(fmt::format(
+        "{}: [shear] stress = {:g} Pa drove the shear rate to {:g} 1/s at t = {:g} s (measured tau = {:g} Pa), beyond "
+        "|rate| <= {:g} 1/s that [time_step] max_impact_speed = {:g} m/s resolves: raise max_impact_speed or lower "
+        "the stress",
+        scene.file.string(), control.stress, rate, sys.time(), tau, scene::resolved_shear_rate(scene),
+        scene.time_step.max_impact_speed));
+  sys.set_shear_velocity(u);
+}
+
+}  // namespace
+
 std::string step_loop(const scene::Scene& scene, simulation::Simulation& sim, Recorder& rec, nlohmann::json& summary,
-                      const RunOptions& options, const std::function<bool()>& stop) {
+                      const RunOptions& options, const std::function<bool()>& stop, const BoxMeter& meter) {
   const auto sys = [&sim]() -> const dem::System& { return sim.dem(); };  // a snapshot may re-split the run
   ProgressLine progress(options.progress && ::isatty(STDERR_FILENO) != 0);
   const double dt = sim.advance_time();  // one DEM step, or one coupling interval with gas
@@ -69,18 +104,21 @@ std::string step_loop(const scene::Scene& scene, simulation::Simulation& sim, Re
   const std::uint64_t step_start = sys().steps();
   const double n = static_cast<double>(sys().particles().n_owned);
   std::vector<dem::PairForce> pairs;
+  const std::optional<dem::ShearStressControl> control = shear_control(scene, sys(), meter);
   std::string status = "finished";
   while (sys().time() < t_end - 0.5 * dt && sys().steps() - step_start < options.max_steps) {
     if (stop()) {
       status = "interrupted";
       break;
     }
-    if (sys().time() + dt >= next_snapshot - 0.5 * dt) {
-      sim.advance(&pairs);
+    const bool snapshot = sys().time() + dt >= next_snapshot - 0.5 * dt;
+    const bool measure = control && control->due(sys().steps() + 1);  // a sheared scene: one DEM step per advance
+    if (snapshot || measure) sim.advance(&pairs);
+    else sim.advance();
+    if (measure) steer(*control, scene, sim.dem(), meter.shear_stress(pairs));
+    if (snapshot) {
       rec.snapshot(pairs, summary);
       next_snapshot += interval;
-    } else {
-      sim.advance();
     }
     progress.update(sys().time(), t_end, n * static_cast<double>(sys().steps() - step_start));
   }

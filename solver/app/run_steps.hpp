@@ -65,12 +65,23 @@ void write_scene_files(const std::filesystem::path& dir, const scene::Scene& sce
 // taken as given whose overlaps store more energy than the time step resolves, deprecated keys.
 void warn(nlohmann::json& summary, const scene::Scene& scene, const simulation::Simulation& sim, bool resumed);
 
+// What a stress-controlled sheared run measures of the whole box (over every process of a
+// decomposed run, the same value on each): tau = -sigma_xz from a recorded step's pairs
+// (eq. 2.15), and the particles' total mass [kg].
+struct BoxMeter {
+  std::function<double(const std::vector<dem::PairForce>&)> shear_stress;
+  std::function<double()> particle_mass;
+};
+
 // Advance to the end of the run (or max_steps, or `stop()` true), a snapshot at every
 // snapshot_interval of simulated time; the first snapshot time follows the current time, so
 // a resumed run continues the cadence. Returns "finished", "stopped" or "interrupted".
 // `stop` is asked before every advance (a decomposed run: the processes' flags reduced, so
-// that they all stop at the same advance).
+// that they all stop at the same advance). A stress-controlled scene ([shear] stress) moves
+// the images' speed every control_interval steps (dem::ShearStressControl, from `meter`),
+// before that step's snapshot and checkpoint, so a resumed run continues bit for bit.
 [[nodiscard]] std::string step_loop(const scene::Scene& scene, simulation::Simulation& sim, Recorder& rec,
-                                    nlohmann::json& summary, const RunOptions& options, const std::function<bool()>& stop);
+                                    nlohmann::json& summary, const RunOptions& options, const std::function<bool()>& stop,
+                                    const BoxMeter& meter);
 
 }  // namespace cgcm::app

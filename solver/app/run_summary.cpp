@@ -54,6 +54,11 @@ nlohmann::json summary_start(const scene::Scene& scene, const simulation::Simula
   if (scene.shear.rate != 0.0)
     summary["shear"] = {{"rate_1_s", scene.shear.rate}, {"gradient", "z"}, {"flow", "x"},
                         {"offset_initial_m", sys.particles().shear.offset}, {"series", nlohmann::json::array()}};
+  if (scene.shear.controlled()) {  // rate_1_s is then the start's; each entry's rate_1_s is the rate at that step
+    summary["shear"]["stress_applied_Pa"] = *scene.shear.stress;
+    summary["shear"]["plate_mass"] = scene.shear.plate_mass;
+    summary["shear"]["control_interval"] = scene.shear.control_interval;
+  }
   if (resumed) summary["resumed_at"] = {{"time_s", sys.time()}, {"step", sys.steps()}};
   return summary;
 }
@@ -61,6 +66,7 @@ nlohmann::json summary_start(const scene::Scene& scene, const simulation::Simula
 nlohmann::json shear_entry(const io::ShearRecord& r, double time, std::uint64_t step) {
   return {{"time_s", time},
           {"step", step},
+          {"rate_1_s", r.rate},
           {"offset_m", r.offset},
           {"temperature", r.temperature},
           {"pressure_Pa", r.pressure},

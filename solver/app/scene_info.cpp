@@ -37,6 +37,13 @@ nlohmann::json shear_info(const scene::Scene& s, double phi, double g) {
                       {"neighbour_speed_m_s", std::abs(rate) * d},
                       {"face_speed_m_s", 0.5 * std::abs(rate) * s.domain.size[2]},
                       {"strain", std::abs(rate) * s.run.duration}};
+  if (s.shear.controlled()) {  // the rate is the start's; the plate in the particles' mass per area
+    const double m_area = s.material.rho_p * phi * s.domain.size[2];
+    j["stress_controlled"] = {{"stress_Pa", *s.shear.stress},
+                              {"plate_mass_kg_m2", s.shear.plate_mass * m_area},
+                              {"control_interval", s.shear.control_interval},
+                              {"max_rate_1_s", scene::resolved_shear_rate(s)}};
+  }
   const double t0 = s.initial.speed_rms * s.initial.speed_rms / 3.0;
   if (t0 > 0.0) {
     closures::Parameters cp;
@@ -244,6 +251,13 @@ std::string scene_info_text(const scene::Scene& s) {
                      sh["rate_1_s"].get<double>(), sh["face_speed_m_s"].get<double>(), sh["rate_tau_st"].get<double>(),
                      sh["rate_sqrt_d_over_g"].get<double>(), sh["neighbour_speed_m_s"].get<double>(),
                      sh["strain"].get<double>());
+    if (sh.contains("stress_controlled")) {
+      const auto& sc = sh["stress_controlled"];
+      t += fmt::format("                 stress-controlled: tau_a = {:.4g} Pa drives the faces (plate of {:.4g} kg/m^2, "
+                       "tau measured every {} steps); gamma_dot above is the start's, at most {:.4g} 1/s resolved\n",
+                       sc["stress_Pa"].get<double>(), sc["plate_mass_kg_m2"].get<double>(),
+                       sc["control_interval"].get<std::uint64_t>(), sc["max_rate_1_s"].get<double>());
+    }
     if (sh.contains("initial_T"))
       t += fmt::format("                 at the initial T = {:.4g} m^2/s^2: gamma_dot d / sqrt(T) = {:.4g}, inertial "
                        "number I = gamma_dot d / sqrt(p/rho_s) = {:.4g} (p of eq. 3.5)\n",

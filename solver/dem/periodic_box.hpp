@@ -23,6 +23,13 @@ namespace cgcm::dem {
 struct PeriodicBox {
   Vec3 length{1.0, 1.0, 1.0};
   double shear_rate = 0.0;  // gamma_dot [1/s] of the Lees-Edwards boundary (0: plain periodic)
+  // The rate follows a stress controller (shear_control.hpp, System::set_shear_velocity):
+  // it is a state, not a setting, so a System given particles whose images already slide
+  // (a restart) takes the rate from their speed; shear_rate is then the start's only.
+  bool shear_controlled = false;
+
+  // The rate of images sliding at u = gamma_dot L_z (the one formula from speed to rate).
+  [[nodiscard]] double rate_of_image_speed(double u) const noexcept { return u / length.z; }
 
   // Streaming velocity of the imposed simple shear at height z (any z, also outside the
   // box: the profile continues across the sliding faces).

@@ -76,6 +76,13 @@ struct LayerProfile {
   return r;
 }
 
+// The owned particles' total mass [kg].
+[[nodiscard]] inline double particle_mass(const Particles& p) noexcept {
+  double m = 0.0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) m += p.mass[i];
+  return m;
+}
+
 // Stress tensor of the whole box, eq. (2.15), compression positive, row-major [a][b]:
 // sigma = (1/V) [sum over recorded pairs r_ij (x) f_ij + sum_i m_i c_i (x) c_i]
 // (each pair once, as System::step_and_record lists them; kinetic part relative to u_s).

@@ -123,7 +123,12 @@ System::System(Unbuilt, SystemConfig config, Particles particles, std::shared_pt
 
   if (!std::isfinite(config_.box.shear_rate))
     throw std::invalid_argument("System: shear rate " + num(config_.box.shear_rate) + " 1/s is not finite");
-  p_.shear.velocity = config_.box.shear_rate * config_.box.length.z;  // the offset comes with the particles
+  // The offset comes with the particles. A stress-controlled run's image speed is its state
+  // (saved, or handed on by a restart on other processes): the rate follows from it.
+  if (config_.box.shear_controlled && p_.shear.velocity != 0.0)
+    config_.box.shear_rate = config_.box.rate_of_image_speed(p_.shear.velocity);
+  else
+    p_.shear.velocity = config_.box.shear_rate * config_.box.length.z;
   if (halo_) {  // every process slides its images alike (Lees-Edwards; MpiHalo refreshes them)
     const double offset = halo_->max_over_ranks(p_.shear.offset);
     if (halo_->min_over_ranks(p_.shear.offset) != offset)
@@ -321,6 +326,14 @@ void System::refresh_forces() {
   history_dt_ = 0.0;
   compute_forces(nullptr);
   history_dt_ = dt_;
+}
+
+void System::set_shear_velocity(double u) {
+  if (!config_.box.shear_controlled || !p_.shear.active())
+    throw std::logic_error("System::set_shear_velocity: the box is not a stress-controlled sheared one");
+  if (!std::isfinite(u)) throw std::invalid_argument("System::set_shear_velocity: image speed " + num(u) + " m/s");
+  p_.shear.velocity = u;
+  config_.box.shear_rate = config_.box.rate_of_image_speed(u);
 }
 
 void System::set_external_forces(std::span<const Vec3> f) {

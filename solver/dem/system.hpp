@@ -155,6 +155,11 @@ class System {
   // compute_forces sums it), without recomputing the contacts.
   void set_external_forces(std::span<const Vec3> f);
 
+  // Stress-controlled shear (config().box.shear_controlled, shear_control.hpp): the images
+  // slide at u = gamma_dot L_z from the next step on (the next ghost refresh); the rate is
+  // box().rate_of_image_speed(u). With a halo every process must set the same u.
+  void set_shear_velocity(double u);
+
  private:
   // The constructor's checks and set-up (time step, ranges, kernels) without the first
   // rebuild and force evaluation, which the public constructor adds and a restore with a

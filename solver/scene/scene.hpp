@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -100,9 +101,15 @@ struct TimeStepSpec {
 };
 
 // Homogeneous simple shear through the Lees-Edwards boundary (solver/dem/periodic_box.hpp):
-// u_x = rate (z - L_z/2), gradient along z. 0 = no shear (the key left out).
+// u_x = rate (z - L_z/2), gradient along z. 0 = no shear (the key left out). With `stress`
+// the rate is the start's only: the images are then driven by the applied shear stress
+// (solver/dem/shear_control.hpp) and the rate follows the material.
 struct ShearSpec {
-  double rate = 0.0;  // gamma_dot [1/s]
+  double rate = 0.0;                  // gamma_dot [1/s] (imposed, or the stress-controlled start's)
+  std::optional<double> stress;       // tau_a [Pa]: stress-controlled
+  double plate_mass = 1.0;            // M, in the particles' mass per unit area of the sliding face
+  std::uint64_t control_interval = 10;  // steps between measurements of tau
+  [[nodiscard]] bool controlled() const noexcept { return stress.has_value(); }
   bool operator==(const ShearSpec&) const = default;
 };
 
@@ -149,6 +156,12 @@ struct Scene {
   NeighbourSpec neighbour;
   RunSpec run;
 };
+
+// The largest |shear rate| the time step resolves: neighbours pass each other at
+// ~ gamma_dot d, which must stay within [time_step] max_impact_speed.
+[[nodiscard]] inline double resolved_shear_rate(const Scene& s) noexcept {
+  return s.time_step.max_impact_speed / s.material.d;
+}
 
 // True when two scenes simulate the same physics from the same start (everything but the
 // name, the file, the run length and the output cadence): a run may be resumed with a

@@ -233,19 +233,35 @@ void read_time_step(TableReader& top, Scene& s) {
 // [shear] rate = gamma_dot (unit "1/s" or "1/tau_st"): homogeneous simple shear through the
 // Lees-Edwards boundary. Neighbours then approach at ~ gamma_dot d, which the time step must
 // resolve (max_impact_speed); the gas coupling and gravity have no sliding boundary.
+// stress = tau_a [Pa] makes it stress-controlled (rate: the start's, not zero), with
+// plate_mass (in the particles' mass per area of the sliding face) and control_interval.
 void read_shear(TableReader& top, Scene& s, double tau) {
   auto sh = top.table("shear");
   if (!sh) return;
   const double unit = sh->choice("unit", 0, {"1/s", "1/tau_st"}) == 0 ? 1.0 : 1.0 / tau;
   s.shear.rate = sh->required_number("rate", {}) * unit;
+  if (sh->has("stress")) {
+    s.shear.stress = sh->required_number("stress", {});
+    if (!std::isfinite(*s.shear.stress))
+      throw SceneError(sh->where("stress") + " must be a finite shear stress in Pa");
+    if (s.shear.rate == 0.0)
+      throw SceneError(sh->where("rate") +
+                       " = 0 with a stress: a stress-controlled box starts sliding at a non-zero rate (e.g. 1 1/s; "
+                       "under a stress below the yield stress it comes to rest from there)");
+    s.shear.plate_mass = sh->number("plate_mass", s.shear.plate_mass, Range::positive());
+    s.shear.control_interval =
+        static_cast<std::uint64_t>(sh->integer("control_interval", static_cast<long long>(s.shear.control_interval), 1, 1000000));
+  } else {
+    for (const char* key : {"plate_mass", "control_interval"})
+      if (sh->has(key)) throw SceneError(sh->where(key) + " is only used with a stress (stress-controlled shear)");
+  }
   const double neighbour_speed = std::abs(s.shear.rate) * s.material.d;
-  if (!std::isfinite(s.shear.rate) || neighbour_speed > s.time_step.max_impact_speed)
+  if (!std::isfinite(s.shear.rate) || !(std::abs(s.shear.rate) <= resolved_shear_rate(s)))
     throw SceneError(sh->where("rate") +
                      fmt::format(" = {:g} 1/s moves neighbours past each other at gamma_dot d = {:g} m/s, above "
                                  "[time_step] max_impact_speed = {:g} m/s that the time step resolves (allowed: "
                                  "|rate| <= {:g} 1/s, or raise max_impact_speed)",
-                                 s.shear.rate, neighbour_speed, s.time_step.max_impact_speed,
-                                 s.time_step.max_impact_speed / s.material.d));
+                                 s.shear.rate, neighbour_speed, s.time_step.max_impact_speed, resolved_shear_rate(s)));
   if (s.shear.rate != 0.0 && s.effects.gas)
     throw SceneError(sh->where("rate") +
                      " with [effects] gas = true is not supported (the gas grid has no "

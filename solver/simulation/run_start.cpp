@@ -117,6 +117,7 @@ dem::Particles snapshot_particles(const io::Snapshot& snap, const scene::Scene& 
 void adopt_particles(dem::Particles& p, const scene::Scene& scene, const StartFrom& from) {
   p.clear_ghosts();
   for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = {};
+  if (scene.shear.controlled()) p.shear.velocity = 0.0;  // start at the scene's rate, not the other run's image speed
   if (from.shear_change != 0.0) {  // keep the peculiar velocities, change the streaming profile
     dem::PeriodicBox change = make_system_config(scene).box;
     change.shear_rate = from.shear_change;

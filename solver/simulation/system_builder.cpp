@@ -23,6 +23,7 @@ dem::SystemConfig make_system_config(const Scene& s) {
   dem::SystemConfig c;
   c.box.length = {s.domain.size[0], s.domain.size[1], s.domain.size[2]};
   c.box.shear_rate = s.shear.rate;
+  c.box.shear_controlled = s.shear.controlled();
   c.materials = {dem::Material{m.Y_soft, m.nu, m.e_p, m.mu_p, m.rho_p}};
   c.effects.friction = s.effects.friction;
   c.effects.rotation = s.effects.rotation;
@@ -52,6 +53,7 @@ dem::Particles relax_overlaps(const Scene& s, dem::Particles p, std::size_t max_
   config.effects.friction = false;  // frictional spheres jam near 0.55: pack frictionless
   config.effects.rotation = false;
   config.box.shear_rate = 0.0;  // packed at rest; a sheared scene gets its profile afterwards
+  config.box.shear_controlled = false;
   for (std::size_t i = 0; i < p.n_owned; ++i) p.v[i] = p.omega[i] = {};  // from rest
   dem::System sys(config, std::move(p));
   // FIRE (Bitzek et al., Phys. Rev. Lett. 97, 170201, 2006) at the DEM's fixed dt: the

@@ -222,6 +222,68 @@ TEST(Run, ShearedResumeIsBitExact) {
   fs::remove_all(split_dir);
 }
 
+// A stress-controlled sheared scene ([shear] stress): the images are driven by the applied
+// stress against the box's own (dem::ShearStressControl), so the rate leaves its start value:
+// with no stress applied the material's resistance brakes the box, with 3x its stress the box
+// speeds up. --resume from a step between two control updates continues bit for bit (the
+// checkpoint's image speed is the rate), and each snapshot records the rate at its step.
+TEST(Run, StressControlledShearFollowsTheStressAndResumesBitExact) {
+  const auto braked_dir = fresh_dir("controlled_braked"), split_dir = fresh_dir("controlled_split"),
+             driven_dir = fresh_dir("controlled_driven");
+  const std::vector<std::string> controlled = {"shear.rate=3000.0", "shear.plate_mass=0.02", "shear.control_interval=4"};
+  auto with = [&](const std::string& stress) {
+    std::vector<std::string> o = controlled;
+    o.push_back("shear.stress=" + stress);
+    return cgcm::scene::parse_scene(kScene, "tiny.toml", o);
+  };
+  const auto braked = with("0.0");
+  ASSERT_TRUE(braked.shear.controlled());
+  const auto a = cgcm::app::run_scene(braked, {braked_dir, false, false});
+  ASSERT_EQ(a["status"], "finished");
+  const auto& series = a["shear"]["series"];
+  ASSERT_EQ(series.size(), 2u);
+  EXPECT_EQ(a["shear"]["stress_applied_Pa"].get<double>(), 0.0);
+  const double tau = series[0]["shear_stress_Pa"].get<double>();
+  EXPECT_GT(tau, 0.0);  // the material resists ...
+  EXPECT_LT(series[0]["rate_1_s"].get<double>(), 3000.0);  // ... and brakes the box
+  EXPECT_LT(series[1]["rate_1_s"].get<double>(), series[0]["rate_1_s"].get<double>());
+  // the same from a stop between two control updates (77 = 4 x 19 + 1)
+  const auto first = cgcm::app::run_scene(braked, {split_dir, false, false, 77});
+  ASSERT_EQ(first["status"], "stopped");
+  const auto second = cgcm::app::run_scene(braked, {split_dir, false, false, UINT64_MAX, true});
+  ASSERT_EQ(second["status"], "finished");
+  const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(braked_dir));
+  const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(split_dir));
+  expect_same_particles(ca, cb);
+  EXPECT_EQ(ca.particles.shear.offset, cb.particles.shear.offset);
+  EXPECT_EQ(ca.particles.shear.velocity, cb.particles.shear.velocity);
+  EXPECT_EQ(second["shear"]["series"].back()["rate_1_s"].get<double>(), series.back()["rate_1_s"].get<double>());
+  // the image speed is gamma_dot L_z with the recorded rate
+  EXPECT_DOUBLE_EQ(ca.particles.shear.velocity, series.back()["rate_1_s"].get<double>() * ca.box_length.z);
+  // another applied stress is another run: refused on resume
+  const auto other = with("1.0");
+  EXPECT_THROW((void)cgcm::app::run_scene(other, {split_dir, false, false, UINT64_MAX, true}), std::runtime_error);
+  // 3x the material's stress speeds the box up
+  const auto d = cgcm::app::run_scene(with(std::to_string(3.0 * tau)), {driven_dir, false, false});
+  ASSERT_EQ(d["status"], "finished");
+  EXPECT_GT(d["shear"]["series"][0]["rate_1_s"].get<double>(), 3000.0);
+  for (const auto& dir : {braked_dir, split_dir, driven_dir}) fs::remove_all(dir);
+}
+
+// A stress that drives the rate beyond what the time step resolves ends the run with an
+// error naming the key, the rate and the limit; the last checkpoint stays the resume point.
+TEST(Run, StressControlledShearBeyondTheResolvedRateFails) {
+  const auto dir = fresh_dir("controlled_runaway");
+  const auto s = cgcm::scene::parse_scene(
+      kScene, "tiny.toml", {"shear.rate=3000.0", "shear.stress=1e6", "shear.plate_mass=0.01", "shear.control_interval=2"});
+  const auto a = cgcm::app::run_scene(s, {dir, false, false});
+  EXPECT_EQ(a["status"], "failed");
+  const std::string error = a["error"].get<std::string>();
+  EXPECT_NE(error.find("[shear] stress = 1e+06 Pa drove the shear rate to"), std::string::npos) << error;
+  EXPECT_NE(error.find("max_impact_speed"), std::string::npos) << error;
+  fs::remove_all(dir);
+}
+
 // DIR/scene.toml is the scene that ran: overrides applied, a valid scene that runs the same
 // simulation bit for bit (and has the same hash); the file as given sits beside it.
 TEST(Run, EffectiveSceneFileRepeatsTheRun) {

@@ -138,6 +138,32 @@ TEST(SceneReader, ShearRateUnitsAndLimits) {
   EXPECT_NE(error_of(kMinimal + "\n[shear]\nrate = 100.0\nspeed = 1.0\n").find("speed"), std::string::npos);
 }
 
+// [shear] stress: stress-controlled shear (the rate is the start's), its plate mass (in the
+// particles' mass per area) and control interval; another stress is another physics.
+TEST(SceneReader, ShearStressControl) {
+  const std::string sh = "\n[shear]\nrate = 50.0\n";
+  const auto s = cs::parse_scene(kMinimal + sh + "stress = 0.6\n", "scene.toml");
+  ASSERT_TRUE(s.shear.controlled());
+  EXPECT_EQ(*s.shear.stress, 0.6);
+  EXPECT_EQ(s.shear.plate_mass, 1.0);
+  EXPECT_EQ(s.shear.control_interval, 10u);
+  EXPECT_FALSE(cs::parse_scene(kMinimal + sh, "scene.toml").shear.controlled());
+  const auto t = cs::parse_scene(kMinimal + sh + "stress = 0.6\nplate_mass = 0.1\ncontrol_interval = 3\n", "scene.toml");
+  EXPECT_EQ(t.shear.plate_mass, 0.1);
+  EXPECT_EQ(t.shear.control_interval, 3u);
+  EXPECT_FALSE(cs::same_physics(s, t));
+  EXPECT_FALSE(cs::same_physics(s, cs::parse_scene(kMinimal + sh + "stress = 0.7\n", "scene.toml")));
+  const std::string zero = error_of(kMinimal + "\n[shear]\nrate = 0.0\nstress = 0.6\n");
+  EXPECT_NE(zero.find("[shear] rate = 0 with a stress"), std::string::npos) << zero;
+  const std::string mass = error_of(kMinimal + sh + "stress = 0.6\nplate_mass = 0.0\n");
+  EXPECT_NE(mass.find("plate_mass"), std::string::npos) << mass;
+  const std::string interval = error_of(kMinimal + sh + "stress = 0.6\ncontrol_interval = 0\n");
+  EXPECT_NE(interval.find("control_interval"), std::string::npos) << interval;
+  const std::string alone = error_of(kMinimal + sh + "plate_mass = 0.1\n");
+  EXPECT_NE(alone.find("only used with a stress"), std::string::npos) << alone;
+  EXPECT_NE(error_of(kMinimal + sh + "stress = \"high\"\n").find("stress"), std::string::npos);
+}
+
 // [neighbour] skin, in particle diameters: a cost knob (results change by round-off), so a
 // run resumes only with its own skin; the ghost shell of range + skin must fit twice in the
 // shortest box length (10 d here: skin <= 5 - 1).
