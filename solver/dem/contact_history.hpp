@@ -4,20 +4,12 @@
 // neighbour-list rebuilds, re-ordering and periodic wraps (ghosts carry their owner's id).
 #include <cstdint>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
+#include "solver/dem/history_store.hpp"
 #include "solver/dem/neighbour_list.hpp"
 
 namespace cgcm::dem {
-
-// Stashed histories between a stash and a restore: pair_key -> displacement oriented from
-// the smaller to the larger id.
-using HistoryStore = std::unordered_map<std::uint64_t, Vec3>;
-
-[[nodiscard]] constexpr std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) noexcept {
-  return a < b ? (std::uint64_t{a} << 32) | b : (std::uint64_t{b} << 32) | a;
-}
 
 class ContactHistory {
  public:
@@ -30,7 +22,6 @@ class ContactHistory {
   // Before a rebuild: move every non-zero entry into the id-keyed store (sized once for
   // the active entries: no rehash while it fills).
   void stash(const Particles& p, const NeighbourList& nl) {
-    store_.clear();
     std::size_t n_active = 0;
     for (const std::uint8_t a : active) n_active += a != 0 ? 1u : 0u;
     store_.reserve(n_active);
@@ -45,8 +36,8 @@ class ContactHistory {
       }
   }
   // After a rebuild: one entry per new list entry, taken from the store where present.
-  // The store is released afterwards: its nodes and buckets are only needed during a
-  // rebuild (kept, they held ~56 B per active contact between rebuilds).
+  // The store is released afterwards: it is only needed during a rebuild (kept, it would
+  // hold 64-128 B per active contact between rebuilds).
   void restore(const Particles& p, const NeighbourList& nl) {
     const auto& first = nl.first();
     const auto& partner = nl.partner();
@@ -61,19 +52,18 @@ class ContactHistory {
       for (std::size_t i = 0; i + 1 < first.size(); ++i)
         for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
           const std::uint32_t a = p.id[i], b = p.id[partner[k]];
-          const auto it = store_.find(pair_key(a, b));
-          if (it != store_.end()) {
-            values[k] = a < b ? it->second : -it->second;
+          if (const Vec3* h = store_.find(pair_key(a, b))) {
+            values[k] = a < b ? *h : -*h;
             active[k] = 1;
           }
         }
-    HistoryStore().swap(store_);
+    store_.release();
   }
   // Histories given by id pairs (displacement oriented from id_a to id_b), e.g. from
   // another run's checkpoint, put into the current list; pairs not listed start at zero.
   void seed(const Particles& p, const NeighbourList& nl, std::span<const std::uint32_t> id_a,
             std::span<const std::uint32_t> id_b, std::span<const Vec3> displacement) {
-    store_.clear();
+    store_.reserve(id_a.size());
     for (std::size_t k = 0; k < id_a.size(); ++k)
       store_.emplace(pair_key(id_a[k], id_b[k]), id_a[k] < id_b[k] ? displacement[k] : -displacement[k]);
     restore(p, nl);

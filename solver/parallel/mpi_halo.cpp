@@ -90,13 +90,13 @@ void MpiHalo::migrate(dem::Particles& p, dem::HistoryStore& history) {
   for (std::size_t i = 0; i < p.n_owned; ++i)
     if (!dec_->owns(p.x[i])) boundary.insert(p.id[i]);
   std::vector<double> outgoing;  // (id_a, id_b, displacement) of the pairs another process may list
-  for (const auto& [key, h] : history) {
+  history.for_each([&](std::uint64_t key, const Vec3& h) {
     const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xffffffffu);
-    if (!boundary.count(a) && !boundary.count(b)) continue;
+    if (!boundary.count(a) && !boundary.count(b)) return;
     put(outgoing, a);
     put(outgoing, b);
     put(outgoing, h);
-  }
+  });
   share_history(std::move(outgoing), history);
   for (int d = 0; d < 3; ++d) migrate_axis(p, d);
 }

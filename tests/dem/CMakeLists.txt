@@ -8,6 +8,7 @@ cgcm_add_gtest(dem_haff_test LABELS physics SOURCES haff_test.cpp LIBS cgcm_accu
 cgcm_add_gtest(dem_haff_slow_test LABELS slow SOURCES haff_slow_test.cpp LIBS cgcm_accuracy TIMEOUT 1200)
 cgcm_add_gtest(dem_hard_cases_test LABELS physics SOURCES hard_cases_test.cpp LIBS cgcm_dem)
 cgcm_add_gtest(dem_contact_law_test LABELS unit SOURCES contact_law_test.cpp LIBS cgcm_dem)
+cgcm_add_gtest(dem_history_store_test LABELS unit SOURCES history_store_test.cpp LIBS cgcm_dem)
 # Frozen forces of a small configuration against tests/dem/frozen_forces.json (refactor guard)
 cgcm_add_gtest(dem_frozen_forces_test LABELS unit SOURCES frozen_forces_test.cpp LIBS cgcm_dem nlohmann_json::nlohmann_json)
 target_compile_definitions(dem_frozen_forces_test PRIVATE CGCM_FROZEN_FORCES_JSON="${CMAKE_CURRENT_SOURCE_DIR}/frozen_forces.json")

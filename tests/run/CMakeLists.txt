@@ -41,7 +41,7 @@ add_test(NAME cli.exact_resume_under_mpirun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpirun_exact_resume_test.sh $<TARGET_FILE:cgcm> ${MPIEXEC_EXECUTABLE}
                  ${PROJECT_SOURCE_DIR}/tests/reproduce/tiny_fluidization.toml
                  ${PROJECT_SOURCE_DIR}/reproduce/scenes/shear/shear_phi0.3.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_mpirun_exact)
-set_tests_properties(cli.exact_resume_under_mpirun PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 60
+set_tests_properties(cli.exact_resume_under_mpirun PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 120
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 # cgcm info --ranks N --from RUN: the imbalance measured on a run's snapshots (even and
 # z-balanced planes) is printed, and a directory without snapshots is a clear error.

@@ -14,7 +14,9 @@
 #    after that and resumed on 2, it goes on on the moved planes bit for bit;
 #  - a Lees-Edwards scene (reproduce/scenes/shear/shear_phi0.3.toml, 0.6 ms) stopped and
 #    resumed on 2: the final budgets, the final image offset and every whole-box shear record
-#    after the resume equal.
+#    after the resume equal;
+#  - the same stress-controlled ([shear] stress = 0: it brakes), stopped between two control
+#    updates: resumed on 2 bit for bit, on 3 with the controlled rate carried on.
 #   mpirun_exact_resume_test.sh CGCM MPIEXEC SCENE SHEAR_SCENE WORK
 set -uo pipefail
 cgcm=$1 mpiexec=$2 scene=$3 shear=$4 work=$5
@@ -113,4 +115,21 @@ run 2 "$shear" --out shear --max-steps 333 "${sh[@]}"
 run 2 "$shear" --out shear --resume "${sh[@]}"; rc=$?
 check "a sheared run stopped and resumed on 2: exact, final budgets and shear records bit for bit" \
   "test $rc -eq 0 && test \"\$(field shear \"(s['status'], s['resumed_at']['exact'], len(s['shear']['series']) > 2)\")\" = \"('finished', True, True)\" && same_budgets shear_full shear"
+
+# stress-controlled (no stress applied: the box brakes from 1000 to ~660 1/s), stopped at a
+# step between two control updates (333 = 7 x 47 + 4): on 2 exact, on 3 the rate carried on
+# (not reset to the scene's start: that would end near 740 1/s)
+sc=("${sh[@]}" --set shear.stress=0.0 --set shear.plate_mass=0.005 --set shear.control_interval=7)
+run 2 "$shear" --out ctl_full "${sc[@]}"
+run 2 "$shear" --out ctl --max-steps 333 "${sc[@]}"
+run 2 "$shear" --out ctl --resume "${sc[@]}"; rc=$?
+check "a stress-controlled sheared run stopped and resumed on 2: exact, the rates bit for bit" \
+  "test $rc -eq 0 && test \"\$(field ctl \"(s['status'], s['resumed_at']['exact'])\")\" = \"('finished', True)\" && same_budgets ctl_full ctl"
+run 2 "$shear" --out ctl3 --max-steps 333 "${sc[@]}"
+run 3 "$shear" --out ctl3 --resume "${sc[@]}"; rc=$?
+check "resumed on 3, it keeps the controlled rate (final rate within 1e-3 of the uninterrupted run's, which braked below 0.8 of the start)" \
+  "test $rc -eq 0 && python3 -c \"
+import json, sys
+a, b = (json.load(open(d + '/summary.json'))['shear']['series'][-1]['rate_1_s'] for d in ('ctl_full', 'ctl3'))
+sys.exit(0 if a < 800 and abs(a - b) <= 1e-3 * a else 1)\""
 exit $fail
