@@ -3,19 +3,27 @@
 reproduce/scenes/shear with `cgcm run`, averages the whole-box T, p and tau of the second
 half of each run's snapshots (summary.json "shear" series) and writes, per scene, the
 measured values next to eqs. (3.5), (3.10), (3.13), (3.31) and (3.29) at the measured T
-(`cgcm closures`), with block standard errors; then the checks of what Table 2 claims for
+relative to the local mean flow (`cgcm closures`), with block standard errors; then the checks of what Table 2 claims for
 these flows (beyond the paper: its data are fluidized beds, not sheared boxes) and a plot.
 
     run_shear.py BUILD OUT [SCENE ...]            runs, OUT/shear_table.csv, checks, OUT/shear.png
     run_shear.py --check TABLE [--expect-deviations FILE] [--out DIR]    checks of a written table
 
+Stress-controlled scenes ([shear] stress = tau_a): the rate is the mean of the second half's
+rates; the box is "arrested" when it slides less than ARREST_STRAIN over that half.
+
 Checks (one per scene; "not applicable" when the box shear-bands, banding > 0.2, so that the
-flow is not the imposed homogeneous one):
+flow is not the imposed homogeneous one, or when a stress-controlled box is arrested):
   non-cohesive, phi <= 0.5:  p / eq. (3.5) within 0.10 + 2 se of 1, mu_s / eq. (3.10) within
                              0.15 + 2 se (the scatter of the paper's data about these curves,
                              g0 of eq. 3.6 above Carnahan-Starling, soft contacts);
   non-cohesive, phi > 0.5:   the same (the model's phi_c = 0.61);
-  cohesive:                  tau / eq. (3.29) within 0.15 + 2 se of 1.
+  cohesive:                  tau / eq. (3.29) within 0.15 + 2 se of 1;
+  stress-controlled, flowing: the mean tau is tau_a within 0.05 + 2 se (the controller holds
+                             the applied stress: M dU/dt averages to zero);
+  yield stress, per cohesive stress series (scene name up to "_stress"): eq. (3.31)'s tau_y
+                             lies in [largest tau_a that arrests, smallest that flows] widened
+                             by 15 % (not applicable without both an arrested and a flowing box).
 A check listed in the deviations file (CSV scene,check,reason) must fail and the others must
 pass (exit 1 otherwise), as `cgcm figures --expect-deviations`. Resumable: a run whose
 summary says finished for the same scene hash is not run again."""
@@ -64,6 +72,9 @@ def block_se(xs, blocks=4):
     return math.sqrt(sum((b - m) ** 2 for b in means) / (blocks - 1) / blocks)
 
 
+ARREST_STRAIN = 0.2
+
+
 def row(cgcm, scene, out):
     s, info = run(cgcm, scene, out)
     series = s["shear"]["series"]
@@ -73,30 +84,43 @@ def row(cgcm, scene, out):
     tau = mean([e["shear_stress_Pa"] for e in steady])
     p_se = block_se([e["pressure_Pa"] for e in steady])
     tau_se = block_se([e["shear_stress_Pa"] for e in steady])
-    face = abs(s["shear"]["rate_1_s"]) * info["domain"]["size_m"][2] / 2.0
+    applied = s["shear"].get("stress_applied_Pa", math.nan)
+    if math.isfinite(applied):  # stress-controlled: the rate is the material's answer
+        rate = mean([e["rate_1_s"] for e in steady])
+        rate_se = block_se([e["rate_1_s"] for e in steady])
+        strain = abs(rate) * (steady[-1]["time_s"] - steady[0]["time_s"])
+    else:
+        rate, rate_se, strain = s["shear"]["rate_1_s"], 0.0, math.nan
+    arrested = 1.0 if strain < ARREST_STRAIN else 0.0
+    face = max(abs(rate), 1e-300) * info["domain"]["size_m"][2] / 2.0
     if "temperature_local" in steady[0]:
         T_local = mean([e["temperature_local"] for e in steady])
         # the flow is the imposed one when every layer's mean c_x is small against the face speed
         banding = mean([max(abs(c) for c in e["layer_mean_cx_m_s"]) for e in steady]) / face
     else:  # a run of a version before the layer profile
         T_local = banding = math.nan
-    rate = s["shear"]["rate_1_s"]
     part = info["particles"]
     d, rho = part["d"], part["rho_p"]
     box = info["domain"]["size_m"]
     phi = part["count"] * math.pi * d**3 / 6.0 / (box[0] * box[1] * box[2])
     mat = tomllib.loads(scene.read_text())["material"]
     A = mat.get("A_real", 0.0) if info["effects"]["cohesion"] != "off" else 0.0
-    q = closures(cgcm, phi=phi, T=T, gammadot=abs(rate), d=d, rho_s=rho, A=A, s_min=mat.get("s_min_real", 1e-9),
+    # the closures at T relative to the local mean flow (eq. 2.16 takes u_s of the cell, here of
+    # ~2 d layers): the whole-box T also counts a profile that departs from the linear one
+    T_model = T_local if math.isfinite(T_local) else T
+    q = closures(cgcm, phi=phi, T=T_model, gammadot=abs(rate), d=d, rho_s=rho, A=A, s_min=mat.get("s_min_real", 1e-9),
                  e_p=mat.get("e_p", 0.9), mu_p=mat.get("mu_p", 0.5))
     return {
         "scene": scene.stem, "phi": phi, "Bo": info["characteristic"]["Bo"] if A > 0 else 0.0,
-        "rate_1_s": rate, "T": T, "T_local": T_local, "banding": banding,
-        "rate_d_over_sqrtT": abs(rate) * d / math.sqrt(T),
+        "rate_1_s": rate, "rate_se_1_s": rate_se, "controlled": 1.0 if math.isfinite(applied) else 0.0,
+        "stress_applied_Pa": applied, "strain_averaged": strain,
+        "arrested": arrested if math.isfinite(applied) else 0.0, "T": T, "T_local": T_local, "banding": banding,
+        "rate_d_over_sqrtT": abs(rate) * d / math.sqrt(T_model) if T_model > 0 else math.nan,
         "p_Pa": p, "p_se_Pa": p_se, "p_eq3_5_Pa": q["p"], "p_ratio": p / q["p"], "p_ratio_se": p_se / q["p"],
         "p_coh_eq3_28_Pa": q["p_coh"],
-        "mu_s_Pa_s": tau / abs(rate), "mu_s_c_eq3_10": q["mu_s_c"], "mu_ratio_3_10": tau / abs(rate) / q["mu_s_c"],
-        "mu_ratio_se": tau_se / abs(rate) / q["mu_s_c"],
+        "mu_s_Pa_s": tau / abs(rate) if rate else math.nan, "mu_s_c_eq3_10": q["mu_s_c"],
+        "mu_ratio_3_10": tau / abs(rate) / q["mu_s_c"] if rate else math.nan,
+        "mu_ratio_se": tau_se / abs(rate) / q["mu_s_c"] if rate else math.nan,
         "mu_s_eq3_13_g9.81": q["mu_s"],
         "tau_Pa": tau, "tau_se_Pa": tau_se, "tau_y_eq3_31_Pa": q["tau_y"], "tau_coh_eq3_29_Pa": q["shear_stress_coh"],
         "tau_ratio_3_29": tau / q["shear_stress_coh"] if q["shear_stress_coh"] > 0 else math.nan,
@@ -125,9 +149,22 @@ def checks(rows):
 
     for r in rows:
         cohesive = r["Bo"] > 0
+        controlled = math.isfinite(r.get("stress_applied_Pa", math.nan))
         names = [("tau_eq3.29", "tau_ratio_3_29", "tau_ratio_se", 0.15, "tau / eq. (3.29)")] if cohesive else [
             ("p_eq3.5", "p_ratio", "p_ratio_se", 0.10, "p / eq. (3.5)"),
             ("mu_s_eq3.10", "mu_ratio_3_10", "mu_ratio_se", 0.15, "mu_s / eq. (3.10)")]
+        if controlled and r["arrested"] > 0:
+            for name, *_ in names:
+                out.append((r["scene"], name, "not applicable", r["strain_averaged"],
+                            f"arrested under tau_a = {r['stress_applied_Pa']:g} Pa: {r['strain_averaged']:.3f} strain over "
+                            f"the averaged half (< {ARREST_STRAIN}), mean rate {r['rate_1_s']:.3g} 1/s: no flow to compare"))
+            continue
+        if controlled:
+            ratio, se = r["tau_Pa"] / r["stress_applied_Pa"], r["tau_se_Pa"] / r["stress_applied_Pa"]
+            r2 = dict(r, tau_applied_ratio=ratio, tau_applied_ratio_se=se)
+            status, x, detail = within(r2, "tau_applied_ratio", "tau_applied_ratio_se", 0.05, "mean tau / tau_a")
+            out.append((r["scene"], "tau_equals_applied", status, x,
+                        detail + f" at a mean rate of {r['rate_1_s']:.4g} +- {r['rate_se_1_s']:.2g} 1/s"))
         for name, key, se_key, tol, what in names:
             if math.isfinite(r["banding"]) and r["banding"] > BANDING_LIMIT:
                 out.append((r["scene"], name, "not applicable", r["banding"],
@@ -136,6 +173,34 @@ def checks(rows):
                 continue
             status, x, detail = within(r, key, se_key, tol, what)
             out.append((r["scene"], name, status, x, detail))
+    out += yield_checks(rows)
+    return out
+
+
+YIELD_TOLERANCE = 0.15
+
+
+def yield_checks(rows):
+    """Per cohesive stress series (scenes named <group>_stress<tau>): eq. (3.31)'s tau_y against the
+    bracket [largest applied stress that arrests the box, smallest that lets it flow]."""
+    groups = {}
+    for r in rows:
+        if r["Bo"] > 0 and math.isfinite(r.get("stress_applied_Pa", math.nan)) and "_stress" in r["scene"]:
+            groups.setdefault(r["scene"].rsplit("_stress", 1)[0] + "_stress", []).append(r)
+    out = []
+    for group, rs in sorted(groups.items()):
+        tau_y = rs[0]["tau_y_eq3_31_Pa"]
+        stopped = [r["stress_applied_Pa"] for r in rs if r["arrested"] > 0]
+        flowing = [r["stress_applied_Pa"] for r in rs if r["arrested"] == 0]
+        if not stopped or not flowing:
+            out.append((group, "yield_eq3.31", "not applicable", tau_y,
+                        f"needs an arrested and a flowing box: {len(stopped)} arrested, {len(flowing)} flowing"))
+            continue
+        lo, hi = max(stopped), min(flowing)
+        inside = lo / (1 + YIELD_TOLERANCE) <= tau_y <= hi * (1 + YIELD_TOLERANCE) and lo < hi
+        out.append((group, "yield_eq3.31", "pass" if inside else "fail", tau_y / (0.5 * (lo + hi)),
+                    f"eq. (3.31) tau_y = {tau_y:.3g} Pa; the box arrests up to {lo:g} Pa and flows from {hi:g} Pa "
+                    f"(bracket widened by {YIELD_TOLERANCE:.0%}; tau_y / bracket middle = {tau_y / (0.5 * (lo + hi)):.2f})"))
     return out
 
 
@@ -168,19 +233,27 @@ def write_checks(results, out):
 
 def plot(table, out):
     """shear.png: p / eq. (3.5) and mu_s / eq. (3.10) against phi (non-cohesive), tau / eq. (3.29)
-    against the imposed rate (cohesive); gnuplot pngcairo, skipped when absent."""
+    against the rate (cohesive), and the flow curves of the stress-controlled boxes (applied tau
+    against the mean rate; arrested boxes drawn at 1/s) beside eq. (3.29) at the measured rate and
+    T and eq. (3.31)'s tau_y; gnuplot pngcairo, skipped when absent."""
     gp = out / "shear.gp"
+    t = table.name
+    ctl = "column('controlled')"
+    at = "(column('arrested')>0?1.0:column('rate_1_s'))"
     gp.write_text(f"""set datafile separator ','
 set datafile columnheaders
 set datafile missing 'nan'
-set terminal pngcairo size 1200,500 noenhanced font ',11'
+set terminal pngcairo size 1800,520 noenhanced font ',11'
 set output 'shear.png'
-set multiplot layout 1,2 title 'Homogeneous simple shear (Lees-Edwards, no gas) against Table 2 - beyond the paper'
+set multiplot layout 1,3 title 'Homogeneous simple shear (Lees-Edwards, no gas) against Table 2 - beyond the paper'
 set grid; set key top left; set xlabel 'phi'; set ylabel 'measured / model at the measured T'
 set yrange [0:1.6]
-plot '{table.name}' using (column('Bo')==0?column('phi'):NaN):(column('p_ratio')):(column('p_ratio_se')) with yerrorbars pt 7 title 'p / eq. (3.5)', '' using (column('Bo')==0?column('phi')+0.004:NaN):(column('mu_ratio_3_10')):(column('mu_ratio_se')) with yerrorbars pt 5 title 'mu_s / eq. (3.10)', 1 dt 2 lc 0 notitle
+plot '{t}' using (column('Bo')==0?column('phi')+0.004*{ctl}:NaN):(column('p_ratio')):(column('p_ratio_se')) with yerrorbars pt 7 title 'p / eq. (3.5)', '' using (column('Bo')==0?column('phi')+0.004+0.004*{ctl}:NaN):(column('mu_ratio_3_10')):(column('mu_ratio_se')) with yerrorbars pt 5 title 'mu_s / eq. (3.10)', 1 dt 2 lc 0 notitle
 set xlabel 'imposed shear rate [1/s]  (Bo* = 960 at 100/s: shear-banded)'; set logscale x; set xrange [50:2000]
-plot '{table.name}' using (column('Bo')>0 && column('Bo')<500?column('rate_1_s')*0.97:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 7 title 'tau / eq. (3.29), Bo* = 96', '' using (column('Bo')>500?column('rate_1_s')*1.03:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 5 title 'tau / eq. (3.29), Bo* = 960', 1 dt 2 lc 0 notitle
+plot '{t}' using ({ctl}==0 && column('Bo')>0 && column('Bo')<500?column('rate_1_s')*0.97:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 7 title 'tau / eq. (3.29), Bo* = 96', '' using ({ctl}==0 && column('Bo')>500?column('rate_1_s')*1.03:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 5 title 'tau / eq. (3.29), Bo* = 960', 1 dt 2 lc 0 notitle
+set xlabel 'stress-controlled: mean rate [1/s] (arrested: at 1/s)'; set ylabel 'shear stress [Pa]'
+set logscale xy; set xrange [0.5:3000]; set yrange [0.005:10]; set key bottom right
+plot '{t}' using ({ctl}>0 && column('Bo')>500?{at}:NaN):(column('stress_applied_Pa')) with points pt 5 lc 1 title 'applied tau, Bo* = 960', '' using ({ctl}>0 && column('Bo')>500 && column('arrested')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 4 lc 1 title 'eq. (3.29) at the measured rate and T', '' using ({ctl}>0 && column('Bo')>500?{at}:NaN):(column('tau_y_eq3_31_Pa')) with lines dt 2 lc 1 title 'eq. (3.31) tau_y, Bo* = 960', '' using ({ctl}>0 && column('Bo')>0 && column('Bo')<500?{at}:NaN):(column('stress_applied_Pa')) with points pt 7 lc 2 title 'applied tau, Bo* = 96', '' using ({ctl}>0 && column('Bo')>0 && column('Bo')<500 && column('arrested')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 6 lc 2 title 'eq. (3.29), Bo* = 96', '' using ({ctl}>0 && column('Bo')>0 && column('Bo')<500?{at}:NaN):(column('tau_y_eq3_31_Pa')) with lines dt 2 lc 2 title 'eq. (3.31) tau_y, Bo* = 96', '' using ({ctl}>0 && column('Bo')==0?column('rate_1_s'):NaN):(column('stress_applied_Pa')) with points pt 9 lc 3 title 'applied tau, non-cohesive', '' using ({ctl}>0 && column('Bo')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 8 lc 3 title 'mu_s gamma_dot, eq. (3.10)'
 unset multiplot
 """)
     if subprocess.run(["sh", "-c", "command -v gnuplot"], capture_output=True).returncode == 0:
@@ -225,7 +298,10 @@ def main():
                 "# whole-box T, p = tr(sigma)/3 and tau = -sigma_xz (eqs. 2.15-2.16); mu_s = tau / gamma_dot.\n"
                 "# eq. 3.13 with g = 9.81 (its low-T branch needs a g); eq. 3.29 = mu_s gammadot + tau_y W(x)/x.\n"
                 "# banding = max over z layers (~2 d) of |mean c_x| / (gamma_dot L_z / 2): ~0 for homogeneous shear;\n"
-                "# T_local: T relative to the layer means (eq. 2.16 with the local u_s).\n")
+                "# T_local: T relative to the layer means (eq. 2.16 with the local u_s), at which the closures are\n"
+                "# evaluated (T: relative to the imposed linear profile; the two agree in homogeneous shear).\n"
+                "# Stress-controlled: rate = mean of the second half's rates, stress_applied_Pa = tau_a, arrested = 1\n"
+                "# when the box slid less than ARREST_STRAIN over that half.\n")
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         for r in rows:

@@ -44,7 +44,7 @@ add_test(NAME reproduce.cost_model_validation
 set_tests_properties(reproduce.cost_model_validation PROPERTIES LABELS unit TIMEOUT 120)
 
 # The sheared-box checks (beyond the paper, reproduce/shear/run_shear.py) on the committed
-# table figures/reference/shear/: every check passes, is not applicable (a shear-banded box)
+# table figures/reference/shear/: every check passes, is not applicable (a shear-banded or arrested box)
 # or is a listed deviation that still fails.
 add_test(NAME reproduce.shear_reference_check
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/reproduce/shear/run_shear.py --check

@@ -1,12 +1,15 @@
 set datafile separator ','
 set datafile columnheaders
 set datafile missing 'nan'
-set terminal pngcairo size 1200,500 noenhanced font ',11'
+set terminal pngcairo size 1800,520 noenhanced font ',11'
 set output 'shear.png'
-set multiplot layout 1,2 title 'Homogeneous simple shear (Lees-Edwards, no gas) against Table 2 - beyond the paper'
+set multiplot layout 1,3 title 'Homogeneous simple shear (Lees-Edwards, no gas) against Table 2 - beyond the paper'
 set grid; set key top left; set xlabel 'phi'; set ylabel 'measured / model at the measured T'
 set yrange [0:1.6]
-plot 'shear_table.csv' using (column('Bo')==0?column('phi'):NaN):(column('p_ratio')):(column('p_ratio_se')) with yerrorbars pt 7 title 'p / eq. (3.5)', '' using (column('Bo')==0?column('phi')+0.004:NaN):(column('mu_ratio_3_10')):(column('mu_ratio_se')) with yerrorbars pt 5 title 'mu_s / eq. (3.10)', 1 dt 2 lc 0 notitle
+plot 'shear_table.csv' using (column('Bo')==0?column('phi')+0.004*column('controlled'):NaN):(column('p_ratio')):(column('p_ratio_se')) with yerrorbars pt 7 title 'p / eq. (3.5)', '' using (column('Bo')==0?column('phi')+0.004+0.004*column('controlled'):NaN):(column('mu_ratio_3_10')):(column('mu_ratio_se')) with yerrorbars pt 5 title 'mu_s / eq. (3.10)', 1 dt 2 lc 0 notitle
 set xlabel 'imposed shear rate [1/s]  (Bo* = 960 at 100/s: shear-banded)'; set logscale x; set xrange [50:2000]
-plot 'shear_table.csv' using (column('Bo')>0 && column('Bo')<500?column('rate_1_s')*0.97:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 7 title 'tau / eq. (3.29), Bo* = 96', '' using (column('Bo')>500?column('rate_1_s')*1.03:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 5 title 'tau / eq. (3.29), Bo* = 960', 1 dt 2 lc 0 notitle
+plot 'shear_table.csv' using (column('controlled')==0 && column('Bo')>0 && column('Bo')<500?column('rate_1_s')*0.97:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 7 title 'tau / eq. (3.29), Bo* = 96', '' using (column('controlled')==0 && column('Bo')>500?column('rate_1_s')*1.03:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 5 title 'tau / eq. (3.29), Bo* = 960', 1 dt 2 lc 0 notitle
+set xlabel 'stress-controlled: mean rate [1/s] (arrested: at 1/s)'; set ylabel 'shear stress [Pa]'
+set logscale xy; set xrange [0.5:3000]; set yrange [0.005:10]; set key bottom right
+plot 'shear_table.csv' using (column('controlled')>0 && column('Bo')>500?(column('arrested')>0?1.0:column('rate_1_s')):NaN):(column('stress_applied_Pa')) with points pt 5 lc 1 title 'applied tau, Bo* = 960', '' using (column('controlled')>0 && column('Bo')>500 && column('arrested')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 4 lc 1 title 'eq. (3.29) at the measured rate and T', '' using (column('controlled')>0 && column('Bo')>500?(column('arrested')>0?1.0:column('rate_1_s')):NaN):(column('tau_y_eq3_31_Pa')) with lines dt 2 lc 1 title 'eq. (3.31) tau_y, Bo* = 960', '' using (column('controlled')>0 && column('Bo')>0 && column('Bo')<500?(column('arrested')>0?1.0:column('rate_1_s')):NaN):(column('stress_applied_Pa')) with points pt 7 lc 2 title 'applied tau, Bo* = 96', '' using (column('controlled')>0 && column('Bo')>0 && column('Bo')<500 && column('arrested')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 6 lc 2 title 'eq. (3.29), Bo* = 96', '' using (column('controlled')>0 && column('Bo')>0 && column('Bo')<500?(column('arrested')>0?1.0:column('rate_1_s')):NaN):(column('tau_y_eq3_31_Pa')) with lines dt 2 lc 2 title 'eq. (3.31) tau_y, Bo* = 96', '' using (column('controlled')>0 && column('Bo')==0?column('rate_1_s'):NaN):(column('stress_applied_Pa')) with points pt 9 lc 3 title 'applied tau, non-cohesive', '' using (column('controlled')>0 && column('Bo')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 8 lc 3 title 'mu_s gamma_dot, eq. (3.10)'
 unset multiplot
