@@ -10,7 +10,10 @@ these flows (beyond the paper: its data are fluidized beds, not sheared boxes) a
     run_shear.py --check TABLE [--expect-deviations FILE] [--out DIR]    checks of a written table
 
 Stress-controlled scenes ([shear] stress = tau_a): the rate is the mean of the second half's
-rates; the box is "arrested" when it slides less than ARREST_STRAIN over that half.
+rates; the box is "arrested" when it slides less than ARREST_STRAIN over that half. The
+<group>_stress<tau> boxes start at 30 1/s (does a flow stop: the dynamic yield stress), the
+<group>_loaded_stress<tau> boxes from the final state of an arrested box of the group
+(LOADED_FROM; does a packing at rest start to flow: the static yield stress).
 
 Checks (one per scene; "not applicable" when the box shear-bands, banding > 0.2, so that the
 flow is not the imposed homogeneous one, or when a stress-controlled box is arrested):
@@ -21,7 +24,8 @@ flow is not the imposed homogeneous one, or when a stress-controlled box is arre
   cohesive:                  tau / eq. (3.29) within 0.15 + 2 se of 1;
   stress-controlled, flowing: the mean tau is tau_a within 0.05 + 2 se (the controller holds
                              the applied stress: M dU/dt averages to zero);
-  yield stress, per cohesive stress series (scene name up to "_stress"): eq. (3.31)'s tau_y
+  yield stress, per cohesive stress series (scene name up to "_stress": the started and the
+                             loaded series apart): eq. (3.31)'s tau_y
                              lies in [largest tau_a that arrests, smallest that flows] widened
                              by 15 % (not applicable without both an arrested and a flowing box).
 A check listed in the deviations file (CSV scene,check,reason) must fail and the others must
@@ -38,15 +42,37 @@ import tomllib
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
+# Loaded boxes (<group>_loaded_stress<tau>) start from the final state of an arrested box of
+# their group (`cgcm run --start-from`, at a start rate of 0.01 1/s): they test the static yield
+# stress, whether a quiescent bonded packing starts to flow, where the boxes started at 30 1/s
+# test the dynamic one, whether a flow stops.
+LOADED_FROM = {"shear_phi0.4_Bo960": "shear_phi0.4_Bo960_stress0.3", "shear_phi0.4_Bo96": "shear_phi0.4_Bo96_stress0.02"}
+
+
+def parent_of(scene):
+    if "_loaded_stress" not in scene.stem:
+        return None
+    group = scene.stem.split("_loaded_stress")[0]
+    if group not in LOADED_FROM:
+        sys.exit(f"{scene}: a loaded box needs its arrested parent in LOADED_FROM (run_shear.py)")
+    return scene.with_name(LOADED_FROM[group] + ".toml")
+
+
 def run(cgcm, scene, out):
     summary = out / "summary.json"
     info = json.loads(subprocess.run([cgcm, "info", "--json", str(scene)], check=True,
                                      capture_output=True, text=True).stdout)
+    parent = parent_of(scene)
+    start = []
+    if parent is not None:
+        p, _ = run(cgcm, parent, out.parent / parent.stem)  # the parent first (cached like any run)
+        start = ["--start-from", str(out.parent / parent.stem)]
     if summary.exists():
         s = json.loads(summary.read_text())
-        if s.get("status") == "finished" and s["scene"]["hash"] == info["scene"]["hash"]:
+        same_parent = parent is None or s.get("started_from", {}).get("run_id") == p["run_id"]
+        if s.get("status") == "finished" and s["scene"]["hash"] == info["scene"]["hash"] and same_parent:
             return s, info
-    subprocess.run([cgcm, "run", str(scene), "--out", str(out), "--force"], check=True,
+    subprocess.run([cgcm, "run", str(scene), "--out", str(out), "--force", *start], check=True,
                    stdout=subprocess.DEVNULL)
     return json.loads(summary.read_text()), info
 

@@ -86,6 +86,7 @@ StartFrom resolve_start_from(const scene::Scene& scene, const std::filesystem::p
   const io::RunInfo& run = h.identity.run;
   const scene::Scene other = run_started_from(scene, run.scene_text, r.file);
   r.shear_change = scene.shear.rate - other.shear.rate;
+  r.other_rate_from_images = other.shear.controlled();
   nlohmann::json record = {{r.snapshot ? "snapshot" : "checkpoint", r.file.string()},
                            {"run_id", run.run_id},
                            {"scene_hash", run.scene_hash},
@@ -117,12 +118,12 @@ dem::Particles snapshot_particles(const io::Snapshot& snap, const scene::Scene& 
 void adopt_particles(dem::Particles& p, const scene::Scene& scene, const StartFrom& from) {
   p.clear_ghosts();
   for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = {};
-  if (scene.shear.controlled()) p.shear.velocity = 0.0;  // start at the scene's rate, not the other run's image speed
-  if (from.shear_change != 0.0) {  // keep the peculiar velocities, change the streaming profile
-    dem::PeriodicBox change = make_system_config(scene).box;
-    change.shear_rate = from.shear_change;
+  dem::PeriodicBox change = make_system_config(scene).box;
+  change.shear_rate = from.other_rate_from_images ? scene.shear.rate - change.rate_of_image_speed(p.shear.velocity)
+                                                  : from.shear_change;
+  if (change.shear_rate != 0.0)  // keep the peculiar velocities, change the streaming profile
     dem::add_streaming_profile(p, change, scene.effects.rotation);
-  }
+  if (scene.shear.controlled()) p.shear.velocity = 0.0;  // start at the scene's rate, not the other run's image speed
 }
 
 std::optional<gas::GasState> started_gas(const io::Checkpoint& ck) {

@@ -453,6 +453,42 @@ TEST(Run, StartFromIntoAShearedSceneAddsTheStreamingProfile) {
   fs::remove_all(b_dir);
 }
 
+// --start-from a stress-controlled run into a stress-controlled scene (a box loaded from the
+// state another stress left it in): the other run's rate is its images' speed at the
+// checkpoint, not its scene's start rate, so the peculiar velocities carry over under the new
+// scene's start rate; the images then slide at that rate.
+TEST(Run, StartFromAStressControlledRunTakesItsRateFromTheImages) {
+  const auto a_dir = fresh_dir("ctl_from_a"), b_dir = fresh_dir("ctl_from_b");
+  const auto a = cgcm::app::run_scene(
+      cgcm::scene::parse_scene(kScene, "tiny.toml",
+                               {"shear.rate=3000.0", "shear.stress=0.0", "shear.plate_mass=0.02", "shear.control_interval=4"}),
+      {a_dir, false, false});
+  ASSERT_EQ(a["status"], "finished");
+  const auto ca = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(a_dir));
+  const double lz = ca.box_length.z;
+  const double rate_a = ca.particles.shear.velocity / lz;
+  ASSERT_LT(rate_a, 2900.0);  // braked: far from its scene's 3000
+  cgcm::app::RunOptions at_start{b_dir, false, false, 0};
+  at_start.start_from = a_dir;
+  const double rate_b = 1000.0;
+  const auto b = cgcm::app::run_scene(
+      cgcm::scene::parse_scene(kScene, "tiny.toml", {"shear.rate=1000.0", "shear.stress=0.5"}), at_start);
+  ASSERT_EQ(b["status"], "stopped");
+  const auto cb = cgcm::io::read_checkpoint(cgcm::io::checkpoint_path(b_dir));
+  EXPECT_DOUBLE_EQ(cb.particles.shear.velocity, rate_b * lz);
+  EXPECT_EQ(cb.particles.shear.offset, ca.particles.shear.offset);
+  std::map<std::uint32_t, std::size_t> old_index;
+  for (std::size_t i = 0; i < ca.particles.n_owned; ++i) old_index[ca.particles.id[i]] = i;
+  for (std::size_t i = 0; i < cb.particles.n_owned; ++i) {  // c = v - gamma_dot (z - L_z/2) carried over
+    const std::size_t k = old_index.at(cb.particles.id[i]);
+    const double c_b = cb.particles.v[i].x - rate_b * (cb.particles.x[i].z - 0.5 * lz);
+    const double c_a = ca.particles.v[k].x - rate_a * (ca.particles.x[k].z - 0.5 * lz);
+    EXPECT_NEAR(c_b, c_a, 1e-9) << "id " << cb.particles.id[i];
+  }
+  fs::remove_all(a_dir);
+  fs::remove_all(b_dir);
+}
+
 // A run killed outright (SIGKILL: no checkpoint at the end, no summary) resumes from the
 // checkpoint written with its last snapshot, and ends bit for bit where a straight run ends.
 TEST(Run, KilledRunResumesFromItsLastSnapshot) {
