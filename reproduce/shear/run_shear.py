@@ -139,6 +139,7 @@ def row(cgcm, scene, out):
     return {
         "scene": scene.stem, "phi": phi, "Bo": info["characteristic"]["Bo"] if A > 0 else 0.0,
         "rate_1_s": rate, "rate_se_1_s": rate_se, "controlled": 1.0 if math.isfinite(applied) else 0.0,
+        "loaded": 1.0 if parent_of(scene) is not None else 0.0,
         "stress_applied_Pa": applied, "strain_averaged": strain,
         "arrested": arrested if math.isfinite(applied) else 0.0, "T": T, "T_local": T_local, "banding": banding,
         "rate_d_over_sqrtT": abs(rate) * d / math.sqrt(T_model) if T_model > 0 else math.nan,
@@ -260,7 +261,7 @@ def write_checks(results, out):
 def plot(table, out):
     """shear.png: p / eq. (3.5) and mu_s / eq. (3.10) against phi (non-cohesive), tau / eq. (3.29)
     against the rate (cohesive), and the flow curves of the stress-controlled boxes (applied tau
-    against the mean rate; arrested boxes drawn at 1/s) beside eq. (3.29) at the measured rate and
+    against the mean rate; arrested boxes drawn at 1/s, those loaded from rest at 1.4/s) beside eq. (3.29) at the measured rate and
     T and eq. (3.31)'s tau_y; gnuplot pngcairo, skipped when absent."""
     gp = out / "shear.gp"
     t = table.name
@@ -278,8 +279,8 @@ plot '{t}' using (column('Bo')==0?column('phi')+0.004*{ctl}:NaN):(column('p_rati
 set xlabel 'imposed shear rate [1/s]  (Bo* = 960 at 100/s: shear-banded)'; set logscale x; set xrange [50:2000]
 plot '{t}' using ({ctl}==0 && column('Bo')>0 && column('Bo')<500?column('rate_1_s')*0.97:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 7 title 'tau / eq. (3.29), Bo* = 96', '' using ({ctl}==0 && column('Bo')>500?column('rate_1_s')*1.03:NaN):(column('tau_ratio_3_29')):(column('tau_ratio_se')) with yerrorbars pt 5 title 'tau / eq. (3.29), Bo* = 960', 1 dt 2 lc 0 notitle
 set xlabel 'stress-controlled: mean rate [1/s] (arrested: at 1/s)'; set ylabel 'shear stress [Pa]'
-set logscale xy; set xrange [0.5:3000]; set yrange [0.005:10]; set key bottom right
-plot '{t}' using ({ctl}>0 && column('Bo')>500?{at}:NaN):(column('stress_applied_Pa')) with points pt 5 lc 1 title 'applied tau, Bo* = 960', '' using ({ctl}>0 && column('Bo')>500 && column('arrested')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 4 lc 1 title 'eq. (3.29) at the measured rate and T', '' using ({ctl}>0 && column('Bo')>500?{at}:NaN):(column('tau_y_eq3_31_Pa')) with lines dt 2 lc 1 title 'eq. (3.31) tau_y, Bo* = 960', '' using ({ctl}>0 && column('Bo')>0 && column('Bo')<500?{at}:NaN):(column('stress_applied_Pa')) with points pt 7 lc 2 title 'applied tau, Bo* = 96', '' using ({ctl}>0 && column('Bo')>0 && column('Bo')<500 && column('arrested')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 6 lc 2 title 'eq. (3.29), Bo* = 96', '' using ({ctl}>0 && column('Bo')>0 && column('Bo')<500?{at}:NaN):(column('tau_y_eq3_31_Pa')) with lines dt 2 lc 2 title 'eq. (3.31) tau_y, Bo* = 96', '' using ({ctl}>0 && column('Bo')==0?column('rate_1_s'):NaN):(column('stress_applied_Pa')) with points pt 9 lc 3 title 'applied tau, non-cohesive', '' using ({ctl}>0 && column('Bo')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 8 lc 3 title 'mu_s gamma_dot, eq. (3.10)'
+set logscale xy; set xrange [0.5:3000]; set yrange [0.005:300]; set key top left font ',9' spacing 0.9
+plot '{t}' using ({ctl}>0 && column('loaded')==0 && column('Bo')>500?{at}:NaN):(column('stress_applied_Pa')) with points pt 5 lc 1 title 'applied tau, Bo* = 960, from 30/s', '' using ({ctl}>0 && column('loaded')>0 && column('Bo')>500?{at}*1.4:NaN):(column('stress_applied_Pa')) with points pt 13 ps 1.3 lc 1 title 'applied tau, Bo* = 960, loaded from rest', '' using ({ctl}>0 && column('Bo')>500 && column('arrested')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 4 lc 1 title 'eq. (3.29) at the measured rate and T', '' using ({ctl}>0 && column('Bo')>500?{at}:NaN):(column('tau_y_eq3_31_Pa')) with lines dt 2 lc 1 title 'eq. (3.31) tau_y, Bo* = 960', '' using ({ctl}>0 && column('loaded')==0 && column('Bo')>0 && column('Bo')<500?{at}:NaN):(column('stress_applied_Pa')) with points pt 7 lc 2 title 'applied tau, Bo* = 96, from 30/s', '' using ({ctl}>0 && column('loaded')>0 && column('Bo')>0 && column('Bo')<500?{at}*1.4:NaN):(column('stress_applied_Pa')) with points pt 11 ps 1.3 lc 2 title 'applied tau, Bo* = 96, loaded from rest', '' using ({ctl}>0 && column('Bo')>0 && column('Bo')<500 && column('arrested')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 6 lc 2 title 'eq. (3.29), Bo* = 96', '' using ({ctl}>0 && column('Bo')>0 && column('Bo')<500?{at}:NaN):(column('tau_y_eq3_31_Pa')) with lines dt 2 lc 2 title 'eq. (3.31) tau_y, Bo* = 96', '' using ({ctl}>0 && column('Bo')==0?column('rate_1_s'):NaN):(column('stress_applied_Pa')) with points pt 9 lc 3 title 'applied tau, non-cohesive', '' using ({ctl}>0 && column('Bo')==0?column('rate_1_s'):NaN):(column('tau_coh_eq3_29_Pa')) with points pt 8 lc 3 title 'mu_s gamma_dot, eq. (3.10)'
 unset multiplot
 """)
     if subprocess.run(["sh", "-c", "command -v gnuplot"], capture_output=True).returncode == 0:
