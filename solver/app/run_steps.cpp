@@ -1,5 +1,6 @@
 #include "solver/app/run_steps.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -91,6 +92,16 @@ void steer(const dem::ShearStressControl& control, const scene::Scene& scene, de
   sys.set_shear_velocity(u);
 }
 
+// Advances that surely take no snapshot and stay before the end and max_steps (`left`
+// whole advances; a margin of two for the rounding of the clock), at most 64 so that Ctrl-C
+// and the progress line are looked at often; 1 when that is not sure.
+std::uint64_t quiet_advances(double time, double dt, double next_snapshot, double t_end, std::uint64_t left) {
+  const double to_snapshot = std::floor((next_snapshot - 0.5 * dt - time) / dt) - 2.0;
+  const double to_end = std::floor((t_end - 0.5 * dt - time) / dt) - 1.0;
+  const double k = std::min({to_snapshot, to_end, 64.0, static_cast<double>(left)});
+  return k >= 2.0 ? static_cast<std::uint64_t>(k) : 1;
+}
+
 }  // namespace
 
 std::string step_loop(const scene::Scene& scene, simulation::Simulation& sim, Recorder& rec, nlohmann::json& summary,
@@ -110,6 +121,15 @@ std::string step_loop(const scene::Scene& scene, simulation::Simulation& sim, Re
     if (stop()) {
       status = "interrupted";
       break;
+    }
+    const std::uint64_t quiet =
+        control ? 1
+                : quiet_advances(sys().time(), dt, next_snapshot, t_end,
+                                 (options.max_steps - (sys().steps() - step_start)) / sim.steps_per_advance());
+    if (quiet > 1) {  // several at once: equal particles fuse the half kicks of consecutive steps
+      sim.advance_many(quiet);
+      progress.update(sys().time(), t_end, n * static_cast<double>(sys().steps() - step_start));
+      continue;
     }
     const bool snapshot = sys().time() + dt >= next_snapshot - 0.5 * dt;
     const bool measure = control && control->due(sys().steps() + 1);  // a sheared scene: one DEM step per advance

@@ -350,6 +350,42 @@ void System::step_and_record(std::vector<PairForce>& pairs) { advance(&pairs); }
 void System::step() { advance(nullptr); }
 
 void System::advance(std::vector<PairForce>* rec) {
+  const double local_max_v2 = first_half();
+  forces_of_step(local_max_v2, rec);
+  end_step(second_half(), local_max_v2);
+}
+
+void System::run(std::size_t n_steps) {
+  // Equal particles in a plain periodic box: the second half kick of each step and the first
+  // half of the next in one pass over the arrays (verlet::kick_kick_drift), bit for bit
+  // n_steps x step(); each step's checks follow that pass (a diverged step's error then
+  // names the state half a step on, which no checkpoint ever holds).
+  if (!is_uniform_ || config_.box.shear_rate != 0.0 || config_.box.shear_controlled) {
+    for (std::size_t s = 0; s < n_steps; ++s) step();
+    return;
+  }
+  if (n_steps == 0) return;
+  double local_max_v2 = first_half();
+  for (std::size_t s = 0; s + 1 < n_steps; ++s) {
+    forces_of_step(local_max_v2, nullptr);
+    const std::size_t n = p_.n_owned;
+    const double h = 0.5 * dt_;
+    const verlet::KickKick kk = verlet::kick_kick_drift(p_.v.data(), p_.x.data(), p_.force.data(), p_.external_force.data(),
+                                                        n, h * uniform_.inv_mass, dt_, uniform_.mass * config_.gravity);
+    double sum = kk.sum;
+    if (config_.effects.rotation)
+      sum += verlet::kick_kick_reset(p_.omega.data(), p_.torque.data(), n, h * uniform_.inv_inertia);
+    end_step(sum, local_max_v2);
+    local_max_v2 = kk.max_v2;
+  }
+  forces_of_step(local_max_v2, nullptr);
+  end_step(second_half(), local_max_v2);
+}
+
+// The first half kick, the drift, and the new force sum started at the external and body
+// forces; the spins' first half kick. Returns this process's largest |v|^2 (under shear,
+// of the peculiar velocity).
+double System::first_half() {
   const std::size_t n = p_.n_owned;
   const double h = 0.5 * dt_;
   double max_v2 = 0.0;
@@ -388,26 +424,35 @@ void System::advance(std::vector<PairForce>* rec) {
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
       p_.torque[i] = {};
     }
+  return max_v2;
+}
+
+// The rebuild test, the rebuild or the ghost refresh, and the pair forces of the step.
+void System::forces_of_step(double local_max_v2, std::vector<PairForce>* rec) {
   // Rebuild once some particle may have moved more than skin/2 since the last build: the
   // sum over steps of dt max|v| bounds every particle's displacement.
   // Under shear max|v| is the largest peculiar speed |c| and two particles closer than
   // ghost_cut in z drift apart in x by at most |gamma_dot| (ghost_cut + 2 B_c) per unit
   // time (B_c: sum of dt max|c|), half of it counted per particle; see README (Lees-Edwards).
   // With a halo every process rebuilds together: the bound takes the largest speed of all.
-  const double local_max_v2 = max_v2;
-  if (halo_) max_v2 = halo_->max_over_ranks(max_v2);
+  const double rate = config_.box.shear_rate;
+  const double max_v2 = halo_ ? halo_->max_over_ranks(local_max_v2) : local_max_v2;
   displacement_bound_ += rate == 0.0 ? dt_ * std::sqrt(max_v2)
                                      : dt_ * (std::sqrt(max_v2) + std::abs(rate) * (0.5 * ghost_cut_ + displacement_bound_));
   if (displacement_bound_ > 0.5 * skin_) rebuild();
   else refresh_ghosts();
   pair_forces(rec);
-  // second half kick; the sum of all updated values is non-finite iff one of them is
-  // (a rebuild may have migrated particles: re-read the count and the arrays)
+}
+
+// The second half kick (spins too). Returns a sum of the updated values that is finite iff
+// they all are (a rebuild may have migrated particles: the count and arrays are re-read).
+double System::second_half() {
   const std::size_t n_after = p_.n_owned;
-  x = p_.x.data();
-  v = p_.v.data();
-  f = p_.force.data();
-  inv_m = p_.inv_mass.data();
+  const double h = 0.5 * dt_;
+  Vec3* x = p_.x.data();
+  Vec3* v = p_.v.data();
+  const Vec3* f = p_.force.data();
+  const double* inv_m = p_.inv_mass.data();
   double sum = 0.0;
   if (is_uniform_) {
     sum = verlet::kick_sum(v, f, x, n_after, h * uniform_.inv_mass);
@@ -424,6 +469,12 @@ void System::advance(std::vector<PairForce>* rec) {
       p_.omega[i] += (h * p_.inv_inertia[i]) * p_.torque[i];
       sum += p_.omega[i].x + p_.omega[i].y + p_.omega[i].z;
     }
+  return sum;
+}
+
+// The step's clock and its checks: `sum` finite iff the state is, local_max_v2 the largest
+// |v|^2 of its drift.
+void System::end_step(double sum, double local_max_v2) {
   time_ += dt_;
   ++steps_;
   if (!config_.check_finite) return;

@@ -102,7 +102,9 @@ class System {
 
   // One velocity-Verlet step.
   void step();
-  void run(std::size_t n_steps) { for (std::size_t s = 0; s < n_steps; ++s) step(); }
+  // n_steps steps, bit for bit n_steps x step() (equal particles without shear: each step's
+  // second half kick and the next one's first run as one pass over the arrays).
+  void run(std::size_t n_steps);
   // One step that also records every interacting pair (force at the end of the step).
   void step_and_record(std::vector<PairForce>& pairs);
 
@@ -180,7 +182,11 @@ class System {
   void refresh_ghosts();  // forward copy into the ghosts (the halo's, or the periodic images')
   void compute_forces(std::vector<PairForce>* rec);  // external + gravity + pairs
   void pair_forces(std::vector<PairForce>* rec);     // adds pair forces, folds ghosts
-  void advance(std::vector<PairForce>* rec);
+  void advance(std::vector<PairForce>* rec);  // one step: the four below
+  [[nodiscard]] double first_half();
+  void forces_of_step(double local_max_v2, std::vector<PairForce>* rec);
+  [[nodiscard]] double second_half();
+  void end_step(double sum, double local_max_v2);
   void check_finite() const;       // throws DivergedError naming the first non-finite particle
   void adopt(SystemState&& state);  // restore's last step: the saved arrays, list, history and counters
   void report_exploding() const;   // throws DivergedError naming the fastest particle

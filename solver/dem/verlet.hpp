@@ -106,6 +106,80 @@ CGCM_SIMD_CLONES inline double kick_sum(Vec3* aa, const Vec3* bb, const Vec3* al
   return sum;
 }
 
+// The end of one step and the start of the next in one pass (System::run): per element
+// kick_sum's a += c f, then kick_drift's v += c f, x += dt v, f = ext + body, on the same
+// operands in the same order, so bit for bit the two calls; one sweep over v, x, f instead of
+// two (at N ~ 1e5 the arrays come from memory). Returns kick_sum's finite-iff sum (of the
+// first kick's v and the x before the drift) and kick_drift's largest |v|^2.
+struct KickKick {
+  double sum = 0.0, max_v2 = 0.0;
+};
+CGCM_SIMD_CLONES inline KickKick kick_kick_drift(Vec3* vv, Vec3* xx, Vec3* ff, const Vec3* ee, std::size_t n, double c,
+                                                 double dt, Vec3 body) {
+  using simd::V4;
+  double* __restrict v = &vv->x;
+  double* __restrict x = &xx->x;
+  double* __restrict f = &ff->x;
+  const double* __restrict e = &ee->x;
+  const std::size_t m = 3 * n;
+  const V4 cc = simd::splat<V4>(c), dd = simd::splat<V4>(dt);
+  const V4 b0{body.x, body.y, body.z, body.x}, b1{body.y, body.z, body.x, body.y}, b2{body.z, body.x, body.y, body.z};
+  V4 acc = simd::splat<V4>(0.0);
+  std::size_t k = 0;
+  const auto four = [&](std::size_t o, V4 b) __attribute__((always_inline)) {
+    const V4 fo = simd::load<V4>(f + o), xo = simd::load<V4>(x + o);
+    const V4 v1 = simd::load<V4>(v + o) + cc * fo;  // the second kick of the step ending
+    acc += v1 + xo;
+    const V4 v2 = v1 + cc * fo;  // the first kick of the next
+    simd::store(v + o, v2);
+    simd::store(x + o, xo + dd * v2);
+    simd::store(f + o, simd::load<V4>(e + o) + b);
+  };
+  for (; k + 12 <= m; k += 12) {
+    four(k, b0);
+    four(k + 4, b1);
+    four(k + 8, b2);
+  }
+  double sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+  for (; k < m; ++k) {
+    v[k] += c * f[k];
+    sum += v[k] + x[k];
+    v[k] += c * f[k];
+    x[k] += dt * v[k];
+    f[k] = e[k] + body[static_cast<int>(k % 3)];
+  }
+  double max_v2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) max_v2 = std::max(max_v2, norm2(vv[i]));
+  return {sum, max_v2};
+}
+
+// The spins' part of the same: kick_sum's a += c b, then kick_reset's a += c b, b = 0.
+// Returns the finite-iff sum of the first kick's values.
+CGCM_SIMD_CLONES inline double kick_kick_reset(Vec3* aa, Vec3* bb, std::size_t n, double c) {
+  using simd::V4;
+  double* __restrict a = &aa->x;
+  double* __restrict b = &bb->x;
+  const std::size_t m = 3 * n;
+  const V4 cc = simd::splat<V4>(c), zero = simd::splat<V4>(0.0);
+  V4 acc = zero;
+  std::size_t k = 0;
+  for (; k + 4 <= m; k += 4) {
+    const V4 bo = simd::load<V4>(b + k);
+    const V4 a1 = simd::load<V4>(a + k) + cc * bo;
+    acc += a1;
+    simd::store(a + k, a1 + cc * bo);
+    simd::store(b + k, zero);
+  }
+  double sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+  for (; k < m; ++k) {
+    a[k] += c * b[k];
+    sum += a[k];
+    a[k] += c * b[k];
+    b[k] = 0.0;
+  }
+  return sum;
+}
+
 }  // namespace cgcm::dem::verlet
 
 #pragma GCC diagnostic pop

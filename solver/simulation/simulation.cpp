@@ -64,6 +64,14 @@ void Simulation::advance(std::vector<dem::PairForce>* record) {
   }
 }
 
+void Simulation::advance_many(std::size_t n) {
+  if (driver_) {
+    for (std::size_t k = 0; k < n; ++k) driver_->step(nullptr);
+  } else {
+    dem_->run(n);  // equal particles: the half kicks of consecutive steps fused, bit for bit
+  }
+}
+
 double Simulation::advance_time() const noexcept { return driver_ ? driver_->gas_dt() : dem_->dt(); }
 
 Simulation::GasOutput Simulation::gas_output() const {

@@ -3,6 +3,7 @@
 // with the two-way coupling (solver/gas). advance() moves it by one unit: one DEM step,
 // or one coupling interval (gas step + dem_steps_per_gas_step DEM steps).
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -37,8 +38,13 @@ class Simulation {
 
   // One unit of time advance(); with `record`, its last DEM step records the pair forces.
   void advance(std::vector<dem::PairForce>* record = nullptr);
-  // Simulated time one advance() covers [s].
+  // n of them without recording, bit for bit n advance() calls.
+  void advance_many(std::size_t n);
+  // Simulated time one advance() covers [s], and its DEM steps.
   [[nodiscard]] double advance_time() const noexcept;
+  [[nodiscard]] std::uint64_t steps_per_advance() const noexcept {
+    return driver_ ? static_cast<std::uint64_t>(driver_->dem_steps_per_gas_step()) : 1;
+  }
 
   [[nodiscard]] dem::System& dem() noexcept { return *dem_; }
   [[nodiscard]] const dem::System& dem() const noexcept { return *dem_; }
