@@ -7,6 +7,9 @@
 // value or one element of the extra array is.
 #include "solver/dem/verlet.hpp"
 
+#include "solver/dem/granular_gas.hpp"
+#include "solver/dem/system.hpp"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -97,6 +100,76 @@ TEST(Verlet, KickSumIsThePerParticleLoopAndTellsNonFinite) {
       EXPECT_FALSE(std::isfinite(verlet::kick_sum(v3.data(), f3.data(), nullptr, n, c))) << "n = " << n;
     }
   }
+}
+
+// The fused end-of-step / start-of-step passes (System::run) are kick_sum then kick_drift, and
+// kick_sum then kick_reset, bit for bit; their sums are non-finite exactly when kick_sum's are.
+TEST(Verlet, KickKickIsKickSumThenTheNextHalfStep) {
+  std::mt19937_64 rng(13);
+  const double c = 0.5 * 3.7e-7 / 3.3e-10, dt = 3.7e-7, cw = 0.5 * 3.7e-7 / 1.2e-18;
+  const Vec3 body = 3.3e-10 * Vec3{0.0, 0.0, -9.81};
+  for (std::size_t n : counts) {
+    std::vector<Vec3> x = random_vectors(n, 1e-3, rng), v = random_vectors(n, 0.3, rng),
+                      f = random_vectors(n, 1e-8, rng), ext = random_vectors(n, 1e-9, rng),
+                      w = random_vectors(n, 50.0, rng), t = random_vectors(n, 1e-15, rng);
+    std::vector<Vec3> x1 = x, v1 = v, f1 = f, w1 = w, t1 = t;
+    const double sum = verlet::kick_sum(v1.data(), f1.data(), x1.data(), n, c);
+    const double max_v2 = verlet::kick_drift(v1.data(), x1.data(), f1.data(), ext.data(), n, c, dt, body);
+    const double sum_w = verlet::kick_sum(w1.data(), t1.data(), nullptr, n, cw);
+    verlet::kick_reset(w1.data(), t1.data(), n, cw);
+    const verlet::KickKick kk = verlet::kick_kick_drift(v.data(), x.data(), f.data(), ext.data(), n, c, dt, body);
+    const double kw = verlet::kick_kick_reset(w.data(), t.data(), n, cw);
+    expect_same_bits(v, v1, "v");
+    expect_same_bits(x, x1, "x");
+    expect_same_bits(f, f1, "f");
+    expect_same_bits(w, w1, "omega");
+    expect_same_bits(t, t1, "torque");
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(kk.max_v2), std::bit_cast<std::uint64_t>(max_v2)) << "n = " << n;
+    EXPECT_TRUE(std::isfinite(kk.sum) && std::isfinite(sum) && std::isfinite(kw) && std::isfinite(sum_w));
+    if (n > 0) {  // one non-finite force makes the first kick's sum non-finite
+      std::vector<Vec3> x2 = x, v2 = v, f2 = f, w2 = w, t2 = t;
+      f2[n / 2].y = std::numeric_limits<double>::quiet_NaN();
+      EXPECT_FALSE(std::isfinite(verlet::kick_kick_drift(v2.data(), x2.data(), f2.data(), ext.data(), n, c, dt, body).sum));
+      t2[n - 1].z = std::numeric_limits<double>::infinity();
+      EXPECT_FALSE(std::isfinite(verlet::kick_kick_reset(w2.data(), t2.data(), n, cw)));
+    }
+  }
+}
+
+// System::run (fused half kicks for equal particles) is step() n times, bit for bit: every
+// position, velocity, spin, force, torque and tangential history after 0, 1 and 400 steps of a
+// frictional granular gas with rotation, cohesion, gravity and external forces (rebuilds
+// included), and the counters.
+TEST(Verlet, SystemRunIsStepByStep) {
+  for (std::size_t n_steps : {0u, 1u, 2u, 400u})
+    for (bool rotation : {true, false}) {
+      PeriodicBox box;
+      Particles p = granular_gas(8, 75e-6, 0.3, 1500.0, 0.4, 5, box);
+      for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = Vec3{1e-9 * double(i % 7), 0.0, 2e-9};
+      SystemConfig c;
+      c.box = box;
+      c.effects = {true, rotation, CohesionModel::modified};
+      c.modified_vdw = {4e-18, std::pow(1e6 / 7e10, 0.4), 1e-9, 1.641e-7, 1.548e-7};
+      c.gravity = {0.0, 0.0, -9.81};
+      System a(c, p), b(c, p);
+      ASSERT_NE(a.uniform_particles(), nullptr);  // the fused path
+      a.run(n_steps);
+      for (std::size_t k = 0; k < n_steps; ++k) b.step();
+      EXPECT_EQ(a.steps(), b.steps());
+      EXPECT_EQ(a.rebuilds(), b.rebuilds());
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.time()), std::bit_cast<std::uint64_t>(b.time()));
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.displacement_bound()), std::bit_cast<std::uint64_t>(b.displacement_bound()));
+      const Particles &pa = a.particles(), &pb = b.particles();
+      expect_same_bits(pa.x, pb.x, "x");
+      expect_same_bits(pa.v, pb.v, "v");
+      expect_same_bits(pa.omega, pb.omega, "omega");
+      expect_same_bits(pa.force, pb.force, "force");
+      expect_same_bits(pa.torque, pb.torque, "torque");
+      expect_same_bits(a.history().values, b.history().values, "history");
+      if (n_steps == 400) {
+        EXPECT_GT(a.rebuilds(), 2u) << "rotation " << rotation;
+      }
+    }
 }
 
 }  // namespace
