@@ -1,15 +1,15 @@
 #include "solver/app/run_steps.hpp"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
-#include <fmt/format.h>
-
 #include <iostream>
 #include <optional>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "solver/app/progress_line.hpp"
 #include "solver/dem/shear_control.hpp"
