@@ -19,6 +19,25 @@ namespace cgcm::dem::verlet {
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "the kicks view Vec3 arrays as runs of doubles");
 
+// The body force of elements k .. k + 3 for k = 0, 4, 8 (mod 12): over the Vec3 arrays the
+// pattern x y z repeats every 12 doubles (three V4).
+struct BodyLanes {
+  simd::V4 b0, b1, b2;
+};
+[[gnu::always_inline]] inline BodyLanes body_lanes(Vec3 body) noexcept {
+  BodyLanes b;
+  b.b0 = simd::V4{body.x, body.y, body.z, body.x};
+  b.b1 = simd::V4{body.y, body.z, body.x, body.y};
+  b.b2 = simd::V4{body.z, body.x, body.y, body.z};
+  return b;
+}
+// The largest |v|^2 of n particles (norm2, as the scalar loop forms it: (vx vx + vy vy) + vz vz).
+[[gnu::always_inline]] inline double largest_norm2(const Vec3* vv, std::size_t n) noexcept {
+  double max_v2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) max_v2 = std::max(max_v2, norm2(vv[i]));
+  return max_v2;
+}
+
 // n particles: v += c f, x += dt v, then f = ext + body (the new force sum starts at the
 // external and body forces, body = m g). Returns the largest |v|^2 (norm2, as the scalar
 // loop forms it: (vx vx + vy vy) + vz vz).
@@ -31,9 +50,7 @@ CGCM_SIMD_CLONES inline double kick_drift(Vec3* vv, Vec3* xx, Vec3* ff, const Ve
   const double* __restrict e = &ee->x;
   const std::size_t m = 3 * n;
   const V4 cc = simd::splat<V4>(c), dd = simd::splat<V4>(dt);
-  // body force of elements k .. k + 3 for k = 0, 4, 8 (mod 12): the pattern repeats every
-  // 12 doubles (three V4)
-  const V4 b0{body.x, body.y, body.z, body.x}, b1{body.y, body.z, body.x, body.y}, b2{body.z, body.x, body.y, body.z};
+  const auto [b0, b1, b2] = body_lanes(body);
   std::size_t k = 0;
   const auto four = [&](std::size_t o, V4 b) __attribute__((always_inline)) {
     const V4 vn = simd::load<V4>(v + o) + cc * simd::load<V4>(f + o);
@@ -51,9 +68,7 @@ CGCM_SIMD_CLONES inline double kick_drift(Vec3* vv, Vec3* xx, Vec3* ff, const Ve
     x[k] += dt * v[k];
     f[k] = e[k] + body[static_cast<int>(k % 3)];
   }
-  double max_v2 = 0.0;
-  for (std::size_t i = 0; i < n; ++i) max_v2 = std::max(max_v2, norm2(vv[i]));
-  return max_v2;
+  return largest_norm2(vv, n);
 }
 
 // n particles: a += c b, then b = 0 (the spins' first half kick, the torque sum restarted).
@@ -123,7 +138,7 @@ CGCM_SIMD_CLONES inline KickKick kick_kick_drift(Vec3* vv, Vec3* xx, Vec3* ff, c
   const double* __restrict e = &ee->x;
   const std::size_t m = 3 * n;
   const V4 cc = simd::splat<V4>(c), dd = simd::splat<V4>(dt);
-  const V4 b0{body.x, body.y, body.z, body.x}, b1{body.y, body.z, body.x, body.y}, b2{body.z, body.x, body.y, body.z};
+  const auto [b0, b1, b2] = body_lanes(body);
   V4 acc = simd::splat<V4>(0.0);
   std::size_t k = 0;
   const auto four = [&](std::size_t o, V4 b) __attribute__((always_inline)) {
@@ -148,9 +163,7 @@ CGCM_SIMD_CLONES inline KickKick kick_kick_drift(Vec3* vv, Vec3* xx, Vec3* ff, c
     x[k] += dt * v[k];
     f[k] = e[k] + body[static_cast<int>(k % 3)];
   }
-  double max_v2 = 0.0;
-  for (std::size_t i = 0; i < n; ++i) max_v2 = std::max(max_v2, norm2(vv[i]));
-  return {sum, max_v2};
+  return {sum, largest_norm2(vv, n)};
 }
 
 // The spins' part of the same: kick_sum's a += c b, then kick_reset's a += c b, b = 0.
