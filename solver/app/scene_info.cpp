@@ -247,10 +247,10 @@ std::string scene_info_text(const scene::Scene& s) {
     const auto& sh = j["shear"];
     t += fmt::format("  shear          gamma_dot = {:.4g} 1/s (u_x = gamma_dot (z - L_z/2), Lees-Edwards faces at "
                      "z = 0, L_z move at -+{:.4g} m/s): {:.4g} / tau_p^St, {:.4g} sqrt(g/d), gamma_dot d = {:.4g} m/s, "
-                     "strain {:.4g} over the run\n",
+                     "strain {:.4g} over the run{}\n",
                      sh["rate_1_s"].get<double>(), sh["face_speed_m_s"].get<double>(), sh["rate_tau_st"].get<double>(),
                      sh["rate_sqrt_d_over_g"].get<double>(), sh["neighbour_speed_m_s"].get<double>(),
-                     sh["strain"].get<double>());
+                     sh["strain"].get<double>(), sh.contains("stress_controlled") ? " if it stayed at this rate" : "");
     if (sh.contains("stress_controlled")) {
       const auto& sc = sh["stress_controlled"];
       t += fmt::format("                 stress-controlled: tau_a = {:.4g} Pa drives the faces (plate of {:.4g} kg/m^2, "
