@@ -117,7 +117,7 @@ def row(cgcm, scene, out):
         strain = abs(rate) * (steady[-1]["time_s"] - steady[0]["time_s"])
     else:
         rate, rate_se, strain = s["shear"]["rate_1_s"], 0.0, math.nan
-    arrested = 1.0 if strain < ARREST_STRAIN else 0.0
+    arrested = 1.0 if strain < ARREST_STRAIN else 0.0  # an imposed rate's strain is nan: never arrested
     face = max(abs(rate), 1e-300) * info["domain"]["size_m"][2] / 2.0
     if "temperature_local" in steady[0]:
         T_local = mean([e["temperature_local"] for e in steady])
@@ -141,7 +141,7 @@ def row(cgcm, scene, out):
         "rate_1_s": rate, "rate_se_1_s": rate_se, "controlled": 1.0 if math.isfinite(applied) else 0.0,
         "loaded": 1.0 if parent_of(scene) is not None else 0.0,
         "stress_applied_Pa": applied, "strain_averaged": strain,
-        "arrested": arrested if math.isfinite(applied) else 0.0, "T": T, "T_local": T_local, "banding": banding,
+        "arrested": arrested, "T": T, "T_local": T_local, "banding": banding,
         "rate_d_over_sqrtT": abs(rate) * d / math.sqrt(T_model) if T_model > 0 else math.nan,
         "p_Pa": p, "p_se_Pa": p_se, "p_eq3_5_Pa": q["p"], "p_ratio": p / q["p"], "p_ratio_se": p_se / q["p"],
         "p_coh_eq3_28_Pa": q["p_coh"],

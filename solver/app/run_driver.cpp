@@ -100,7 +100,7 @@ nlohmann::json run_scene(const scene::Scene& scene, const RunOptions& options) {
     const BoxMeter meter{[&sim](const std::vector<dem::PairForce>& pairs) {
                            return dem::stress_tensor(sim.dem().particles(), pairs, sim.dem().box()).shear_stress();
                          },
-                         [&sim] { return particle_mass(sim.dem().particles()); }};
+                         [&sim] { return dem::particle_mass(sim.dem().particles()); }};
     outcome.status = step_loop(scene, sim, *rec, summary, options, interrupted, meter);
     rec->checkpoint(true);
   } catch (const dem::DivergedError& e) {

@@ -32,10 +32,6 @@ class HistoryStore {
     slots_.assign(cap, Entry{kFree, {}});
     size_ = 0;
   }
-  void clear() noexcept {
-    for (Entry& e : slots_) e.key = kFree;
-    size_ = 0;
-  }
   // Gives the memory back (the store lives only from a stash to the following restore).
   void release() noexcept {
     std::vector<Entry>().swap(slots_);

@@ -360,7 +360,7 @@ void System::run(std::size_t n_steps) {
   // half of the next in one pass over the arrays (verlet::kick_kick_drift), bit for bit
   // n_steps x step(); each step's checks follow that pass (a diverged step's error then
   // names the state half a step on, which no checkpoint ever holds).
-  if (!is_uniform_ || config_.box.shear_rate != 0.0 || config_.box.shear_controlled) {
+  if (!is_uniform_ || config_.box.shear_rate != 0.0) {
     for (std::size_t s = 0; s < n_steps; ++s) step();
     return;
   }

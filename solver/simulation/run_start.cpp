@@ -85,8 +85,7 @@ StartFrom resolve_start_from(const scene::Scene& scene, const std::filesystem::p
                  : io::read_file_header(r.file, io::checkpoint_format, io::checkpoint_format_version);
   const io::RunInfo& run = h.identity.run;
   const scene::Scene other = run_started_from(scene, run.scene_text, r.file);
-  r.shear_change = scene.shear.rate - other.shear.rate;
-  r.other_rate_from_images = other.shear.controlled();
+  if (!other.shear.controlled()) r.other_rate = other.shear.rate;
   nlohmann::json record = {{r.snapshot ? "snapshot" : "checkpoint", r.file.string()},
                            {"run_id", run.run_id},
                            {"scene_hash", run.scene_hash},
@@ -119,8 +118,7 @@ void adopt_particles(dem::Particles& p, const scene::Scene& scene, const StartFr
   p.clear_ghosts();
   for (std::size_t i = 0; i < p.n_owned; ++i) p.external_force[i] = {};
   dem::PeriodicBox change = make_system_config(scene).box;
-  change.shear_rate = from.other_rate_from_images ? scene.shear.rate - change.rate_of_image_speed(p.shear.velocity)
-                                                  : from.shear_change;
+  change.shear_rate = scene.shear.rate - from.other_rate.value_or(change.rate_of_image_speed(p.shear.velocity));
   if (change.shear_rate != 0.0)  // keep the peculiar velocities, change the streaming profile
     dem::add_streaming_profile(p, change, scene.effects.rotation);
   if (scene.shear.controlled()) p.shear.velocity = 0.0;  // start at the scene's rate, not the other run's image speed

@@ -54,10 +54,9 @@ struct StartFrom {
   std::filesystem::path file;  // the checkpoint or snapshot started from
   bool snapshot = false;
   bool carry_gas = false;      // a checkpoint of a run coupling the same gas grid
-  double shear_change = 0.0;   // this scene's shear rate minus the other run's [1/s]
-  // The other run was stress-controlled: its rate at the checkpoint is its images' speed, not
-  // its scene's start rate (adopt_particles takes shear_change from the particles then).
-  bool other_rate_from_images = false;
+  // The other run's shear rate [1/s]; nullopt when it was stress-controlled: its rate at the
+  // checkpoint is then its images' speed (adopt_particles reads it from the particles).
+  std::optional<double> other_rate;
   std::string record;          // JSON: io::RunInfo::started_from
 };
 // Checks the file's header against the scene (the same box and particles; a snapshot only

@@ -60,7 +60,7 @@ TEST(HistoryStore, ExtremeIdsAreOrdinaryKeys) {
   EXPECT_EQ(store.find(pair_key(1, 0))->x, 1.0);  // either order of the ids
   EXPECT_EQ(store.find(pair_key(top, top - 1))->x, 2.0);
   EXPECT_EQ(store.find(pair_key(top, 0))->x, 3.0);
-  store.clear();
+  store.reserve(4);  // drops the entries
   EXPECT_EQ(store.find(pair_key(0, 1)), nullptr);
   EXPECT_EQ(store.size(), 0u);
 }
