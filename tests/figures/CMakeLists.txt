@@ -24,6 +24,12 @@ if(EXISTS ${CGCM_WORKSTATION_REFERENCE})
                    --out ${CMAKE_CURRENT_BINARY_DIR}/reference_workstation --check --no-png
                    --expect-deviations ${PROJECT_SOURCE_DIR}/figures/reference/workstation/expected_deviations.csv)
   set_tests_properties(figures.reference_workstation_check PROPERTIES LABELS figure TIMEOUT 600)
+  # The perturbation test of the quick reference below, on these tables: p, mu_s, J and T are
+  # caught; mu_b and sigma_zz are asserted undecided here, with the reason (perturbation_test.py).
+  add_test(NAME figures.reference_workstation_perturbed
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/perturbation_test.py $<TARGET_FILE:cgcm>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reference_workstation_perturbed workstation)
+  set_tests_properties(figures.reference_workstation_perturbed PROPERTIES LABELS figure TIMEOUT 600)
 endif()
 set(CGCM_QUICK_REFERENCE ${PROJECT_SOURCE_DIR}/figures/reference/quick/index.json)
 if(EXISTS ${CGCM_QUICK_REFERENCE})
