@@ -1,5 +1,6 @@
 // Sweep 1: dt = t_c / k.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "reproduce/accuracy/capture.hpp"
 #include "reproduce/accuracy/collision.hpp"
 #include "reproduce/accuracy/csv.hpp"
 #include "reproduce/accuracy/gas.hpp"
@@ -33,6 +35,61 @@ PhaseStats restitution_error(ImpactSpec s, int n_phase) {
     st.wall += r.wall_s / n_phase;
   }
   return st;
+}
+
+// Cohesive head-on impacts (modified eq. 2.10, Y^S = 1e6 Pa) at the step a scene's automatic
+// rule gives, dt = safety * t_c(1 m/s)/10 (the Hertz limit binds at 1e6 Pa; max_impact_speed
+// 1 m/s is the scene default), against the same impacts at dt = t_c(v_c^EB)/50, the step of
+// softening_capture.csv (where the modified model is within 1.1 % of the real particles):
+// the capture speed and e_coh at 1.25, 2 and 8 times it.
+void timestep_cohesive(const std::filesystem::path& out, bool quick) {
+  CsvTable t(out / "timestep_cohesive.csv",
+             {"Head-on cohesive impacts, modified eq. (2.10), Y^S = 1e6 Pa, e_p = 0.9, d = 75 um, at dt = safety * t_c(1 m/s)/10",
+              "(the automatic rule of a scene, max_impact_speed 1 m/s); safety 0: the reference step t_c(v_c^EB)/50 of softening_capture.csv;",
+              "v_capture by bisection to 1 %; e_coh at factor * the reference step's capture speed, mean over 16 contact-start phases (quick 4);",
+              "ratios and differences against the reference step"},
+             {"A [J]", "Bo* [-]", "safety [-]", "dt [s]", "k_at_v_c [-]", "v_capture [m/s]", "v_capture_ratio [-]",
+              "e_coh_1.25 [-]", "e_coh_2 [-]", "e_coh_8 [-]", "e_coh_max_abs_diff [-]", "wall_per_impact [s]"});
+  constexpr double y = 1e6, e = 0.9;
+  constexpr std::array<double, 3> factors = {1.25, 2.0, 8.0};
+  const double mg = particle_mass() * 9.81;
+  const int n_phase = quick ? 4 : 16;
+  for (double a : quick ? std::vector<double>{1e-18} : std::vector<double>{1e-19, 1e-18, 4e-18}) {
+    CaptureSpec spec;
+    spec.youngs = y;
+    spec.restitution = e;
+    spec.cohesion = {dem::CohesionModel::modified, a};
+    const double v0 = capture_dt_speed(spec), t_c0 = pair_contact_time(y, v0);
+    double v_ref = 0;
+    std::array<double, 3> e_ref{};
+    for (double safety : {0.0, 0.25, 0.5, 1.0}) {
+      const double dt = safety > 0 ? safety * pair_contact_time(y, 1.0) / 10.0 : t_c0 / 50.0;
+      spec.k = t_c0 / dt;
+      const CaptureResult c = capture_speed(spec);
+      if (safety == 0) v_ref = c.speed;
+      std::array<double, 3> ec{};
+      double diff = 0;
+      for (std::size_t i = 0; i < factors.size(); ++i) {
+        ImpactSpec s;
+        s.youngs = y;
+        s.restitution = e;
+        s.speed = factors[i] * v_ref;
+        s.k = spec.k;
+        s.dt_speed = v0;
+        s.cohesion = spec.cohesion;
+        for (int j = 0; j < n_phase; ++j) {  // mean over contact-start phases, as in timestep_collision.csv
+          s.phase = static_cast<double>(j) / n_phase;
+          ec[i] += head_on_impact(s).restitution / n_phase;
+        }
+        if (safety == 0) e_ref[i] = ec[i];
+        diff = std::max(diff, std::fabs(ec[i] - e_ref[i]));
+      }
+      const double bond = physics::max_cohesive_force(a, diameter, s_min_real) / mg;
+      t.row({a, bond, safety, dt, spec.k, c.speed, c.speed / v_ref, ec[0], ec[1], ec[2], diff, c.wall_per_impact_s});
+      std::printf("timestep cohesive A = %g safety %g: dt %.3e (k %.1f at v_c), v_capture ratio %.4f, max |e_coh diff| %.4f\n", a,
+                  safety, dt, spec.k, c.speed / v_ref, diff);
+    }
+  }
 }
 
 }  // namespace
@@ -80,6 +137,7 @@ void sweep_timestep(const std::filesystem::path& out, bool quick) {
                     refused ? " (refused by the default rule)" : "");
       }
   }
+  timestep_cohesive(out, quick);
   CsvTable t(out / "timestep_gas.csv",
              {"Frictionless granular gas, phi = 0.1, Y = 1e6 Pa, v_rms0 = 0.2 m/s, dt = t_c(3 v_rms0)/k",
               "elastic: e_p = 1, max |E - E0|/E0 (kinetic + Hertz elastic) over the run; cooling: e_p = 0.9 to T/T0 = 0.25 (quick 0.5)",
