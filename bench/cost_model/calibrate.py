@@ -87,8 +87,11 @@ def fit(runs: list[dict]) -> dict:
 
 
 def cgcm_estimate(cgcm: str, index_file: Path, index: dict, run: dict) -> float:
-    """cgcm info's estimated wall time per step [s] of a run of the index: its scene and the
-    --set overrides of its profile (the formula lives in solver/app/cost_model.cpp only)."""
+    """cgcm info's estimated wall time per step [s] of a run of the index: its scene, the
+    --set overrides of its profile and the coupling interval it ran with (recorded in its cost
+    entry: the default interval is a count of DEM steps and has changed with the default DEM
+    step), so that the estimate prices the steps that were measured (the formula lives in
+    solver/app/cost_model.cpp only)."""
     base = index_file.parent
     with open(base / index["profile_file"], "rb") as f:
         prof = tomllib.load(f)
@@ -96,6 +99,8 @@ def cgcm_estimate(cgcm: str, index_file: Path, index: dict, run: dict) -> float:
     cmd = [cgcm, "info", str(base / run["info"]["scene"]["file"]), "--json"]
     for x in sets:
         cmd += ["--set", x]
+    if run.get("cost", {}).get("dem_steps_per_gas_step", 0) > 0:
+        cmd += ["--set", f"gas.coupling_interval={run['cost']['dem_steps_per_gas_step']}"]
     r = subprocess.run(cmd, capture_output=True, text=True, check=True)
     j = json.loads(r.stdout)["run"]
     return j["estimate"]["wall_s"] / j["steps"]

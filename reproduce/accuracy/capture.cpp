@@ -60,4 +60,31 @@ CaptureResult capture_speed(const CaptureSpec& spec) {
   return out;
 }
 
+CohesiveAtStep cohesive_at_step(double youngs, double hamaker, double dt, const std::vector<double>& speeds,
+                                int n_phase) {
+  CaptureSpec spec;
+  spec.youngs = youngs;
+  spec.restitution = 0.9;
+  spec.cohesion = {dem::CohesionModel::modified, hamaker};
+  const double v0 = capture_dt_speed(spec);
+  spec.k = pair_contact_time(youngs, v0) / dt;
+  CohesiveAtStep out{spec.k, capture_speed(spec), {}};
+  for (double v : speeds) {
+    ImpactSpec s;
+    s.youngs = youngs;
+    s.restitution = spec.restitution;
+    s.speed = v;
+    s.k = spec.k;
+    s.dt_speed = v0;
+    s.cohesion = spec.cohesion;
+    double e = 0.0;
+    for (int j = 0; j < n_phase; ++j) {
+      s.phase = static_cast<double>(j) / n_phase;
+      e += head_on_impact(s).restitution / n_phase;
+    }
+    out.e_coh.push_back(e);
+  }
+  return out;
+}
+
 }  // namespace cgcm::accuracy

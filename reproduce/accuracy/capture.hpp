@@ -2,6 +2,8 @@
 // Capture speed of a cohesive head-on impact: the largest relative speed at s_max that
 // ends in a bound pair, found by bisection on head_on_impact (the rebound/capture
 // outcome is monotonic in the impact speed).
+#include <vector>
+
 #include "reproduce/accuracy/collision.hpp"
 
 namespace cgcm::accuracy {
@@ -34,5 +36,17 @@ struct CaptureResult {
 
 // dt used by capture_speed for a spec (t_c at the energy-balance v_c of the real model).
 [[nodiscard]] double capture_dt_speed(const CaptureSpec& spec);
+
+// Head-on cohesive impacts (modified eq. 2.10, Y^S = youngs, e_p = 0.9) at a fixed step dt:
+// the capture speed, and the effective restitution e_coh at each of `speeds`, the mean over
+// n_phase contact-start phases (where a contact starts within a step moves e by more than
+// dt does).
+struct CohesiveAtStep {
+  double k = 0.0;  // t_c(v_c^EB) / dt
+  CaptureResult capture;
+  std::vector<double> e_coh;
+};
+[[nodiscard]] CohesiveAtStep cohesive_at_step(double youngs, double hamaker, double dt, const std::vector<double>& speeds,
+                                              int n_phase);
 
 }  // namespace cgcm::accuracy

@@ -17,6 +17,11 @@ double pair_contact_time(double youngs, double v) {
   return hertz_contact_time(y_eff, 0.25 * diameter, 0.5 * particle_mass(), v);
 }
 
+double automatic_step(double youngs, double safety, double max_impact_speed) {
+  const MaterialTable mats(std::vector<Material>{Material{youngs, poisson, 0.9, 0.0, density}});
+  return time_step_limit(mats, 0.5 * diameter, max_impact_speed, safety).recommended;
+}
+
 ModifiedVdw::Params modified_params(double young_soft, double hamaker) {
   const physics::ModifiedCohesion m =
       physics::solve_modified_cohesion({young_real, young_soft, s_min_real, 0.5 * diameter, 0.5 * diameter});

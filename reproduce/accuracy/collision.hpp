@@ -19,6 +19,10 @@ inline constexpr double s_min_real = 1e-9;  // s_min^R [m]
 // Hertz contact time of two equal spheres at relative normal speed v (time_step.hpp).
 [[nodiscard]] double pair_contact_time(double youngs, double v);
 
+// The step of the engine's automatic rule for these particles: safety * min(t_c/10, 0.2 t_R)
+// at max_impact_speed (dem::time_step_limit), as a scene without [time_step] gets it.
+[[nodiscard]] double automatic_step(double youngs, double safety, double max_impact_speed = 1.0);
+
 struct CohesionSetup {
   cgcm::dem::CohesionModel model = cgcm::dem::CohesionModel::none;
   double hamaker = 0.0;  // A^R [J]

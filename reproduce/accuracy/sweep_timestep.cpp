@@ -38,8 +38,8 @@ PhaseStats restitution_error(ImpactSpec s, int n_phase) {
 }
 
 // Cohesive head-on impacts (modified eq. 2.10, Y^S = 1e6 Pa) at the step a scene's automatic
-// rule gives, dt = safety * t_c(1 m/s)/10 (the Hertz limit binds at 1e6 Pa; max_impact_speed
-// 1 m/s is the scene default), against the same impacts at dt = t_c(v_c^EB)/50, the step of
+// rule gives, dt = safety * t_c(1 m/s)/10 (automatic_step: the Hertz limit binds at 1e6 Pa;
+// max_impact_speed 1 m/s is the scene default), against the same impacts at dt = t_c(v_c^EB)/50, the step of
 // softening_capture.csv (where the modified model is within 1.1 % of the real particles):
 // the capture speed and e_coh at 1.25, 2 and 8 times it.
 void timestep_cohesive(const std::filesystem::path& out, bool quick) {
@@ -50,44 +50,29 @@ void timestep_cohesive(const std::filesystem::path& out, bool quick) {
               "ratios and differences against the reference step"},
              {"A [J]", "Bo* [-]", "safety [-]", "dt [s]", "k_at_v_c [-]", "v_capture [m/s]", "v_capture_ratio [-]",
               "e_coh_1.25 [-]", "e_coh_2 [-]", "e_coh_8 [-]", "e_coh_max_abs_diff [-]", "wall_per_impact [s]"});
-  constexpr double y = 1e6, e = 0.9;
-  constexpr std::array<double, 3> factors = {1.25, 2.0, 8.0};
-  const double mg = particle_mass() * 9.81;
+  constexpr double y = 1e6;
   const int n_phase = quick ? 4 : 16;
+  const double mg = particle_mass() * 9.81;
   for (double a : quick ? std::vector<double>{1e-18} : std::vector<double>{1e-19, 1e-18, 4e-18}) {
-    CaptureSpec spec;
-    spec.youngs = y;
-    spec.restitution = e;
-    spec.cohesion = {dem::CohesionModel::modified, a};
-    const double v0 = capture_dt_speed(spec), t_c0 = pair_contact_time(y, v0);
-    double v_ref = 0;
-    std::array<double, 3> e_ref{};
-    for (double safety : {0.0, 0.25, 0.5, 1.0}) {
-      const double dt = safety > 0 ? safety * pair_contact_time(y, 1.0) / 10.0 : t_c0 / 50.0;
-      spec.k = t_c0 / dt;
-      const CaptureResult c = capture_speed(spec);
-      if (safety == 0) v_ref = c.speed;
-      std::array<double, 3> ec{};
+    CaptureSpec probe;
+    probe.youngs = y;
+    probe.cohesion = {dem::CohesionModel::modified, a};
+    const double t_c0 = pair_contact_time(y, capture_dt_speed(probe));
+    const double bond = physics::max_cohesive_force(a, diameter, s_min_real) / mg;
+    const double dt_ref = t_c0 / 50.0;
+    const double v_ref = cohesive_at_step(y, a, dt_ref, {}, n_phase).capture.speed;
+    const std::vector<double> speeds = {1.25 * v_ref, 2.0 * v_ref, 8.0 * v_ref};
+    std::vector<double> e_ref;
+    for (double safety : {0.0, 0.25, 0.5, 1.0}) {  // 0: the reference step, first
+      const double dt = safety > 0 ? automatic_step(y, safety) : dt_ref;
+      const CohesiveAtStep c = cohesive_at_step(y, a, dt, speeds, n_phase);
+      if (safety == 0) e_ref = c.e_coh;
       double diff = 0;
-      for (std::size_t i = 0; i < factors.size(); ++i) {
-        ImpactSpec s;
-        s.youngs = y;
-        s.restitution = e;
-        s.speed = factors[i] * v_ref;
-        s.k = spec.k;
-        s.dt_speed = v0;
-        s.cohesion = spec.cohesion;
-        for (int j = 0; j < n_phase; ++j) {  // mean over contact-start phases, as in timestep_collision.csv
-          s.phase = static_cast<double>(j) / n_phase;
-          ec[i] += head_on_impact(s).restitution / n_phase;
-        }
-        if (safety == 0) e_ref[i] = ec[i];
-        diff = std::max(diff, std::fabs(ec[i] - e_ref[i]));
-      }
-      const double bond = physics::max_cohesive_force(a, diameter, s_min_real) / mg;
-      t.row({a, bond, safety, dt, spec.k, c.speed, c.speed / v_ref, ec[0], ec[1], ec[2], diff, c.wall_per_impact_s});
+      for (std::size_t i = 0; i < speeds.size(); ++i) diff = std::max(diff, std::fabs(c.e_coh[i] - e_ref[i]));
+      t.row({a, bond, safety, dt, c.k, c.capture.speed, c.capture.speed / v_ref, c.e_coh[0], c.e_coh[1], c.e_coh[2], diff,
+             c.capture.wall_per_impact_s});
       std::printf("timestep cohesive A = %g safety %g: dt %.3e (k %.1f at v_c), v_capture ratio %.4f, max |e_coh diff| %.4f\n", a,
-                  safety, dt, spec.k, c.speed / v_ref, diff);
+                  safety, dt, c.k, c.capture.speed / v_ref, diff);
     }
   }
 }

@@ -4,12 +4,13 @@
 
 namespace cgcm::coupling {
 
-// Default coupling interval, from tests/coupling/slow_coupling_interval.cpp (README table): from
-// 5 to 100 DEM steps per gas step the mean slip changes by < 0.02 % and T by 1.3 % at 50,
-// 2.2 % at 100, while the gas + coupling share of the wall time falls from 93 % to 60 % (50)
-// and 42 % (100). 50 keeps T within ~1 % and the gas CFL small (dt_gas = 3.8e-5 s with the
-// DEM's default soft Young's modulus).
-inline constexpr int kDefaultDemStepsPerGasStep = 50;
+// Default coupling interval, from tests/coupling/slow_coupling_interval.cpp (README table), which
+// steps the DEM at dt = 7.52e-7 s (Table 1's particles, safety 0.5): from 5 to 100 DEM steps
+// per gas step the mean slip changes by < 0.02 % and T by 1.3 % at 50, 2.2 % at 100, while the
+// gas + coupling share of the wall time falls from 93 % to 60 % (50) and 42 % (100). A gas step
+// of 50 x 7.52e-7 = 3.8e-5 s keeps T within ~1 % and the gas CFL small. The DEM's default
+// step is twice that one (dem::default_safety = 1), so the same gas step is 25 DEM steps.
+inline constexpr int kDefaultDemStepsPerGasStep = 25;
 
 // The gas CFL number of a coupled scene at the terminal velocity, v_t dt_gas / h (dt_gas = the
 // coupling interval times the DEM step), above which `cgcm info` warns and suggests an

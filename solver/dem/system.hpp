@@ -41,7 +41,7 @@ struct SystemConfig {
   // Time step: dt > 0 sets it explicitly, dt = 0 takes time_step_limit(...).recommended.
   double dt = 0.0;
   double max_impact_speed = 1.0;  // [m/s] for the Hertz contact time
-  double safety = 0.5;            // recommended dt = safety * limit
+  double safety = default_safety;  // recommended dt = safety * limit (time_step.hpp)
   bool allow_dt_above_limit = false;  // accept an explicit dt above the stability limit
   double skin_fraction = 0.3;     // Verlet skin = skin_fraction * largest diameter (0.3: see README)
   bool check_finite = true;       // throw DivergedError on a non-finite or exploding state

@@ -36,8 +36,17 @@ struct TimeStepLimit {
 inline constexpr double hertz_time_fraction = 0.1;
 inline constexpr double rayleigh_time_fraction = 0.2;
 
+// Default step = default_safety * limit, i.e. t_c/10 at max_impact_speed where the Hertz time
+// binds. Chosen by measurement (reproduce/accuracy/README.md section 1): at this step binary
+// impacts keep e_p = 0.9 within 0.22 % (k = 10, 0.59 % at the worst contact phase; impacts
+// slower than max_impact_speed have a larger k = t_c(v)/dt), cohesive impacts their capture
+// speed within the 1 % bisection and e_coh within 0.003 of t_c(v_c)/50
+// (timestep_cohesive.csv), and the quick profile's results stay within their statistical
+// error of those at 0.5 (compare_profiles.py) at 0.5-0.6x the cost.
+inline constexpr double default_safety = 1.0;
+
 [[nodiscard]] inline TimeStepLimit time_step_limit(const MaterialTable& materials, double r_min,
-                                                   double max_impact_speed, double safety = 0.5) {
+                                                   double max_impact_speed, double safety = default_safety) {
   if (!(r_min > 0.0) || !(max_impact_speed > 0.0) || !(safety > 0.0 && safety <= 1.0))
     throw std::invalid_argument("time_step_limit: need r_min > 0, max_impact_speed > 0, 0 < safety <= 1");
   TimeStepLimit t;

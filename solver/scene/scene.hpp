@@ -94,7 +94,7 @@ struct TimeStepSpec {
   TimeStepRule rule = TimeStepRule::automatic;
   double dt = 0.0;                // [s] for explicit_dt
   // the DEM's defaults (dem::SystemConfig), which make_system_config passes on
-  double safety = dem::SystemConfig{}.safety;                      // automatic: dt = safety * stability limit (0.5)
+  double safety = dem::SystemConfig{}.safety;                      // automatic: dt = safety * stability limit (1)
   double max_impact_speed = dem::SystemConfig{}.max_impact_speed;  // [m/s] for the Hertz contact time (1)
   bool allow_dt_above_limit = dem::SystemConfig{}.allow_dt_above_limit;  // accept an explicit dt above the limit
   bool operator==(const TimeStepSpec&) const = default;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "reproduce/accuracy/capture.hpp"
 #include "reproduce/accuracy/collision.hpp"
 #include "reproduce/accuracy/gas.hpp"
 
@@ -109,4 +110,26 @@ TEST(TimeStep, ElasticGasEnergyDriftFallsWithK) {
 }
 
 }  // namespace
+// The engine's default step (dem::default_safety) keeps cohesive impacts of the modified model
+// (eq. 2.10, Y^S = 1e6, Bo* = 960 and 3840) where the step of softening_capture.csv,
+// t_c(v_c^EB)/50, puts them: the capture speed within the 1 % bisection bracket, e_coh at
+// 1.25-8 v_c within 0.005 (measured over 16 phases: 0.0014 and 0.0023; timestep_cohesive.csv).
+TEST(TimeStep, CohesiveImpactsAtTheDefaultStep) {
+  for (double a : {1e-18, 4e-18}) {
+    CaptureSpec probe;
+    probe.youngs = 1e6;
+    probe.cohesion = {cgcm::dem::CohesionModel::modified, a};
+    const double dt_ref = pair_contact_time(1e6, capture_dt_speed(probe)) / 50.0;
+    const double dt = automatic_step(1e6, cgcm::dem::default_safety);
+    EXPECT_GT(dt, 1.5 * dt_ref) << "the default step is the coarser one";
+    const double v_ref = cohesive_at_step(1e6, a, dt_ref, {}, 1).capture.speed;
+    const std::vector<double> speeds = {1.25 * v_ref, 2.0 * v_ref, 8.0 * v_ref};
+    const CohesiveAtStep ref = cohesive_at_step(1e6, a, dt_ref, speeds, 8);
+    const CohesiveAtStep def = cohesive_at_step(1e6, a, dt, speeds, 8);
+    EXPECT_NEAR(def.capture.speed / ref.capture.speed, 1.0, 0.011) << "A = " << a;
+    for (std::size_t i = 0; i < speeds.size(); ++i)
+      EXPECT_NEAR(def.e_coh[i], ref.e_coh[i], 0.005) << "A = " << a << ", v = " << speeds[i];
+  }
+}
+
 }  // namespace cgcm::accuracy

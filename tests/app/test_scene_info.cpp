@@ -38,18 +38,18 @@ TEST(SceneInfo, PaperSceneHasTable1Quantities) {
   EXPECT_NEAR(j["run"]["duration_tau_st"].get<double>(), 30.0, 1e-9);
 }
 
-// The gas CFL at v_t = v_t n dt / h: the Fr_p = 799 scene at the default 50 DEM steps per gas
-// step (0.26, the interval its workstation run diverged with) is warned about with an
-// interval that halves the threshold; at its committed 14 it is not.
+// The gas CFL at v_t = v_t n dt / h: the Fr_p = 799 scene at the default 25 DEM steps per gas
+// step (0.26, the gas step its workstation run diverged with) is warned about with an interval
+// that halves the threshold; at its committed 7 it is not.
 TEST(SceneInfo, GasCflAtTerminalVelocityIsWarnedAbove) {
   const char* const f = CGCM_SOURCE_DIR "/reproduce/scenes/workstation/d300_g9.81_phi0.1.toml";
-  const auto at50 = cgcm::app::scene_info_json(cgcm::scene::read_scene(f, {"gas.coupling_interval=50"}));
-  const double cfl = at50["gas"]["cfl_at_v_t"].get<double>();
-  EXPECT_NEAR(cfl, at50["characteristic"]["v_t"].get<double>() * 50 * at50["time_step"]["dt"].get<double>() / (3 * 300e-6),
+  const auto at25 = cgcm::app::scene_info_json(cgcm::scene::read_scene(f, {"gas.coupling_interval=25"}));
+  const double cfl = at25["gas"]["cfl_at_v_t"].get<double>();
+  EXPECT_NEAR(cfl, at25["characteristic"]["v_t"].get<double>() * 25 * at25["time_step"]["dt"].get<double>() / (3 * 300e-6),
               1e-12 * cfl);
   EXPECT_NEAR(cfl, 0.256, 0.001);
-  ASSERT_TRUE(at50.contains("warnings"));
-  EXPECT_NE(at50["warnings"].dump().find("coupling_interval = 14"), std::string::npos) << at50["warnings"].dump();
+  ASSERT_TRUE(at25.contains("warnings"));
+  EXPECT_NE(at25["warnings"].dump().find("coupling_interval = 7"), std::string::npos) << at25["warnings"].dump();
   const auto committed = cgcm::app::scene_info_json(cgcm::scene::read_scene(f));
   EXPECT_LT(committed["gas"]["cfl_at_v_t"].get<double>(), 0.5 * 0.15 + 1e-12);
   EXPECT_FALSE(committed.contains("warnings")) << committed["warnings"].dump();

@@ -32,6 +32,7 @@ Outcome run(int n_sub, double rtol) {
   const Grid g(8, 8, 8, 3 * test::kD);
   const Vec3 grav{0.0, 0.0, -9.81};
   dem::SystemConfig cfg;
+  cfg.safety = 0.5;  // dt = 7.52e-7 s: the table's DEM steps per gas step are counted at this step
   cfg.box.length = {g.length(0), g.length(1), g.length(2)};
   cfg.gravity = {grav[0], grav[1], grav[2]};
   dem::Particles p;

@@ -71,7 +71,7 @@ TEST(BinaryCollision, RestitutionRecoveredAcrossImpactSpeeds) {
 }
 
 TEST(BinaryCollision, RestitutionAtRecommendedStep) {
-  // the default step (safety 0.5 of min(t_c/10, 0.2 t_R)) at the stated impact speed
+  // the default step (dem::default_safety = 1 of min(t_c/10, 0.2 t_R)) at the stated impact speed
   for (double v : {0.02, 0.2, 2.0}) {
     const double r = 0.5 * d;
     SystemConfig c;

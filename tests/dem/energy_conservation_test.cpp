@@ -189,29 +189,31 @@ TEST(ElasticContact, EnergyErrorIsSecondOrderInDt) {
   }
 }
 
-// At the step the code picks by default (safety 0.5 of min(t_c/10, 0.2 t_R) at
-// max_impact_speed = the actual normal impact speed):
-//  * one material, d = 75 um, Y = 1 MPa, 1 m/s: Hertz-limited, t_c/20 (the coarsest
-//    default); the error inside the contact reaches 4.2e-3 of m* v_n^2/2 and each
-//    impact changes the energy by up to 8.2e-4, with a sign that depends on the entry
-//    phase: the mean over 8 phases is +8e-6, 1 % of the worst case, i.e. an elastic gas
-//    at this step random-walks by ~8e-4 per impact with little systematic heating.
-//  * the two-material pair at 0.2 m/s: Rayleigh-limited, t_c/46 head-on (t_c/48 at
-//    impact parameter 0.6); 7.6e-4 (6.8e-4) inside, up to 1.1e-4 per impact.
+// At the step the code picks by default (dem::default_safety = 1 of min(t_c/10, 0.2 t_R) at
+// max_impact_speed = the actual normal impact speed, i.e. every impact at the largest speed
+// the scene allows; slower impacts get a larger t_c/dt):
+//  * one material, d = 75 um, Y = 1 MPa, 1 m/s: Hertz-limited, t_c/10 (the coarsest
+//    default); the error inside the contact reaches 1.75e-2 of m* v_n^2/2 and each
+//    impact changes the energy by up to 5.1e-3, with a sign that depends on the entry
+//    phase: the mean over 8 phases is +8e-5, 1.6 % of the worst case, i.e. an elastic gas
+//    at this step random-walks by ~5e-3 per impact with little systematic heating (at
+//    safety 0.5, t_c/20: 4.2e-3, 8.2e-4 and +8e-6; second order: 4x per halving).
+//  * the two-material pair at 0.2 m/s: Rayleigh-limited, t_c/23 head-on (t_c/24 at
+//    impact parameter 0.6); 3.1e-3 (2.8e-3) inside, up to 6.1e-4 per impact.
 TEST(ElasticContact, DefaultStep) {
   const Collision mono{soft, soft, 37.5e-6, 37.5e-6, 1.0, 0.0, 0.0};
   const OverPhases m = over_phases("one material, 1 m/s", mono, 8);
-  EXPECT_NEAR(m.dt_over_tc, 1.0 / 20, 0.001);
-  EXPECT_LE(m.max_error, 4.6e-3);
-  EXPECT_LE(m.max_final, 9.5e-4);
-  EXPECT_LE(std::fabs(m.mean_final_change), 1.2e-5);
+  EXPECT_NEAR(m.dt_over_tc, 1.0 / 10, 0.001);
+  EXPECT_LE(m.max_error, 1.9e-2);
+  EXPECT_LE(m.max_final, 5.7e-3);
+  EXPECT_LE(std::fabs(m.mean_final_change), 9.5e-5);
   const OverPhases h = over_phases("two materials, 0.2 m/s", with(head_on, 0.0, 0.0), 8);
-  EXPECT_NEAR(h.dt_over_tc, 1.0 / 46, 0.001);
-  EXPECT_LE(h.max_error, 8.5e-4);
-  EXPECT_LE(h.max_final, 1.3e-4);
+  EXPECT_NEAR(h.dt_over_tc, 1.0 / 23, 0.001);
+  EXPECT_LE(h.max_error, 3.5e-3);
+  EXPECT_LE(h.max_final, 6.8e-4);
   const OverPhases o = over_phases("two materials, oblique", with(head_on, 0.6, 0.0), 8);
-  EXPECT_LE(o.max_error, 7.8e-4);
-  EXPECT_LE(o.max_final, 1.3e-4);
+  EXPECT_LE(o.max_error, 3.2e-3);
+  EXPECT_LE(o.max_final, 6.8e-4);
 }
 
 // Why friction is left out above: with e_p = 1 and a Coulomb cap that never binds

@@ -113,14 +113,14 @@ TEST(Run, GasCoupledSceneWritesGasFields) {
   text.replace(text.find("[effects]"), 9, "[effects]\ngas = true\ngravity = true");
   text.replace(text.find("speed_rms = 0.3"), 15, "speed_rms = 0.0");
   text.replace(text.find("duration = 2e-4"), 15, "duration = 1e-2");
-  text += "[gas]\ncell_size = 3\ncoupling_interval = 20\n[gravity]\ng = 9.81\n";
+  text += "[gas]\ncell_size = 3\ncoupling_interval = 10\n[gravity]\ng = 9.81\n";
   const auto s = cgcm::scene::parse_scene(text, "gas.toml");
-  const auto summary = cgcm::app::run_scene(s, {dir, false, false, 400});
+  const auto summary = cgcm::app::run_scene(s, {dir, false, false, 200});
   ASSERT_EQ(summary["status"], "stopped") << summary.dump(2);
   EXPECT_EQ(summary["gas"]["cells"][2].get<int>(), 8);
   std::vector<fs::path> snaps;
   for (const auto& e : fs::directory_iterator(dir / "hdf5")) snaps.push_back(e.path());
-  ASSERT_EQ(snaps.size(), 4u);  // every 1e-4 s = 5 coupling intervals of 20 steps of 1e-6 s
+  ASSERT_EQ(snaps.size(), 4u);  // every 1e-4 s = 5 coupling intervals of 10 steps of 2e-6 s
   std::sort(snaps.begin(), snaps.end());
   const auto snap = cgcm::io::read_snapshot(snaps.back());
   ASSERT_TRUE(snap.gas.has_value());

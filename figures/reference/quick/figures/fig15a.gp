@@ -15,6 +15,4 @@ set key outside right top box
 set grid
 set bars small
 plot 'fig15a.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'phi = 0.195', \
-     'fig15a.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(6):NaN) with lines lw 2 dt 3 lc 2 title 'model, phi = 0.195', \
-     'fig15a.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'phi = 0.315', \
-     'fig15a.csv' using (column(3)):((abs(column(1)-2)<0.5)?column(6):NaN) with lines lw 2 dt 3 lc 3 title 'model, phi = 0.315'
+     'fig15a.csv' using (column(3)):((abs(column(1)-1)<0.5)?column(6):NaN) with lines lw 2 dt 3 lc 2 title 'model, phi = 0.195'

@@ -11,9 +11,14 @@ set format y '%g'
 set key outside right top box
 set grid
 set bars small
-plot 'fig16a.csv' using (column(2)):((abs(column(1)-3)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'T/v_t^2 = 2.5e-15', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-4)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'T/v_t^2 = 4.3e-15', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-7)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'T/v_t^2 = 2.5e-14', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-8)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'T/v_t^2 = 4.4e-14', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-9)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 5 title 'T/v_t^2 = 7.7e-14', \
-     'fig16a.csv' using (column(2)):((abs(column(1)-14)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 6 title 'T/v_t^2 = 1.3e-12'
+plot 'fig16a.csv' using (column(2)):((abs(column(1)-1)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'T/v_t^2 = 1.3e-14', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-3)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'T/v_t^2 = 3.8e-14', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-4)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'T/v_t^2 = 6.5e-14', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-5)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 4 title 'T/v_t^2 = 1.1e-13', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-6)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 5 title 'T/v_t^2 = 2.1e-13', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-7)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 6 title 'T/v_t^2 = 3.5e-13', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-8)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 7 title 'T/v_t^2 = 6e-13', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-10)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 8 title 'T/v_t^2 = 1.8e-12', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-11)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 1 title 'T/v_t^2 = 3.3e-12', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-12)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 2 title 'T/v_t^2 = 6e-12', \
+     'fig16a.csv' using (column(2)):((abs(column(1)-13)<0.5)?column(4):NaN):(column(5)) with yerrorbars pt 7 ps 1.1 lc 3 title 'T/v_t^2 = 9.8e-12'
