@@ -5,6 +5,7 @@ the snapshots (--export-reference). Python standard library only.
 from __future__ import annotations
 
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -13,6 +14,19 @@ from pathlib import Path
 from profile_analysis import meshes_of, snapshots_analysed
 from profile_plan import ROOT, ProfileError, case_of, relative_to
 from profile_runs import cost_entry, start_entry
+
+
+def with_step_run(info: dict, run_dir: Path) -> dict:
+    """cgcm info of this build, with the DEM step and step count the run was made with
+    (summary.json) where they differ: a scene that leaves [time_step] to the default keeps
+    its text, and so its hash, when the default step changes (2026-12-18: safety 0.5 -> 1), so
+    a run made before is still this scene's run, at its own step."""
+    summary = run_dir / "summary.json"
+    ran = json.loads(summary.read_text()).get("dt") if summary.is_file() else None
+    if ran is None or ran == info["time_step"]["dt"]:
+        return info
+    return {**info, "time_step": {**info["time_step"], "dt": ran, "dt_of_this_build": info["time_step"]["dt"]},
+            "run": {**info["run"], "steps": math.ceil(info["run"]["duration_s"] / ran)}}
 
 
 def write_index(name: str, path: Path, runs: list[dict], infos: dict, meta: dict, results: dict, done: dict,
@@ -24,6 +38,7 @@ def write_index(name: str, path: Path, runs: list[dict], infos: dict, meta: dict
         i = dict(infos[r["name"]])
         i["scene"] = {**i["scene"], "file": relative_to(i["scene"]["file"], out)}
         run_dir = out / "runs" / r["name"]
+        i = with_step_run(i, run_dir)
         scene_text = (run_dir / "scene.toml").read_text()
         n_after = snapshots_analysed(out / "analysis" / r["name"] / f"mesh{meshes_of(r, meta)[0]:g}")
         index["runs"].append({
