@@ -26,4 +26,14 @@ if [ -z "${SKIP_SIDE_BY_SIDE:-}" ]; then
   echo "== n_scaling"
   "$(dirname "$0")/n_scaling.sh" "$build" | tee "$out/n_scaling.txt"
 fi
+# What the default DEM step saves (issue 14; ~2 min): the quick profile's states continued at
+# safety 0.5 with 50 DEM steps per gas step and at 1 with 25 (the same gas step), alternated,
+# CPU time (bench/knob_cost.py; its accuracy: reproduce/accuracy/README.md section 1c). Needs a
+# finished quick profile (make reproduce); SKIP_KNOB_COST=1 skips.
+quick="$(dirname "$0")/../reproduce/output/quick/index.json"
+if [ -z "${SKIP_KNOB_COST:-}" ] && [ -f "$quick" ]; then
+  echo "== knob_cost (time step)"
+  python3 "$(dirname "$0")/knob_cost.py" "$quick" --cgcm "$build/cgcm" --a time_step.safety=0.5,gas.coupling_interval=50 \
+    --b time_step.safety=1.0,gas.coupling_interval=25 --out "$out/knob_cost" | tee "$out/knob_cost.txt"
+fi
 echo "results: $out"

@@ -176,7 +176,8 @@ System System::restore(SystemConfig config, SystemState state) {
   if (s.dt_ != state.dt || s.skin_ != state.skin)
     throw std::invalid_argument("System::restore: the saved state has dt = " + num(state.dt) + " s, skin = " +
                                 num(state.skin) + " m; this configuration gives dt = " + num(s.dt_) + " s, skin = " +
-                                num(s.skin_) + " m (not the run that saved it)");
+                                num(s.skin_) + " m (not the run that saved it, or a build with another default step: " +
+                                default_safety_before + ")");
   const std::size_t n_pairs = state.nl_partner.size();
   if (state.nl_first.size() != state.particles.n_owned + 1 ||
       (s.config_.effects.friction &&
@@ -247,7 +248,7 @@ System System::restore(SystemConfig config, SystemState state, std::shared_ptr<H
   if (s.dt_ != state.dt || s.skin_ != state.skin)
     mismatch = "the saved state has dt = " + num(state.dt) + " s, skin = " + num(state.skin) +
                " m; this configuration gives dt = " + num(s.dt_) + " s, skin = " + num(s.skin_) +
-               " m (not the run that saved it)";
+               " m (not the run that saved it, or a build with another default step: " + default_safety_before + ")";
   else if (state.particles.shear.velocity != s.p_.shear.velocity)
     mismatch = "the saved state slides its images at " + num(state.particles.shear.velocity) +
                " m/s; this configuration at " + num(s.p_.shear.velocity) + " m/s (another shear rate)";

@@ -44,6 +44,9 @@ inline constexpr double rayleigh_time_fraction = 0.2;
 // (timestep_cohesive.csv), and the quick profile's results stay within their statistical
 // error of those at 0.5 (compare_profiles.py) at 0.5-0.6x the cost.
 inline constexpr double default_safety = 1.0;
+// Said where a saved state's step differs from a configuration's: a run saved by a build with
+// the earlier default resumes only with that build (its scene leaves the step to the rule).
+inline constexpr const char* default_safety_before = "the default safety was 0.5 before 2026-12-18";
 
 [[nodiscard]] inline TimeStepLimit time_step_limit(const MaterialTable& materials, double r_min,
                                                    double max_impact_speed, double safety = default_safety) {
