@@ -42,7 +42,8 @@ inline constexpr double rayleigh_time_fraction = 0.2;
 // slower than max_impact_speed have a larger k = t_c(v)/dt), cohesive impacts their capture
 // speed within the 1 % bisection and e_coh within 0.003 of t_c(v_c)/50
 // (timestep_cohesive.csv), and the quick profile's results stay within their statistical
-// error of those at 0.5 (compare_profiles.py) at 0.5-0.6x the cost.
+// error of those at 0.5 (compare_profiles.py) at 0.52-0.76x the CPU time (0.55x for the whole
+// quick profile; bench/knob_cost.py).
 inline constexpr double default_safety = 1.0;
 // Said where a saved state's step differs from a configuration's: a run saved by a build with
 // the earlier default resumes only with that build (its scene leaves the step to the rule).

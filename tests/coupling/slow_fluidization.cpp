@@ -1,6 +1,7 @@
 // Slow (label slow): a reduced periodic fluidization, Fr_p = 65 (d = 75 um, g = 9.81,
 // Table 1), <phi> = 0.10, collisions on (DEM defaults), 8 x 8 x 32 cells of 3 d
-// (24 d x 24 d x 96 d), 50 DEM steps per gas step, from a jittered lattice at rest, 6 tau_St.
+// (24 d x 24 d x 96 d), the default coupling interval (a gas step of 3.8e-5 s at the default DEM
+// step), from a jittered lattice at rest, 6 tau_St.
 // Checks that the coupled system stays stable, that the homogeneous suspension breaks up into
 // clusters (phi variance well above the random-placement value), and that the domain-mean
 // granular temperature levels off. ~2 min on a loaded 2-core machine.
@@ -55,7 +56,7 @@ TEST(GasFluidizationSlow, ClustersFormAndTemperatureLevelsOff) {
   prm.gravity = {0.0, 0.0, -9.81};
   GasSolver gas(g, prm);
   TwoWayCoupling cp(g, CouplingParams{});
-  CfdDemStep loop(dem, gas, cp, 50);
+  CfdDemStep loop(dem, gas, cp, kDefaultDemStepsPerGasStep);
   loop.set_max_cfl(0.5);
 
   // random-placement reference: the same particles placed uniformly at random
