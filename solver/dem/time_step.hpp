@@ -41,9 +41,10 @@ inline constexpr double rayleigh_time_fraction = 0.2;
 // impacts keep e_p = 0.9 within 0.22 % (k = 10, 0.59 % at the worst contact phase; impacts
 // slower than max_impact_speed have a larger k = t_c(v)/dt), cohesive impacts their capture
 // speed within the 1 % bisection and e_coh within 0.003 of t_c(v_c)/50
-// (timestep_cohesive.csv), and the quick profile's results stay within their statistical
-// error of those at 0.5 (compare_profiles.py) at 0.52-0.76x the CPU time (0.55x for the whole
-// quick profile; bench/knob_cost.py).
+// (timestep_cohesive.csv), and the quick profile's figures stay within their per-point
+// statistical error of those at 0.5 (pooled over five realisations, p/(rho_s T H) shifts by
+// +3.4 +- 1.1 % and the low-T mu_s by +13 +- 4 %: compare_realisations.py), at 0.52-0.76x the
+// CPU time (0.55x for the whole quick profile; bench/knob_cost.py).
 inline constexpr double default_safety = 1.0;
 // Said where a saved state's step differs from a configuration's: a run saved by a build with
 // the earlier default resumes only with that build (its scene leaves the step to the rule).
