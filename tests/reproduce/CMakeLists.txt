@@ -51,3 +51,11 @@ add_test(NAME reproduce.shear_reference_check
                  ${PROJECT_SOURCE_DIR}/figures/reference/shear/shear_table.csv
                  --expect-deviations ${PROJECT_SOURCE_DIR}/figures/reference/shear/expected_deviations.csv)
 set_tests_properties(reproduce.shear_reference_check PROPERTIES LABELS unit TIMEOUT 60)
+
+# reproduce/compare_profiles.py and compare_realisations.py on copies of the quick reference
+# scaled by known factors: no change against itself, the factor when scaled, the realisation
+# mean and scatter of the factors (compare_profiles_test.py).
+add_test(NAME reproduce.compare_profiles
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_profiles_test.py ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/compare_profiles)
+set_tests_properties(reproduce.compare_profiles PROPERTIES LABELS unit TIMEOUT 120)
