@@ -130,12 +130,23 @@ def compare(base: dict, other: dict) -> dict:
             logs.append((math.log(b / a), math.hypot(sa / a, sb / b)))
     n = len(z)
     out = {"n": n, "rms_z": math.sqrt(sum(x * x for x in z) / n) if n else math.nan,
-           "max_abs_z": max((abs(x) for x in z), default=math.nan), "n_positive": len(logs)}
+           "max_abs_z": max((abs(x) for x in z), default=math.nan)}
     w = [(1.0 / (s * s), d) for d, s in logs if s > 0.0]
     sw = sum(x for x, _ in w)
     mean = sum(x * d for x, d in w) / sw if sw else math.nan
     out["rel"] = math.expm1(mean) if sw else math.nan
     out["rel_se"] = math.exp(mean) / math.sqrt(sw) if sw else math.nan
+    return out
+
+
+def figure_comparisons(base: Path, other: Path) -> dict:
+    """figure name -> compare() of its groups, for every comparable figure CSV of both."""
+    width = phi_bin_width(base)
+    out = {}
+    for fig in sorted((base / "figures").glob("fig*.csv")):
+        groups = figure_groups(fig, width) if not fig.stem.endswith("_curves") else {}
+        if groups and (other / "figures" / fig.name).exists():
+            out[fig.stem] = compare(groups, figure_groups(other / "figures" / fig.name, width))
     return out
 
 
@@ -164,17 +175,8 @@ def main() -> int:
                 key = (run, col)
                 if key in runs:
                     rows.append((label, "runs", f"{run} {col}", compare({key: base_runs[key]}, {key: runs[key]})))
-    width = phi_bin_width(args.base)
-    for fig in sorted((args.base / "figures").glob("fig*.csv")):
-        if fig.stem.endswith("_curves"):
-            continue
-        base = figure_groups(fig, width)
-        if not base:
-            continue
-        for label, folder in pairs:
-            other_fig = folder / "figures" / fig.name
-            if other_fig.exists():
-                rows.append((label, "figure", fig.stem, compare(base, figure_groups(other_fig, width))))
+    for label, folder in pairs:
+        rows += [(label, "figure", fig, c) for fig, c in figure_comparisons(args.base, folder).items()]
     print(f"{'against':8s} {'what':40s} {'n':>4s} {'rms z':>7s} {'max|z|':>7s} {'change (pooled)':>22s}")
     for label, _, what, c in rows:
         print(f"{label:8s} {what:40s} {fmt(c)}")

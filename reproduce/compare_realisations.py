@@ -23,15 +23,8 @@ import compare_profiles as cp  # noqa: E402  (the pairwise comparison, one sourc
 
 def figure_changes(base: Path, other: Path) -> dict:
     """figure -> pooled relative change of OTHER against BASE."""
-    width = cp.phi_bin_width(base)
-    out = {}
-    for fig in sorted((base / "figures").glob("fig*.csv")):
-        groups = cp.figure_groups(fig, width)
-        if groups and not fig.stem.endswith("_curves") and (other / "figures" / fig.name).exists():
-            c = cp.compare(groups, cp.figure_groups(other / "figures" / fig.name, width))
-            if c["n"] and math.isfinite(c["rel"]):
-                out[fig.stem] = c["rel"]
-    return out
+    return {fig: c["rel"] for fig, c in cp.figure_comparisons(base, other).items()
+            if c["n"] and math.isfinite(c["rel"])}
 
 
 def main() -> int:
