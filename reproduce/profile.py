@@ -7,9 +7,10 @@
 PROFILE is quick, workstation or paper (reproduce/profiles/<name>.toml) or a path to such a
 file. Before anything runs, the plan is printed: every run with its particles, steps and the
 estimated core-hours (`cgcm info --json`), and the wall time at the profile's parallelism.
-Resumable: a run whose summary.json says "finished" for the same scene hash and duration is
-kept; a run with a checkpoint but no finished summary (interrupted or killed) continues with
-`cgcm run --resume`; an analysis whose stamp names the same run id, snapshots and options
+Resumable: a run whose summary.json says "finished" for the same scene hash and duration,
+made with the DEM step and coupling interval this build resolves, is kept; a run with a
+checkpoint but no finished summary (interrupted or killed) continues with `cgcm run --resume`
+(refused, or interrupted again, the profile stops and the folder stays as it is); an analysis whose stamp names the same run id, snapshots and options
 is kept. Layout and index.json: reproduce/profiles/README.md. Every path written into the
 output folder (index.json, the tables' "# runs:" headers, what cgcm fit and cgcm figures echo)
 is relative to the folder holding index.json, so the folder can be copied or committed.

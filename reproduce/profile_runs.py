@@ -17,6 +17,8 @@ from pathlib import Path
 
 from profile_plan import ROOT, ProfileError, read_json, set_args
 
+EXIT_INTERRUPTED = 130  # cgcm run's exit status after Ctrl-C or SIGTERM (solver/app/run_command.hpp)
+
 
 def snapshot_files(run_dir: Path) -> list[Path]:
     return sorted((run_dir / "hdf5").glob("snapshot_*.h5"))
@@ -68,19 +70,32 @@ def started_from_stale(run_dir: Path, start: StartPoint | None) -> bool:
     return not start.matches(summary.get("started_from") or {})
 
 
+def resolved_as_this_build(summary: dict, info: dict) -> bool:
+    """Whether the run used the DEM step and coupling interval this build resolves for its
+    scene. The scene hash covers the scene's text only, so a scene that leaves them to the
+    defaults keeps its hash when a default changes; the run's own values tell."""
+    dt = summary.get("dt")
+    if dt is not None and abs(dt - info["time_step"]["dt"]) > 1e-12 * info["time_step"]["dt"]:
+        return False
+    interval = (summary.get("gas") or {}).get("dem_steps_per_gas_step")
+    want = (info.get("gas") or {}).get("coupling_interval")
+    return interval is None or want is None or interval == want
+
+
 def run_state(run_dir: Path, info: dict, parent_dir: "StartPoint | None" = None) -> str:
-    """'done', 'resume', 'new' or 'replace' (the directory holds a run of another scene, or one
-    started from another state of its parent run)."""
+    """'done', 'resume', 'new' or 'replace' (the directory holds a run of another scene, one
+    made with other resolved defaults (DEM step, coupling interval), or one started from
+    another state of its parent run)."""
     if started_from_stale(run_dir, parent_dir) and run_dir.exists() and any(run_dir.iterdir()):
         return "replace"
     summary = read_json(run_dir / "summary.json")
     if summary is not None:
-        same = summary.get("scene", {}).get("hash") == info["scene"]["hash"]
+        same = summary.get("scene", {}).get("hash") == info["scene"]["hash"] and resolved_as_this_build(summary, info)
         # "finished" is written only when the run reached its duration (the same hash: the same
         # duration); its last time may sit up to one coupling interval below the nominal end
         if same and summary.get("status") == "finished":
             return "done"
-        if not same:  # another scene ran here (finished, diverged or stopped): --resume would refuse it
+        if not same:  # another scene or step ran here (finished, diverged or stopped): --resume would refuse it
             return "replace"
     if (run_dir / "checkpoint.h5").is_file():
         return "resume"
@@ -186,22 +201,28 @@ def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict, parent_dir: St
             raise ProfileError(f"run '{run['name']}' starts from run '{run['start_from']}', which has not finished "
                                f"or has no snapshot at start_at_tau_st ({parent_dir.dir})")
         fresh += ["--start-from", str(parent_dir.file())]
-    attempts = [base + ["--resume"], fresh] if state == "resume" else [fresh]
-    for k, cmd in enumerate(attempts):
-        t0 = time.monotonic()
-        with open(log, "a") as out:
-            out.write("$ " + " ".join(cmd) + "\n")
-            out.flush()
-            rc, cpu = run_with_cpu_time(cmd, out)
-        wall = time.monotonic() - t0
-        walls["invocations"].append({"cmd": "--resume" if "--resume" in cmd else "--force", "wall_s": wall,
-                                     "cpu_s": cpu, "rc": rc})
-        book.write_text(json.dumps(walls, indent=1))
-        if rc == 0:
-            return {"state": "resumed" if "--resume" in cmd else "ran",
-                    "wall_s": sum(i["wall_s"] for i in walls["invocations"] if i["rc"] == 0)}
-        if k + 1 < len(attempts):
-            log_line(log, "resume refused (see above): starting the run again with --force")
+    resuming = state == "resume"
+    cmd = base + ["--resume"] if resuming else fresh
+    t0 = time.monotonic()
+    with open(log, "a") as out:
+        out.write("$ " + " ".join(cmd) + "\n")
+        out.flush()
+        rc, cpu = run_with_cpu_time(cmd, out)
+    walls["invocations"].append({"cmd": "--resume" if resuming else "--force", "wall_s": time.monotonic() - t0,
+                                 "cpu_s": cpu, "rc": rc})
+    book.write_text(json.dumps(walls, indent=1))
+    if rc == 0:
+        return {"state": "resumed" if resuming else "ran",
+                "wall_s": sum(i["wall_s"] for i in walls["invocations"] if i["rc"] == 0)}
+    # Never replaced after a failed --resume: an interrupted run (130) continues with the
+    # same command, and a refused resume (another scene or build, log) needs a person's
+    # decision; starting it again would discard hours of simulated time.
+    if rc == EXIT_INTERRUPTED:
+        raise ProfileError(f"run '{run['name']}' was interrupted; its checkpoint in {run_dir} resumes it when the "
+                           f"same command runs again")
+    if resuming:
+        raise ProfileError(f"run '{run['name']}': cgcm run --resume failed (exit {rc}, reason in {log}); {run_dir} is "
+                           f"kept as it is: move or delete it to start the run again")
     raise ProfileError(f"run '{run['name']}' failed (exit {rc}); log: {log}")
 
 

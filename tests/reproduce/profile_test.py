@@ -2,8 +2,8 @@
 """reproduce/profile.py end to end on a tiny profile (two gas-fluidized runs, seconds):
 index.json has the fields of the reproduce/profiles/README.md contract (every path in it and
 in the tables' "# runs:" headers relative to the index's folder), a second call keeps
-every run and analysis, a killed run (no summary, a checkpoint) is resumed, a changed scene
-is rerun, and a malformed profile is refused naming the file and key.
+every run and analysis, a killed run (no summary, a checkpoint) is resumed, a refused resume
+stops without replacing anything, a run of another resolved DEM step or a changed scene is rerun, and a malformed profile is refused naming the file and key.
     profile_test.py BUILD_DIR WORK_DIR"""
 import json
 import os
@@ -158,6 +158,31 @@ check(abs(left - 0.5 * hours["b"]) <= 0.01 * hours["b"] + 5e-4 * max(hours.value
 (out / "runs" / "b" / "summary.json").unlink()  # as after a kill -9: only the checkpoint is left
 r = profile()
 check(r.returncode == 0 and "run b                      resumed" in r.stdout, "a killed run is resumed")
+
+# a checkpoint --resume refuses (here: run c's, cohesion on, in b's folder without its
+# summary): the profile stops naming the run, and nothing in the folder is replaced
+kept = {f: (out / "runs" / "b" / f).read_bytes() for f in ("summary.json", "checkpoint.h5")}
+(out / "runs" / "b" / "summary.json").unlink()
+shutil.copyfile(out / "runs" / "c" / "checkpoint.h5", out / "runs" / "b" / "checkpoint.h5")
+r = profile()
+check(r.returncode != 0 and "run 'b': cgcm run --resume failed" in r.stdout + r.stderr
+      and "move or delete it" in r.stdout + r.stderr, "a refused resume stops the profile, naming the run")
+check((out / "runs" / "b" / "checkpoint.h5").read_bytes() == (out / "runs" / "c" / "checkpoint.h5").read_bytes()
+      and not (out / "runs" / "b" / "summary.json").exists()
+      and "--force" not in (out / "runs" / "b.log").read_text().rsplit("--resume", 1)[1],
+      "a refused resume leaves the run folder as it was (no --force)")
+for f, data in kept.items():
+    (out / "runs" / "b" / f).write_bytes(data)
+
+# a finished run made with another DEM step than this build resolves (a default changed;
+# the scene text and its hash did not): planned as 'replace', not kept
+sb = json.loads((out / "runs" / "b" / "summary.json").read_text())
+(out / "runs" / "b" / "summary.json").write_text(json.dumps({**sb, "dt": 0.5 * sb["dt"]}))
+r = profile("--dry-run")
+check(r.returncode == 0 and re.search(r"^  b .*\[replace\]", r.stdout, re.M) is not None
+      and re.search(r"^  a .*\[done\]", r.stdout, re.M) is not None,
+      "a finished run of another DEM step is planned as 'replace', the others as 'done'")
+(out / "runs" / "b" / "summary.json").write_text(json.dumps(sb))
 
 changed = work / "changed.toml"
 changed.write_text((here / "tiny_profile.toml").read_text().replace('set = ["seed=5"]', 'set = ["seed=6"]')
