@@ -50,8 +50,23 @@ def write_index(name: str, path: Path, runs: list[dict], infos: dict, meta: dict
                           "analysis_wall_s": done[(r["name"], m)].get("analysis_wall_s", 0.0)}
                          for m in meshes_of(r, meta)],
         })
+    index["cost"] = profile_cost(index["runs"])
     (out / "index.json").write_text(json.dumps(index, indent=1))
     print(f"  index: {out / 'index.json'}")
+    print(f"  measured: {index['cost']['cpu_core_hours']:.3g} core-hours of CPU time in the runs, against "
+          f"{index['cost']['estimated_core_hours']:.3g} estimated")
+    return index
+
+
+def profile_cost(runs: list[dict]) -> dict:
+    """What the profile's runs cost, measured (CPU time of every invocation) and estimated;
+    runs whose entry predates the per-invocation sum (an older export, merged) are named."""
+    without = [r["name"] for r in runs if "cpu_s_all_invocations" not in r.get("cost", {})]
+    return {"cpu_core_hours": sum(r["cost"].get("cpu_s_all_invocations", 0.0) for r in runs) / 3600.0,
+            "estimated_core_hours": sum(r["info"]["run"]["estimated_core_hours"] for r in runs),
+            "basis": "CPU time (user + system) of every cgcm run invocation of each run (runs/<run>.wall.json), "
+                     "against cgcm info's estimate",
+            **({"runs_not_counted": without} if without else {})}
     return index
 
 
@@ -129,6 +144,7 @@ def export_reference(out: Path, dest: Path, merge: bool = False) -> None:
     if kept:
         index["runs"] += kept
         index["note"] += f"; merged: {', '.join(r['name'] for r in kept)} kept from an earlier export"
+        index["cost"] = profile_cost(index["runs"])
     (dest / "index.json").write_text(json.dumps(index, indent=1))
     n = 0
     for run in index["runs"]:

@@ -344,7 +344,8 @@ def run_all(cgcm: Path, runs: list[dict], infos: dict, parents: dict, out: Path,
 def cost_entry(run_dir: Path) -> dict:
     """What the run cost, from its summary.json: the calibration data of the cost model
     (solver/app/cost_model.hpp, bench/cost_model/calibrate.py). wall_s, cost_s and steps_run are
-    those of the last invocation (a resumed run's earlier ones are in runs/<run>.wall.json)."""
+    those of the last invocation (a resumed run's earlier ones are in runs/<run>.wall.json);
+    the *_all_invocations sums are the run's whole cost."""
     s = read_json(run_dir / "summary.json") or {}
     book = read_json(run_dir.parent / f"{run_dir.name}.wall.json") or {"invocations": []}
     last = book["invocations"][-1] if book["invocations"] else {}
@@ -352,6 +353,9 @@ def cost_entry(run_dir: Path) -> dict:
     steps = s.get("steps")
     run = steps - s["resumed_at"]["step"] if steps is not None and "resumed_at" in s else steps
     return {"wall_s": s.get("wall_s"), "cpu_s": last.get("cpu_s") if last.get("rc") == 0 else None,
+            # the whole run since it started (every invocation: an interrupted one's work is resumed)
+            "cpu_s_all_invocations": sum(i.get("cpu_s", 0.0) for i in book["invocations"]),
+            "wall_s_all_invocations": sum(i.get("wall_s", 0.0) for i in book["invocations"]),
             "steps_run": run, "particles": s.get("particles"),
             "particle_steps_per_s": s.get("particle_steps_per_s"), "neighbour_rebuilds": s.get("neighbour_rebuilds"),
             "cost_s": gas.get("cost_s"), "gas_cells": gas.get("cells"),

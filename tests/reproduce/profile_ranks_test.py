@@ -197,7 +197,7 @@ t = float(os.environ.get("FAKE_T", "0.01"))
 def end(status):
     out.mkdir(parents=True, exist_ok=True)
     (out / "checkpoint.h5").write_text("fake")
-    (out / "summary.json").write_text(json.dumps({{"status": status, "run_id": "fake", "dt": 1e-6,
+    (out / "summary.json").write_text(json.dumps({{"status": status, "run_id": "fake", "dt": float(os.environ["FAKE_DT"]),
         "scene": {{"hash": os.environ.get("FAKE_HASH", "-")}}, "checkpoint": {{"time_s": t, "step": 1}}}}))
     sys.exit({{"finished": 0, "stopped": 0, "interrupted": 130, "diverged": 3}}.get(status, 4))
 
@@ -222,7 +222,8 @@ def job(name, status, t, job_id="42", hash_=None, term=False):
     shutil.rmtree(srec, ignore_errors=True)
     srec.mkdir()
     env = {**os.environ, "PATH": f"{sbin}:{os.environ['PATH']}", "FAKE_REC": str(srec), "FAKE_STATUS": status,
-           "FAKE_T": str(t), "FAKE_HASH": hash_ or infos[name]["scene"]["hash"]}
+           "FAKE_T": str(t), "FAKE_HASH": hash_ or infos[name]["scene"]["hash"],
+           "FAKE_DT": repr(infos[name]["time_step"]["dt"])}  # the step this build resolves: a run of this build
     if job_id:
         env["SLURM_JOB_ID"] = job_id
     p = subprocess.Popen(["bash", str(sdir / f"{name}.sbatch")], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,

@@ -58,6 +58,9 @@ check(cost.get("steps_run", 0) > 0 and cost.get("particles", 0) > 0 and cost.get
       and set(cost.get("cost_s", {})) == {"dem", "mapping", "interpolation", "gas"}
       and cost.get("dem_steps_per_gas_step", 0) > 0 and len(cost.get("gas_cells", [])) == 3,
       f"index.json carries the run's cost split, the cost model's calibration data ({cost})")
+check(cost.get("cpu_s_all_invocations", 0) >= (cost.get("cpu_s") or 0) > 0
+      and abs(index["cost"]["cpu_core_hours"] * 3600 - sum(x["cost"]["cpu_s_all_invocations"] for x in index["runs"])) < 1e-9
+      and "measured: " in r.stdout, f"index.json sums the CPU time of every run ({index.get('cost')})")
 # the staged run c: cgcm run --start-from a's final checkpoint, once a has finished
 c = index["runs"][2]
 summary_a = json.loads((out / "runs" / "a" / "summary.json").read_text())
