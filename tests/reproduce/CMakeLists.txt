@@ -59,3 +59,10 @@ add_test(NAME reproduce.compare_profiles
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_profiles_test.py ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/compare_profiles)
 set_tests_properties(reproduce.compare_profiles PROPERTIES LABELS unit TIMEOUT 120)
+
+# reproduce/snapshot_autocorrelation.py on built series of known lag-1 autocorrelation and on
+# the committed quick reference, whose snapshots it finds uncorrelated (accuracy README 1c).
+add_test(NAME reproduce.snapshot_autocorrelation
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/snapshot_autocorrelation_test.py ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/snapshot_autocorrelation)
+set_tests_properties(reproduce.snapshot_autocorrelation PROPERTIES LABELS unit TIMEOUT 120)
