@@ -116,14 +116,16 @@ stop_marker=@@STOP@@
 count_file=@@COUNT@@
 max_submits=${CGCM_SLURM_MAX_SUBMITS:-@@MAXSUB@@}
 scene_hash=@@HASH@@
+scene_dt=@@DT@@  # the DEM step this build resolves: a run of another (a default changed) is not this one
 
-summary() {  # "status checkpoint-time scene-hash" of a summary.json ("none 0 -" without one)
+summary() {  # "status checkpoint-time scene-hash dt" of a summary.json ("none 0 - -" without one)
   python3 -c 'import json, sys
 try:
     s = json.load(open(sys.argv[1]))
 except (OSError, ValueError):
     s = {}
-print(s.get("status", "none"), s.get("checkpoint", {}).get("time_s", 0), s.get("scene", {}).get("hash", "-"))' "$1"
+print(s.get("status", "none"), s.get("checkpoint", {}).get("time_s", 0), s.get("scene", {}).get("hash", "-"),
+      repr(s["dt"]) if "dt" in s else "-")' "$1"
 }
 checksum() { { cksum < "$1"; stat -c %y "$1"; } 2>/dev/null | tr '\n' ' '; }  # content and mtime
 submit_next() {  # the runs that start from this one's final state
@@ -132,8 +134,8 @@ submit_next() {  # the runs that start from this one's final state
 stamp() { echo "$(date -u +%FT%TZ) job ${SLURM_JOB_ID:-none}: $*"; }
 
 mkdir -p "$(dirname "$run_dir")"
-read -r status_before t_before hash_before < <(summary "$run_dir/summary.json")
-if [ "$status_before" = finished ] && [ "$hash_before" = "$scene_hash" ]; then
+read -r status_before t_before hash_before dt_before < <(summary "$run_dir/summary.json")
+if [ "$status_before" = finished ] && [ "$hash_before" = "$scene_hash" ] && [ "$dt_before" = "$scene_dt" ]; then
   stamp "$run_dir has finished already"
   submit_next
   exit 0
@@ -157,7 +159,7 @@ trap - TERM
 status=none
 t_after=0
 if [ "$(checksum "$run_dir/summary.json")" != "$summary_before" ]; then  # written by this run
-  read -r status t_after _ < <(summary "$run_dir/summary.json")
+  read -r status t_after _ _ < <(summary "$run_dir/summary.json")
 fi
 stamp "cgcm run exit $rc, status $status, checkpoint at t = $t_after s"
 case "$status" in
@@ -246,6 +248,7 @@ def write_slurm(cgcm: Path, name: str, path: Path, runs: list[dict], infos: dict
             "@@EXTRA@@": "".join(f"#SBATCH {e}\n" for e in extra),
             "@@SCRIPT@@": q(script), "@@RUN_DIR@@": q(run_dir), "@@STOP@@": q(f"{script}.stop"),
             "@@COUNT@@": q(f"{script}.submits"), "@@HASH@@": q(info["scene"]["hash"]),
+            "@@DT@@": q(repr(info["time_step"]["dt"])),
             "@@CHILDREN@@": children, "@@FRESH@@": fresh,
             "@@LAUNCH@@": " ".join(q(w) for w in launch_prefix(n, launcher, slurm=True)),
             "@@CGCM@@": q(cgcm), "@@SCENE@@": q(r["scene_path"]), "@@SETS@@": sets,

@@ -223,7 +223,7 @@ def job(name, status, t, job_id="42", hash_=None, term=False):
     srec.mkdir()
     env = {**os.environ, "PATH": f"{sbin}:{os.environ['PATH']}", "FAKE_REC": str(srec), "FAKE_STATUS": status,
            "FAKE_T": str(t), "FAKE_HASH": hash_ or infos[name]["scene"]["hash"],
-           "FAKE_DT": repr(infos[name]["time_step"]["dt"])}  # the step this build resolves: a run of this build
+           "FAKE_DT": repr(infos[name]["time_step"]["dt"])}  # the step this build resolves
     if job_id:
         env["SLURM_JOB_ID"] = job_id
     p = subprocess.Popen(["bash", str(sdir / f"{name}.sbatch")], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -279,6 +279,12 @@ rc, sruns, sb, _ = job("a", "finished", 0.06)
 check(rc == 0 and sb == [str(sdir / "c.sbatch")], f"a finished: its job submits c ({sb})")
 rc, sruns, sb, _ = job("a", "finished", 0.06)
 check(rc == 0 and sruns == [] and sb == [str(sdir / "c.sbatch")], "a again: finished already, nothing run, c submitted")
+summary_a = sout / "runs" / "a" / "summary.json"  # a finished run of another step
+summary_a.write_text(json.dumps({**json.loads(summary_a.read_text()), "dt": 0.5 * infos["a"]["time_step"]["dt"]}))
+rc, sruns, sb, _ = job("a", "finished", 0.06)
+check(len(sruns) == 1 and "--resume" in sruns[0],
+      f"a finished with another DEM step (a default changed): not kept as finished; the job runs it, and "
+      f"cgcm run --resume refuses the other step by name ({sruns})")
 rc, sruns, sb, _ = job("c", "finished", 0.01)
 check(rc == 0 and len(sruns) == 1 and "--force" in sruns[0]
       and sruns[0][sruns[0].index("--start-from") + 1] == str(sout / "runs" / "a" / "checkpoint.h5") and sb == [],
