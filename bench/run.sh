@@ -35,5 +35,9 @@ if [ -z "${SKIP_KNOB_COST:-}" ] && [ -f "$quick" ]; then
   echo "== knob_cost (time step)"
   python3 "$(dirname "$0")/knob_cost.py" "$quick" --cgcm "$build/cgcm" --a time_step.safety=0.5,gas.coupling_interval=50 \
     --b time_step.safety=1.0,gas.coupling_interval=25 --out "$out/knob_cost" | tee "$out/knob_cost.txt"
+  # and what a coupling interval of 50 would save at the default step (not adopted: section 1d)
+  echo "== knob_cost (coupling interval)"
+  python3 "$(dirname "$0")/knob_cost.py" "$quick" --cgcm "$build/cgcm" --a gas.coupling_interval=25 \
+    --b gas.coupling_interval=50 --out "$out/knob_cost_interval" | tee "$out/knob_cost_interval.txt"
 fi
 echo "results: $out"
