@@ -37,8 +37,9 @@ Workstation data (the cases committed so far):
   0.435 (the <phi> = 0.3 cases: Fr799_phi0.3 is not in yet, Fr65's slugs); compaction above
   dilation is a sign (listed: undecided near phi 0.1).
 - sigma_zz: fig18 takes the Fr_p = 65 runs, whose <phi> = 0.3 case slugs in the 24 d box too,
-  so "within 20 % at phi >= 0.3" has no group in the domain; the anisotropy claim is a sign
-  (listed: 2.2 se). A Fr_p = 65 suspension at <phi> = 0.3 (a wider box) would guard it.
+  so "within 20 % at phi >= 0.3" has no group in the domain; the anisotropy claim, which passes
+  since Fr65_phi0.1 was run again (3.5 se), is the sign of a trend with phi, which a constant
+  factor keeps. A Fr_p = 65 suspension at <phi> = 0.3 (a wider box) would guard sigma_zz.
 
 Not perturbed: the coordination number Z (fig13) has no Table 2 closure and the paper's
 claims on it are signs (Z falls with T, rises with phi), which a common factor leaves
@@ -85,8 +86,9 @@ NOT_DETECTABLE = {
                   ("fig05a", "slope_half_phi0.315_compaction"), ("fig05a", "slope_half_phi0.315_dilation"),
                   ("fig05a", "slope_half_phi0.435_compaction"), ("fig05a", "slope_half_phi0.435_dilation")]),
         "sigma_zz": ("fig18's Fr_p = 65 case at <phi> = 0.3 slugs, so 'within 20 % at phi >= 0.3' has no group in the "
-                     "domain, and the anisotropy claim is a sign",
-                     [("fig18", "high_phi_within_20pct"), ("fig18", "anisotropy_grows_as_phi_falls")]),
+                     "domain, and the anisotropy claim (decided: it passes) is the sign of a trend with phi, which a "
+                     "constant factor on sigma_zz keeps",
+                     [("fig18", "high_phi_within_20pct")]),
     },
 }
 
