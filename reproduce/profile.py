@@ -44,7 +44,7 @@ from profile_plan import (ANALYSIS_KEYS, PROFILES, ROOT, RUN_KEYS, ProfileError,
                           case_of, check_start_from, decomposition_error, load_profile, read_json, relative_to,
                           scene_info, scene_infos, select_runs, set_args)
 from profile_runs import (StartPoint, check_parents_finished, cost_entry, critical_path,  # noqa: E402
-                          execute_run, fraction_left, launch_prefix, log_line, out_parent, print_plan, run_all,
+                          execute_run, fraction_left, launch_prefix, out_parent, print_plan, run_all,
                           run_state, run_with_cpu_time, snapshot_files, start_entry, started_from_stale)
 from profile_analysis import (HEADER_PATHS, accuracy_cost, analyse, analyse_all, analysis_args,  # noqa: E402
                               analyzer_id, cost_row, cost_rows_as_run, headline_errors, median_relative_se,

@@ -67,7 +67,6 @@ def profile_cost(runs: list[dict]) -> dict:
             "basis": "CPU time (user + system) of every cgcm run invocation of each run (runs/<run>.wall.json), "
                      "against cgcm info's estimate",
             **({"runs_not_counted": without} if without else {})}
-    return index
 
 
 def fit_and_figures(cgcm: Path, out: Path, name: str) -> int:

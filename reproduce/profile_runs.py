@@ -120,11 +120,6 @@ def fraction_left(run_dir: Path, info: dict, state: str) -> float:
     return max(0.0, 1.0 - max(steps) / total) if steps and total > 0 else 1.0
 
 
-def log_line(log: Path, text: str) -> None:
-    with open(log, "a") as f:
-        f.write(text + "\n")
-
-
 def launcher_words(launcher: str | None, slurm: bool = False) -> list[str]:
     """The MPI launcher as words: --launcher, else $CGCM_MPIRUN, else `mpirun` (`srun` in a
     Slurm batch script)."""
