@@ -82,6 +82,18 @@ def resolved_as_this_build(summary: dict, info: dict) -> bool:
     return interval is None or want is None or interval == want
 
 
+def replace_reason(run_dir: Path, info: dict) -> str:
+    """Why a run of this scene is replaced when its resolved step or interval differ (for the
+    plan), '' otherwise."""
+    s = read_json(run_dir / "summary.json") or {}
+    if s.get("scene", {}).get("hash") != info["scene"]["hash"] or resolved_as_this_build(s, info):
+        return ""
+    was = (s.get("dt"), (s.get("gas") or {}).get("dem_steps_per_gas_step"))
+    now = (info["time_step"]["dt"], (info.get("gas") or {}).get("coupling_interval"))
+    return f": made with dt {was[0]:.4g} s, {was[1]} steps per gas step; this build {now[0]:.4g} s, {now[1]}" \
+        if was[1] is not None and now[1] is not None else f": made with dt {was[0]:.4g} s; this build {now[0]:.4g} s"
+
+
 def run_state(run_dir: Path, info: dict, parent_dir: "StartPoint | None" = None) -> str:
     """'done', 'resume', 'new' or 'replace' (the directory holds a run of another scene, one
     made with other resolved defaults (DEM step, coupling interval), or one started from
@@ -264,6 +276,8 @@ def print_plan(name: str, path: Path, runs: list[dict], infos: dict, parents: di
         left = fraction_left(out / "runs" / r["name"], i, state)
         if state == "resume":
             state += f" at {100 * (1 - left):.0f} %"
+        elif state == "replace":
+            state += replace_reason(out / "runs" / r["name"], i)
         if "start_from" in r:
             state += f", from {r['start_from']}"
         ch = i["characteristic"]

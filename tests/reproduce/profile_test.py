@@ -182,9 +182,10 @@ for f, data in kept.items():
 sb = json.loads((out / "runs" / "b" / "summary.json").read_text())
 (out / "runs" / "b" / "summary.json").write_text(json.dumps({**sb, "dt": 0.5 * sb["dt"]}))
 r = profile("--dry-run")
-check(r.returncode == 0 and re.search(r"^  b .*\[replace\]", r.stdout, re.M) is not None
+check(r.returncode == 0 and re.search(r"^  b .*\[replace: made with dt \S+ s, \d+ steps per gas step; this build \S+ s, \d+\]",
+                                       r.stdout, re.M) is not None
       and re.search(r"^  a .*\[done\]", r.stdout, re.M) is not None,
-      "a finished run of another DEM step is planned as 'replace', the others as 'done'")
+      "a finished run of another DEM step is planned as 'replace', saying why; the others as 'done'")
 (out / "runs" / "b" / "summary.json").write_text(json.dumps(sb))
 
 changed = work / "changed.toml"
