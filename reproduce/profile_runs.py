@@ -20,6 +20,10 @@ from profile_plan import ROOT, ProfileError, read_json, set_args
 EXIT_INTERRUPTED = 130  # cgcm run's exit status after Ctrl-C or SIGTERM (solver/app/run_command.hpp)
 
 
+class RunInterrupted(ProfileError):
+    """A run ended `interrupted` (a signal): the profile starts no further run."""
+
+
 def snapshot_files(run_dir: Path) -> list[Path]:
     return sorted((run_dir / "hdf5").glob("snapshot_*.h5"))
 
@@ -225,7 +229,7 @@ def execute_run(cgcm: Path, run: dict, run_dir: Path, info: dict, parent_dir: St
     # same command, and a refused resume (another scene or build, log) needs a person's
     # decision; starting it again would discard hours of simulated time.
     if rc == EXIT_INTERRUPTED:
-        raise ProfileError(f"run '{run['name']}' was interrupted; its checkpoint in {run_dir} resumes it when the "
+        raise RunInterrupted(f"run '{run['name']}' was interrupted; its checkpoint in {run_dir} resumes it when the "
                            f"same command runs again")
     if resuming:
         raise ProfileError(f"run '{run['name']}': cgcm run --resume failed (exit {rc}, reason in {log}); {run_dir} is "
@@ -315,8 +319,9 @@ def run_all(cgcm: Path, runs: list[dict], infos: dict, parents: dict, out: Path,
             launch: list[str] | tuple = ()) -> dict:
     """Every run, `jobs` at a time, each started once the run it starts from has finished; of
     the runs that may start, the one heading the longest chain first (runs whose parent failed
-    are not started; the failure is raised after the others finish)."""
-    results, failed = {}, {}
+    are not started; the failure is raised after the others finish; after an interrupted run
+    no further run starts)."""
+    results, failed, interrupted = {}, {}, False
     path = critical_path(runs, infos)
     waiting = sorted(runs, key=lambda r: -path[r["name"]])  # stable: profile order among equals
     in_list = {r["name"] for r in runs}
@@ -327,6 +332,9 @@ def run_all(cgcm: Path, runs: list[dict], infos: dict, parents: dict, out: Path,
                 parent = r.get("start_from")
                 if parent in failed:
                     failed[r["name"]] = ProfileError(f"run '{r['name']}' not started: run '{parent}' failed")
+                    waiting.remove(r)
+                elif interrupted:  # a signal stopped a run: start nothing more
+                    failed[r["name"]] = ProfileError(f"run '{r['name']}' not started: the profile was interrupted")
                     waiting.remove(r)
                 elif len(running) < jobs and (parent is None or parent in results or parent not in in_list):
                     running[ex.submit(execute_run, cgcm, r, out / "runs" / r["name"], infos[r["name"]],
@@ -341,6 +349,7 @@ def run_all(cgcm: Path, runs: list[dict], infos: dict, parents: dict, out: Path,
                     res = fut.result()
                 except ProfileError as e:
                     failed[r["name"]] = e
+                    interrupted = interrupted or isinstance(e, RunInterrupted)
                     print(f"  run {r['name']:<22} failed: {e}", flush=True)
                     continue
                 results[r["name"]] = res

@@ -222,5 +222,30 @@ summary_c = json.loads((out / "runs" / "c" / "summary.json").read_text())
 check(summary_c["started_from"]["run_id"] == json.loads((out / "runs" / "a" / "summary.json").read_text())["run_id"],
       "c started from the new run a")
 
+# after an interrupted run (a signal, exit 130) the scheduler starts no further run
+sys.path.insert(0, str(root / "reproduce"))
+import profile_runs  # noqa: E402
+
+started = []
+
+
+def fake_execute(cgcm, run, run_dir, info, parent, launch):
+    started.append(run["name"])
+    if run["name"] == "x":
+        raise profile_runs.RunInterrupted("run 'x' was interrupted")
+    return {"state": "ran", "wall_s": 1.0}
+
+
+profile_runs.execute_run = fake_execute
+fake_runs = [{"name": n} for n in ("x", "y", "z")]
+fake_infos = {n: {"run": {"estimated_core_hours": h}} for n, h in (("x", 3.0), ("y", 2.0), ("z", 1.0))}
+try:
+    profile_runs.run_all(Path("cgcm"), fake_runs, fake_infos, {n: None for n in "xyz"}, work, 1)
+    raised = None
+except profile_runs.ProfileError as e:
+    raised = e
+check(started == ["x"] and isinstance(raised, profile_runs.RunInterrupted),
+      f"after an interrupted run no further run starts ({started})")
+
 print(f"{len(failures)} failures")
 sys.exit(1 if failures else 0)
