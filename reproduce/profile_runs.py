@@ -78,8 +78,10 @@ def resolved_as_this_build(summary: dict, info: dict) -> bool:
     """Whether the run used the DEM step and coupling interval this build resolves for its
     scene. The scene hash covers the scene's text only, so a scene that leaves them to the
     defaults keeps its hash when a default changes; the run's own values tell."""
+    # exact: one build computes both from the same scene, and JSON keeps a double's bits
+    # (the Slurm scripts compare the same two values: profile_slurm.py)
     dt = summary.get("dt")
-    if dt is not None and abs(dt - info["time_step"]["dt"]) > 1e-12 * info["time_step"]["dt"]:
+    if dt is not None and dt != info["time_step"]["dt"]:
         return False
     interval = (summary.get("gas") or {}).get("dem_steps_per_gas_step")
     want = (info.get("gas") or {}).get("coupling_interval")

@@ -116,16 +116,16 @@ stop_marker=@@STOP@@
 count_file=@@COUNT@@
 max_submits=${CGCM_SLURM_MAX_SUBMITS:-@@MAXSUB@@}
 scene_hash=@@HASH@@
-scene_dt=@@DT@@  # the DEM step this build resolves: a run of another (a default changed) is not this one
+resolved=@@RESOLVED@@  # the DEM step and coupling interval this build resolves (profile_runs.resolved_as_this_build)
 
-summary() {  # "status checkpoint-time scene-hash dt" of a summary.json ("none 0 - -" without one)
+summary() {  # "status checkpoint-time scene-hash dt/interval" of a summary.json ("none 0 - -/-" without one)
   python3 -c 'import json, sys
 try:
     s = json.load(open(sys.argv[1]))
 except (OSError, ValueError):
     s = {}
 print(s.get("status", "none"), s.get("checkpoint", {}).get("time_s", 0), s.get("scene", {}).get("hash", "-"),
-      repr(s["dt"]) if "dt" in s else "-")' "$1"
+      repr(s.get("dt", "-")) + "/" + str((s.get("gas") or {}).get("dem_steps_per_gas_step", "-")))' "$1"
 }
 checksum() { { cksum < "$1"; stat -c %y "$1"; } 2>/dev/null | tr '\n' ' '; }  # content and mtime
 submit_next() {  # the runs that start from this one's final state
@@ -134,8 +134,8 @@ submit_next() {  # the runs that start from this one's final state
 stamp() { echo "$(date -u +%FT%TZ) job ${SLURM_JOB_ID:-none}: $*"; }
 
 mkdir -p "$(dirname "$run_dir")"
-read -r status_before t_before hash_before dt_before < <(summary "$run_dir/summary.json")
-if [ "$status_before" = finished ] && [ "$hash_before" = "$scene_hash" ] && [ "$dt_before" = "$scene_dt" ]; then
+read -r status_before t_before hash_before resolved_before < <(summary "$run_dir/summary.json")
+if [ "$status_before" = finished ] && [ "$hash_before" = "$scene_hash" ] && [ "$resolved_before" = "$resolved" ]; then
   stamp "$run_dir has finished already"
   submit_next
   exit 0
@@ -248,7 +248,7 @@ def write_slurm(cgcm: Path, name: str, path: Path, runs: list[dict], infos: dict
             "@@EXTRA@@": "".join(f"#SBATCH {e}\n" for e in extra),
             "@@SCRIPT@@": q(script), "@@RUN_DIR@@": q(run_dir), "@@STOP@@": q(f"{script}.stop"),
             "@@COUNT@@": q(f"{script}.submits"), "@@HASH@@": q(info["scene"]["hash"]),
-            "@@DT@@": q(repr(info["time_step"]["dt"])),
+            "@@RESOLVED@@": q(f"{info['time_step']['dt']!r}/{(info.get('gas') or {}).get('coupling_interval', '-')}"),
             "@@CHILDREN@@": children, "@@FRESH@@": fresh,
             "@@LAUNCH@@": " ".join(q(w) for w in launch_prefix(n, launcher, slurm=True)),
             "@@CGCM@@": q(cgcm), "@@SCENE@@": q(r["scene_path"]), "@@SETS@@": sets,

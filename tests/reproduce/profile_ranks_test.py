@@ -198,6 +198,7 @@ def end(status):
     out.mkdir(parents=True, exist_ok=True)
     (out / "checkpoint.h5").write_text("fake")
     (out / "summary.json").write_text(json.dumps({{"status": status, "run_id": "fake", "dt": float(os.environ["FAKE_DT"]),
+        "gas": {{"dem_steps_per_gas_step": int(os.environ["FAKE_INTERVAL"])}},
         "scene": {{"hash": os.environ.get("FAKE_HASH", "-")}}, "checkpoint": {{"time_s": t, "step": 1}}}}))
     sys.exit({{"finished": 0, "stopped": 0, "interrupted": 130, "diverged": 3}}.get(status, 4))
 
@@ -223,7 +224,8 @@ def job(name, status, t, job_id="42", hash_=None, term=False):
     srec.mkdir()
     env = {**os.environ, "PATH": f"{sbin}:{os.environ['PATH']}", "FAKE_REC": str(srec), "FAKE_STATUS": status,
            "FAKE_T": str(t), "FAKE_HASH": hash_ or infos[name]["scene"]["hash"],
-           "FAKE_DT": repr(infos[name]["time_step"]["dt"])}  # the step this build resolves
+           "FAKE_DT": repr(infos[name]["time_step"]["dt"]),  # the step and interval this build resolves
+           "FAKE_INTERVAL": str(infos[name]["gas"]["coupling_interval"])}
     if job_id:
         env["SLURM_JOB_ID"] = job_id
     p = subprocess.Popen(["bash", str(sdir / f"{name}.sbatch")], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
