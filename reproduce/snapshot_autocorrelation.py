@@ -83,8 +83,9 @@ def main() -> int:
         print(f"snapshot_autocorrelation: no bin with >= {a.min_snapshots} snapshots and >= {a.min_count} samples "
               f"on the {a.mesh:g} d mesh", file=sys.stderr)
         return 1
+    q1, _, q3 = statistics.quantiles(every, n=4)
     print(f"all runs: {len(every)} bins, median {statistics.median(every):+.3f}, mean {statistics.fmean(every):+.3f}, "
-          f"quartiles {statistics.quantiles(every, n=4)[0]:+.2f} {statistics.quantiles(every, n=4)[2]:+.2f}")
+          f"quartiles {q1:+.2f} {q3:+.2f}")
     return 0
 
 

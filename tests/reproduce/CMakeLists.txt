@@ -1,18 +1,20 @@
+# A Python test script of this folder: python3 SCRIPT FIRST_ARG WORK_DIR, with WORK_DIR its own
+# folder in the build tree, registered as reproduce.NAME (label unit).
+function(reproduce_script_test name script first_arg timeout)
+  add_test(NAME reproduce.${name}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${first_arg} ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(reproduce.${name} PROPERTIES LABELS unit TIMEOUT ${timeout})
+endfunction()
+
 # reproduce/profile.py (the driver of `make reproduce`'s fluidization profiles) on a tiny
 # two-run profile: plan and cost first, index.json contract, resume of kept/killed/changed
 # runs, a malformed profile refused. ~10 s.
-add_test(NAME reproduce.profile_runner
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/profile_test.py ${PROJECT_BINARY_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/profile_runner)
-set_tests_properties(reproduce.profile_runner PROPERTIES LABELS unit TIMEOUT 300)
+reproduce_script_test(profile_runner profile_test.py ${PROJECT_BINARY_DIR} 300)
 # reproduce/profile.py --ranks N (the plan's ranks and wall time, a rank count the decomposition
 # refuses, the launch command through a fake mpirun) and --slurm DIR (the batch scripts of a small
 # profile and of the paper profile; their bodies run with fake srun / sbatch: fresh or --resume,
 # resubmission on "stopped" / "interrupted"). No real MPI run. ~15 s.
-add_test(NAME reproduce.profile_ranks_slurm
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/profile_ranks_test.py ${PROJECT_BINARY_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/profile_ranks_slurm)
-set_tests_properties(reproduce.profile_ranks_slurm PROPERTIES LABELS unit TIMEOUT 300)
+reproduce_script_test(profile_ranks_slurm profile_ranks_test.py ${PROJECT_BINARY_DIR} 300)
 # gnuplot's PNG terminal and headless VTK rendering under xvfb-run, as `make reproduce` uses them.
 add_test(NAME reproduce.rendering_tools
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools_test.sh $<TARGET_FILE:cgcm>
@@ -55,14 +57,8 @@ set_tests_properties(reproduce.shear_reference_check PROPERTIES LABELS unit TIME
 # reproduce/compare_profiles.py and compare_realisations.py on copies of the quick reference
 # scaled by known factors: no change against itself, the factor when scaled, the realisation
 # mean and scatter of the factors (compare_profiles_test.py).
-add_test(NAME reproduce.compare_profiles
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_profiles_test.py ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/compare_profiles)
-set_tests_properties(reproduce.compare_profiles PROPERTIES LABELS unit TIMEOUT 120)
+reproduce_script_test(compare_profiles compare_profiles_test.py ${PROJECT_SOURCE_DIR} 120)
 
 # reproduce/snapshot_autocorrelation.py on built series of known lag-1 autocorrelation and on
 # the committed quick reference, whose snapshots it finds uncorrelated (accuracy README 1c).
-add_test(NAME reproduce.snapshot_autocorrelation
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/snapshot_autocorrelation_test.py ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/snapshot_autocorrelation)
-set_tests_properties(reproduce.snapshot_autocorrelation PROPERTIES LABELS unit TIMEOUT 120)
+reproduce_script_test(snapshot_autocorrelation snapshot_autocorrelation_test.py ${PROJECT_SOURCE_DIR} 120)
