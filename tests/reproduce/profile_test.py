@@ -3,7 +3,9 @@
 index.json has the fields of the reproduce/profiles/README.md contract (every path in it and
 in the tables' "# runs:" headers relative to the index's folder), a second call keeps
 every run and analysis, a killed run (no summary, a checkpoint) is resumed, a refused resume
-stops without replacing anything, a run of another resolved DEM step or a changed scene is rerun, and a malformed profile is refused naming the file and key.
+stops without replacing anything, a run of another resolved DEM step or a changed scene is
+rerun, a malformed profile is refused naming the file and key, and after an interrupted run
+the scheduler starts no further run.
     profile_test.py BUILD_DIR WORK_DIR"""
 import json
 import os
