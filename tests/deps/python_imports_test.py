@@ -4,8 +4,9 @@
 Usage: python_imports_test.py PROJECT_ROOT
 
 Allowed: Python's standard library (sys.stdlib_module_names of the interpreter running
-this test, Debian's /usr/bin/python3), files of the project itself (a module next to the
-importer), and the modules listed in scripts/python-modules.txt, which
+this test, Debian's /usr/bin/python3), files of the project itself (a module of the project,
+next to the importer or put on sys.path by it, e.g. a test importing reproduce/profile_runs.py),
+and the modules listed in scripts/python-modules.txt, which
 scripts/install-deps.sh installs. Two checks:
   1. static: each top-level module imported anywhere (also inside functions) is allowed;
   2. dynamic: each listed module, and every dotted module the project imports from a listed
@@ -58,8 +59,8 @@ def main():
     stdlib = set(sys.stdlib_module_names) | {"__future__"}
     problems, third_party = [], set()
     files = sorted(project_python_files(root))
+    local = {p.stem for p in files}  # the project's own modules need no install
     for path in files:
-        local = {p.stem for p in path.parent.glob("*.py")}
         for top, full, line in imports_of(path):
             if top in stdlib or top in local:
                 continue
